@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(bimanip VERSION 0.1.0 DESCRIPTION "Skill-based bimanual manipulation" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BIMANIP_BUILD_TESTS "Build the unit and integration tests" ON)
+option(BIMANIP_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(BIMANIP_BUILD_EXAMPLES "Build the examples in examples/" ON)
+option(BIMANIP_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(BIMANIP_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(BimanipTarget)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+# Layers, bottom first: each may link only to the ones above it in this list.
+add_subdirectory(src/cube)
+add_subdirectory(src/app)
+
+add_library(bimanip INTERFACE)
+add_library(bimanip::bimanip ALIAS bimanip)
+target_link_libraries(bimanip INTERFACE ${BIMANIP_LAYERS})
+install(TARGETS bimanip EXPORT bimanipTargets)
+
+if(BIMANIP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BIMANIP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(BIMANIP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(BIMANIP_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+include(BimanipInstall)

@@ -1,0 +1,2 @@
+find_package(benchmark REQUIRED)
+# Benchmarks print figures; they never assert on time. Run them by hand or via `bimanip bench`.

@@ -1,0 +1,10 @@
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/bimanip DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT bimanipTargets NAMESPACE bimanip:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bimanip)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/bimanipConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/bimanipConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bimanip)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/bimanipConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/bimanipConfig.cmake ${CMAKE_BINARY_DIR}/bimanipConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bimanip)

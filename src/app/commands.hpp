@@ -1,0 +1,20 @@
+#pragma once
+// Sub-command registration: one function per layer, each adding its commands to the app.
+// Every command returns through CommandResult so that main() owns exit codes and error printing.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace bimanip::app {
+
+// The action run when a sub-command is chosen; returns the process exit code.
+using CommandAction = std::function<int()>;
+
+// Registers `sub` with its action; main() runs the action of the sub-command the user picked.
+void on_run(CLI::App* sub, CommandAction action);
+
+}  // namespace bimanip::app
+
+namespace bimanip::app {
+// One registration function per layer; main() calls each (add yours there too).
+}  // namespace bimanip::app

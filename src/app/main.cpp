@@ -1,0 +1,48 @@
+// bimanip: the command-line entry. Parses the command line, dispatches to one sub-command and
+// turns any error into a one-line message on stderr and a non-zero exit code.
+
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <map>
+
+#include "app/commands.hpp"
+
+namespace bimanip::app {
+namespace {
+std::map<const CLI::App*, CommandAction>& actions() {
+  static std::map<const CLI::App*, CommandAction> registry;
+  return registry;
+}
+}  // namespace
+
+void on_run(CLI::App* sub, CommandAction action) { actions()[sub] = std::move(action); }
+
+}  // namespace bimanip::app
+
+int main(int argc, char** argv) {
+  using namespace bimanip::app;
+  CLI::App app{"bimanip: skill-based two-arm manipulation (Rubik's cube showcase)"};
+  app.set_version_flag("--version", "bimanip 0.1.0");
+  app.require_subcommand(1);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  for (const CLI::App* sub : app.get_subcommands()) {
+    auto it = actions().find(sub);
+    if (it == actions().end()) continue;
+    try {
+      return it->second();
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << '\n';
+      return 1;
+    }
+  }
+  std::cerr << "error: no action for the chosen command\n";
+  return 2;
+}

@@ -1,0 +1,4 @@
+bimanip_layer(cube
+  SOURCES
+    cubie_cube.cpp
+)

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# bimanip_add_test(<name> SOURCES ... LIBS ... [LABELS ...])
+# One GoogleTest executable; each TEST becomes a CTest test carrying LABELS (default: unit).
+function(bimanip_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${name} PRIVATE
+    BIMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BIMANIP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    BIMANIP_CLI="$<TARGET_FILE:bimanip_cli>")
+  bimanip_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(cube)
+add_subdirectory(app)
