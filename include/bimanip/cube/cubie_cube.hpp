@@ -45,10 +45,20 @@ struct CubieCube {
   [[nodiscard]] int edge_parity() const;
 };
 
+// One outer-face turn of the half-turn metric: `quarter_turns` clockwise quarter turns
+// (1 = "R", 2 = "R2", 3 = "R'"). Solvers produce sequences of these; the notation layer
+// (move.hpp) parses and prints them along with slices, wide moves and rotations.
+struct FaceTurn {
+  Face face = Face::U;
+  std::uint8_t quarter_turns = 1;
+  bool operator==(const FaceTurn&) const = default;
+};
+
 // The clockwise quarter turn of one face, as a cubie cube.
 const CubieCube& face_turn(Face face);
 
 // Applies `quarter_turns` (1, 2 or 3 = counter-clockwise) clockwise quarter turns of `face`.
 void apply_face_turn(CubieCube& cube, Face face, int quarter_turns);
+inline void apply(CubieCube& cube, FaceTurn turn) { apply_face_turn(cube, turn.face, turn.quarter_turns); }
 
 }  // namespace bimanip::cube
