@@ -16,5 +16,9 @@ void on_run(CLI::App* sub, CommandAction action);
 }  // namespace bimanip::app
 
 namespace bimanip::app {
+// The shared `bench` parent command: each layer adds its benchmark as a sub-command of it
+// (`bimanip bench solver`, `bimanip bench kinematics`, ...). Created on first use.
+CLI::App* bench_command(CLI::App& app);
+
 // One registration function per layer; main() calls each (add yours there too).
 }  // namespace bimanip::app

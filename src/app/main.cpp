@@ -20,6 +20,15 @@ std::map<const CLI::App*, CommandAction>& actions() {
 
 void on_run(CLI::App* sub, CommandAction action) { actions()[sub] = std::move(action); }
 
+CLI::App* bench_command(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == "bench") return sub;
+  }
+  CLI::App* bench = app.add_subcommand("bench", "Measure and print performance figures (JSON with --json)");
+  bench->require_subcommand(1);
+  return bench;
+}
+
 }  // namespace bimanip::app
 
 int main(int argc, char** argv) {
@@ -33,7 +42,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  for (const CLI::App* sub : app.get_subcommands()) {
+  // The action belongs to the deepest chosen sub-command (`bench solver` runs solver's).
+  const CLI::App* chosen = &app;
+  while (!chosen->get_subcommands().empty()) chosen = chosen->get_subcommands().front();
+  for (const CLI::App* sub : {chosen}) {
     auto it = actions().find(sub);
     if (it == actions().end()) continue;
     try {
