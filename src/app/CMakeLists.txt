@@ -1,6 +1,7 @@
 # The `bimanip` command. Each layer contributes its sub-commands in <layer>_commands.cpp.
 add_executable(bimanip_cli
   main.cpp
+  cube_commands.cpp
 )
 set_target_properties(bimanip_cli PROPERTIES OUTPUT_NAME bimanip)
 target_include_directories(bimanip_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -7,6 +7,7 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <string>
 
 #include "app/commands.hpp"
 
@@ -36,10 +37,18 @@ int main(int argc, char** argv) {
   CLI::App app{"bimanip: skill-based two-arm manipulation (Rubik's cube showcase)"};
   app.set_version_flag("--version", "bimanip 0.1.0");
   app.require_subcommand(1);
+  add_cube_commands(app);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // CLI11 reports a mistyped command only as "A subcommand is required": name it instead.
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
+      std::string known;
+      for (const CLI::App* sub : app.get_subcommands({})) known += " " + sub->get_name();
+      std::cerr << "error: unknown command '" << argv[1] << "' (commands:" << known << ")\n";
+      return 2;
+    }
     return app.exit(e);
   }
   // The action belongs to the deepest chosen sub-command (`bench solver` runs solver's).
