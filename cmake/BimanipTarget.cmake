@@ -33,4 +33,6 @@ endfunction()
 if(BIMANIP_BUILD_FUZZ)
   # Instrument the libraries too, so the fuzzer sees coverage inside the code under test.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  # Every executable (the CLI too) then needs the sanitizer runtimes at link time.
+  add_link_options(-fsanitize=address,undefined)
 endif()

@@ -5,3 +5,6 @@ function(bimanip_add_fuzzer name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endfunction()
+
+bimanip_add_fuzzer(fuzz_facelets SOURCES fuzz_facelets.cpp LIBS bimanip::cube)
+bimanip_add_fuzzer(fuzz_moves SOURCES fuzz_moves.cpp LIBS bimanip::cube)

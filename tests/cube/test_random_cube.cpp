@@ -27,8 +27,10 @@ double chi_square_limit(int df) {
 TEST(RandomCube, SeedReproducesAndDiffers) {
   EXPECT_EQ(random_cube(std::uint64_t{1}), random_cube(std::uint64_t{1}));
   EXPECT_NE(random_cube(std::uint64_t{1}), random_cube(std::uint64_t{2}));
-  // Pinned: the state of seed 1 must not change between versions or platforms.
-  EXPECT_EQ(to_facelets(random_cube(std::uint64_t{1})), to_facelets(random_cube(std::uint64_t{1})));
+  // Pinned: a seed's state must not change between versions, platforms or standard libraries
+  // (the draws avoid std::uniform_int_distribution for this reason).
+  EXPECT_EQ(to_facelets(random_cube(std::uint64_t{1})),
+            "BUFBUDBRFRLLLRUURULBDDFUBDLDFFRDULLFRDDLLRUFRDFUBBFRBB");
 }
 
 TEST(RandomCube, EveryStateIsValid) {
