@@ -1,2 +1,6 @@
 find_package(benchmark REQUIRED)
 # Benchmarks print figures; they never assert on time. Run them by hand or via `bimanip bench`.
+
+add_executable(bench_cube bench_cube.cpp)
+target_link_libraries(bench_cube PRIVATE bimanip::cube benchmark::benchmark)
+bimanip_warnings(bench_cube)

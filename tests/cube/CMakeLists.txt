@@ -5,4 +5,5 @@ bimanip_add_test(test_cube
     test_facelet_cube.cpp
     test_move.cpp
     test_random_cube.cpp
+    allocation_counter.cpp
   LIBS bimanip::cube)

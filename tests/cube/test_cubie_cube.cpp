@@ -1,8 +1,8 @@
-#include "bimanip/cube/cubie_cube.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
+
+#include "bimanip/cube/cubie_cube.hpp"
 
 namespace bimanip::cube {
 namespace {

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "allocation_counter.hpp"
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
 #include "bimanip/cube/random_cube.hpp"
@@ -222,6 +223,18 @@ TEST(FaceletFault, FirstFaultWins) {
   s[2] = 'u';
   s[22] = 'U';
   fault_message(s, CubeFault::BadCharacter);
+}
+
+TEST(FaceletCube, ValidatingAGoodStringDoesNotAllocate) {
+  const std::string s = to_facelets(random_cube(std::uint64_t{5}));
+  const std::size_t before = test::allocation_count();
+  const CubieCube c = parse_facelets(s);
+  const FaceletCube f(c);
+  EXPECT_EQ(test::allocation_count(), before);
+  EXPECT_EQ(f.str(), s);
+  // The counter does see allocations: a 54-character std::string needs one.
+  EXPECT_EQ(to_facelets(c), s);
+  EXPECT_GT(test::allocation_count(), before);
 }
 
 TEST(FaceletCube, ToFaceletsRejectsOutOfRangeCubies) {
