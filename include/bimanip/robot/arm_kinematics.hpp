@@ -5,11 +5,14 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "bimanip/robot/arm_model.hpp"
+#include "bimanip/robot/closed_form_ik.hpp"
 
 namespace bimanip::robot {
 
@@ -22,8 +25,19 @@ struct IkFailure {
   std::string message;  // names the pose, the joint and the limit that fails
 };
 
+[[nodiscard]] const char* to_string(IkFailure::Reason reason);
+
+// Settings of the numerical solver (damped least squares with Levenberg-Marquardt damping).
+struct NumericIkOptions {
+  int max_iterations = 100;       // per attempt
+  int restarts = 20;              // random joint vectors tried after the seed fails
+  double tolerance = 1e-10;       // on |position error| (m) and |rotation error| (rad)
+  std::uint64_t random_seed = 1;  // restarts are deterministic for a given seed
+};
+
 class ArmKinematics {
  public:
+  // Needs six joints; throws std::invalid_argument naming what is wrong otherwise.
   explicit ArmKinematics(ArmModel model);
 
   [[nodiscard]] const ArmModel& model() const { return model_; }
@@ -31,22 +45,53 @@ class ArmKinematics {
   // Pose of the tool frame F_e (jaw centre) in the arm's base frame F_b.
   [[nodiscard]] Eigen::Isometry3d T_base_tool(const JointVector& q) const;
   [[nodiscard]] Eigen::Isometry3d T_base_flange(const JointVector& q) const;
+  // Frame of each joint (after its rotation) in the base frame; [5] is the flange.
+  [[nodiscard]] std::array<Eigen::Isometry3d, 6> T_base_joints(const JointVector& q) const;
   // Geometric Jacobian at the tool point, expressed in the base frame: [v; w] = J qdot.
   [[nodiscard]] Jacobian jacobian(const JointVector& q) const;
+  // Yoshikawa's manipulability sqrt(det(J J^T)) at the tool point (0 when singular).
+  [[nodiscard]] double manipulability(const JointVector& q) const;
+  // Which singularity q is in or near (smallest singular value of J below `tolerance`):
+  // "wrist singularity: joint4 and joint6 axes aligned (...)", or nullopt when regular.
+  [[nodiscard]] std::optional<std::string> singularity(const JointVector& q,
+                                                       double tolerance = 1e-3) const;
 
   // All joint solutions reaching T_base_tool within the limits (empty + reason if none).
-  // `failure` is filled when no solution exists.
+  // `failure` is filled when no solution exists. Closed form when the chain allows it
+  // (has_closed_form()), otherwise the numerical solver from random starts.
   [[nodiscard]] std::vector<JointVector> inverse_all(const Eigen::Isometry3d& T_base_tool,
                                                      IkFailure* failure = nullptr) const;
   // The solution nearest to `seed` (joint-space distance), if any.
   [[nodiscard]] std::optional<JointVector> inverse_nearest(const Eigen::Isometry3d& T_base_tool,
                                                            const JointVector& seed,
                                                            IkFailure* failure = nullptr) const;
+  // The generic numerical solver, for any chain: from `seed`, then from seeded random restarts.
+  [[nodiscard]] std::optional<JointVector> inverse_numeric(const Eigen::Isometry3d& T_base_tool,
+                                                           const JointVector& seed,
+                                                           const NumericIkOptions& options = {},
+                                                           IkFailure* failure = nullptr) const;
 
   [[nodiscard]] bool within_limits(const JointVector& q) const;
+  // The first joint outside its limits: "joint3 = 1.6200 rad above its upper limit 1.4835 rad".
+  [[nodiscard]] std::optional<std::string> limit_violation(const JointVector& q) const;
+
+  [[nodiscard]] bool has_closed_form() const { return closed_form_.has_value(); }
+  // Why the closed form does not apply (empty when it does).
+  [[nodiscard]] const std::string& closed_form_unavailable_reason() const {
+    return no_closed_form_;
+  }
 
  private:
   ArmModel model_;
+  std::optional<ClosedFormIk> closed_form_;
+  std::string no_closed_form_;
 };
+
+// Position error (m) and rotation angle error (rad) between two poses.
+struct PoseError {
+  double position_m;
+  double rotation_rad;
+};
+[[nodiscard]] PoseError pose_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
 
 }  // namespace bimanip::robot

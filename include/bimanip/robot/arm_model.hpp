@@ -43,8 +43,8 @@ struct GripperModel {
 
 struct ArmModel {
   std::string name;
-  std::vector<JointModel> joints;   // six for the IRp-6; any count for generic solvers
-  std::vector<LinkInertia> links;   // one per joint
+  std::vector<JointModel> joints;  // six for the IRp-6; any count for generic solvers
+  std::vector<LinkInertia> links;  // one per joint
   Eigen::Isometry3d T_flange_sensor = Eigen::Isometry3d::Identity();  // F/T sensor frame F_s
   Eigen::Isometry3d T_flange_tool = Eigen::Isometry3d::Identity();    // tool (jaw centre) F_e
   Eigen::Isometry3d T_flange_camera = Eigen::Isometry3d::Identity();  // eye-in-hand camera F_c
