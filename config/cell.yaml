@@ -16,32 +16,32 @@ arms:
         origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
         axis: [0, 0, 1]
         limits: {lower: -170, upper: 170, velocity: 90, acceleration: 180, effort: 300}
-        link: {mass: 40.0, com: [0, 0, 0.5], inertia: [4.0, 4.0, 0.4]}
+        link: {mass: 40.0, com: [0, 0, 0.5], inertia: [4.0, 4.0, 0.4], radius: 0.15}
       - name: joint2            # shoulder: lower arm tilt from vertical, + leans forward
         origin: {xyz: [0, 0, 0.95], rpy: [0, 0, 0]}
         axis: [0, 1, 0]
         limits: {lower: -40, upper: 40, velocity: 60, acceleration: 120, effort: 400}
-        link: {mass: 18.0, com: [0, 0, 0.23], inertia: [0.35, 0.35, 0.05]}
+        link: {mass: 18.0, com: [0, 0, 0.23], inertia: [0.35, 0.35, 0.05], radius: 0.07}
       - name: joint3            # elbow: forearm (horizontal at 0), + lowers it
         origin: {xyz: [0, 0, 0.455], rpy: [0, 0, 0]}
         axis: [0, 1, 0]
         limits: {lower: -60, upper: 85, velocity: 60, acceleration: 120, effort: 250}
-        link: {mass: 14.0, com: [0.3, 0, 0], inertia: [0.03, 0.55, 0.55]}
+        link: {mass: 14.0, com: [0.3, 0, 0], inertia: [0.03, 0.55, 0.55], radius: 0.06}
       - name: joint4            # wrist pitch, at the wrist centre
         origin: {xyz: [0.67, 0, 0], rpy: [0, 0, 0]}
         axis: [0, 1, 0]
         limits: {lower: -90, upper: 92, velocity: 120, acceleration: 240, effort: 60}
-        link: {mass: 3.0, com: [0, 0, 0], inertia: [0.01, 0.01, 0.01]}
+        link: {mass: 3.0, com: [0, 0, 0], inertia: [0.01, 0.01, 0.01], radius: 0.05}
       - name: joint5            # wrist yaw, same centre
         origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
         axis: [0, 0, 1]
         limits: {lower: -120, upper: 120, velocity: 120, acceleration: 240, effort: 40}
-        link: {mass: 2.5, com: [0.1, 0, 0], inertia: [0.005, 0.012, 0.012]}
+        link: {mass: 2.5, com: [0.1, 0, 0], inertia: [0.005, 0.012, 0.012], radius: 0.05}
       - name: joint6            # gripper roll about the approach axis; the face-turning joint
         origin: {xyz: [0.19, 0, 0], rpy: [0, 90, 0]}
         axis: [0, 0, 1]
         limits: {lower: -165, upper: 167.9, velocity: 180, acceleration: 360, effort: 20}
-        link: {mass: 3.0, com: [0, 0, 0.12], inertia: [0.02, 0.02, 0.006]}
+        link: {mass: 3.0, com: [0, 0, 0.12], inertia: [0.02, 0.02, 0.006], radius: 0.045}
     flange: &irp6_flange        # transforms from the flange (joint6 frame) to the end-effector
       sensor: {xyz: [0, 0, 0.03], rpy: [0, 0, 0]}       # wrist F/T sensor F_s
       tool: {xyz: [0, 0, 0.25], rpy: [0, 0, 0]}         # jaw centre F_e: z approach, y closing

@@ -1,9 +1,16 @@
 bimanip_layer(robot
   SOURCES
     arm_kinematics.cpp
+    capsule.cpp
+    cell_kinematics.cpp
     cell_loader.cpp
     closed_form_ik.cpp
+    cube_frames.cpp
+    grasp.cpp
+    grasp_feasibility.cpp
+    pose.cpp
   PUBLIC_DEPS
+    bimanip::cube
     Eigen3::Eigen
   PRIVATE_DEPS
     yaml-cpp

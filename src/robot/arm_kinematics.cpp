@@ -8,21 +8,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "robot/text.hpp"
+
 namespace bimanip::robot {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kBranchTolerance = 1e-9;  // a branch must reproduce the pose to this (m, rad)
 
-double degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
-
-std::string fmt(double v, int precision = 4) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
+using text::degrees;
+const auto fmt = [](double v, int precision = 4) { return text::fixed(v, precision); };
 
 // Position error and rotation error (angle-axis) taking `from` to `to`, both in the base frame.
 Eigen::Matrix<double, 6, 1> twist_error(const Eigen::Isometry3d& from,

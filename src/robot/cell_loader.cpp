@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <numbers>
 
+#include "bimanip/robot/pose.hpp"
+
 namespace bimanip::robot {
 namespace {
 
@@ -68,14 +70,7 @@ struct Units {
 Eigen::Isometry3d pose(const At& at, const Units& units) {
   const Eigen::Vector3d xyz = at["xyz"].vec3();
   const Eigen::Vector3d rpy = at["rpy"].vec3() * units.angle;
-  // URDF convention: fixed-axis roll (x), then pitch (y), then yaw (z).
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  T.translation() = xyz;
-  return T;
+  return pose_from_xyz_rpy(xyz, rpy);
 }
 
 Units units(const At& root) {
@@ -95,7 +90,7 @@ Units units(const At& root) {
   return u;
 }
 
-void joint(const At& at, const Units& u, JointModel& j, LinkInertia& link) {
+void joint(const At& at, const Units& u, JointModel& j, LinkInertia& link, double& radius) {
   j.name = at["name"].text();
   j.T_parent_joint = pose(at["origin"], u);
   const At axis = at["axis"];
@@ -115,6 +110,7 @@ void joint(const At& at, const Units& u, JointModel& j, LinkInertia& link) {
   link.diagonal_inertia = l["inertia"].vec3();
   for (int k = 0; k < 3; ++k)
     if (link.diagonal_inertia[k] <= 0.0) l["inertia"][std::size_t(k)].fail("must be positive");
+  radius = l["radius"].positive();
 }
 
 void gripper(const At& at, GripperModel& g) {
@@ -132,7 +128,9 @@ ArmModel arm(const At& at, const Units& u) {
   if (joints.size() != 6) joints.fail("expected 6 joints, got " + std::to_string(joints.size()));
   a.joints.resize(joints.size());
   a.links.resize(joints.size());
-  for (std::size_t i = 0; i < joints.size(); ++i) joint(joints[i], u, a.joints[i], a.links[i]);
+  a.link_radius_m.resize(joints.size());
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    joint(joints[i], u, a.joints[i], a.links[i], a.link_radius_m[i]);
   const At flange = at["flange"];
   a.T_flange_sensor = pose(flange["sensor"], u);
   a.T_flange_tool = pose(flange["tool"], u);

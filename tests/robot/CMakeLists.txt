@@ -1,5 +1,8 @@
 bimanip_add_test(test_robot
   SOURCES
-    test_cell_loader.cpp
     test_arm_kinematics.cpp
+    test_capsule.cpp
+    test_cell_loader.cpp
+    test_cube_frames.cpp
+    test_grasp_feasibility.cpp
   LIBS bimanip::robot yaml-cpp)

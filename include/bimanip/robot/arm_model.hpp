@@ -45,6 +45,9 @@ struct ArmModel {
   std::string name;
   std::vector<JointModel> joints;  // six for the IRp-6; any count for generic solvers
   std::vector<LinkInertia> links;  // one per joint
+  // Collision capsule radius of each link (the segment from its joint to the next; the last one
+  // runs from the flange to the jaws). For grasp feasibility and the MJCF's geometry.
+  std::vector<double> link_radius_m;
   Eigen::Isometry3d T_flange_sensor = Eigen::Isometry3d::Identity();  // F/T sensor frame F_s
   Eigen::Isometry3d T_flange_tool = Eigen::Isometry3d::Identity();    // tool (jaw centre) F_e
   Eigen::Isometry3d T_flange_camera = Eigen::Isometry3d::Identity();  // eye-in-hand camera F_c
