@@ -105,7 +105,7 @@ std::string describe_char(char ch) {
 
 bool is_letter(char ch) { return ch >= 'A' && ch <= 'Z'; }
 
-// "W G R" and, if the input does not use face letters, "(faces U F R)".
+// "W G R" and, if the input does not use face letters, "(the colours of centres U F R)".
 template <std::size_t N>
 std::string colours(const std::array<Face, N>& faces, const Letters& letters) {
   std::string seen, named;
@@ -136,8 +136,7 @@ std::string why_impossible(const std::array<Face, N>& faces, const Letters& lett
         return std::string("colours ") + letters[idx(faces[a])] + " and " + letters[idx(faces[b])] +
                " belong to opposite centres and never share a cubie";
     }
-  return "these colours are in mirror order (two stickers swapped): no real corner has them "
-         "clockwise in this order";
+  return "they are a real corner's colours in mirror order (two stickers swapped)";
 }
 
 [[noreturn]] void wrong_length(std::string_view s) {
@@ -168,10 +167,15 @@ std::string why_impossible(const std::array<Face, N>& faces, const Letters& lett
 }
 
 [[noreturn]] void unknown_colour(std::string_view s, int i, const Letters& letters) {
-  throw CubeError(CubeFault::UnknownColour, position(i) + " has colour " + s[i] +
-                                                ", which is no centre's colour (the centres are " +
-                                                std::string(letters.data(), letters.size()) +
-                                                " in URFDLB order)");
+  std::string centres;
+  for (char ch : letters) {
+    if (!centres.empty()) centres += ' ';
+    centres += ch;
+  }
+  throw CubeError(CubeFault::UnknownColour,
+                  position(i) + " has colour " + s[i] +
+                      ", which is no centre's colour (centres U5 R5 F5 D5 L5 B5 are " + centres +
+                      ")");
 }
 
 [[noreturn]] void colour_count(const std::array<int, kFaces>& count, const Letters& letters) {

@@ -130,6 +130,7 @@ constexpr std::string_view kWideLetters = "urfdlb";
 bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool starts_move(char c) {
   return kFaceLetters.find(c) != std::string_view::npos ||
          kWideLetters.find(c) != std::string_view::npos ||
@@ -192,12 +193,16 @@ class MoveParser {
     fail("sequence grows past " + std::to_string(kMaxParsedMoves) + " moves with");
   }
 
-  // Reads a suffix of digits and primes: returns (digits as a number or 0, number of primes).
+  // Reads a suffix of primes and one run of digits ("2", "'", "2'", "'2", "12"): returns
+  // (the number, 0 if none, -1 if malformed: a leading zero or digits split by a prime;
+  // the callers reject it) and the number of primes.
   std::pair<int, int> suffix() {
     int number = 0, digits = 0, primes = 0;
+    bool malformed = false;
     while (pos_ < text_.size()) {
       const char c = text_[pos_];
-      if (c >= '0' && c <= '9') {
+      if (is_digit(c)) {
+        malformed |= (digits == 0 && c == '0') || (digits > 0 && !is_digit(text_[pos_ - 1]));
         number = std::min(number * 10 + (c - '0'), 1000000);
         ++digits;
         ++pos_;
@@ -211,8 +216,7 @@ class MoveParser {
         break;
       }
     }
-    if (digits > 0 && number == 0) number = -1;  // "R0": rejected by the callers
-    return {digits > 0 ? number : 0, primes};
+    return {malformed ? -1 : number, primes};
   }
 
   Move move() {

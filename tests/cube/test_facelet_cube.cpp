@@ -137,7 +137,8 @@ TEST(FaceletFault, UnknownColour) {
   std::string s = kSolved;
   s[static_cast<std::size_t>(at(Face::L, 2))] = 'X';
   EXPECT_THAT(fault_message(s, CubeFault::UnknownColour),
-              AllOf(HasSubstr("position 38 (L2)"), HasSubstr("colour X"), HasSubstr("URFDLB")));
+              AllOf(HasSubstr("position 38 (L2)"), HasSubstr("colour X"),
+                    HasSubstr("centres U5 R5 F5 D5 L5 B5 are U R F D L B")));
 }
 
 TEST(FaceletFault, ColourCount) {

@@ -72,6 +72,10 @@ TEST(Move, ErrorsNameTokenAndIndex) {
   EXPECT_THAT(parse_error("R3"),
               AllOf(HasSubstr("bad turn amount in 'R3' at token 1"), HasSubstr("R, R2 or R'")));
   EXPECT_THAT(parse_error("U R''"), HasSubstr("'R''' at token 2"));
+  EXPECT_THAT(parse_error("R02"), HasSubstr("bad turn amount in 'R02'"));
+  EXPECT_THAT(parse_error("(R)05"), HasSubstr("bad repeat count"));
+  EXPECT_THAT(parse_error("R2'2"), HasSubstr("bad turn amount"));
+  EXPECT_THAT(parse_error("(R)2'2"), HasSubstr("bad repeat count"));
   EXPECT_THAT(parse_error("R U)"), HasSubstr("unmatched ')' at token 3"));
   EXPECT_THAT(parse_error("F (R U"), HasSubstr("unclosed '(' at token 2"));
   EXPECT_THAT(parse_error("(R)0"), HasSubstr("bad repeat count"));
