@@ -342,4 +342,8 @@ void apply_moves(CubieCube& cube, std::span<const Move> moves) {
   for (const Move& m : moves) apply_face_turn(cube, static_cast<Face>(m.kind), m.quarter_turns);
 }
 
+void apply_moves(CubieCube& cube, std::span<const FaceTurn> turns) {
+  for (const FaceTurn& t : turns) apply(cube, t);
+}
+
 }  // namespace bimanip::cube

@@ -89,6 +89,11 @@ TEST(Move, FormatsAndRoundTrips) {
   EXPECT_EQ(format_moves(turns), "R U2 F'");
   EXPECT_EQ(parse_face_turns("R U2 F'"), turns);
   EXPECT_EQ(format_moves(inverse(turns)), "F U2 R'");
+  CubieCube c;
+  apply_moves(c, turns);
+  EXPECT_FALSE(c.is_solved());
+  apply_moves(c, inverse(turns));
+  EXPECT_TRUE(c.is_solved());
   EXPECT_EQ(format_moves(std::vector<Move>{}), "");
 }
 

@@ -73,5 +73,7 @@ void apply_moves(FaceletCube& cube, std::span<const Move> moves);
 // Applies outer-face turns to a cubie state; throws std::invalid_argument (and leaves `cube`
 // unchanged) if a move turns a middle layer, since a CubieCube keeps its centres fixed.
 void apply_moves(CubieCube& cube, std::span<const Move> moves);
+// Applies a solver's output (e.g. to verify a solution).
+void apply_moves(CubieCube& cube, std::span<const FaceTurn> turns);
 
 }  // namespace bimanip::cube
