@@ -144,18 +144,23 @@ class MoveParser {
 
   std::vector<Move> parse() {
     std::vector<Move> out;
-    std::vector<std::pair<std::size_t, int>> groups;  // (start in out, token of its '(')
+    struct Group {
+      std::size_t start;      // first move of the group in `out`
+      int token;              // token index of its '('
+      std::size_t character;  // and where it is in the text
+    };
+    std::vector<Group> groups;
     while (skip_space()) {
       ++token_;
       token_start_ = pos_;
       const char c = text_[pos_];
       if (c == '(') {
         ++pos_;
-        groups.emplace_back(out.size(), token_);
+        groups.push_back({out.size(), token_, token_start_});
       } else if (c == ')') {
         ++pos_;
         if (groups.empty()) fail("unmatched", ": no '(' before it");
-        const std::size_t start = groups.back().first;
+        const std::size_t start = groups.back().start;
         groups.pop_back();
         close_group(out, start);
       } else if (starts_move(c)) {
@@ -169,8 +174,10 @@ class MoveParser {
       }
     }
     if (!groups.empty()) {
-      token_ = groups.back().second;
-      throw std::invalid_argument("unclosed '(' at token " + std::to_string(token_));
+      token_ = groups.back().token;
+      token_start_ = groups.back().character;
+      pos_ = token_start_ + 1;
+      fail("unclosed", ": no ')' after it");
     }
     return out;
   }

@@ -77,7 +77,7 @@ TEST(Move, ErrorsNameTokenAndIndex) {
   EXPECT_THAT(parse_error("R2'2"), HasSubstr("bad turn amount"));
   EXPECT_THAT(parse_error("(R)2'2"), HasSubstr("bad repeat count"));
   EXPECT_THAT(parse_error("R U)"), HasSubstr("unmatched ')' at token 3"));
-  EXPECT_THAT(parse_error("F (R U"), HasSubstr("unclosed '(' at token 2"));
+  EXPECT_THAT(parse_error("F (R U"), HasSubstr("unclosed '(' at token 2 (character 3)"));
   EXPECT_THAT(parse_error("(R)0"), HasSubstr("bad repeat count"));
   EXPECT_THAT(parse_error("((((R U)99)99)99)99"), HasSubstr("sequence grows past"));
 }
