@@ -130,6 +130,7 @@ constexpr std::string_view kWideLetters = "urfdlb";
 bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool starts_move(char c) {
   return kFaceLetters.find(c) != std::string_view::npos ||
          kWideLetters.find(c) != std::string_view::npos ||
@@ -143,18 +144,23 @@ class MoveParser {
 
   std::vector<Move> parse() {
     std::vector<Move> out;
-    std::vector<std::pair<std::size_t, int>> groups;  // (start in out, token of its '(')
+    struct Group {
+      std::size_t start;      // first move of the group in `out`
+      int token;              // token index of its '('
+      std::size_t character;  // and where it is in the text
+    };
+    std::vector<Group> groups;
     while (skip_space()) {
       ++token_;
       token_start_ = pos_;
       const char c = text_[pos_];
       if (c == '(') {
         ++pos_;
-        groups.emplace_back(out.size(), token_);
+        groups.push_back({out.size(), token_, token_start_});
       } else if (c == ')') {
         ++pos_;
         if (groups.empty()) fail("unmatched", ": no '(' before it");
-        const std::size_t start = groups.back().first;
+        const std::size_t start = groups.back().start;
         groups.pop_back();
         close_group(out, start);
       } else if (starts_move(c)) {
@@ -168,8 +174,10 @@ class MoveParser {
       }
     }
     if (!groups.empty()) {
-      token_ = groups.back().second;
-      throw std::invalid_argument("unclosed '(' at token " + std::to_string(token_));
+      token_ = groups.back().token;
+      token_start_ = groups.back().character;
+      pos_ = token_start_ + 1;
+      fail("unclosed", ": no ')' after it");
     }
     return out;
   }
@@ -192,12 +200,16 @@ class MoveParser {
     fail("sequence grows past " + std::to_string(kMaxParsedMoves) + " moves with");
   }
 
-  // Reads a suffix of digits and primes: returns (digits as a number or 0, number of primes).
+  // Reads a suffix of primes and one run of digits ("2", "'", "2'", "'2", "12"): returns
+  // (the number, 0 if none, -1 if malformed: a leading zero or digits split by a prime;
+  // the callers reject it) and the number of primes.
   std::pair<int, int> suffix() {
     int number = 0, digits = 0, primes = 0;
+    bool malformed = false;
     while (pos_ < text_.size()) {
       const char c = text_[pos_];
-      if (c >= '0' && c <= '9') {
+      if (is_digit(c)) {
+        malformed |= (digits == 0 && c == '0') || (digits > 0 && !is_digit(text_[pos_ - 1]));
         number = std::min(number * 10 + (c - '0'), 1000000);
         ++digits;
         ++pos_;
@@ -211,8 +223,7 @@ class MoveParser {
         break;
       }
     }
-    if (digits > 0 && number == 0) number = -1;  // "R0": rejected by the callers
-    return {digits > 0 ? number : 0, primes};
+    return {malformed ? -1 : number, primes};
   }
 
   Move move() {
@@ -336,6 +347,10 @@ void apply_moves(FaceletCube& cube, std::span<const Move> moves) {
 void apply_moves(CubieCube& cube, std::span<const Move> moves) {
   require_face_turns(moves);
   for (const Move& m : moves) apply_face_turn(cube, static_cast<Face>(m.kind), m.quarter_turns);
+}
+
+void apply_moves(CubieCube& cube, std::span<const FaceTurn> turns) {
+  for (const FaceTurn& t : turns) apply(cube, t);
 }
 
 }  // namespace bimanip::cube

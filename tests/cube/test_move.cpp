@@ -72,8 +72,12 @@ TEST(Move, ErrorsNameTokenAndIndex) {
   EXPECT_THAT(parse_error("R3"),
               AllOf(HasSubstr("bad turn amount in 'R3' at token 1"), HasSubstr("R, R2 or R'")));
   EXPECT_THAT(parse_error("U R''"), HasSubstr("'R''' at token 2"));
+  EXPECT_THAT(parse_error("R02"), HasSubstr("bad turn amount in 'R02'"));
+  EXPECT_THAT(parse_error("(R)05"), HasSubstr("bad repeat count"));
+  EXPECT_THAT(parse_error("R2'2"), HasSubstr("bad turn amount"));
+  EXPECT_THAT(parse_error("(R)2'2"), HasSubstr("bad repeat count"));
   EXPECT_THAT(parse_error("R U)"), HasSubstr("unmatched ')' at token 3"));
-  EXPECT_THAT(parse_error("F (R U"), HasSubstr("unclosed '(' at token 2"));
+  EXPECT_THAT(parse_error("F (R U"), HasSubstr("unclosed '(' at token 2 (character 3)"));
   EXPECT_THAT(parse_error("(R)0"), HasSubstr("bad repeat count"));
   EXPECT_THAT(parse_error("((((R U)99)99)99)99"), HasSubstr("sequence grows past"));
 }
@@ -85,6 +89,11 @@ TEST(Move, FormatsAndRoundTrips) {
   EXPECT_EQ(format_moves(turns), "R U2 F'");
   EXPECT_EQ(parse_face_turns("R U2 F'"), turns);
   EXPECT_EQ(format_moves(inverse(turns)), "F U2 R'");
+  CubieCube c;
+  apply_moves(c, turns);
+  EXPECT_FALSE(c.is_solved());
+  apply_moves(c, inverse(turns));
+  EXPECT_TRUE(c.is_solved());
   EXPECT_EQ(format_moves(std::vector<Move>{}), "");
 }
 
