@@ -1,4 +1,15 @@
 bimanip_layer(cube
   SOURCES
     cubie_cube.cpp
+    coordinates.cpp
+    symmetry.cpp
+    move_tables.cpp
+    sym_classes.cpp
+    pruning_tables.cpp
+    solver_tables.cpp
+    table_cache.cpp
+    two_phase_solver.cpp
+    optimal_solver.cpp
+  PRIVATE_DEPS
+    spdlog::spdlog
 )

@@ -6,30 +6,42 @@ namespace bimanip::cube {
 namespace {
 
 constexpr std::array<std::string_view, kCorners> kCornerNames{"URF", "UFL", "ULB", "UBR",
-                                                               "DFR", "DLF", "DBL", "DRB"};
+                                                              "DFR", "DLF", "DBL", "DRB"};
 constexpr std::array<std::string_view, kEdges> kEdgeNames{"UR", "UF", "UL", "UB", "DR", "DF",
-                                                           "DL", "DB", "FR", "FL", "BL", "BR"};
+                                                          "DL", "DB", "FR", "FL", "BL", "BR"};
 
 // The six clockwise face turns at cubie level (the standard tables of the two-phase literature).
 const std::array<CubieCube, kFaces> kFaceTurns{{
     // U
-    {{UBR, URF, UFL, ULB, DFR, DLF, DBL, DRB}, {0, 0, 0, 0, 0, 0, 0, 0},
-     {UB, UR, UF, UL, DR, DF, DL, DB, FR, FL, BL, BR}, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
+    {{UBR, URF, UFL, ULB, DFR, DLF, DBL, DRB},
+     {0, 0, 0, 0, 0, 0, 0, 0},
+     {UB, UR, UF, UL, DR, DF, DL, DB, FR, FL, BL, BR},
+     {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
     // R
-    {{DFR, UFL, ULB, URF, DRB, DLF, DBL, UBR}, {2, 0, 0, 1, 1, 0, 0, 2},
-     {FR, UF, UL, UB, BR, DF, DL, DB, DR, FL, BL, UR}, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
+    {{DFR, UFL, ULB, URF, DRB, DLF, DBL, UBR},
+     {2, 0, 0, 1, 1, 0, 0, 2},
+     {FR, UF, UL, UB, BR, DF, DL, DB, DR, FL, BL, UR},
+     {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
     // F
-    {{UFL, DLF, ULB, UBR, URF, DFR, DBL, DRB}, {1, 2, 0, 0, 2, 1, 0, 0},
-     {UR, FL, UL, UB, DR, FR, DL, DB, UF, DF, BL, BR}, {0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0}},
+    {{UFL, DLF, ULB, UBR, URF, DFR, DBL, DRB},
+     {1, 2, 0, 0, 2, 1, 0, 0},
+     {UR, FL, UL, UB, DR, FR, DL, DB, UF, DF, BL, BR},
+     {0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0}},
     // D
-    {{URF, UFL, ULB, UBR, DLF, DBL, DRB, DFR}, {0, 0, 0, 0, 0, 0, 0, 0},
-     {UR, UF, UL, UB, DF, DL, DB, DR, FR, FL, BL, BR}, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
+    {{URF, UFL, ULB, UBR, DLF, DBL, DRB, DFR},
+     {0, 0, 0, 0, 0, 0, 0, 0},
+     {UR, UF, UL, UB, DF, DL, DB, DR, FR, FL, BL, BR},
+     {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
     // L
-    {{URF, ULB, DBL, UBR, DFR, UFL, DLF, DRB}, {0, 1, 2, 0, 0, 2, 1, 0},
-     {UR, UF, BL, UB, DR, DF, FL, DB, FR, UL, DL, BR}, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
+    {{URF, ULB, DBL, UBR, DFR, UFL, DLF, DRB},
+     {0, 1, 2, 0, 0, 2, 1, 0},
+     {UR, UF, BL, UB, DR, DF, FL, DB, FR, UL, DL, BR},
+     {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
     // B
-    {{URF, UFL, UBR, DRB, DFR, DLF, ULB, DBL}, {0, 0, 1, 2, 0, 0, 2, 1},
-     {UR, UF, UL, BR, DR, DF, DL, BL, FR, FL, UB, DB}, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1}},
+    {{URF, UFL, UBR, DRB, DFR, DLF, ULB, DBL},
+     {0, 0, 1, 2, 0, 0, 2, 1},
+     {UR, UF, UL, BR, DR, DF, DL, BL, FR, FL, UB, DB},
+     {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1}},
 }};
 
 template <std::size_t N>
@@ -42,7 +54,9 @@ int permutation_parity(const std::array<std::uint8_t, N>& perm) {
 
 }  // namespace
 
-std::string_view corner_name(int corner) { return kCornerNames.at(static_cast<std::size_t>(corner)); }
+std::string_view corner_name(int corner) {
+  return kCornerNames.at(static_cast<std::size_t>(corner));
+}
 std::string_view edge_name(int edge) { return kEdgeNames.at(static_cast<std::size_t>(edge)); }
 char face_letter(Face face) { return "URFDLB"[static_cast<int>(face)]; }
 

@@ -59,6 +59,8 @@ const CubieCube& face_turn(Face face);
 
 // Applies `quarter_turns` (1, 2 or 3 = counter-clockwise) clockwise quarter turns of `face`.
 void apply_face_turn(CubieCube& cube, Face face, int quarter_turns);
-inline void apply(CubieCube& cube, FaceTurn turn) { apply_face_turn(cube, turn.face, turn.quarter_turns); }
+inline void apply(CubieCube& cube, FaceTurn turn) {
+  apply_face_turn(cube, turn.face, turn.quarter_turns);
+}
 
 }  // namespace bimanip::cube

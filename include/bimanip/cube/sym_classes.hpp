@@ -1,0 +1,26 @@
+#pragma once
+// A raw coordinate reduced by the 16 symmetries of D4h: each raw value maps to its class and to a
+// symmetry taking it to the class representative. Pruning tables indexed by class are ~16 times
+// smaller than raw ones at the same strength.
+
+#include <cstdint>
+#include <vector>
+
+#include "bimanip/cube/move_tables.hpp"
+
+namespace bimanip::cube {
+
+struct SymClasses {
+  std::vector<std::uint32_t> raw_to_class;  // class << 4 | s, with conj_s(raw) == rep[class]
+  std::vector<std::uint16_t> rep;           // class -> its smallest raw value
+  std::vector<std::uint16_t> stabilizer;    // class -> mask of s with conj_s(rep) == rep
+
+  [[nodiscard]] int count() const { return static_cast<int>(rep.size()); }
+  [[nodiscard]] int class_of(int raw) const { return static_cast<int>(raw_to_class[raw] >> 4); }
+  [[nodiscard]] int sym_of(int raw) const { return static_cast<int>(raw_to_class[raw] & 15U); }
+};
+
+// `conj` is a conjugation table [raw * 16 + s] of a coordinate with `size` values.
+SymClasses reduce_by_symmetry(const MoveTable& conj, int size);
+
+}  // namespace bimanip::cube

@@ -1,0 +1,63 @@
+#pragma once
+// Kociemba's two-phase solver: phase 1 takes the cube into the subgroup <U,D,R2,L2,F2,B2>
+// (twist, flip and UD-slice solved), phase 2 solves it inside the subgroup. It searches from
+// the three axes and on the inverse (six searches interleaved by phase-1 length on one thread)
+// and keeps searching for shorter solutions until the length target or the time budget is met.
+
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "bimanip/cube/cubie_cube.hpp"
+
+namespace bimanip::cube {
+
+struct SolverTables;
+
+struct SolveOptions {
+  int max_length = 21;        // no solution longer than this (half-turn metric)
+  double time_limit_ms = 10;  // wall-clock budget of the whole call
+  int target_length = 0;      // stop as soon as a solution this short is found (0: keep going)
+  bool optimal = false;       // fewest moves (OptimalSolver); time_limit_ms still bounds it
+};
+
+struct Solution {
+  std::vector<FaceTurn> turns;
+  double elapsed_ms = 0;
+  bool optimal_proven = false;     // the search space was exhausted: no shorter solution exists
+  bool stopped_on_budget = false;  // the time budget ended the search
+  long long nodes = 0;             // search nodes visited (phase 1 + phase 2)
+};
+
+// No solution within max_length in the time budget (or an invalid request).
+class SolveError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class TwoPhaseSolver {
+ public:
+  TwoPhaseSolver();  // on the process-wide tables (loaded or built on first use)
+  explicit TwoPhaseSolver(const SolverTables& tables);
+  ~TwoPhaseSolver();
+  TwoPhaseSolver(const TwoPhaseSolver&) = delete;
+  TwoPhaseSolver& operator=(const TwoPhaseSolver&) = delete;
+
+  // A verified solution; throws SolveError if none within the limits.
+  Solution solve(const CubieCube& cube, const SolveOptions& options = {});
+
+  // Up to `count` distinct verified solutions at most `max_extra_moves` longer than the
+  // shortest found, shortest first (ties in the order found), within the time budget.
+  std::vector<Solution> alternatives(const CubieCube& cube, int count, int max_extra_moves,
+                                     double time_limit_ms, int max_length = 21);
+
+ private:
+  class Search;
+  const SolverTables& tables_;
+  std::unique_ptr<Search> search_;
+};
+
+// Applies `turns` to `cube` and tells whether that solves it.
+bool solves(const CubieCube& cube, const std::vector<FaceTurn>& turns);
+
+}  // namespace bimanip::cube

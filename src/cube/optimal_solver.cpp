@@ -1,0 +1,140 @@
+#include "bimanip/cube/optimal_solver.hpp"
+
+#include <algorithm>
+#include <array>
+#include <string>
+
+#include "bimanip/cube/coordinates.hpp"
+#include "bimanip/cube/search_budget.hpp"
+#include "bimanip/cube/solver_tables.hpp"
+#include "bimanip/cube/symmetry.hpp"
+#include "bimanip/cube/table_cache.hpp"
+
+namespace bimanip::cube {
+namespace {
+
+constexpr int kMaxDepth = 31;
+
+struct State {
+  std::array<std::uint16_t, kAxes> twist, flip, slice;  // of the cube rotated to each axis
+  std::uint16_t corner_perm;
+};
+
+class Ida {
+ public:
+  Ida(const SolverTables& t, const CubieCube& cube, SearchBudget& budget)
+      : t_(t), cube_(cube), budget_(budget) {
+    for (int k = 0; k < kAxes; ++k) {
+      for (int m = 0; m < kMoves; ++m)
+        axis_move_[k][m] = static_cast<std::uint8_t>(rotate_axis_move(k, m));
+    }
+  }
+
+  static State state_of(const CubieCube& cube) {
+    State s{};
+    for (int k = 0; k < kAxes; ++k) {
+      const CubieCube r = rotate_axis(cube, k);
+      s.twist[k] = static_cast<std::uint16_t>(twist(r));
+      s.flip[k] = static_cast<std::uint16_t>(flip(r));
+      s.slice[k] = static_cast<std::uint16_t>(slice(r));
+    }
+    s.corner_perm = static_cast<std::uint16_t>(corner_perm(cube));
+    return s;
+  }
+
+  [[nodiscard]] int bound(const State& s) const {
+    const std::uint32_t cc = t_.corner_perm_classes.raw_to_class[s.corner_perm];
+    int h = t_.corners[(cc >> 4) * kTwists + t_.twist_conj[s.twist[0] * kSyms + (cc & 15U)]];
+    for (int k = 0; k < kAxes; ++k) {
+      const std::uint32_t tc = t_.twist_classes.raw_to_class[s.twist[k]];
+      h = std::max(h, int{t_.slice_twist[(tc >> 4) * kSlices +
+                                         t_.slice_conj[s.slice[k] * kSyms + (tc & 15U)]]});
+      h = std::max(h, int{t_.flip_slice[s.flip[k] * kSlices + s.slice[k]]});
+      h = std::max(h, int{t_.twist_flip[s.twist[k] * kFlips + s.flip[k]]});
+    }
+    return h;
+  }
+
+  // Depth-first search for a solution of exactly `togo` more moves.
+  bool search(const State& s, int depth, int togo, int last_face) {
+    if (togo == 0) return solved_by_path(depth);
+    for (int m = 0; m < kMoves; ++m) {
+      const int face = move_face(m);
+      if (!allowed_after(face, last_face)) continue;
+      if (budget_.tick()) return false;
+      State n;
+      for (int k = 0; k < kAxes; ++k) {
+        const int mk = axis_move_[k][m];
+        n.twist[k] = t_.twist_move[s.twist[k] * kMoves + mk];
+        n.flip[k] = t_.flip_move[s.flip[k] * kMoves + mk];
+        n.slice[k] = t_.slice_move[s.slice[k] * kMoves + mk];
+      }
+      n.corner_perm = t_.corner_perm_move[s.corner_perm * kMoves + m];
+      if (bound(n) >= togo) continue;
+      path_[depth] = static_cast<std::uint8_t>(m);
+      if (search(n, depth + 1, togo - 1, face)) return true;
+      if (budget_.exhausted()) return false;
+    }
+    return false;
+  }
+
+  std::vector<FaceTurn> path(int length) const {
+    std::vector<FaceTurn> turns;
+    for (int i = 0; i < length; ++i) turns.push_back(move_turn(path_[i]));
+    return turns;
+  }
+
+ private:
+  // The heuristic at 0 leaves edges permuted inside their slices possible: check the cubies.
+  bool solved_by_path(int length) const {
+    CubieCube c = cube_;
+    for (int i = 0; i < length; ++i) c *= move_cube(path_[i]);
+    return c.is_solved();
+  }
+
+  const SolverTables& t_;
+  const CubieCube& cube_;
+  SearchBudget& budget_;
+  std::array<std::array<std::uint8_t, kMoves>, kAxes> axis_move_{};
+  std::array<std::uint8_t, kMaxDepth> path_{};
+};
+
+}  // namespace
+
+OptimalSolver::OptimalSolver() : OptimalSolver(solver_tables()) {}
+OptimalSolver::OptimalSolver(const SolverTables& tables) : t_(tables) {}
+
+int OptimalSolver::lower_bound(const CubieCube& cube) const {
+  SearchBudget unused(1);
+  return Ida(t_, cube, unused).bound(Ida::state_of(cube));
+}
+
+Solution OptimalSolver::solve(const CubieCube& cube, const SolveOptions& options) {
+  if (options.max_length < 0 || options.max_length > kMaxDepth)
+    throw SolveError("max length out of range");
+  SearchBudget budget(options.time_limit_ms);
+  Ida ida(t_, cube, budget);
+  const State start = Ida::state_of(cube);
+  for (int depth = ida.bound(start); depth <= options.max_length; ++depth) {
+    if (ida.search(start, 0, depth, -1)) {
+      Solution s;
+      s.turns = ida.path(depth);
+      if (!solves(cube, s.turns))
+        throw std::logic_error("optimal solver: internal error, solution does not solve");
+      s.optimal_proven = true;
+      s.nodes = budget.nodes();
+      s.elapsed_ms = budget.elapsed_ms();
+      return s;
+    }
+    if (budget.exhausted()) {
+      throw SolveError("optimal search reached the time limit of " +
+                       std::to_string(options.time_limit_ms) + " ms: no solution shorter than " +
+                       std::to_string(depth) + " moves exists, depth " + std::to_string(depth) +
+                       " not finished");
+    }
+  }
+  throw SolveError("no solution of at most " + std::to_string(options.max_length) +
+                   " moves exists");
+}
+
+}  // namespace bimanip::cube

@@ -1,0 +1,203 @@
+#include "bimanip/cube/table_cache.hpp"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+
+namespace bimanip::cube {
+namespace {
+
+constexpr char kMagic[8] = {'B', 'I', 'M', 'A', 'N', 'I', 'P', 'T'};
+// Bump whenever a table's definition, order or encoding changes: old files are then rebuilt.
+constexpr std::uint32_t kFormatVersion = 1;
+
+struct Header {
+  char magic[8];
+  std::uint32_t version;
+  std::uint32_t tables;
+  std::uint64_t payload_bytes;
+  std::uint64_t checksum;
+};
+
+// FNV-1a over 64-bit words (and the tail bytes): cheap, and any flipped bit changes it.
+std::uint64_t checksum(std::string_view data) {
+  constexpr std::uint64_t kPrime = 0x100000001b3ULL;
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  std::size_t i = 0;
+  for (; i + 8 <= data.size(); i += 8) {
+    std::uint64_t w = 0;
+    std::memcpy(&w, data.data() + i, 8);
+    h = (h ^ w) * kPrime;
+    h ^= h >> 29;
+  }
+  for (; i < data.size(); ++i) h = (h ^ static_cast<unsigned char>(data[i])) * kPrime;
+  return h;
+}
+
+std::uint32_t table_count() {
+  std::uint32_t n = 0;
+  SolverTables t;
+  SolverTables::for_each_table(t, [&](std::string_view, auto&) { ++n; });
+  return n;
+}
+
+// Log lines go to stderr so that a first run's rebuild never mixes into a command's output.
+spdlog::logger& log() {
+  static const std::shared_ptr<spdlog::logger> logger = [] {
+    auto existing = spdlog::get("bimanip.cube");
+    return existing ? existing : spdlog::stderr_color_mt("bimanip.cube");
+  }();
+  return *logger;
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+std::optional<SolverTables> parse(const std::vector<char>& file, std::string* problem) {
+  Header h{};
+  if (file.size() < sizeof h) return *problem = "truncated header", std::nullopt;
+  std::memcpy(&h, file.data(), sizeof h);
+  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0)
+    return *problem = "not a table file", std::nullopt;
+  if (h.version != kFormatVersion || h.tables != table_count()) {
+    *problem = "stale (format version " + std::to_string(h.version) + ", " +
+               std::to_string(h.tables) + " tables)";
+    return std::nullopt;
+  }
+  const std::string_view payload(file.data() + sizeof h, file.size() - sizeof h);
+  if (payload.size() != h.payload_bytes) return *problem = "truncated payload", std::nullopt;
+  if (checksum(payload) != h.checksum) return *problem = "checksum mismatch", std::nullopt;
+
+  SolverTables t;
+  std::size_t at = 0;
+  bool ok = true;
+  SolverTables::for_each_table(t, [&](std::string_view, auto& v) {
+    std::uint64_t count = 0;
+    std::uint32_t element = 0;
+    if (!ok || at + 12 > payload.size()) return void(ok = false);
+    std::memcpy(&count, payload.data() + at, 8);
+    std::memcpy(&element, payload.data() + at + 8, 4);
+    at += 12;
+    if (element != sizeof(v[0]) || count > (payload.size() - at) / element) return void(ok = false);
+    v.resize(count);
+    std::memcpy(v.data(), payload.data() + at, count * element);
+    at += count * element;
+  });
+  if (!ok || at != payload.size() || !t.consistent())
+    return *problem = "inconsistent table sizes", std::nullopt;
+  return t;
+}
+
+}  // namespace
+
+std::filesystem::path table_cache_dir() {
+  if (const char* dir = std::getenv("BIMANIP_CACHE_DIR"); dir != nullptr && *dir != '\0')
+    return dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
+    return std::filesystem::path(xdg) / "bimanip";
+  }
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
+    return std::filesystem::path(home) / ".cache" / "bimanip";
+  }
+  return std::filesystem::temp_directory_path() / "bimanip-cache";
+}
+
+std::filesystem::path table_cache_file() { return table_cache_dir() / "solver-tables.bin"; }
+
+std::optional<SolverTables> read_table_file(const std::filesystem::path& file,
+                                            std::string* problem) {
+  std::string ignored;
+  if (problem == nullptr) problem = &ignored;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return *problem = "missing", std::nullopt;
+  in.seekg(0, std::ios::end);
+  std::vector<char> bytes(static_cast<std::size_t>(in.tellg()));
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return parse(bytes, problem);
+}
+
+void write_table_file(const std::filesystem::path& file, const SolverTables& tables) {
+  std::vector<char> payload;
+  payload.reserve(tables.total_bytes() + 1024);
+  SolverTables::for_each_table(tables, [&](std::string_view, const auto& v) {
+    const std::uint64_t count = v.size();
+    const std::uint32_t element = sizeof(v[0]);
+    const char* c = reinterpret_cast<const char*>(&count);
+    const char* e = reinterpret_cast<const char*>(&element);
+    const char* d = reinterpret_cast<const char*>(v.data());
+    payload.insert(payload.end(), c, c + 8);
+    payload.insert(payload.end(), e, e + 4);
+    payload.insert(payload.end(), d, d + count * element);
+  });
+  Header h{};
+  std::memcpy(h.magic, kMagic, sizeof kMagic);
+  h.version = kFormatVersion;
+  h.tables = table_count();
+  h.payload_bytes = payload.size();
+  h.checksum = checksum(std::string_view(payload.data(), payload.size()));
+
+  std::filesystem::create_directories(file.parent_path());
+  const std::filesystem::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(&h), sizeof h);
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    if (!out) throw std::runtime_error("cannot write table cache " + tmp.string());
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+SolverTables load_or_build_tables(const std::filesystem::path& file,
+                                  const std::function<SolverTables()>& build,
+                                  TableLoadReport* report) {
+  TableLoadReport r;
+  r.file = file.string();
+  auto start = std::chrono::steady_clock::now();
+  std::optional<SolverTables> tables = read_table_file(file, &r.problem);
+  r.load_ms = ms_since(start);
+  if (tables) {
+    r.from_cache = true;
+  } else {
+    log().info("solver tables: {} is {}; building them", r.file, r.problem);
+    start = std::chrono::steady_clock::now();
+    tables = build();
+    r.build_ms = ms_since(start);
+    try {
+      write_table_file(file, *tables);
+      log().info("solver tables: built in {:.0f} ms, cached in {}", r.build_ms, r.file);
+    } catch (const std::exception& e) {
+      log().warn("solver tables: could not cache them ({})", e.what());
+    }
+  }
+  r.bytes = tables->total_bytes();
+  if (report != nullptr) *report = r;
+  return std::move(*tables);
+}
+
+namespace {
+struct ProcessTables {
+  TableLoadReport report;
+  SolverTables tables;
+  ProcessTables()
+      : tables(load_or_build_tables(table_cache_file(), SolverTables::build, &report)) {}
+};
+const ProcessTables& process_tables() {
+  static const ProcessTables t;  // thread-safe initialisation (C++11 magic statics)
+  return t;
+}
+}  // namespace
+
+const SolverTables& solver_tables() { return process_tables().tables; }
+const TableLoadReport& solver_tables_report() { return process_tables().report; }
+
+}  // namespace bimanip::cube

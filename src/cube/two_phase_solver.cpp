@@ -1,0 +1,284 @@
+#include "bimanip/cube/two_phase_solver.hpp"
+
+#include <algorithm>
+#include <array>
+#include <set>
+#include <string>
+
+#include "bimanip/cube/coordinates.hpp"
+#include "bimanip/cube/optimal_solver.hpp"
+#include "bimanip/cube/search_budget.hpp"
+#include "bimanip/cube/solver_tables.hpp"
+#include "bimanip/cube/symmetry.hpp"
+#include "bimanip/cube/table_cache.hpp"
+
+namespace bimanip::cube {
+
+bool solves(const CubieCube& cube, const std::vector<FaceTurn>& turns) {
+  CubieCube c = cube;
+  for (FaceTurn t : turns) apply(c, t);
+  return c.is_solved();
+}
+
+namespace {
+constexpr int kMaxDepth = 31;
+constexpr int kStarts = 2 * kAxes;  // three axes, each on the cube and on its inverse
+}  // namespace
+
+// One search at a time; all buffers preallocated, nothing allocated in the recursion.
+class TwoPhaseSolver::Search {
+ public:
+  explicit Search(const SolverTables& t) : t_(t) {
+    for (int k = 0; k < kAxes; ++k) {
+      for (int m = 0; m < kMoves; ++m)
+        unrotate_[k][rotate_axis_move(k, m)] = static_cast<std::uint8_t>(m);
+    }
+  }
+
+  // Runs the search; solutions go to found_ (all within the window in `collect` mode, else
+  // each one shorter than the last). Returns true if the search space was exhausted.
+  bool run(const CubieCube& cube, int max_length, int target_length, int collect_extra,
+           SearchBudget& budget) {
+    budget_ = &budget;
+    found_.clear();
+    collect_extra_ = collect_extra;
+    limit_ = max_length;
+    target_ = target_length;
+    stop_ = false;
+    prepare_starts(cube);
+    for (int length1 = 0; length1 <= limit_ && !stop_; ++length1) {
+      for (int o = 0; o < kStarts && !stop_; ++o) {
+        const Start& s = starts_[o];
+        if (s.duplicate || phase1_bound(s.twist, s.flip, s.slice) > length1) continue;
+        start_ = o;
+        cubes_[0] = s.cube;
+        valid_ = 0;
+        phase1(s.twist, s.flip, s.slice, 0, length1, -1);
+      }
+    }
+    return !budget.exhausted() && !stop_;
+  }
+
+  struct Found {
+    std::vector<FaceTurn> turns;
+  };
+  std::vector<Found> found_;
+
+ private:
+  struct Start {
+    CubieCube cube;
+    int twist = 0, flip = 0, slice = 0;
+    bool inverse = false, duplicate = false;
+    int axis = 0;
+  };
+
+  void prepare_starts(const CubieCube& cube) {
+    const CubieCube inv = cube.inverse();
+    for (int o = 0; o < kStarts; ++o) {
+      Start& s = starts_[o];
+      s.axis = o / 2;
+      s.inverse = o % 2 == 1;
+      s.cube = rotate_axis(s.inverse ? inv : cube, s.axis);
+      s.twist = twist(s.cube);
+      s.flip = flip(s.cube);
+      s.slice = slice(s.cube);
+      s.duplicate = false;
+      for (int p = 0; p < o; ++p) s.duplicate = s.duplicate || starts_[p].cube == s.cube;
+    }
+  }
+
+  [[nodiscard]] int phase1_bound(int tw, int fl, int sl) const {
+    const std::uint32_t tc = t_.twist_classes.raw_to_class[tw];
+    const int a = t_.slice_twist[(tc >> 4) * kSlices + t_.slice_conj[sl * kSyms + (tc & 15U)]];
+    const int b = t_.flip_slice[fl * kSlices + sl];
+    const int c = t_.twist_flip[tw * kFlips + fl];
+    return std::max({a, b, c});
+  }
+
+  // Phase-2 state: corner and UD-edge permutations, slice permutation, and the two combinations.
+  struct P2 {
+    int cp, ep, mp, cc, ec;
+  };
+
+  [[nodiscard]] int phase2_bound(const P2& s) const {
+    constexpr int kPair = kCombs * kSlicePerms;
+    const std::uint32_t c = t_.corner_perm_classes.raw_to_class[s.cp];
+    const std::uint32_t e = t_.ud_edge_perm_classes.raw_to_class[s.ep];
+    const unsigned cs = c & 15U;
+    const unsigned es = e & 15U;
+    const int a = t_.corner_edge_comb[(c >> 4) * kPair +
+                                      t_.ud_edge_comb_conj[s.ec * kSyms + cs] * kSlicePerms +
+                                      t_.slice_perm_conj[s.mp * kSyms + cs]];
+    const int b = t_.edge_corner_comb[(e >> 4) * kPair +
+                                      t_.corner_comb_conj[s.cc * kSyms + es] * kSlicePerms +
+                                      t_.slice_perm_conj[s.mp * kSyms + es]];
+    return std::max(a, b);
+  }
+
+  // Every phase-1 sequence of exactly `togo` more moves that ends in the subgroup with a move
+  // outside it (otherwise a shorter phase 1 would do), then phase 2 on each.
+  void phase1(int tw, int fl, int sl, int depth, int togo, int last_face) {
+    if (togo == 0) {
+      phase2_start(depth);
+      return;
+    }
+    for (int m = 0; m < kMoves; ++m) {
+      const int face = move_face(m);
+      if (!allowed_after(face, last_face) || (togo == 1 && is_phase2_move(m))) continue;
+      if (budget_->tick()) return void(stop_ = true);
+      const int tw2 = t_.twist_move[tw * kMoves + m];
+      const int fl2 = t_.flip_move[fl * kMoves + m];
+      const int sl2 = t_.slice_move[sl * kMoves + m];
+      if (phase1_bound(tw2, fl2, sl2) >= togo) continue;
+      path1_[depth] = static_cast<std::uint8_t>(m);
+      valid_ = std::min(valid_, depth);
+      phase1(tw2, fl2, sl2, depth + 1, togo - 1, face);
+      if (stop_) return;
+    }
+  }
+
+  void phase2_start(int length1) {
+    const int max2 = limit_ - length1;
+    if (max2 < 0) return;
+    for (int i = valid_; i < length1; ++i) cubes_[i + 1] = cubes_[i] * move_cube(path1_[i]);
+    valid_ = length1;
+    const CubieCube& c = cubes_[length1];
+    const P2 p2{corner_perm(c), ud_edge_perm(c), slice_perm(c), corner_comb(c), ud_edge_comb(c)};
+    const int bound = phase2_bound(p2);
+    const int last_face = length1 > 0 ? move_face(path1_[length1 - 1]) : -1;
+    for (int length2 = bound; length2 <= max2 && !stop_; ++length2) {
+      if (phase2(p2, 0, length2, last_face)) {
+        record(length1, length2);
+        return;
+      }
+    }
+  }
+
+  bool phase2(const P2& s, int depth, int togo, int last_face) {
+    if (togo == 0) return true;  // a bound of 0 from both tables means solved
+    for (int i = 0; i < kPhase2Moves; ++i) {
+      const int m = kPhase2MoveList[i];
+      const int face = move_face(m);
+      if (!allowed_after(face, last_face)) continue;
+      if (budget_->tick()) return stop_ = true, false;
+      const P2 n{
+          t_.corner_perm_move[s.cp * kMoves + m], t_.ud_edge_perm_move[s.ep * kPhase2Moves + i],
+          t_.slice_perm_move[s.mp * kPhase2Moves + i], t_.corner_comb_move[s.cc * kPhase2Moves + i],
+          t_.ud_edge_comb_move[s.ec * kPhase2Moves + i]};
+      if (phase2_bound(n) >= togo) continue;
+      path2_[depth] = static_cast<std::uint8_t>(m);
+      if (phase2(n, depth + 1, togo - 1, face)) return true;
+      if (stop_) return false;
+    }
+    return false;
+  }
+
+  // Maps the found sequence back to the original cube's frame and keeps it.
+  void record(int length1, int length2) {
+    const Start& s = starts_[start_];
+    std::array<int, 2 * kMaxDepth> moves{};
+    const int n = length1 + length2;
+    for (int i = 0; i < length1; ++i) moves[i] = unrotate_[s.axis][path1_[i]];
+    for (int i = 0; i < length2; ++i) moves[length1 + i] = unrotate_[s.axis][path2_[i]];
+    Found f;
+    f.turns.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      // The inverse's solution m1..mn solves the cube as mn^-1 ... m1^-1.
+      const int m = s.inverse ? inverse_move(moves[n - 1 - i]) : moves[i];
+      f.turns.push_back(move_turn(m));
+    }
+    found_.push_back(std::move(f));
+    if (collect_extra_ < 0) {
+      limit_ = n - 1;  // from now on only shorter ones
+      if (n <= target_) stop_ = true;
+    } else {
+      limit_ = std::min(limit_, n + collect_extra_);
+    }
+  }
+
+  const SolverTables& t_;
+  std::array<std::array<std::uint8_t, kMoves>, kAxes> unrotate_{};
+  std::array<Start, kStarts> starts_{};
+  std::array<CubieCube, kMaxDepth + 1> cubes_{};  // cubes_[i]: the start after path1_[0..i)
+  std::array<std::uint8_t, kMaxDepth> path1_{};
+  std::array<std::uint8_t, kMaxDepth> path2_{};
+  SearchBudget* budget_ = nullptr;
+  int valid_ = 0;  // cubes_[0..valid_] match the current path1_
+  int start_ = 0;
+  int limit_ = 0;  // longest total length still wanted
+  int target_ = 0;
+  int collect_extra_ = -1;
+  bool stop_ = false;
+};
+
+TwoPhaseSolver::TwoPhaseSolver() : TwoPhaseSolver(solver_tables()) {}
+TwoPhaseSolver::TwoPhaseSolver(const SolverTables& tables)
+    : tables_(tables), search_(std::make_unique<Search>(tables)) {}
+TwoPhaseSolver::~TwoPhaseSolver() = default;
+
+namespace {
+void check_request(int max_length, double time_limit_ms) {
+  if (max_length < 0 || max_length > kMaxDepth) {
+    throw SolveError("max length must be in 0.." + std::to_string(kMaxDepth) + ", got " +
+                     std::to_string(max_length));
+  }
+  if (!(time_limit_ms > 0)) throw SolveError("time limit must be positive");
+}
+
+Solution verified(const CubieCube& cube, std::vector<FaceTurn> turns, const SearchBudget& budget,
+                  bool proven) {
+  if (!solves(cube, turns))
+    throw std::logic_error("two-phase solver: internal error, solution does not solve");
+  Solution s;
+  s.turns = std::move(turns);
+  s.optimal_proven = proven;
+  s.stopped_on_budget = budget.exhausted();
+  s.nodes = budget.nodes();
+  s.elapsed_ms = budget.elapsed_ms();
+  return s;
+}
+
+[[noreturn]] void no_solution(int max_length, const SearchBudget& budget) {
+  if (budget.exhausted()) {
+    throw SolveError("no solution of at most " + std::to_string(max_length) +
+                     " moves found within the time limit");
+  }
+  throw SolveError("no solution of at most " + std::to_string(max_length) + " moves exists");
+}
+}  // namespace
+
+Solution TwoPhaseSolver::solve(const CubieCube& cube, const SolveOptions& options) {
+  check_request(options.max_length, options.time_limit_ms);
+  if (options.optimal) return OptimalSolver(tables_).solve(cube, options);
+  SearchBudget budget(options.time_limit_ms);
+  const bool exhausted = search_->run(cube, options.max_length, options.target_length, -1, budget);
+  if (search_->found_.empty()) no_solution(options.max_length, budget);
+  return verified(cube, std::move(search_->found_.back().turns), budget, exhausted);
+}
+
+std::vector<Solution> TwoPhaseSolver::alternatives(const CubieCube& cube, int count,
+                                                   int max_extra_moves, double time_limit_ms,
+                                                   int max_length) {
+  check_request(max_length, time_limit_ms);
+  if (count < 1 || max_extra_moves < 0)
+    throw SolveError("alternatives: count must be >= 1 and extra moves >= 0");
+  SearchBudget budget(time_limit_ms);
+  const bool exhausted = search_->run(cube, max_length, 0, max_extra_moves, budget);
+  auto& found = search_->found_;
+  if (found.empty()) no_solution(max_length, budget);
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto& a, const auto& b) { return a.turns.size() < b.turns.size(); });
+  const std::size_t window = found.front().turns.size() + static_cast<std::size_t>(max_extra_moves);
+  std::vector<Solution> out;
+  std::set<std::vector<int>> seen;
+  for (auto& f : found) {
+    if (f.turns.size() > window || static_cast<int>(out.size()) == count) break;
+    std::vector<int> key;
+    for (FaceTurn t : f.turns) key.push_back(move_index(t));
+    if (!seen.insert(key).second) continue;
+    out.push_back(verified(cube, std::move(f.turns), budget, exhausted && out.empty()));
+  }
+  return out;
+}
+
+}  // namespace bimanip::cube
