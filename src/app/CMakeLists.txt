@@ -2,6 +2,8 @@
 add_executable(bimanip_cli
   main.cpp
   cube_commands.cpp
+  solve_commands.cpp
+  run_command.cpp
 )
 set_target_properties(bimanip_cli PROPERTIES OUTPUT_NAME bimanip)
 target_include_directories(bimanip_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)

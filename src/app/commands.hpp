@@ -22,4 +22,6 @@ CLI::App* bench_command(CLI::App& app);
 
 // One registration function per layer; main() calls each (add yours there too).
 void add_cube_commands(CLI::App& app);
+void add_solve_commands(CLI::App& app);
+void add_run_command(CLI::App& app);
 }  // namespace bimanip::app

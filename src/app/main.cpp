@@ -25,7 +25,8 @@ CLI::App* bench_command(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands({})) {
     if (sub->get_name() == "bench") return sub;
   }
-  CLI::App* bench = app.add_subcommand("bench", "Measure and print performance figures (JSON with --json)");
+  CLI::App* bench =
+      app.add_subcommand("bench", "Measure and print performance figures (JSON with --json)");
   bench->require_subcommand(1);
   return bench;
 }
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "bimanip 0.1.0");
   app.require_subcommand(1);
   add_cube_commands(app);
+  add_solve_commands(app);
+  add_run_command(app);
 
   try {
     app.parse(argc, argv);

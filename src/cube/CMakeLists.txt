@@ -14,6 +14,10 @@ bimanip_layer(cube
     table_cache.cpp
     two_phase_solver.cpp
     optimal_solver.cpp
+    solver_benchmark.cpp
   PRIVATE_DEPS
     spdlog::spdlog
+    fmt::fmt
+  PUBLIC_DEPS
+    nlohmann_json::nlohmann_json
 )

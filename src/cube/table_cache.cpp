@@ -168,7 +168,7 @@ SolverTables load_or_build_tables(const std::filesystem::path& file,
   if (tables) {
     r.from_cache = true;
   } else {
-    log().info("solver tables: {} is {}; building them", r.file, r.problem);
+    log().info("solver tables: cache file {} not usable ({}); building them", r.file, r.problem);
     start = std::chrono::steady_clock::now();
     tables = build();
     r.build_ms = ms_since(start);

@@ -5,4 +5,11 @@ bimanip_add_test(test_cube
     test_facelet_cube.cpp
     test_move.cpp
     test_random_cube.cpp
+    test_coordinates.cpp
+    test_symmetry.cpp
+    test_pruning_tables.cpp
+    test_table_cache.cpp
+    test_two_phase_solver.cpp
+    test_optimal_solver.cpp
   LIBS bimanip::cube)
+bimanip_add_test(test_cube_slow SOURCES test_solvers_slow.cpp LIBS bimanip::cube LABELS slow)

@@ -1,0 +1,219 @@
+#include "bimanip/cube/solver_benchmark.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <numeric>
+#include <random>
+
+#include "bimanip/cube/coordinates.hpp"
+#include "bimanip/cube/optimal_solver.hpp"
+#include "bimanip/cube/random_cube.hpp"
+#include "bimanip/cube/solver_tables.hpp"
+#include "bimanip/cube/table_cache.hpp"
+#include "bimanip/cube/two_phase_solver.hpp"
+
+namespace bimanip::cube {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+}
+
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+std::vector<CubieCube> random_states(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<CubieCube> states;
+  for (int i = 0; i < n; ++i) states.push_back(random_cube(rng));
+  return states;
+}
+
+// Random scrambles of exactly `length` canonical moves (for optimal mode in reasonable time).
+std::vector<CubieCube> scrambled_states(int n, int length, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<CubieCube> states;
+  for (int i = 0; i < n; ++i) {
+    CubieCube c;
+    int last = -1;
+    for (int k = 0; k < length;) {
+      const int m = static_cast<int>(rng() % kMoves);
+      if (!allowed_after(move_face(m), last)) continue;
+      c *= move_cube(m);
+      last = move_face(m);
+      ++k;
+    }
+    states.push_back(c);
+  }
+  return states;
+}
+
+std::string read_load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a.empty() ? "unknown" : a + " " + b + " " + c;
+}
+
+}  // namespace
+
+SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) {
+  SolverBenchmarkResult r;
+  r.load_average = read_load_average();
+  const SolverTables& tables = solver_tables();  // built or loaded before any clock starts
+  r.table_bytes = tables.total_bytes();
+  auto t = std::chrono::steady_clock::now();
+  std::string problem;
+  if (!read_table_file(table_cache_file(), &problem))
+    r.load_ms = -1;
+  else
+    r.load_ms = ms_since(t);
+  if (config.measure_build) {
+    t = std::chrono::steady_clock::now();
+    const SolverTables fresh = SolverTables::build();
+    r.build_ms = ms_since(t);
+  }
+
+  const std::vector<CubieCube> states = random_states(config.states, config.seed);
+  TwoPhaseSolver solver(tables);
+  std::vector<double> times, lengths;
+  for (const CubieCube& c : states) {
+    SolveOptions o;
+    o.max_length = config.first_max_length;
+    o.target_length = config.first_max_length;
+    o.time_limit_ms = 60000;
+    const Solution s = solver.solve(c, o);  // verified inside; throws if not
+    ++r.verified;
+    times.push_back(s.elapsed_ms);
+    lengths.push_back(static_cast<double>(s.turns.size()));
+  }
+  r.first_median_ms = percentile(times, 0.5);
+  r.first_p99_ms = percentile(times, 0.99);
+  r.first_mean_ms = mean(times);
+  r.first_mean_length = mean(lengths);
+
+  for (double budget : config.budgets_ms) {
+    BudgetPoint p;
+    p.budget_ms = budget;
+    std::vector<double> ls, ts;
+    for (const CubieCube& c : states) {
+      SolveOptions o;
+      o.time_limit_ms = budget;
+      ++p.states;
+      try {
+        const Solution s = solver.solve(c, o);
+        ++r.verified;
+        ls.push_back(static_cast<double>(s.turns.size()));
+        ts.push_back(s.elapsed_ms);
+        p.max_overrun_ms = std::max(p.max_overrun_ms, s.elapsed_ms - budget);
+      } catch (const SolveError&) {
+        ++p.unsolved;
+      }
+    }
+    p.mean_length = mean(ls);
+    p.mean_ms = mean(ts);
+    r.curve.push_back(p);
+  }
+
+  if (config.optimal_states > 0) {
+    const std::vector<CubieCube> hard =
+        config.optimal_scramble_length > 0
+            ? scrambled_states(config.optimal_states, config.optimal_scramble_length, config.seed)
+            : random_states(config.optimal_states, config.seed + 1);
+    OptimalSolver optimal(tables);
+    std::vector<double> ls, ts;
+    for (const CubieCube& c : hard) {
+      SolveOptions o;
+      o.optimal = true;
+      o.max_length = 20;
+      o.time_limit_ms = config.optimal_time_limit_ms;
+      try {
+        const Solution s = optimal.solve(c, o);
+        ++r.verified;
+        ++r.optimal_solved;
+        ls.push_back(static_cast<double>(s.turns.size()));
+        ts.push_back(s.elapsed_ms);
+      } catch (const SolveError&) {
+        ++r.optimal_timed_out;
+      }
+    }
+    r.optimal_mean_length = mean(ls);
+    r.optimal_mean_ms = mean(ts);
+    r.optimal_max_ms = ts.empty() ? 0 : *std::max_element(ts.begin(), ts.end());
+  }
+  return r;
+}
+
+nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmarkResult& r) {
+  nlohmann::json curve = nlohmann::json::array();
+  for (const BudgetPoint& p : r.curve) {
+    curve.push_back({{"budget_ms", p.budget_ms},
+                     {"states", p.states},
+                     {"unsolved", p.unsolved},
+                     {"mean_length", p.mean_length},
+                     {"mean_ms", p.mean_ms},
+                     {"max_overrun_ms", p.max_overrun_ms}});
+  }
+  nlohmann::json j{
+      {"states", config.states},
+      {"seed", config.seed},
+      {"load_average", r.load_average},
+      {"tables", {{"bytes", r.table_bytes}, {"build_ms", r.build_ms}, {"load_ms", r.load_ms}}},
+      {"first_solution",
+       {{"max_length", config.first_max_length},
+        {"median_ms", r.first_median_ms},
+        {"p99_ms", r.first_p99_ms},
+        {"mean_ms", r.first_mean_ms},
+        {"mean_length", r.first_mean_length}}},
+      {"curve", curve},
+      {"verified", r.verified},
+  };
+  if (config.optimal_states > 0) {
+    j["optimal"] = {{"states", config.optimal_states},
+                    {"scramble_length", config.optimal_scramble_length},
+                    {"time_limit_ms", config.optimal_time_limit_ms},
+                    {"solved", r.optimal_solved},
+                    {"timed_out", r.optimal_timed_out},
+                    {"mean_length", r.optimal_mean_length},
+                    {"mean_ms", r.optimal_mean_ms},
+                    {"max_ms", r.optimal_max_ms}};
+  }
+  return j;
+}
+
+std::string to_text(const SolverBenchmarkConfig& config, const SolverBenchmarkResult& r) {
+  std::string s = fmt::format("solver benchmark: {} random states, seed {}, load average {}\n",
+                              config.states, config.seed, r.load_average);
+  s += fmt::format("tables: {:.1f} MB, build {:.0f} ms, load {:.0f} ms\n",
+                   static_cast<double>(r.table_bytes) / 1e6, r.build_ms, r.load_ms);
+  s += fmt::format(
+      "first solution <= {}: median {:.3f} ms, p99 {:.3f} ms, mean {:.3f} ms, mean length {:.3f}\n",
+      config.first_max_length, r.first_median_ms, r.first_p99_ms, r.first_mean_ms,
+      r.first_mean_length);
+  s += "budget_ms  mean_length  mean_ms  max_overrun_ms  unsolved\n";
+  for (const BudgetPoint& p : r.curve) {
+    s += fmt::format("{:9g}  {:11.3f}  {:7.3f}  {:14.3f}  {:8}\n", p.budget_ms, p.mean_length,
+                     p.mean_ms, p.max_overrun_ms, p.unsolved);
+  }
+  if (config.optimal_states > 0) {
+    s += fmt::format(
+        "optimal: {} solved, {} timed out (limit {:g} ms), mean length {:.3f}, mean {:.1f} ms, max "
+        "{:.1f} ms\n",
+        r.optimal_solved, r.optimal_timed_out, config.optimal_time_limit_ms, r.optimal_mean_length,
+        r.optimal_mean_ms, r.optimal_max_ms);
+  }
+  s += fmt::format("verified solutions: {}\n", r.verified);
+  return s;
+}
+
+}  // namespace bimanip::cube
