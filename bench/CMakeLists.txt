@@ -1,2 +1,6 @@
 find_package(benchmark REQUIRED)
 # Benchmarks print figures; they never assert on time. Run them by hand or via `bimanip bench`.
+
+add_executable(bench_solver bench_solver.cpp)
+target_link_libraries(bench_solver PRIVATE bimanip::cube)
+bimanip_warnings(bench_solver)

@@ -1,6 +1,7 @@
 #include "bimanip/cube/solver_benchmark.hpp"
 
 #include <fmt/format.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +21,12 @@ namespace {
 
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -86,13 +93,15 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
 
   const std::vector<CubieCube> states = random_states(config.states, config.seed);
   TwoPhaseSolver solver(tables);
-  std::vector<double> times, lengths;
+  std::vector<double> times, cpu_times, lengths;
   for (const CubieCube& c : states) {
+    const double cpu0 = thread_cpu_ms();
     SolveOptions o;
     o.max_length = config.first_max_length;
     o.target_length = config.first_max_length;
     o.time_limit_ms = 60000;
     const Solution s = solver.solve(c, o);  // verified inside; throws if not
+    cpu_times.push_back(thread_cpu_ms() - cpu0);
     ++r.verified;
     times.push_back(s.elapsed_ms);
     lengths.push_back(static_cast<double>(s.turns.size()));
@@ -101,15 +110,19 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
   r.first_p99_ms = percentile(times, 0.99);
   r.first_mean_ms = mean(times);
   r.first_mean_length = mean(lengths);
+  r.first_cpu_median_ms = percentile(cpu_times, 0.5);
+  r.first_cpu_p99_ms = percentile(cpu_times, 0.99);
 
   for (double budget : config.budgets_ms) {
     BudgetPoint p;
     p.budget_ms = budget;
     std::vector<double> ls, ts;
+    double cpu = 0;
     for (const CubieCube& c : states) {
       SolveOptions o;
       o.time_limit_ms = budget;
       ++p.states;
+      const double cpu0 = thread_cpu_ms();
       try {
         const Solution s = solver.solve(c, o);
         ++r.verified;
@@ -119,7 +132,9 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       } catch (const SolveError&) {
         ++p.unsolved;
       }
+      cpu += thread_cpu_ms() - cpu0;
     }
+    p.mean_cpu_ms = cpu / p.states;
     p.mean_length = mean(ls);
     p.mean_ms = mean(ts);
     r.curve.push_back(p);
@@ -162,6 +177,7 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
                      {"unsolved", p.unsolved},
                      {"mean_length", p.mean_length},
                      {"mean_ms", p.mean_ms},
+                     {"mean_cpu_ms", p.mean_cpu_ms},
                      {"max_overrun_ms", p.max_overrun_ms}});
   }
   nlohmann::json j{
@@ -174,6 +190,8 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
         {"median_ms", r.first_median_ms},
         {"p99_ms", r.first_p99_ms},
         {"mean_ms", r.first_mean_ms},
+        {"cpu_median_ms", r.first_cpu_median_ms},
+        {"cpu_p99_ms", r.first_cpu_p99_ms},
         {"mean_length", r.first_mean_length}}},
       {"curve", curve},
       {"verified", r.verified},
@@ -197,13 +215,14 @@ std::string to_text(const SolverBenchmarkConfig& config, const SolverBenchmarkRe
   s += fmt::format("tables: {:.1f} MB, build {:.0f} ms, load {:.0f} ms\n",
                    static_cast<double>(r.table_bytes) / 1e6, r.build_ms, r.load_ms);
   s += fmt::format(
-      "first solution <= {}: median {:.3f} ms, p99 {:.3f} ms, mean {:.3f} ms, mean length {:.3f}\n",
+      "first solution <= {}: median {:.3f} ms, p99 {:.3f} ms, mean {:.3f} ms (thread CPU: median "
+      "{:.3f} ms, p99 {:.3f} ms), mean length {:.3f}\n",
       config.first_max_length, r.first_median_ms, r.first_p99_ms, r.first_mean_ms,
-      r.first_mean_length);
-  s += "budget_ms  mean_length  mean_ms  max_overrun_ms  unsolved\n";
+      r.first_cpu_median_ms, r.first_cpu_p99_ms, r.first_mean_length);
+  s += "budget_ms  mean_length  mean_ms  mean_cpu_ms  max_overrun_ms  unsolved\n";
   for (const BudgetPoint& p : r.curve) {
-    s += fmt::format("{:9g}  {:11.3f}  {:7.3f}  {:14.3f}  {:8}\n", p.budget_ms, p.mean_length,
-                     p.mean_ms, p.max_overrun_ms, p.unsolved);
+    s += fmt::format("{:9g}  {:11.3f}  {:7.3f}  {:11.3f}  {:14.3f}  {:8}\n", p.budget_ms,
+                     p.mean_length, p.mean_ms, p.mean_cpu_ms, p.max_overrun_ms, p.unsolved);
   }
   if (config.optimal_states > 0) {
     s += fmt::format(

@@ -28,6 +28,8 @@ struct BudgetPoint {
   int unsolved = 0;  // no solution within the budget
   double mean_length = 0;
   double mean_ms = 0;
+  double mean_cpu_ms =
+      0;  // CPU time of the solving thread (below mean_ms when the machine is shared)
   double max_overrun_ms = 0;  // largest elapsed - budget
 };
 
@@ -36,6 +38,8 @@ struct SolverBenchmarkResult {
   double build_ms = -1;
   double load_ms = 0;
   double first_median_ms = 0, first_p99_ms = 0, first_mean_ms = 0, first_mean_length = 0;
+  // The same in CPU time of the solving thread: what the figure would be on an idle machine.
+  double first_cpu_median_ms = 0, first_cpu_p99_ms = 0;
   std::vector<BudgetPoint> curve;
   int optimal_solved = 0, optimal_timed_out = 0;
   double optimal_mean_length = 0, optimal_mean_ms = 0, optimal_max_ms = 0;
