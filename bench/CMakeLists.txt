@@ -4,3 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_cube bench_cube.cpp)
 target_link_libraries(bench_cube PRIVATE bimanip::cube benchmark::benchmark)
 bimanip_warnings(bench_cube)
+
+add_executable(bench_solver bench_solver.cpp)
+target_link_libraries(bench_solver PRIVATE bimanip::cube)
+bimanip_warnings(bench_solver)
