@@ -13,17 +13,31 @@
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
 #include "bimanip/cube/random_cube.hpp"
+#include "bimanip/cube/two_phase_solver.hpp"
 
 namespace bimanip::app {
 namespace {
 
 using cube::CubieCube;
 
+// A move sequence that takes the solved cube to `state`: the inverse of its first two-phase
+// solution. The first solution (not the best in a time budget) keeps the output a function of
+// the seed alone, whatever the machine's load.
+std::vector<cube::FaceTurn> scramble_sequence(const CubieCube& state) {
+  static cube::TwoPhaseSolver solver;
+  cube::SolveOptions first_found;
+  first_found.max_length = 21;
+  first_found.target_length = 21;
+  first_found.time_limit_ms = 60'000;
+  return cube::inverse(solver.solve(state, first_found).turns);
+}
+
 // The columns `scramble` prints for each state, tab-separated; add one entry to add a column
 // (the scramble sequence, once the solver exists: format_moves(inverse(solve(state)))).
 const std::vector<std::function<std::string(const CubieCube&)>>& scramble_columns() {
   static const std::vector<std::function<std::string(const CubieCube&)>> columns{
       [](const CubieCube& c) { return cube::to_facelets(c); },
+      [](const CubieCube& c) { return cube::format_moves(scramble_sequence(c)); },
   };
   return columns;
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bimanip/cube/facelet_cube.hpp"
+#include "bimanip/cube/move.hpp"
 #include "cli_runner.hpp"
 
 namespace bimanip::test {
@@ -56,7 +57,15 @@ TEST(CubeCli, ScrambleIsDeterministicBySeed) {
   EXPECT_NE(a.out, c.out);
   const auto states = lines(a.out);
   ASSERT_EQ(states.size(), 5u);
-  for (const auto& s : states) EXPECT_NO_THROW(cube::parse_facelets(s)) << s;
+  for (const auto& line : states) {
+    // Each line: the state's facelets, a tab, then a scramble that produces it from solved.
+    const auto tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    const cube::CubieCube state = cube::parse_facelets(line.substr(0, tab));
+    cube::CubieCube scrambled;
+    cube::apply_moves(scrambled, cube::parse_moves(line.substr(tab + 1)));
+    EXPECT_EQ(scrambled, state) << line;
+  }
 }
 
 TEST(CubeCli, ScrambleRejectsZeroCount) {
