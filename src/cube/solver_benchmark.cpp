@@ -80,15 +80,17 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
   const SolverTables& tables = solver_tables();  // built or loaded before any clock starts
   r.table_bytes = tables.total_bytes();
   auto t = std::chrono::steady_clock::now();
+  double cpu = thread_cpu_ms();
   std::string problem;
-  if (!read_table_file(table_cache_file(), &problem))
-    r.load_ms = -1;
-  else
-    r.load_ms = ms_since(t);
+  const bool loaded = read_table_file(table_cache_file(), &problem).has_value();
+  r.load_ms = loaded ? ms_since(t) : -1;
+  r.load_cpu_ms = loaded ? thread_cpu_ms() - cpu : -1;
   if (config.measure_build) {
     t = std::chrono::steady_clock::now();
+    cpu = thread_cpu_ms();
     const SolverTables fresh = SolverTables::build();
     r.build_ms = ms_since(t);
+    r.build_cpu_ms = thread_cpu_ms() - cpu;
   }
 
   const std::vector<CubieCube> states = random_states(config.states, config.seed);
@@ -184,7 +186,12 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
       {"states", config.states},
       {"seed", config.seed},
       {"load_average", r.load_average},
-      {"tables", {{"bytes", r.table_bytes}, {"build_ms", r.build_ms}, {"load_ms", r.load_ms}}},
+      {"tables",
+       {{"bytes", r.table_bytes},
+        {"build_ms", r.build_ms},
+        {"build_cpu_ms", r.build_cpu_ms},
+        {"load_ms", r.load_ms},
+        {"load_cpu_ms", r.load_cpu_ms}}},
       {"first_solution",
        {{"max_length", config.first_max_length},
         {"median_ms", r.first_median_ms},
@@ -212,8 +219,9 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
 std::string to_text(const SolverBenchmarkConfig& config, const SolverBenchmarkResult& r) {
   std::string s = fmt::format("solver benchmark: {} random states, seed {}, load average {}\n",
                               config.states, config.seed, r.load_average);
-  s += fmt::format("tables: {:.1f} MB, build {:.0f} ms, load {:.0f} ms\n",
-                   static_cast<double>(r.table_bytes) / 1e6, r.build_ms, r.load_ms);
+  s += fmt::format("tables: {:.1f} MB, build {:.0f} ms (CPU {:.0f}), load {:.0f} ms (CPU {:.0f})\n",
+                   static_cast<double>(r.table_bytes) / 1e6, r.build_ms, r.build_cpu_ms, r.load_ms,
+                   r.load_cpu_ms);
   s += fmt::format(
       "first solution <= {}: median {:.3f} ms, p99 {:.3f} ms, mean {:.3f} ms (thread CPU: median "
       "{:.3f} ms, p99 {:.3f} ms), mean length {:.3f}\n",

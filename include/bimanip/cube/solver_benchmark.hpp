@@ -35,8 +35,8 @@ struct BudgetPoint {
 
 struct SolverBenchmarkResult {
   std::size_t table_bytes = 0;
-  double build_ms = -1;
-  double load_ms = 0;
+  double build_ms = -1, build_cpu_ms = -1;
+  double load_ms = 0, load_cpu_ms = 0;
   double first_median_ms = 0, first_p99_ms = 0, first_mean_ms = 0, first_mean_length = 0;
   // The same in CPU time of the solving thread: what the figure would be on an idle machine.
   double first_cpu_median_ms = 0, first_cpu_p99_ms = 0;
