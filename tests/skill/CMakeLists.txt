@@ -1,0 +1,3 @@
+bimanip_add_test(test_skill_engine
+  SOURCES test_classic_automata.cpp test_engine.cpp test_compose.cpp test_parameters.cpp
+  LIBS bimanip::skill)
