@@ -21,5 +21,6 @@ endfunction()
 
 add_subdirectory(cube)
 add_subdirectory(robot)
+add_subdirectory(control)
 add_subdirectory(skill)
 add_subdirectory(app)

@@ -1,0 +1,37 @@
+#pragma once
+// Gripper width and force control: opening to a width, or closing with a grip-force set-point
+// (the width reference runs past the object to the minimum width and the driver's force limit
+// sets the squeeze). The width reference moves at a bounded speed so the jaws meet the object
+// gently.
+
+#include "bimanip/robot/arm_model.hpp"
+
+namespace bimanip::control {
+
+class GripperController {
+ public:
+  explicit GripperController(robot::GripperModel model, double speed_mps = 0.05);
+
+  void reset(double measured_width_m);
+  void open(double width_m);        // throws naming the width if outside the jaw range
+  void close(double grip_force_n);  // throws if the force is not in (0, max_force]
+
+  // One servo period: the width reference and force limit to send.
+  void update(double dt);
+  [[nodiscard]] double width_command() const { return width_cmd_; }
+  [[nodiscard]] double force_limit() const { return force_; }
+  [[nodiscard]] double target_width() const { return target_; }
+  [[nodiscard]] bool closing() const { return closing_; }
+  [[nodiscard]] bool reference_settled() const { return width_cmd_ == target_; }
+  [[nodiscard]] const robot::GripperModel& model() const { return model_; }
+
+ private:
+  robot::GripperModel model_;
+  double speed_;
+  double width_cmd_;
+  double target_;
+  double force_;
+  bool closing_ = false;
+};
+
+}  // namespace bimanip::control

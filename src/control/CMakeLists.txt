@@ -1,0 +1,12 @@
+bimanip_layer(control
+  SOURCES
+    trapezoidal_profile.cpp
+    joint_trajectory.cpp
+    cartesian_trajectory.cpp
+    wrench_compensation.cpp
+    position_force_controller.cpp
+    gripper_controller.cpp
+    arm_controller.cpp
+  PUBLIC_DEPS bimanip::robot Eigen3::Eigen
+  PRIVATE_DEPS fmt::fmt
+)

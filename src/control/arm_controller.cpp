@@ -1,0 +1,107 @@
+#include "bimanip/control/arm_controller.hpp"
+
+#include <algorithm>
+
+namespace bimanip::control {
+
+ArmController::ArmController(const robot::ArmKinematics& kinematics, ArmControllerConfig config)
+    : kin_(&kinematics),
+      config_(config),
+      pf_(kinematics, config.position_force),
+      gripper_(kinematics.model().gripper, config.gripper_speed_mps),
+      compensator_(config.payload) {}
+
+void ArmController::measure(const effector::ArmSensors& s) {
+  const Eigen::Isometry3d T_base_flange = kin_->T_base_flange(s.joints.position);
+  const Eigen::Isometry3d T_base_sensor = T_base_flange * kin_->model().T_flange_sensor;
+  T_tool_measured_ = T_base_flange * kin_->model().T_flange_tool;
+  const Wrench contact_sensor = compensator_.compensate(s.wrist, T_base_sensor.rotation());
+  const Wrench contact_tool =
+      transform_wrench(contact_sensor, T_base_sensor.inverse() * T_tool_measured_);
+  applied_tool_.force = -contact_tool.force;
+  applied_tool_.torque = -contact_tool.torque;
+}
+
+void ArmController::reset(const effector::ArmSensors& s) {
+  pf_.reset(s.joints.position);
+  pf_.set_axes(all_position());
+  gripper_.reset(s.gripper.width_m);
+  motion_ = Motion::Hold;
+  measure(s);
+}
+
+void ArmController::tare(const effector::ArmSensors& s) {
+  const Eigen::Isometry3d T_base_sensor =
+      kin_->T_base_flange(s.joints.position) * kin_->model().T_flange_sensor;
+  compensator_.tare(s.wrist, T_base_sensor.rotation());
+  measure(s);
+}
+
+void ArmController::hold() {
+  if (motion_ == Motion::Joint) pf_.reset(pf_.q_command());
+  pf_.set_reference(pf_.T_base_target());
+  pf_.set_axes(all_position());
+  motion_ = Motion::Hold;
+}
+
+void ArmController::move_joints(const JointVector& goal) {
+  JointVector vmax, amax;
+  for (int j = 0; j < effector::kArmDof; ++j) {
+    vmax[j] = config_.joint_speed_scale * kin_->model().joints[j].max_velocity_radps;
+    amax[j] = config_.joint_speed_scale * kin_->model().joints[j].max_acceleration_radps2;
+  }
+  joint_traj_ = JointTrajectory(pf_.q_command(), goal, vmax, amax);
+  t_motion_ = 0.0;
+  motion_ = Motion::Joint;
+}
+
+void ArmController::move_tool(const Eigen::Isometry3d& T_base_goal, const CartesianLimits& limits,
+                              const AxisSettings& axes) {
+  if (motion_ == Motion::Joint) pf_.reset(pf_.q_command());
+  pf_.set_axes(axes);
+  cart_traj_ = CartesianTrajectory(pf_.T_base_reference(), T_base_goal, limits);
+  t_motion_ = 0.0;
+  motion_ = Motion::Cartesian;
+}
+
+void ArmController::set_axes(const AxisSettings& axes) { pf_.set_axes(axes); }
+
+bool ArmController::motion_done() const { return motion_time_left() <= 0.0; }
+
+double ArmController::motion_time_left() const {
+  switch (motion_) {
+    case Motion::Hold:
+      return 0.0;
+    case Motion::Joint:
+      return std::max(0.0, joint_traj_.duration() - t_motion_);
+    case Motion::Cartesian:
+      return std::max(0.0, cart_traj_.duration() - t_motion_);
+  }
+  return 0.0;
+}
+
+effector::ArmCommand ArmController::update(const effector::ArmSensors& s, double dt) {
+  measure(s);
+  t_motion_ += dt;
+  effector::ArmCommand cmd;
+  if (motion_ == Motion::Joint) {
+    const JointSample js = joint_traj_.sample(t_motion_);
+    pf_.reset(js.position);
+    cmd.position = js.position;
+    cmd.velocity = js.velocity;
+  } else {
+    if (motion_ == Motion::Cartesian) {
+      const CartesianSample cs = cart_traj_.sample(t_motion_);
+      pf_.set_reference(cs.pose, cs.linear_velocity, cs.angular_velocity);
+    }
+    pf_.update(applied_tool_, dt);
+    cmd.position = pf_.q_command();
+    cmd.velocity = pf_.qd_command();
+  }
+  gripper_.update(dt);
+  cmd.gripper_width_m = gripper_.width_command();
+  cmd.gripper_max_force_n = gripper_.force_limit();
+  return cmd;
+}
+
+}  // namespace bimanip::control

@@ -1,0 +1,49 @@
+#include "bimanip/control/gripper_controller.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace bimanip::control {
+
+GripperController::GripperController(robot::GripperModel model, double speed_mps)
+    : model_(model),
+      speed_(speed_mps),
+      width_cmd_(model.max_width_m),
+      target_(model.max_width_m),
+      force_(0.5 * model.max_force_n) {
+  if (!(speed_mps > 0)) throw std::invalid_argument("gripper controller: speed must be > 0");
+}
+
+void GripperController::reset(double measured_width_m) {
+  width_cmd_ = target_ = std::clamp(measured_width_m, model_.min_width_m, model_.max_width_m);
+  closing_ = false;
+}
+
+void GripperController::open(double width_m) {
+  if (!(width_m >= model_.min_width_m && width_m <= model_.max_width_m)) {
+    throw std::invalid_argument(
+        fmt::format("gripper: width {:.4f} m is outside the jaw range [{:.3f}, {:.3f}] m", width_m,
+                    model_.min_width_m, model_.max_width_m));
+  }
+  target_ = width_m;
+  closing_ = false;
+}
+
+void GripperController::close(double grip_force_n) {
+  if (!(grip_force_n > 0 && grip_force_n <= model_.max_force_n)) {
+    throw std::invalid_argument(fmt::format("gripper: grip force {:.1f} N is outside (0, {:.1f}] N",
+                                            grip_force_n, model_.max_force_n));
+  }
+  target_ = model_.min_width_m;
+  force_ = grip_force_n;
+  closing_ = true;
+}
+
+void GripperController::update(double dt) {
+  const double step = speed_ * dt;
+  width_cmd_ += std::clamp(target_ - width_cmd_, -step, step);
+}
+
+}  // namespace bimanip::control
