@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(src/cube)
 add_subdirectory(src/robot)
 add_subdirectory(src/control)
+add_subdirectory(src/plant)
 add_subdirectory(src/skill)
 add_subdirectory(src/app)
 
