@@ -11,3 +11,4 @@ function(bimanip_add_example name)
 endfunction()
 
 bimanip_add_example(cube_group_order SOURCES cube_group_order.cpp LIBS bimanip::cube)
+bimanip_add_example(two_arm_turn SOURCES two_arm_turn.cpp LIBS bimanip::skill_library bimanip::plant)

@@ -38,8 +38,8 @@ void ArmController::tare(const effector::ArmSensors& s) {
 }
 
 void ArmController::hold() {
-  if (motion_ == Motion::Joint) pf_.reset(pf_.q_command());
-  pf_.set_reference(pf_.T_base_target());
+  // Fold any admittance offset into the reference: hold where the command is now.
+  pf_.reset(pf_.q_command());
   pf_.set_axes(all_position());
   motion_ = Motion::Hold;
 }
@@ -57,7 +57,7 @@ void ArmController::move_joints(const JointVector& goal) {
 
 void ArmController::move_tool(const Eigen::Isometry3d& T_base_goal, const CartesianLimits& limits,
                               const AxisSettings& axes) {
-  if (motion_ == Motion::Joint) pf_.reset(pf_.q_command());
+  pf_.reset(pf_.q_command());  // start from where the command is, offsets folded in
   pf_.set_axes(axes);
   cart_traj_ = CartesianTrajectory(pf_.T_base_reference(), T_base_goal, limits);
   t_motion_ = 0.0;

@@ -163,6 +163,7 @@ void PlantCell::substep(double h) {
     if (config_.gripper_stuck[a] && f_act > 0) f_act = 0.0;
     s.actuator_force = std::abs(f_act);
     s.width_rate += h * (f_act + pad) / config_.jaw_moving_mass;
+    if (config_.gripper_stuck[a] && s.width_rate > 0) s.width_rate = 0.0;  // blocked: cannot open
     s.width += h * s.width_rate;
     const auto& gm = cell_.arms[a].gripper;
     if (s.width < gm.min_width_m || s.width > gm.max_width_m) {
@@ -269,17 +270,18 @@ void PlantCell::substep(double h) {
   const double drive = tau_layer - config_.detent_torque_nm * std::sin(4.0 * theta_);
   const bool at_quarter = std::abs(theta_ - quarter * std::round(theta_ / quarter)) < 0.05;
   if (jam_active_) {
-    // A reverse push (against the jammed direction) frees the layer unless the jam is permanent.
-    if (!config_.jam_permanent && tau_layer < -config_.wiggle_clear_torque_nm) {
+    // A push against the jammed direction frees the layer unless the jam is permanent.
+    if (!config_.jam_permanent && tau_layer * jam_direction_ < -config_.wiggle_clear_torque_nm) {
       jam_active_ = false;
       ++turns_started_;
     }
   } else if (at_quarter && theta_rate_ == 0.0 && std::abs(drive) > config_.breakaway_torque_nm) {
-    if (turns_started_ < config_.jammed_turns && tau_layer > 0) {
+    if (turns_started_ < config_.jammed_turns) {
       jam_active_ = true;
+      jam_direction_ = drive > 0 ? 1.0 : -1.0;
     } else if (!turn_in_progress_) {
       turn_in_progress_ = true;
-      if (turns_started_ >= config_.jammed_turns) ++turns_started_;
+      ++turns_started_;
     }
   }
   const double breakaway = jam_active_ ? config_.jam_torque_nm : config_.breakaway_torque_nm;

@@ -11,3 +11,4 @@ bimanip_layer(skill
   PUBLIC_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt
 )
+add_subdirectory(library)

@@ -229,9 +229,12 @@ void Automaton::check_local(std::vector<Diagnostic>& out) const {
     const bool failure_edge = std::any_of(out_[q].begin(), out_[q].end(), [&](int e) {
       return modes_[edges_[e].to].kind == ModeKind::Failure;
     });
-    // A mode left unconditionally (a pass-through) cannot fail; any other needs a failure exit.
-    const bool pass_through = std::any_of(out_[q].begin(), out_[q].end(),
-                                          [&](int e) { return edges_[e].guard.unconditional(); });
+    // A mode left unconditionally or after a fixed time (a pass-through, a wait) cannot get
+    // stuck; any other needs a failure exit.
+    const bool pass_through = std::any_of(out_[q].begin(), out_[q].end(), [&](int e) {
+      const Guard& g = edges_[e].guard;
+      return g.unconditional() || (g.reads_timer() && g.reads().empty() && !g.reads_regions());
+    });
     if (has_failure_mode && !failure_edge && !pass_through && m.invariants.empty() &&
         m.regions.empty()) {
       out.push_back({K::MissingFailureExit, name_, m.name,

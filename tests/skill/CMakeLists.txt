@@ -1,3 +1,6 @@
 bimanip_add_test(test_skill_engine
   SOURCES test_classic_automata.cpp test_engine.cpp test_compose.cpp test_parameters.cpp
   LIBS bimanip::skill)
+bimanip_add_test(test_skill_library
+  SOURCES library/test_skills.cpp library/skill_scenarios.cpp
+  LIBS bimanip::skill_library bimanip::plant fmt::fmt)

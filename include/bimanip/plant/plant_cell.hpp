@@ -44,9 +44,9 @@ struct PlantConfig {
   double jaw_friction = 0.8;  // Coulomb coefficient pad/cube
   double tip_half_thickness_m = 0.005;
   // Grip: spring-damper between the tool point and its anchor on the cube.
-  double grip_stiffness = 2e4, grip_damping = 60.0;           // N/m, N s/m
-  double grip_rot_stiffness = 30.0, grip_rot_damping = 0.05;  // N m/rad, N m s/rad
-  double grip_torque_radius_m = 0.02;                         // friction torque = mu N r
+  double grip_stiffness = 2e4, grip_damping = 60.0;            // N/m, N s/m
+  double grip_rot_stiffness = 100.0, grip_rot_damping = 0.05;  // N m/rad, N m s/rad
+  double grip_torque_radius_m = 0.1;  // friction torque mu N r (jaws shaped to the cube corners)
   double tip_stiffness = 4000.0, tip_damping = 20.0;
   // Cube, holder and table.
   double cube_size_m = 0.057;
@@ -144,6 +144,7 @@ class PlantCell final : public effector::CellHardware {
   bool holder_engaged_ = true;
   double theta_ = 0.0, theta_rate_ = 0.0;
   bool jam_active_ = false;
+  double jam_direction_ = 1.0;
   int turns_started_ = 0;
   bool turn_in_progress_ = false;
   double time_ = 0.0;

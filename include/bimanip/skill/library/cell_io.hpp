@@ -1,0 +1,87 @@
+#pragma once
+// The skills' view of a two-arm cell: an Environment for the engine that owns one ArmController
+// per arm over any CellHardware (the MuJoCo cell, the test plant, a real driver). sense() writes
+// the named signals the skills' guards read; servo_step() runs the control programs and one
+// hardware step. Poses in signals are world-frame; the controllers work in each arm's base.
+
+#include <array>
+#include <memory>
+
+#include "bimanip/control/arm_controller.hpp"
+#include "bimanip/skill/executor.hpp"
+#include "bimanip/skill/library/cube_localizer.hpp"
+
+namespace bimanip::skills {
+
+using effector::Arm;
+using skill::Signal;
+
+// Per arm (names "arm1/..."): what guards read.
+struct ArmSignals {
+  Signal<Eigen::Isometry3d> tool_pose;  // measured T_world_tool
+  Signal<Eigen::Vector3d> force;   // contact force on the tool, tool frame (bias, gravity removed)
+  Signal<Eigen::Vector3d> torque;  // contact torque about the tool point, tool frame
+  Signal<double> force_norm;       // |force|
+  Signal<double> applied_tz;       // torque the robot applies about its approach axis
+  Signal<double> roll;             // joint6 position: the face-turning joint
+  Signal<double> width;            // gripper width
+  Signal<double> normal_force;     // smaller of the two pads' normal forces
+  Signal<double> slip_ratio;       // tangential load / (mu_est * total normal force)
+  Signal<bool> jaw0_contact, jaw1_contact, both_contacts, any_contact;
+  Signal<bool> motion_done;  // the arm's trajectory has finished
+};
+
+struct CellIoConfig {
+  control::ArmControllerConfig controller;  // payload, admittance bounds, speeds
+  double friction_estimate = 0.8;           // mu assumed by the slip ratio
+};
+
+class CellIo final : public skill::Environment {
+ public:
+  CellIo(effector::CellHardware& hardware, const robot::CellModel& cell, CellIoConfig config = {});
+
+  // Environment.
+  void sense(skill::State& x) override;
+  void servo_step() override;
+  [[nodiscard]] double servo_period_s() const override { return hw_->servo_period_s(); }
+
+  // Hold every arm where it is and take the F/T bias (no contact assumed). Call before a run.
+  void initialize();
+
+  [[nodiscard]] const std::shared_ptr<skill::SignalSpace>& space() const { return space_; }
+  [[nodiscard]] const ArmSignals& signals(Arm arm) const { return signals_[index(arm)]; }
+  [[nodiscard]] Signal<Eigen::Isometry3d> cube_pose() const { return cube_pose_; }
+  control::ArmController& controller(Arm arm) { return *controllers_[index(arm)]; }
+  [[nodiscard]] const Eigen::Isometry3d& T_world_base(Arm arm) const {
+    return cell_.T_world_base[index(arm)];
+  }
+  effector::CellHardware& hardware() { return *hw_; }
+  [[nodiscard]] const robot::CellModel& cell() const { return cell_; }
+
+  void set_localizer(CubeLocalizer* localizer) { localizer_ = localizer; }
+  [[nodiscard]] CubeLocalizer* localizer() const { return localizer_; }
+
+  // Convenience for flows: Cartesian goals in the world frame.
+  void move_tool_world(Arm arm, const Eigen::Isometry3d& T_world_tool,
+                       const control::CartesianLimits& limits,
+                       const control::AxisSettings& axes = control::all_position());
+
+ private:
+  effector::CellHardware* hw_;
+  robot::CellModel cell_;
+  CellIoConfig config_;
+  std::array<std::unique_ptr<robot::ArmKinematics>, 2> kin_;
+  std::array<std::unique_ptr<control::ArmController>, 2> controllers_;
+  std::shared_ptr<skill::SignalSpace> space_;
+  std::array<ArmSignals, 2> signals_;
+  Signal<Eigen::Isometry3d> cube_pose_;
+  CubeLocalizer* localizer_ = nullptr;
+};
+
+// Guard: the arm's motion has finished and the mode has run at least one macro-step (so a
+// "done" left over from the previous motion does not fire at once).
+skill::Guard motion_finished(const CellIo& io, Arm arm, const std::string& name);
+// Invariant: the mode has not run longer than `seconds`.
+skill::Guard within_time(const std::string& name, double seconds);
+
+}  // namespace bimanip::skills

@@ -1,0 +1,15 @@
+# The skill library (Localize, Reach, Grasp, Turn, Release) over the control programs; the
+# engine (bimanip::skill) itself knows nothing of arms or cubes.
+bimanip_layer(skill_library
+  SOURCES
+    cell_io.cpp
+    cube_localizer.cpp
+    localize.cpp
+    reach.cpp
+    grasp.cpp
+    turn.cpp
+    release.cpp
+    skill_library.cpp
+  PUBLIC_DEPS bimanip::skill bimanip::control
+  PRIVATE_DEPS fmt::fmt
+)

@@ -1,0 +1,98 @@
+#include "bimanip/skill/library/cell_io.hpp"
+
+namespace bimanip::skills {
+
+using skill::SignalOrigin;
+
+CellIo::CellIo(effector::CellHardware& hardware, const robot::CellModel& cell, CellIoConfig config)
+    : hw_(&hardware), cell_(cell), config_(config), space_(std::make_shared<skill::SignalSpace>()) {
+  for (Arm arm : effector::kArms) {
+    const int a = index(arm);
+    kin_[a] = std::make_unique<robot::ArmKinematics>(cell_.arms[a]);
+    controllers_[a] = std::make_unique<control::ArmController>(*kin_[a], config_.controller);
+    const std::string p(effector::name(arm));
+    auto& s = signals_[a];
+    auto& sp = *space_;
+    s.tool_pose = sp.declare<Eigen::Isometry3d>(p + "/tool/pose", "", SignalOrigin::Sensor,
+                                                "measured T_world_tool");
+    s.force = sp.declare<Eigen::Vector3d>(p + "/wrist/force", "N", SignalOrigin::Sensor,
+                                          "contact force, tool frame");
+    s.torque = sp.declare<Eigen::Vector3d>(p + "/wrist/torque", "N m", SignalOrigin::Sensor,
+                                           "contact torque, tool frame");
+    s.force_norm = sp.declare<double>(p + "/wrist/force_norm", "N", SignalOrigin::Sensor);
+    s.applied_tz = sp.declare<double>(p + "/wrist/applied_tz", "N m", SignalOrigin::Sensor,
+                                      "torque the arm applies about its approach axis");
+    s.roll = sp.declare<double>(p + "/joint6/position", "rad", SignalOrigin::Sensor);
+    s.width = sp.declare<double>(p + "/gripper/width", "m", SignalOrigin::Sensor);
+    s.normal_force = sp.declare<double>(p + "/gripper/normal_force", "N", SignalOrigin::Sensor,
+                                        "smaller pad force");
+    s.slip_ratio = sp.declare<double>(p + "/gripper/slip_ratio", "", SignalOrigin::Sensor,
+                                      "tangential load over estimated friction capacity");
+    s.jaw0_contact = sp.declare<bool>(p + "/gripper/jaw0/contact", "", SignalOrigin::Sensor);
+    s.jaw1_contact = sp.declare<bool>(p + "/gripper/jaw1/contact", "", SignalOrigin::Sensor);
+    s.both_contacts = sp.declare<bool>(p + "/gripper/both_contacts", "", SignalOrigin::Sensor);
+    s.any_contact = sp.declare<bool>(p + "/gripper/any_contact", "", SignalOrigin::Sensor);
+    s.motion_done = sp.declare<bool>(p + "/motion/done", "", SignalOrigin::Sensor);
+  }
+  cube_pose_ = space_->declare<Eigen::Isometry3d>("cube/pose", "", SignalOrigin::Internal,
+                                                  "T_world_cube, from Localize");
+}
+
+void CellIo::initialize() {
+  for (Arm arm : effector::kArms) {
+    controllers_[index(arm)]->reset(hw_->read(arm));
+    controllers_[index(arm)]->tare(hw_->read(arm));
+  }
+}
+
+void CellIo::sense(skill::State& x) {
+  for (Arm arm : effector::kArms) {
+    const int a = index(arm);
+    const auto& s = signals_[a];
+    const auto& ctl = *controllers_[a];
+    const effector::ArmSensors& raw = hw_->read(arm);
+    x.set(s.tool_pose, cell_.T_world_base[a] * ctl.T_base_tool_measured());
+    const Eigen::Vector3d f = -ctl.applied_wrench_tool().force;
+    x.set(s.force, f);
+    x.set(s.torque, Eigen::Vector3d(-ctl.applied_wrench_tool().torque));
+    x.set(s.force_norm, f.norm());
+    x.set(s.applied_tz, ctl.applied_wrench_tool().torque.z());
+    x.set(s.roll, raw.joints.position[5]);
+    x.set(s.width, raw.gripper.width_m);
+    const auto& pads = raw.gripper.jaw_normal_force_n;
+    x.set(s.normal_force, std::min(pads[0], pads[1]));
+    // Tangential: everything but the jaw-closing axis (tool y).
+    const double capacity = config_.friction_estimate * (pads[0] + pads[1]);
+    x.set(s.slip_ratio, capacity > 0.1 ? std::hypot(f.x(), f.z()) / capacity : 0.0);
+    x.set(s.jaw0_contact, raw.gripper.jaw_contact[0]);
+    x.set(s.jaw1_contact, raw.gripper.jaw_contact[1]);
+    x.set(s.both_contacts, raw.gripper.jaw_contact[0] && raw.gripper.jaw_contact[1]);
+    x.set(s.any_contact, raw.gripper.jaw_contact[0] || raw.gripper.jaw_contact[1]);
+    x.set(s.motion_done, ctl.motion_done());
+  }
+}
+
+void CellIo::servo_step() {
+  const double dt = hw_->servo_period_s();
+  for (Arm arm : effector::kArms)
+    hw_->write(arm, controllers_[index(arm)]->update(hw_->read(arm), dt));
+  hw_->step();
+}
+
+void CellIo::move_tool_world(Arm arm, const Eigen::Isometry3d& T_world_tool,
+                             const control::CartesianLimits& limits,
+                             const control::AxisSettings& axes) {
+  controller(arm).move_tool(T_world_base(arm).inverse() * T_world_tool, limits, axes);
+}
+
+skill::Guard motion_finished(const CellIo& io, Arm arm, const std::string& name) {
+  return (skill::Guard::is_true(name, io.signals(arm).motion_done) &&
+          skill::Guard::after("started", 1e-6))
+      .named(name);
+}
+
+skill::Guard within_time(const std::string& name, double seconds) {
+  return (!skill::Guard::after(name, seconds)).named(name);
+}
+
+}  // namespace bimanip::skills

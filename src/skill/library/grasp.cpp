@@ -1,0 +1,120 @@
+// Grasp: preshape the jaws, close them with a grip-force set-point, let the grip settle and
+// optionally lift to test it. Failure edges: no object between the jaws, lost contact and slip
+// (from the tactile pads and the wrist F/T).
+#include <fmt/format.h>
+
+#include "bimanip/skill/library/skill_definition.hpp"
+
+namespace bimanip::skills {
+
+using skill::Guard;
+using skill::ModeKind;
+
+SkillDefinition grasp_skill() {
+  SkillDefinition d;
+  d.name = "grasp";
+  d.description =
+      "close the jaws on the object with a grip force, settle, optionally lift to check";
+  d.schema = [] {
+    ParameterSchema s("grasp");
+    s.real("grip_force_n", "N", 30.0, 1.0, 200.0, "grip force set-point (gripper force limit)")
+        .real("preshape_width_m", "m", 0.09, 0.0, 1.0, "jaw opening before closing")
+        .real("settle_s", "s", 0.3, 0.0, 5.0, "time the grip must hold before the grasp counts")
+        .real("lift_m", "m", 0.0, 0.0, 0.2, "lift to test the grasp (0: no lift)")
+        .real("slip_ratio", "", 0.8, 0.05, 1.0,
+              "tangential load over friction capacity that means slip")
+        .boolean("compliant", false, "close compliant in x, y, z (the object is held elsewhere)")
+        .real("timeout_s", "s", 3.0, 0.05, 60.0, "longest time in each mode");
+    return s;
+  };
+  d.build = [schema = d.schema](CellIo& io, Arm arm, const ParameterSet& given) {
+    const ParameterSet p = schema().validate(given);
+    const auto& gm = io.cell().arms[index(arm)].gripper;
+    const double preshape = p.real("preshape_width_m");
+    check_jaw_width(gm, "grasp", "preshape_width_m", preshape);
+    const double force = p.real("grip_force_n");
+    if (force > gm.max_force_n) {
+      throw skill::ParameterError(
+          fmt::format("grasp: parameter 'grip_force_n' = {:g} N exceeds {}'s gripper limit {:g} N",
+                      force, effector::name(arm), gm.max_force_n));
+    }
+    const ArmSignals& s = io.signals(arm);
+    const std::string prefix(effector::name(arm));
+    const double lift = p.real("lift_m");
+    const bool compliant = p.boolean("compliant");
+    auto a = std::make_shared<Automaton>(fmt::format("{}.grasp", prefix), io.space(),
+                                         "grasp the object");
+    a->mode("preshape", "open the jaws to the preshape width")
+        .mode("close", "close with the grip-force set-point")
+        .mode("squeeze", "both pads pressing: let the grip settle");
+    if (lift > 0) a->mode("lift", "lift the object to test the grasp");
+    a->mode("let_go", "halting: open the jaws")
+        .terminal("held", ModeKind::Success)
+        .terminal("no_object", ModeKind::Failure)
+        .terminal("lost_contact", ModeKind::Failure)
+        .terminal("halted", ModeKind::Halted);
+    if (lift > 0) a->terminal("slip", ModeKind::Failure);  // slip shows under load, while lifting
+    CellIo* iop = &io;
+    a->flow("preshape",
+            {fmt::format("gripper width -> {:g} m", preshape), {}, [=](skill::FlowContext& c) {
+               if (c.entered) iop->controller(arm).gripper().open(preshape);
+             }});
+    a->flow("close", {fmt::format("gripper close at {:g} N, arm {}", force,
+                                  compliant ? "compliant in x y z" : "holds"),
+                      {},
+                      [=](skill::FlowContext& c) {
+                        if (!c.entered) return;
+                        iop->controller(arm).gripper().close(force);
+                        control::AxisSettings axes =
+                            compliant ? control::compliant_turn(0.0) : control::all_position();
+                        if (compliant) axes[5].mode = control::AxisMode::Position;
+                        iop->controller(arm).hold();
+                        iop->controller(arm).set_axes(axes);
+                      }});
+    if (lift > 0) {
+      a->flow("lift",
+              {fmt::format("Cartesian move up {:g} m", lift), {}, [=](skill::FlowContext& c) {
+                 if (!c.entered) return;
+                 Eigen::Isometry3d T = iop->cell().T_world_base[index(arm)] *
+                                       iop->controller(arm).T_base_tool_commanded();
+                 T.translation().z() += lift;
+                 iop->move_tool_world(arm, T, {0.05, 0.1, 0.5, 1.0});
+               }});
+    }
+    a->flow("let_go",
+            {fmt::format("gripper width -> {:g} m", preshape), {}, [=](skill::FlowContext& c) {
+               if (c.entered) iop->controller(arm).gripper().open(preshape);
+             }});
+    const Guard both = Guard::is_true("both_contacts", s.both_contacts);
+    const Guard lost = Guard::is_false("lost_contact", s.both_contacts);
+    const Guard slip = Guard::above("slip", s.slip_ratio, p.real("slip_ratio"));
+    const Guard opened = Guard::above("opened", s.width, preshape - 0.001);
+    a->edge("preshape", "close", opened);
+    a->edge("close", "squeeze",
+            (both && Guard::above("pressing", s.normal_force, 0.8 * force)).named("gripped"));
+    a->edge("close", "no_object",
+            (Guard::below("closed", s.width, gm.min_width_m + 0.0005) &&
+             Guard::is_false("no_pad", s.any_contact))
+                .named("nothing_between_jaws"));
+    a->edge("squeeze", "lost_contact", lost);
+    a->edge("squeeze", lift > 0 ? "lift" : "held", Guard::after("settled", p.real("settle_s")));
+    if (lift > 0) {
+      a->edge("lift", "lost_contact", lost);
+      a->edge("lift", "slip", slip);
+      a->edge("lift", "held", motion_finished(io, arm, "lifted"));
+    }
+    a->edge("let_go", "halted", opened.named("let_go"));
+    const double timeout = p.real("timeout_s");
+    for (const char* m : {"preshape", "close", "let_go"})
+      a->invariant(m, within_time("in_time", timeout));
+    if (lift > 0) a->invariant("lift", within_time("in_time", timeout));
+    for (const char* m : {"close", "squeeze"}) a->halt_path(m, "let_go");
+    if (lift > 0) a->halt_path("lift", "let_go");
+    a->initial("preshape");
+    return a;
+  };
+  d.example = [](const robot::CellModel&, Arm) { return ParameterSet().set("lift_m", 0.02); };
+  return d;
+}
+
+}  // namespace bimanip::skills

@@ -1,0 +1,107 @@
+// Reach: move the hand to the vicinity of the object (transit), then along the approach line to
+// the goal. Failure edges: unexpected contact (any time contact is not expected) and no contact
+// (the approach ended without the contact it expected).
+#include <fmt/format.h>
+
+#include "bimanip/skill/library/skill_definition.hpp"
+
+namespace bimanip::skills {
+
+using skill::Guard;
+using skill::ModeKind;
+using skill::SignalOrigin;
+
+namespace {
+skill::Reset stop_arm(CellIo& io, Arm arm) {
+  return {"stop: hold where the command is", {}, [&io, arm](skill::State&) {
+            io.controller(arm).hold();
+          }};
+}
+}  // namespace
+
+SkillDefinition reach_skill() {
+  SkillDefinition d;
+  d.name = "reach";
+  d.description = "move the hand to a pre-approach pose, then along the approach line to the goal";
+  d.schema = [] {
+    ParameterSchema s("reach");
+    s.pose("goal", std::nullopt, "tool goal pose (world, or cube frame with relative_to_cube)")
+        .boolean("relative_to_cube", false, "goal is in the cube frame (cube/pose, from Localize)")
+        .real("approach_distance_m", "m", 0.08, 0.0, 0.5,
+              "pre-approach offset back along the approach axis")
+        .boolean("contact_expected", false, "the approach should end in contact")
+        .real("contact_force_n", "N", 5.0, 0.5, 200.0, "contact threshold on the wrist force")
+        .real("max_speed_mps", "m/s", 0.15, 0.01, 1.0,
+              "transit speed (the approach goes at a third of it)")
+        .real("timeout_s", "s", 10.0, 0.05, 120.0, "longest time in each mode");
+    return s;
+  };
+  d.build = [schema = d.schema](CellIo& io, Arm arm, const ParameterSet& given) {
+    const ParameterSet p = schema().validate(given);
+    const ArmSignals& s = io.signals(arm);
+    const std::string prefix(effector::name(arm));
+    const auto goal_sig = io.space()->declare<Eigen::Isometry3d>(
+        prefix + "/reach/goal", "", SignalOrigin::Internal, "world tool goal of Reach");
+    const Eigen::Isometry3d goal = p.pose("goal");
+    const bool relative = p.boolean("relative_to_cube");
+    const bool expect = p.boolean("contact_expected");
+    const double back = p.real("approach_distance_m");
+    const double speed = p.real("max_speed_mps");
+    const auto cube = io.cube_pose();
+    auto a = std::make_shared<Automaton>(fmt::format("{}.reach", prefix), io.space(),
+                                         "reach the object");
+    a->mode("transit", "position-controlled move to the pre-approach pose")
+        .mode("approach", "straight line along the approach axis to the goal")
+        .mode("stop", "halting: hold where the command is")
+        .terminal(expect ? "in_contact" : "reached", ModeKind::Success)
+        .terminal(expect ? "no_contact" : "unexpected_contact", ModeKind::Failure)
+        .terminal("halted", ModeKind::Halted);
+    if (expect) a->terminal("unexpected_contact", ModeKind::Failure);
+    CellIo* iop = &io;
+    a->flow("transit",
+            {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m), all axes position", back),
+             {goal_sig},
+             [=](skill::FlowContext& c) {
+               if (!c.entered) return;
+               const Eigen::Isometry3d T_goal = relative ? c.x.get(cube) * goal : goal;
+               c.x.set(goal_sig, T_goal);
+               iop->move_tool_world(arm, T_goal * Eigen::Translation3d(0, 0, -back),
+                                    {speed, 2 * speed, 4 * speed, 8 * speed});
+             }});
+    a->flow("approach",
+            {"Cartesian straight line to the goal at a third of the speed",
+             {},
+             [=](skill::FlowContext& c) {
+               if (c.entered)
+                 iop->move_tool_world(arm, c.x.get(goal_sig), {speed / 3, speed, speed, 2 * speed});
+             }});
+    a->flow("stop", {"hold", {}, [=](skill::FlowContext& c) {
+                       if (c.entered) iop->controller(arm).hold();
+                     }});
+    const Guard contact = Guard::above("contact", s.force_norm, p.real("contact_force_n"));
+    a->edge("transit", "unexpected_contact", contact.named("unexpected_contact"),
+            stop_arm(io, arm));
+    a->edge("transit", "approach", motion_finished(io, arm, "at_pre_approach"));
+    if (expect) {
+      a->edge("approach", "in_contact", contact, stop_arm(io, arm));
+      a->edge("approach", "no_contact", motion_finished(io, arm, "no_contact"));
+    } else {
+      a->edge("approach", "unexpected_contact", contact.named("unexpected_contact"),
+              stop_arm(io, arm));
+      a->edge("approach", "reached", motion_finished(io, arm, "at_goal"));
+    }
+    a->edge("stop", "halted", Guard::after("stopped", 0.1));
+    for (const char* m : {"transit", "approach"}) {
+      a->invariant(m, within_time("in_time", p.real("timeout_s")));
+      a->halt_path(m, "stop");
+    }
+    a->initial("transit");
+    return a;
+  };
+  d.example = [](const robot::CellModel& cell, Arm arm) {
+    return ParameterSet().set("goal", grasp_pose(cell, arm, cell.T_world_cube_home, 0.0095));
+  };
+  return d;
+}
+
+}  // namespace bimanip::skills

@@ -1,0 +1,80 @@
+// Release: the opposite of Grasp. Open the jaws (compliant, so letting go does not yank the
+// object), then retreat along the approach axis. Failure edge: the object is still attached.
+#include <fmt/format.h>
+
+#include "bimanip/skill/library/skill_definition.hpp"
+
+namespace bimanip::skills {
+
+using skill::Guard;
+using skill::ModeKind;
+
+SkillDefinition release_skill() {
+  SkillDefinition d;
+  d.name = "release";
+  d.description = "open the jaws, then retreat along the approach axis";
+  d.schema = [] {
+    ParameterSchema s("release");
+    s.real("open_width_m", "m", 0.09, 0.0, 1.0, "jaw opening")
+        .real("retreat_m", "m", 0.08, 0.0, 0.5, "retreat along -approach after opening")
+        .real("open_timeout_s", "s", 2.0, 0.05, 30.0, "time for the jaws to let go")
+        .real("attached_force_n", "N", 5.0, 0.5, 200.0,
+              "wrist force during the retreat that means dragging")
+        .real("timeout_s", "s", 10.0, 0.1, 120.0, "longest retreat");
+    return s;
+  };
+  d.build = [schema = d.schema](CellIo& io, Arm arm, const ParameterSet& given) {
+    const ParameterSet p = schema().validate(given);
+    const auto& gm = io.cell().arms[index(arm)].gripper;
+    const double width = p.real("open_width_m");
+    check_jaw_width(gm, "release", "open_width_m", width);
+    const ArmSignals& s = io.signals(arm);
+    const std::string prefix(effector::name(arm));
+    const double retreat = p.real("retreat_m");
+    auto a = std::make_shared<Automaton>(fmt::format("{}.release", prefix), io.space(),
+                                         "release the object");
+    a->mode("open", "open the jaws, compliant in x y z")
+        .mode("retreat", "move back along the approach axis")
+        .terminal("released", ModeKind::Success)
+        .terminal("still_attached", ModeKind::Failure);
+    CellIo* iop = &io;
+    a->flow("open", {fmt::format("gripper width -> {:g} m; admittance Fx = Fy = Fz = 0", width),
+                     {},
+                     [=](skill::FlowContext& c) {
+                       if (!c.entered) return;
+                       iop->controller(arm).gripper().open(width);
+                       control::AxisSettings axes = control::compliant_turn(0.0);
+                       axes[5].mode = control::AxisMode::Position;
+                       iop->controller(arm).hold();
+                       iop->controller(arm).set_axes(axes);
+                     }});
+    a->flow("retreat", {fmt::format("Cartesian move {:g} m back along -z of the tool", retreat),
+                        {},
+                        [=](skill::FlowContext& c) {
+                          if (!c.entered) return;
+                          iop->controller(arm).hold();
+                          const Eigen::Isometry3d T = iop->cell().T_world_base[index(arm)] *
+                                                      iop->controller(arm).T_base_tool_commanded() *
+                                                      Eigen::Translation3d(0, 0, -retreat);
+                          iop->move_tool_world(arm, T, {0.1, 0.2, 0.5, 1.0});
+                        }});
+    a->edge("open", "retreat",
+            (Guard::above("opened", s.width, width - 0.002) &&
+             Guard::is_false("pads_free", s.any_contact))
+                .named("let_go"));
+    a->edge("open", "still_attached",
+            (Guard::after("open_timeout", p.real("open_timeout_s")) &&
+             Guard::is_true("pad_contact", s.any_contact))
+                .named("still_attached"));
+    a->edge("retreat", "released", motion_finished(io, arm, "retreated"));
+    a->invariant("open", within_time("in_time", p.real("open_timeout_s") + 0.5));
+    a->invariant("retreat", within_time("in_time", p.real("timeout_s")));
+    a->invariant("retreat", Guard::below("not_dragging", s.force_norm, p.real("attached_force_n")));
+    a->initial("open");
+    return a;
+  };
+  d.example = [](const robot::CellModel&, Arm) { return ParameterSet(); };
+  return d;
+}
+
+}  // namespace bimanip::skills

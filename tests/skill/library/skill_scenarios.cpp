@@ -1,0 +1,324 @@
+#include "skill_scenarios.hpp"
+
+#include <fmt/format.h>
+
+#include <numbers>
+
+#include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/skill/executor.hpp"
+
+namespace bimanip::skills::testing {
+
+using skill::AutomatonPtr;
+using skill::Status;
+
+namespace {
+
+const robot::CellModel& model() {
+  static const robot::CellModel m = robot::load_cell_model(robot::default_cell_path());
+  return m;
+}
+
+Eigen::Isometry3d grasp(Arm arm) {
+  return grasp_pose(model(), arm, model().T_world_cube_home, 0.0095);
+}
+Eigen::Isometry3d back(const Eigen::Isometry3d& T, double d) {
+  return T * Eigen::Translation3d(0, 0, -d);
+}
+
+// A localizer that finds nothing the first `misses` times, then asks the real one.
+class FlakyLocalizer final : public CubeLocalizer {
+ public:
+  FlakyLocalizer(CubeLocalizer& inner, int misses) : inner_(inner), misses_(misses) {}
+  std::optional<CubeDetection> locate(const effector::Image& img,
+                                      const effector::CameraInfo& cam) override {
+    if (misses_-- > 0) return std::nullopt;
+    return inner_.locate(img, cam);
+  }
+
+ private:
+  CubeLocalizer& inner_;
+  int misses_;
+};
+
+struct Rig {
+  plant::PlantCell plant;
+  CellIo io;
+  RedBlobLocalizer blob;
+  explicit Rig(plant::PlantConfig cfg = {})
+      : plant(model(), cfg),
+        io(plant, model(), io_config(cfg)),
+        blob(model().T_world_cube_home.translation().z() + 0.5 * model().cube_size_m,
+             model().cube_size_m) {
+    io.set_localizer(&blob);
+    place(Arm::A1, back(grasp(Arm::A1), 0.15));
+    place(Arm::A2, back(grasp(Arm::A2), 0.15));
+  }
+  static CellIoConfig io_config(const plant::PlantConfig& cfg) {
+    CellIoConfig c;
+    c.controller.payload = {cfg.gripper_mass_kg, cfg.gripper_com_sensor};
+    c.controller.position_force.max_offset_rad = 3.5;
+    return c;
+  }
+  void place(Arm arm, const Eigen::Isometry3d& T_world_tool) {
+    const auto& kin = plant.kinematics(arm);
+    const auto q = kin.inverse_nearest(model().T_world_base[index(arm)].inverse() * T_world_tool,
+                                       effector::JointVector::Zero());
+    if (!q) throw std::runtime_error("scenario: an arm cannot reach its start pose");
+    plant.set_joint_positions(arm, *q);
+  }
+  std::shared_ptr<Automaton> skill(const std::string& name, Arm arm, const ParameterSet& p = {}) {
+    return find_skill(name).build(io, arm, p);
+  }
+};
+
+void collect_edges(const Automaton& a, std::set<std::string>& out) {
+  for (const auto& e : a.edges())
+    out.insert(fmt::format("{}:{}->{}", a.name(), a.modes()[e.from].name, a.modes()[e.to].name));
+  for (const auto& m : a.modes()) {
+    for (const auto& r : m.regions) collect_edges(*r, out);
+  }
+}
+
+// Runs `task` on the rig; `during` is called before every macro-step (to inject faults).
+ScenarioResult run(Rig& rig, const AutomatonPtr& task, double seconds,
+                   const std::function<void(skill::Executor&)>& during = {}) {
+  skill::MemoryTrace trace;
+  rig.io.initialize();
+  skill::ExecutorOptions opt;
+  opt.trace = &trace;
+  skill::Executor ex(task, &rig.io, opt);
+  ex.start();
+  while (!skill::is_terminal(ex.status()) && ex.time_s() < seconds) {
+    if (during) during(ex);
+    ex.step();
+  }
+  ScenarioResult r;
+  r.status = ex.status();
+  if (ex.failure()) {
+    r.failure = ex.failure()->to_string();
+    r.failure_what = ex.failure()->root_cause().what;
+  }
+  for (const auto& e : trace.events()) {
+    if (e.kind != skill::TraceEvent::Kind::Edge) continue;
+    const std::string automaton = e.path.substr(e.path.rfind('/') + 1);
+    r.fired.insert(fmt::format("{}:{}->{}", automaton, e.mode, e.to));
+  }
+  collect_edges(*task, r.declared);
+  r.end_time = ex.time_s();
+  r.quarter_turns = rig.plant.quarter_turns();
+  r.face_angle = rig.plant.face_angle_rad();
+  r.arm1_holding = rig.plant.holding(Arm::A1);
+  r.arm2_holding = rig.plant.holding(Arm::A2);
+  r.cube_position = rig.plant.T_world_cube().translation();
+  r.arm1_tool = rig.plant.T_world_tool(Arm::A1);
+  r.arm2_tool = rig.plant.T_world_tool(Arm::A2);
+  r.located = ex.state().get(rig.io.cube_pose());
+  r.summary = skill::summarize(trace.events());
+  return r;
+}
+
+bool in_mode(const skill::Executor& ex, const std::string& suffix) {
+  for (const auto& m : ex.active_modes()) {
+    if (m.size() >= suffix.size() &&
+        m.compare(m.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return true;
+  }
+  return false;
+}
+
+// Calls `action` once, the first macro-step the task is in a mode whose path ends in `suffix`.
+std::function<void(skill::Executor&)> once_in(const std::string& suffix,
+                                              std::function<void(skill::Executor&)> action) {
+  auto done = std::make_shared<bool>(false);
+  return [=](skill::Executor& ex) {
+    if (!*done && in_mode(ex, suffix)) {
+      action(ex);
+      *done = true;
+    }
+  };
+}
+
+ParameterSet reach_goal(const Eigen::Isometry3d& goal) { return ParameterSet().set("goal", goal); }
+
+// Both arms at their grasp poses with open jaws, then grasp (arm2 compliant) and `second`.
+ScenarioResult two_arm(plant::PlantConfig cfg, const ParameterSet& turn, double seconds,
+                       const std::function<void(Rig&, skill::Executor&)>& during = {}) {
+  Rig rig(cfg);
+  rig.place(Arm::A1, grasp(Arm::A1));
+  rig.place(Arm::A2, grasp(Arm::A2));
+  auto task = skill::parallel_phases(
+      "turn_task", {{rig.skill("grasp", Arm::A1),
+                     rig.skill("grasp", Arm::A2, ParameterSet().set("compliant", true))},
+                    {nullptr, rig.skill("turn", Arm::A2, turn)}});
+  return run(rig, task, seconds, [&](skill::Executor& ex) {
+    if (during) during(rig, ex);
+  });
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, Scenario>> all_scenarios() {
+  std::vector<std::pair<std::string, Scenario>> s;
+  s.emplace_back("localize_found", [] {
+    Rig rig;
+    return run(rig, rig.skill("localize", Arm::A1), 2.0);
+  });
+  s.emplace_back("localize_retry", [] {
+    Rig rig;
+    FlakyLocalizer flaky(rig.blob, 2);
+    rig.io.set_localizer(&flaky);
+    return run(rig, rig.skill("localize", Arm::A1), 2.0);
+  });
+  s.emplace_back("localize_nothing", [] {
+    plant::PlantConfig cfg;
+    cfg.cube_visible = false;
+    Rig rig(cfg);
+    return run(rig, rig.skill("localize", Arm::A1), 2.0);
+  });
+  s.emplace_back("localize_then_reach", [] {
+    Rig rig;
+    const Eigen::Isometry3d goal_cube = model().T_world_cube_home.inverse() * grasp(Arm::A1);
+    auto task = skill::sequence(
+        "find_and_reach",
+        {rig.skill("localize", Arm::A1),
+         rig.skill("reach", Arm::A1, reach_goal(goal_cube).set("relative_to_cube", true))});
+    return run(rig, task, 10.0);
+  });
+  s.emplace_back("reach_free", [] {
+    Rig rig;
+    return run(rig, rig.skill("reach", Arm::A1, reach_goal(grasp(Arm::A1))), 10.0);
+  });
+  s.emplace_back("reach_hits_displaced_cube", [] {
+    Rig rig;
+    rig.plant.place_cube(model().T_world_cube_home.translation() + Eigen::Vector3d(0, 0.035, 0));
+    return run(rig, rig.skill("reach", Arm::A1, reach_goal(grasp(Arm::A1))), 10.0);
+  });
+  s.emplace_back("reach_hits_in_transit", [] {
+    Rig rig;
+    rig.plant.place_cube(back(grasp(Arm::A1), 0.08).translation() + Eigen::Vector3d(0, 0.035, 0));
+    return run(rig, rig.skill("reach", Arm::A1, reach_goal(grasp(Arm::A1))), 10.0);
+  });
+  s.emplace_back("reach_touches", [] {
+    Rig rig;
+    Eigen::Isometry3d goal = grasp(Arm::A1);
+    goal.translation().y() += 0.025;  // one jaw tip lands on the cube's face
+    return run(rig, rig.skill("reach", Arm::A1, reach_goal(goal).set("contact_expected", true)),
+               10.0);
+  });
+  s.emplace_back("reach_touches_nothing", [] {
+    Rig rig;
+    rig.plant.place_cube(Eigen::Vector3d(0, 0.3, 1.2));
+    return run(
+        rig, rig.skill("reach", Arm::A1, reach_goal(grasp(Arm::A1)).set("contact_expected", true)),
+        10.0);
+  });
+  s.emplace_back("reach_halted", [] {
+    Rig rig;
+    return run(rig, rig.skill("reach", Arm::A1, reach_goal(grasp(Arm::A1))), 10.0,
+               [](skill::Executor& ex) {
+                 if (ex.time_s() > 0.3 - 1e-9 && ex.time_s() < 0.3 + 1e-3) ex.request_halt();
+               });
+  });
+  s.emplace_back("grasp_halted", [] {
+    Rig rig;
+    rig.place(Arm::A1, grasp(Arm::A1));
+    return run(rig, rig.skill("grasp", Arm::A1, ParameterSet().set("settle_s", 1.0)), 6.0,
+               once_in(":squeeze", [&](skill::Executor& ex) { ex.request_halt(); }));
+  });
+  s.emplace_back("grasp_and_lift", [] {
+    Rig rig;
+    rig.place(Arm::A1, grasp(Arm::A1));
+    return run(rig, rig.skill("grasp", Arm::A1, ParameterSet().set("lift_m", 0.02)), 6.0);
+  });
+  s.emplace_back("grasp_no_lift", [] {
+    Rig rig;
+    rig.place(Arm::A1, grasp(Arm::A1));
+    return run(rig, rig.skill("grasp", Arm::A1), 6.0);
+  });
+  s.emplace_back("grasp_nothing", [] {
+    Rig rig;
+    rig.plant.place_cube(Eigen::Vector3d(0, 0.3, 1.2));
+    rig.place(Arm::A1, grasp(Arm::A1));
+    return run(rig, rig.skill("grasp", Arm::A1), 6.0);
+  });
+  s.emplace_back("grasp_knocked_out", [] {
+    Rig rig;
+    rig.place(Arm::A1, grasp(Arm::A1));
+    return run(rig, rig.skill("grasp", Arm::A1, ParameterSet().set("settle_s", 1.0)), 6.0,
+               once_in(":squeeze", [&](skill::Executor&) { rig.plant.knock_out(Arm::A1); }));
+  });
+  s.emplace_back("grasp_slides_out", [] {
+    plant::PlantConfig cfg;
+    cfg.jaw_friction = 0.01;
+    Rig rig(cfg);
+    rig.place(Arm::A1, grasp(Arm::A1));
+    return run(rig, rig.skill("grasp", Arm::A1, ParameterSet().set("lift_m", 0.04)), 6.0);
+  });
+  s.emplace_back("grasp_slips", [] {
+    Rig rig;
+    rig.place(Arm::A1, grasp(Arm::A1));
+    return run(
+        rig,
+        rig.skill("grasp", Arm::A1, ParameterSet().set("lift_m", 0.04).set("grip_force_n", 4.0)),
+        6.0);
+  });
+  s.emplace_back("turn", [] { return two_arm({}, {}, 15.0); });
+  s.emplace_back("turn_jam_once", [] {
+    plant::PlantConfig cfg;
+    cfg.jammed_turns = 1;
+    return two_arm(cfg, {}, 15.0);
+  });
+  s.emplace_back("turn_jam_forever", [] {
+    plant::PlantConfig cfg;
+    cfg.jammed_turns = 1;
+    cfg.jam_permanent = true;
+    return two_arm(cfg, ParameterSet().set("max_retries", 1L), 15.0);
+  });
+  s.emplace_back("turn_loses_grip", [] {
+    bool done = false;
+    return two_arm({}, {}, 15.0, [&](Rig& rig, skill::Executor& ex) {
+      if (!done && in_mode(ex, "arm2.turn:rotate")) {
+        rig.plant.knock_out(Arm::A2);
+        done = true;
+      }
+    });
+  });
+  s.emplace_back("turn_halted", [] {
+    bool done = false;
+    double t_rotate = -1;
+    return two_arm({}, {}, 15.0, [&](Rig&, skill::Executor& ex) {
+      if (t_rotate < 0 && in_mode(ex, "arm2.turn:rotate")) t_rotate = ex.time_s();
+      if (!done && t_rotate >= 0 && ex.time_s() > t_rotate + 0.5) {
+        ex.request_halt();
+        done = true;
+      }
+    });
+  });
+  s.emplace_back("grasp_then_release", [] {
+    Rig rig;
+    rig.place(Arm::A1, grasp(Arm::A1));
+    auto task = skill::sequence("pick_and_let_go",
+                                {rig.skill("grasp", Arm::A1), rig.skill("release", Arm::A1)});
+    return run(rig, task, 10.0);
+  });
+  s.emplace_back("release_stuck", [] {
+    plant::PlantConfig cfg;
+    cfg.gripper_stuck = {true, false};
+    Rig rig(cfg);
+    rig.place(Arm::A1, grasp(Arm::A1));
+    auto task = skill::sequence("pick_and_let_go",
+                                {rig.skill("grasp", Arm::A1), rig.skill("release", Arm::A1)});
+    return run(rig, task, 10.0);
+  });
+  return s;
+}
+
+ScenarioResult run_scenario(const std::string& name) {
+  for (auto& [n, f] : all_scenarios()) {
+    if (n == name) return f();
+  }
+  throw std::invalid_argument("no scenario " + name);
+}
+
+}  // namespace bimanip::skills::testing

@@ -1,0 +1,37 @@
+#pragma once
+// Scenarios on the test plant, one per skill edge to exercise; shared by the skill tests and the
+// edge-coverage test (which runs them all and checks that every declared edge fired).
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bimanip/plant/plant_cell.hpp"
+#include "bimanip/skill/compose.hpp"
+#include "bimanip/skill/library/skill_definition.hpp"
+
+namespace bimanip::skills::testing {
+
+struct ScenarioResult {
+  skill::Status status = skill::Status::Idle;
+  std::string failure;             // FailureCause::to_string of the root
+  std::string failure_what;        // root cause's guard or invariant name
+  std::set<std::string> fired;     // "automaton:from->to"
+  std::set<std::string> declared;  // every edge of every automaton in the task
+  double end_time = 0.0;
+  int quarter_turns = 0;
+  double face_angle = 0.0;
+  bool arm1_holding = false, arm2_holding = false;
+  Eigen::Vector3d cube_position = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d arm1_tool = Eigen::Isometry3d::Identity(),
+                    arm2_tool = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d located = Eigen::Isometry3d::Identity();
+  std::string summary;
+};
+
+using Scenario = std::function<ScenarioResult()>;
+// name -> scenario
+std::vector<std::pair<std::string, Scenario>> all_scenarios();
+ScenarioResult run_scenario(const std::string& name);
+
+}  // namespace bimanip::skills::testing

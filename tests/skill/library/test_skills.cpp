@@ -1,0 +1,220 @@
+// The skill library on the test plant: each scenario drives one skill down one of its edges.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "bimanip/robot/cell_loader.hpp"
+#include "skill_scenarios.hpp"
+
+using namespace bimanip;
+using namespace bimanip::skills;
+using namespace bimanip::skills::testing;
+using skill::Status;
+
+namespace {
+bool fired(const ScenarioResult& r, const std::string& edge) { return r.fired.count(edge) > 0; }
+}  // namespace
+
+TEST(Localize, FindsTheCubeInTheGlobalCamera) {
+  const auto r = run_scenario("localize_found");
+  EXPECT_EQ(r.status, Status::Succeeded) << r.failure;
+  EXPECT_LT((r.located.translation() - Eigen::Vector3d(0, 0, 1.2)).norm(), 0.003);
+}
+
+TEST(Localize, RetriesThenFinds) {
+  const auto r = run_scenario("localize_retry");
+  EXPECT_EQ(r.status, Status::Succeeded) << r.failure;
+  EXPECT_TRUE(fired(r, "localize:capture->wait"));
+  EXPECT_TRUE(fired(r, "localize:wait->capture"));
+}
+
+TEST(Localize, NothingFoundIsAFailure) {
+  const auto r = run_scenario("localize_nothing");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_EQ(r.failure_what, "nothing_found");
+}
+
+TEST(Reach, LocalizeThenReachRelativeToTheCube) {
+  const auto r = run_scenario("localize_then_reach");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  const auto& cell = robot::load_cell_model(robot::default_cell_path());
+  const Eigen::Isometry3d goal =
+      grasp_pose(cell, effector::Arm::A1, cell.T_world_cube_home, 0.0095);
+  EXPECT_LT((r.arm1_tool.translation() - goal.translation()).norm(), 0.004);
+}
+
+TEST(Reach, ReachesTheGraspPoseAroundTheCubeWithoutTouchingIt) {
+  const auto r = run_scenario("reach_free");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm1.reach:approach->reached"));
+  EXPECT_FALSE(r.arm1_holding);
+  EXPECT_LT((r.cube_position - Eigen::Vector3d(0, 0, 1.2)).norm(), 1e-3);  // not pushed
+}
+
+TEST(Reach, UnexpectedContactOnApproach) {
+  const auto r = run_scenario("reach_hits_displaced_cube");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_TRUE(fired(r, "arm1.reach:approach->unexpected_contact")) << r.summary;
+}
+
+TEST(Reach, UnexpectedContactInTransit) {
+  const auto r = run_scenario("reach_hits_in_transit");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_TRUE(fired(r, "arm1.reach:transit->unexpected_contact")) << r.summary;
+}
+
+TEST(Reach, ExpectedContactIsFound) {
+  const auto r = run_scenario("reach_touches");
+  EXPECT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm1.reach:approach->in_contact"));
+}
+
+TEST(Reach, NoContactWhereOneWasExpected) {
+  const auto r = run_scenario("reach_touches_nothing");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_EQ(r.failure_what, "no_contact");
+}
+
+TEST(Grasp, GraspsAndLiftsTheCube) {
+  const auto r = run_scenario("grasp_and_lift");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_TRUE(r.arm1_holding);
+  EXPECT_NEAR(r.cube_position.z(), 1.22, 0.004);
+}
+
+TEST(Grasp, GraspsWithoutLifting) {
+  const auto r = run_scenario("grasp_no_lift");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm1.grasp:squeeze->held"));
+}
+
+TEST(Grasp, NothingBetweenTheJaws) {
+  const auto r = run_scenario("grasp_nothing");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_EQ(r.failure_what, "nothing_between_jaws");
+}
+
+TEST(Grasp, LostContactWhileSqueezing) {
+  const auto r = run_scenario("grasp_knocked_out");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_TRUE(fired(r, "arm1.grasp:squeeze->lost_contact")) << r.summary;
+}
+
+TEST(Grasp, SlipperyJawsLoseTheCubeWhileLifting) {
+  const auto r = run_scenario("grasp_slides_out");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_TRUE(fired(r, "arm1.grasp:lift->lost_contact")) << r.summary;
+}
+
+TEST(Grasp, WeakGripSlipsUnderLoad) {
+  const auto r = run_scenario("grasp_slips");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_TRUE(fired(r, "arm1.grasp:lift->slip")) << r.summary;
+}
+
+TEST(Turn, TurnsTheFaceAQuarterWithBothHandsOnTheCube) {
+  const auto r = run_scenario("turn");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  // +pi/2 about arm2's approach axis, which points along the cube's -x: -pi/2 about the face axis.
+  EXPECT_EQ(r.quarter_turns, -1);
+  EXPECT_NEAR(r.face_angle, -std::numbers::pi / 2, 0.05);
+}
+
+TEST(Turn, JamIsRecoveredByWiggleAndRetry) {
+  const auto r = run_scenario("turn_jam_once");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm2.turn:rotate->wiggle"));
+  EXPECT_TRUE(fired(r, "arm2.turn:wiggle->rotate"));
+  EXPECT_EQ(r.quarter_turns, -1);
+}
+
+TEST(Turn, PersistentJamFailsAfterTheRetries) {
+  const auto r = run_scenario("turn_jam_forever");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_EQ(r.failure_what, "jam_persists") << r.failure;
+  EXPECT_EQ(r.quarter_turns, 0);
+}
+
+TEST(Turn, LosingTheGripFails) {
+  const auto r = run_scenario("turn_loses_grip");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_EQ(r.failure_what, "lost_grip") << r.failure;
+}
+
+TEST(Turn, HaltingUnloadsTheTorqueAndIsNotAFailure) {
+  const auto r = run_scenario("turn_halted");
+  EXPECT_EQ(r.status, Status::Halted) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm2.turn:unload->halted"));
+}
+
+TEST(Reach, HaltingStopsTheArm) {
+  const auto r = run_scenario("reach_halted");
+  EXPECT_EQ(r.status, Status::Halted) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm1.reach:stop->halted"));
+}
+
+TEST(Grasp, HaltingOpensTheJaws) {
+  const auto r = run_scenario("grasp_halted");
+  EXPECT_EQ(r.status, Status::Halted) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm1.grasp:let_go->halted"));
+  EXPECT_FALSE(r.arm1_holding);
+}
+
+TEST(Release, OpensAndRetreats) {
+  const auto r = run_scenario("grasp_then_release");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_FALSE(r.arm1_holding);
+  EXPECT_LT((r.cube_position - Eigen::Vector3d(0, 0, 1.2)).norm(), 0.003);  // left in the holder
+}
+
+TEST(Release, StuckJawsLeaveTheObjectAttached) {
+  const auto r = run_scenario("release_stuck");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_EQ(r.failure_what, "still_attached") << r.failure;
+}
+
+TEST(SkillCoverage, EverySkillEdgeIsTakenByOneOfTheScenarios) {
+  std::set<std::string> declared, taken;
+  for (auto& [name, scenario] : all_scenarios()) {
+    const auto r = scenario();
+    for (const auto& e : r.declared) {
+      // Only the library's skills (arm1.reach, localize, ...), not the test's compositions.
+      if (e.rfind("localize:", 0) == 0 || e.find(".reach:") != std::string::npos ||
+          e.find(".grasp:") != std::string::npos || e.find(".turn:") != std::string::npos ||
+          e.find(".release:") != std::string::npos) {
+        declared.insert(e.substr(e.find('.') == std::string::npos ? 0 : e.find('.') + 1));
+      }
+    }
+    for (const auto& e : r.fired)
+      taken.insert(e.substr(e.find('.') == std::string::npos ? 0 : e.find('.') + 1));
+  }
+  std::vector<std::string> missing;
+  for (const auto& e : declared) {
+    if (!taken.count(e)) missing.push_back(e);
+  }
+  EXPECT_TRUE(missing.empty()) << "edges never taken: " << ::testing::PrintToString(missing);
+  EXPECT_GE(declared.size(), 30u);
+}
+
+TEST(SkillLibrary, ParametersAreValidatedWhenASkillIsBuilt) {
+  const auto cell = robot::load_cell_model(robot::default_cell_path());
+  plant::PlantCell plant(cell);
+  CellIo io(plant, cell);
+  EXPECT_THROW(find_skill("reach").build(io, effector::Arm::A1, {}),
+               skill::ParameterError);  // goal required
+  try {
+    (void)find_skill("turn").build(io, effector::Arm::A2, ParameterSet().set("angle_rad", 1.0));
+    FAIL();
+  } catch (const skill::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("'angle_rad' = 1 is not a non-zero multiple of pi/2"),
+              std::string::npos);
+  }
+  EXPECT_THROW(
+      find_skill("grasp").build(io, effector::Arm::A1, ParameterSet().set("grip_force_n", 100.0)),
+      skill::ParameterError);
+  EXPECT_THROW(find_skill("fly"), std::invalid_argument);
+  for (const auto& d : skill_library()) {
+    EXPECT_NO_THROW(d.build(io, effector::Arm::A1, d.example(cell, effector::Arm::A1))->validate())
+        << d.name;
+  }
+}
