@@ -8,3 +8,7 @@ bimanip_warnings(bench_cube)
 add_executable(bench_solver bench_solver.cpp)
 target_link_libraries(bench_solver PRIVATE bimanip::cube)
 bimanip_warnings(bench_solver)
+
+add_executable(bench_skill_engine bench_skill_engine.cpp)
+target_link_libraries(bench_skill_engine PRIVATE bimanip::skill_library bimanip::plant benchmark::benchmark)
+bimanip_warnings(bench_skill_engine)

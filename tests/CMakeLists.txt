@@ -21,4 +21,7 @@ endfunction()
 
 add_subdirectory(cube)
 add_subdirectory(robot)
+add_subdirectory(control)
+add_subdirectory(plant)
+add_subdirectory(skill)
 add_subdirectory(app)

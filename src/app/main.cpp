@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   add_solve_commands(app);
   add_run_command(app);
 
+  add_skill_commands(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
