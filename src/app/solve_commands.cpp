@@ -19,7 +19,9 @@
 namespace bimanip::app {
 namespace {
 
-constexpr double kDefaultTimeLimitMs = 10;
+// The API default is 10 ms; the command defaults to 100 ms so that the rare state whose first
+// solution takes longer (p99 ~25 ms of CPU) is still solved rather than reported as timed out.
+constexpr double kDefaultTimeLimitMs = 100;
 constexpr double kDefaultOptimalTimeLimitMs = 60000;
 
 struct SolveArgs {
@@ -99,7 +101,7 @@ void add_solve(CLI::App& app) {
   sub->add_option("--max-length", args->max_length, "Longest solution accepted (half-turn metric)")
       ->check(CLI::Range(0, 31));
   sub->add_option("--time-limit", args->time_limit_ms,
-                  "Time budget per cube in ms (default 10, or 60000 with --optimal)")
+                  "Time budget per cube in ms (default 100, or 60000 with --optimal)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--optimal", args->optimal, "Fewest moves (IDA*; may take seconds or more)");
   on_run(sub, [args] {
