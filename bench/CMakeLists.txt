@@ -1,2 +1,6 @@
 find_package(benchmark REQUIRED)
 # Benchmarks print figures; they never assert on time. Run them by hand or via `bimanip bench`.
+
+add_executable(bench_kinematics bench_kinematics.cpp)
+target_link_libraries(bench_kinematics PRIVATE bimanip_bench_kinematics)
+bimanip_warnings(bench_kinematics)

@@ -63,6 +63,10 @@ ArmKinematics::ArmKinematics(ArmModel model) : model_(std::move(model)) {
                                   " has lower limit >= upper limit");
   }
   closed_form_ = ClosedFormIk::from_model(model_, &no_closed_form_);
+  for (int i = 0; i < 6; ++i) {
+    limits_.lower[i] = model_.joints[std::size_t(i)].lower_rad;
+    limits_.upper[i] = model_.joints[std::size_t(i)].upper_rad;
+  }
 }
 
 std::array<Eigen::Isometry3d, 6> ArmKinematics::T_base_joints(const JointVector& q) const {
@@ -173,8 +177,26 @@ std::vector<JointVector> ArmKinematics::inverse_all(const Eigen::Isometry3d& T_b
   }
   const Eigen::Isometry3d T_base_flange_target = T_base_tool * model_.T_flange_tool.inverse();
   ClosedFormIk::Branches branches;
-  const int n = closed_form_->solve(T_base_flange_target, branches, failure);
-  std::optional<std::string> best_violation;
+  const int n = closed_form_->solve(T_base_flange_target, branches, failure, &limits_);
+  expand_branches(branches, n, T_base_tool, found, nullptr);
+  if (found.empty() && failure != nullptr) {
+    // Solve again without pruning, to say which limit stops the nearest branch.
+    const int all = closed_form_->solve(T_base_flange_target, branches, failure);
+    if (all > 0) {
+      JointVector nearest;
+      expand_branches(branches, all, T_base_tool, found, &nearest);
+      *failure = {
+          IkFailure::Reason::JointLimit,
+          "no branch within the joint limits (" + std::to_string(all) +
+              " branches reach the pose); the nearest: " + limit_violation(nearest).value_or("?")};
+    }
+  }
+  return found;
+}
+
+void ArmKinematics::expand_branches(const ClosedFormIk::Branches& branches, int n,
+                                    const Eigen::Isometry3d& T_base_tool,
+                                    std::vector<JointVector>& found, JointVector* nearest) const {
   double best_excess = INFINITY;
   for (int b = 0; b < n; ++b) {
     // Each angle may need a turn of 2 pi to land in its range; joints with ranges wider than
@@ -184,20 +206,21 @@ std::vector<JointVector> ArmKinematics::inverse_all(const Eigen::Isometry3d& T_b
     double excess = 0.0;
     for (int i = 0; i < 6; ++i) {
       const JointModel& j = model_.joints[std::size_t(i)];
-      double nearest = INFINITY;
+      double closest = INFINITY;
       for (int k = -1; k <= 1; ++k) {
         const double v = branches[std::size_t(b)][i] + k * kTwoPi;
         if (v >= j.lower_rad && v <= j.upper_rad)
-          options[std::size_t(i)][std::size_t(counts[i]++)] = v;
-        nearest = std::min(nearest, std::max({j.lower_rad - v, v - j.upper_rad, 0.0}));
+          options[std::size_t(i)][std::size_t(counts[std::size_t(i)]++)] = v;
+        closest = std::min(closest, std::max({j.lower_rad - v, v - j.upper_rad, 0.0}));
       }
-      excess += nearest;
+      excess += closest;
     }
     if (std::find(counts.begin(), counts.end(), 0) != counts.end()) {
-      if (excess < best_excess) {
+      if (nearest != nullptr && excess < best_excess) {
         best_excess = excess;
-        JointVector shown = branches[std::size_t(b)];
-        best_violation = limit_violation(shown);
+        *nearest = branches[std::size_t(b)];
+        for (int i = 0; i < 6; ++i)
+          if (counts[std::size_t(i)] > 0) (*nearest)[i] = options[std::size_t(i)][0];
       }
       continue;
     }
@@ -205,20 +228,17 @@ std::vector<JointVector> ArmKinematics::inverse_all(const Eigen::Isometry3d& T_b
     while (true) {
       JointVector q;
       for (int i = 0; i < 6; ++i) q[i] = options[std::size_t(i)][std::size_t(pick[std::size_t(i)])];
-      const PoseError err = pose_error(this->T_base_tool(q), T_base_tool);
-      if (err.position_m < kBranchTolerance && err.rotation_rad < kBranchTolerance)
+      // Keep only branches that reproduce the pose (degenerate subproblems can clamp). The
+      // Frobenius distance of the rotations is sqrt(2) x their angle for small angles.
+      const Eigen::Isometry3d T = this->T_base_tool(q);
+      if ((T.translation() - T_base_tool.translation()).norm() < kBranchTolerance &&
+          (T.linear() - T_base_tool.linear()).norm() < kBranchTolerance)
         found.push_back(q);
       int i = 0;
       while (i < 6 && ++pick[std::size_t(i)] == counts[std::size_t(i)]) pick[std::size_t(i++)] = 0;
       if (i == 6) break;
     }
   }
-  if (found.empty() && n > 0 && failure != nullptr) {
-    *failure = {IkFailure::Reason::JointLimit,
-                "no branch within the joint limits (" + std::to_string(n) +
-                    " branches reach the pose); the nearest: " + best_violation.value_or("?")};
-  }
-  return found;
 }
 
 std::optional<JointVector> ArmKinematics::inverse_nearest(const Eigen::Isometry3d& T_base_tool,

@@ -75,23 +75,44 @@ std::optional<ClosedFormIk> ClosedFormIk::from_model(const ArmModel& model, std:
   }
   ik.r_[0] = ik.r_[1] = ik.shoulder_;
   ik.r_[3] = ik.r_[4] = ik.r_[5] = ik.wrist_;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Eigen::Vector3d& w = ik.w_[i];
+    ik.K_[i] << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+    ik.K2_[i] = ik.K_[i] * ik.K_[i];
+  }
   return ik;
 }
 
-int ClosedFormIk::solve(const Eigen::Isometry3d& T_base_flange, Branches& out,
-                        IkFailure* failure) const {
+Eigen::Matrix3d ClosedFormIk::rot(int i, double theta) const {
+  // Rodrigues with the axis' skew matrix K precomputed: I + sin K + (1 - cos) K^2.
+  return Eigen::Matrix3d::Identity() + std::sin(theta) * K_[std::size_t(i)] +
+         (1.0 - std::cos(theta)) * K2_[std::size_t(i)];
+}
+
+int ClosedFormIk::solve(const Eigen::Isometry3d& T_base_flange, Branches& out, IkFailure* failure,
+                        const Limits* limits) const {
+  const auto fits = [limits](int i, double angle) {
+    if (limits == nullptr) return true;
+    for (int k = -1; k <= 1; ++k) {
+      const double v = angle + k * 2.0 * std::numbers::pi;
+      if (v >= limits->lower[i] && v <= limits->upper[i]) return true;
+    }
+    return false;
+  };
   using screw::Axis;
-  const std::array<Axis, 6> ax{Axis{w_[0], r_[0]}, Axis{w_[1], r_[1]}, Axis{w_[2], r_[2]},
-                               Axis{w_[3], r_[3]}, Axis{w_[4], r_[4]}, Axis{w_[5], r_[5]}};
+  const Axis a1{w_[0], r_[0]}, a2{w_[1], r_[1]}, a3{w_[2], r_[2]};
+  // The wrist joints rotate about axes through the wrist centre: solved on directions alone.
+  const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  const Axis a4{w_[3], origin}, a5{w_[4], origin}, a6{w_[5], origin};
   // G = exp(xi1 q1) ... exp(xi6 q6): the wrist joints leave the wrist centre where it is.
   const Eigen::Isometry3d G = T_base_flange * M_inv_;
   const Eigen::Vector3d p_wrist = G * wrist_;
   const double reach = (p_wrist - shoulder_).norm();
   double t3[2];
-  const int n3 = screw::rotate_to_distance(ax[2], wrist_, shoulder_, reach, t3);
+  const int n3 = screw::rotate_to_distance(a3, wrist_, shoulder_, reach, t3);
   if (n3 == 0) {
     if (failure != nullptr) {
-      const auto range = screw::distance_range(ax[2], wrist_, shoulder_);
+      const auto range = screw::distance_range(a3, wrist_, shoulder_);
       const double by = reach > range.max ? reach - range.max : range.min - reach;
       *failure = {IkFailure::Reason::OutOfReach,
                   "out of reach: the wrist centre would be " + std::to_string(reach) +
@@ -101,29 +122,30 @@ int ClosedFormIk::solve(const Eigen::Isometry3d& T_base_flange, Branches& out,
     }
     return 0;
   }
-  // A point on the last axis (fixed by joint 6) and one off it (fixes joint 6).
-  const Eigen::Vector3d on_6 = wrist_ + w_[5];
-  const Eigen::Vector3d off_6 = wrist_ + w_[5].unitOrthogonal();
+  // A direction along the last axis (fixed by joint 6) and one across it (fixes joint 6).
+  const Eigen::Vector3d& along_6 = w_[5];
+  const Eigen::Vector3d across_6 = w_[5].unitOrthogonal();
   int count = 0;
   for (int i3 = 0; i3 < n3; ++i3) {
-    const Eigen::Isometry3d E3 = screw::rotation_about(ax[2], t3[i3]);
+    if (!fits(2, t3[i3])) continue;
+    const Eigen::Matrix3d R3 = rot(2, t3[i3]);
+    const Eigen::Vector3d elbow_wrist = R3 * (wrist_ - r_[2]) + r_[2];
     double t1[2], t2[2];
-    const int n12 = screw::rotate_two_axes(ax[0], ax[1], E3 * wrist_, p_wrist, t1, t2);
+    const int n12 = screw::rotate_two_axes(a1, a2, elbow_wrist, p_wrist, t1, t2);
     for (int i12 = 0; i12 < n12; ++i12) {
-      const Eigen::Isometry3d E123 =
-          screw::rotation_about(ax[0], t1[i12]) * screw::rotation_about(ax[1], t2[i12]) * E3;
-      const Eigen::Isometry3d G456 = E123.inverse() * G;
+      if (!fits(0, t1[i12]) || !fits(1, t2[i12])) continue;
+      const Eigen::Matrix3d R123 = rot(0, t1[i12]) * rot(1, t2[i12]) * R3;
+      const Eigen::Matrix3d R456 = R123.transpose() * G.linear();
       double t4[2], t5[2];
-      const int n45 = screw::rotate_two_axes(ax[3], ax[4], on_6, G456 * on_6, t4, t5);
+      const int n45 = screw::rotate_two_axes(a4, a5, along_6, R456 * along_6, t4, t5);
       for (int i45 = 0; i45 < n45; ++i45) {
-        const Eigen::Isometry3d E45 =
-            screw::rotation_about(ax[3], t4[i45]) * screw::rotation_about(ax[4], t5[i45]);
-        const double t6 = screw::rotate_onto(ax[5], off_6, E45.inverse() * (G456 * off_6));
+        const Eigen::Matrix3d R45 = rot(3, t4[i45]) * rot(4, t5[i45]);
+        const double t6 = screw::rotate_onto(a6, across_6, R45.transpose() * (R456 * across_6));
         out[std::size_t(count++)] << t1[i12], t2[i12], wrap(t3[i3]), t4[i45], t5[i45], t6;
       }
     }
   }
-  if (count == 0 && failure != nullptr)
+  if (count == 0 && limits == nullptr && failure != nullptr)
     *failure = {IkFailure::Reason::OutOfReach, "out of reach: no shoulder solution"};
   return count;
 }

@@ -82,8 +82,15 @@ class ArmKinematics {
   }
 
  private:
+  // Turns closed-form branches into solutions within the limits that reproduce the pose;
+  // `nearest` gets the violating branch closest to the limits.
+  void expand_branches(const ClosedFormIk::Branches& branches, int n,
+                       const Eigen::Isometry3d& T_base_tool, std::vector<JointVector>& found,
+                       JointVector* nearest) const;
+
   ArmModel model_;
   std::optional<ClosedFormIk> closed_form_;
+  ClosedFormIk::Limits limits_;
   std::string no_closed_form_;
 };
 

@@ -26,9 +26,17 @@ class ClosedFormIk {
   // of this family.
   static std::optional<ClosedFormIk> from_model(const ArmModel& model, std::string* why = nullptr);
 
-  // Every branch reaching T_base_flange, angles in (-pi, pi], limits not yet applied. Returns
-  // the count (0 fills `failure`: out of reach, with by how much).
-  int solve(const Eigen::Isometry3d& T_base_flange, Branches& out, IkFailure* failure) const;
+  // Joint ranges used to prune branches early (an angle fits if it or it +- 2 pi is inside).
+  struct Limits {
+    JointVector lower;
+    JointVector upper;
+  };
+
+  // Every branch reaching T_base_flange, angles in (-pi, pi]. With `limits`, branches whose
+  // shoulder or elbow angle cannot fit are dropped before their wrist is solved (the rest still
+  // need the full check). Returns the count (0 fills `failure`: out of reach, by how much).
+  int solve(const Eigen::Isometry3d& T_base_flange, Branches& out, IkFailure* failure,
+            const Limits* limits = nullptr) const;
 
   // Zero-pose geometry, in the base frame.
   [[nodiscard]] const Eigen::Vector3d& shoulder() const { return shoulder_; }
@@ -38,11 +46,14 @@ class ClosedFormIk {
 
  private:
   ClosedFormIk() = default;
-  std::array<Eigen::Vector3d, 6> w_;  // joint axis directions at q = 0
-  std::array<Eigen::Vector3d, 6> r_;  // a point on each axis at q = 0
-  Eigen::Vector3d shoulder_;          // where axes 1 and 2 meet
-  Eigen::Vector3d wrist_;             // where axes 4, 5 and 6 meet
-  Eigen::Isometry3d M_inv_;           // inverse of T_base_flange(0)
+  [[nodiscard]] Eigen::Matrix3d rot(int i, double theta) const;  // rotation about axis i
+  std::array<Eigen::Vector3d, 6> w_;                             // joint axis directions at q = 0
+  std::array<Eigen::Vector3d, 6> r_;                             // a point on each axis at q = 0
+  std::array<Eigen::Matrix3d, 6> K_;  // skew matrix of each axis direction, and its square
+  std::array<Eigen::Matrix3d, 6> K2_;
+  Eigen::Vector3d shoulder_;  // where axes 1 and 2 meet
+  Eigen::Vector3d wrist_;     // where axes 4, 5 and 6 meet
+  Eigen::Isometry3d M_inv_;   // inverse of T_base_flange(0)
 };
 
 }  // namespace bimanip::robot
