@@ -1,6 +1,14 @@
 find_package(benchmark REQUIRED)
 # Benchmarks print figures; they never assert on time. Run them by hand or via `bimanip bench`.
 
+add_executable(bench_cube bench_cube.cpp)
+target_link_libraries(bench_cube PRIVATE bimanip::cube benchmark::benchmark)
+bimanip_warnings(bench_cube)
+
+add_executable(bench_solver bench_solver.cpp)
+target_link_libraries(bench_solver PRIVATE bimanip::cube)
+bimanip_warnings(bench_solver)
+
 add_executable(bench_kinematics bench_kinematics.cpp)
 target_link_libraries(bench_kinematics PRIVATE bimanip_bench_kinematics)
 bimanip_warnings(bench_kinematics)
