@@ -191,6 +191,43 @@ GraspCheck GraspFeasibility::solve(const Eigen::Isometry3d& T_world_cube,
   return out;
 }
 
+std::array<FaceTurnFeasibility, 6> face_turn_feasibility(const GraspFeasibility& feasibility,
+                                                         const GraspGeometry& geometry,
+                                                         const Eigen::Isometry3d& T_world_cube) {
+  std::array<FaceTurnFeasibility, 6> out;
+  for (std::size_t f = 0; f < 6; ++f) {
+    FaceTurnFeasibility& face = out[f];
+    face.face = kAllFaces[f];
+    int furthest = -1;
+    for (const TurnGraspPair& pair : turn_grasp_pairs(face.face, geometry)) {
+      ++face.pairs_checked;
+      FeasibleTurnPair ok{pair, {}, {}, 0.0};
+      GraspCheck failed;  // the failure that got furthest, over the three turns
+      for (int turns = 1; turns <= 3; ++turns) {
+        GraspCheck r = feasibility.check_turn(T_world_cube, pair, turns);
+        if (!r.feasible()) {
+          if (failed.feasible() || int(r.reason) > int(failed.reason)) failed = std::move(r);
+          continue;
+        }
+        if (ok.quarter_turns.empty()) {
+          ok.q = r.q;
+          ok.clearance_m = r.clearance_m;
+        }
+        ok.quarter_turns.push_back(turns);
+      }
+      if (ok.quarter_turns.empty()) {
+        ++face.failures_by_reason[std::size_t(failed.reason)];
+        if (int(failed.reason) > furthest) {
+          furthest = int(failed.reason);
+          face.example_failure = failed.message;
+        }
+      }
+      if (!ok.quarter_turns.empty()) face.feasible.push_back(std::move(ok));
+    }
+  }
+  return out;
+}
+
 Eigen::Matrix<double, 6, 1> loop_closure_residual(
     const CellKinematics& cell, const std::array<JointVector, 2>& q,
     const std::array<Eigen::Isometry3d, 2>& T_cube_feature) {

@@ -77,6 +77,25 @@ class GraspFeasibility {
   Options options_;
 };
 
+// Which pairs can turn each face of the cube at one pose: what `bimanip cell` prints and what a
+// planner needs to choose a turn or a re-grasp.
+struct FeasibleTurnPair {
+  TurnGraspPair pair;
+  std::vector<int> quarter_turns;  // of 1, 2, 3: the turns this pair can make
+  std::array<JointVector, 2> q{};  // both arms' joints at the grasp (for the first turn listed)
+  double clearance_m = 0.0;
+};
+struct FaceTurnFeasibility {
+  Face face = Face::U;
+  std::vector<FeasibleTurnPair> feasible;
+  int pairs_checked = 0;
+  std::array<int, 6> failures_by_reason{};  // indexed by GraspCheck::Reason
+  std::string example_failure;              // the message of the furthest-reaching failure
+};
+[[nodiscard]] std::array<FaceTurnFeasibility, 6> face_turn_feasibility(
+    const GraspFeasibility& feasibility, const GraspGeometry& geometry,
+    const Eigen::Isometry3d& T_world_cube);
+
 // Eq. (5), the closed-chain constraint: the cube pose reached through arm 0 minus the one reached
 // through arm 1, [position (m); rotation vector (rad)] in the world frame, for grasp features
 // T_cube_feature[i] (the turner's after the turn: turned_feature()). Zero when the chain closes.
