@@ -1,3 +1,4 @@
+find_package(tinyxml2 REQUIRED)
 bimanip_layer(robot
   SOURCES
     arm_kinematics.cpp
@@ -9,10 +10,12 @@ bimanip_layer(robot
     grasp.cpp
     grasp_feasibility.cpp
     pose.cpp
+    urdf_chain.cpp
   PUBLIC_DEPS
     bimanip::cube
     Eigen3::Eigen
   PRIVATE_DEPS
+    tinyxml2::tinyxml2
     yaml-cpp
 )
 target_compile_definitions(bimanip_robot PRIVATE BIMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

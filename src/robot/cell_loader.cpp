@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "bimanip/robot/pose.hpp"
+#include "bimanip/robot/urdf_chain.hpp"
 
 namespace bimanip::robot {
 namespace {
@@ -64,7 +65,8 @@ struct At {
 };
 
 struct Units {
-  double angle = 1.0;  // radians per unit of the file
+  double angle = 1.0;     // radians per unit of the file
+  std::string directory;  // of the file, for relative URDF paths
 };
 
 Eigen::Isometry3d pose(const At& at, const Units& units) {
@@ -121,27 +123,53 @@ void gripper(const At& at, GripperModel& g) {
   g.jaw_depth_m = at["jaw_depth"].positive();
 }
 
+// `urdf: {file, base_link, tip_link}` instead of `joints`: the chain comes from the URDF
+// (relative paths from the YAML's folder), its tip link being the tool unless flange.tool says.
+void urdf_joints(const At& at, const Units& u, ArmModel& a) {
+  std::string file = at["file"].text();
+  if (!file.empty() && file.front() != '/' && !u.directory.empty()) file = u.directory + "/" + file;
+  ArmModel chain;
+  try {
+    chain = load_urdf_chain(file, at["base_link"].text(), at["tip_link"].text());
+  } catch (const UrdfError& e) {
+    at.fail(e.what());
+  }
+  if (chain.joints.size() != 6)
+    at.fail("the URDF chain has " + std::to_string(chain.joints.size()) +
+            " moving joints, expected 6");
+  a.joints = std::move(chain.joints);
+  a.links = std::move(chain.links);
+  a.link_radius_m = std::move(chain.link_radius_m);
+  a.T_flange_tool = chain.T_flange_tool;
+}
+
 ArmModel arm(const At& at, const Units& u) {
   ArmModel a;
   a.name = at["name"].text();
-  const At joints = at["joints"];
-  if (joints.size() != 6) joints.fail("expected 6 joints, got " + std::to_string(joints.size()));
-  a.joints.resize(joints.size());
-  a.links.resize(joints.size());
-  a.link_radius_m.resize(joints.size());
-  for (std::size_t i = 0; i < joints.size(); ++i)
-    joint(joints[i], u, a.joints[i], a.links[i], a.link_radius_m[i]);
   const At flange = at["flange"];
+  if (at.has("urdf")) {
+    urdf_joints(at["urdf"], u, a);
+    if (flange.has("tool")) a.T_flange_tool = pose(flange["tool"], u);
+  } else {
+    const At joints = at["joints"];
+    if (joints.size() != 6) joints.fail("expected 6 joints, got " + std::to_string(joints.size()));
+    a.joints.resize(joints.size());
+    a.links.resize(joints.size());
+    a.link_radius_m.resize(joints.size());
+    for (std::size_t i = 0; i < joints.size(); ++i)
+      joint(joints[i], u, a.joints[i], a.links[i], a.link_radius_m[i]);
+    a.T_flange_tool = pose(flange["tool"], u);
+  }
   a.T_flange_sensor = pose(flange["sensor"], u);
-  a.T_flange_tool = pose(flange["tool"], u);
   a.T_flange_camera = pose(flange["camera"], u);
   gripper(at["gripper"], a.gripper);
   return a;
 }
 
-CellModel cell(const At& root) {
+CellModel cell(const At& root, const std::string& directory) {
   if (!root.node.IsMap()) root.fail("expected a mapping at the top level");
-  const Units u = units(root);
+  Units u = units(root);
+  u.directory = directory;
   CellModel c;
   const At cube = root["cube"];
   c.cube_size_m = cube["size"].positive();
@@ -161,9 +189,10 @@ CellModel cell(const At& root) {
 }  // namespace
 
 namespace {
-CellModel cell_or_error(const YAML::Node& root, const std::string& source) {
+CellModel cell_or_error(const YAML::Node& root, const std::string& source,
+                        const std::string& directory) {
   try {
-    return cell(At{root, ""});
+    return cell(At{root, ""}, directory);
   } catch (const CellConfigError& e) {
     throw CellConfigError(source + ": " + e.what());
   }
@@ -172,7 +201,7 @@ CellModel cell_or_error(const YAML::Node& root, const std::string& source) {
 
 CellModel parse_cell_model(const std::string& yaml_text, const std::string& source) {
   try {
-    return cell_or_error(YAML::Load(yaml_text), source);
+    return cell_or_error(YAML::Load(yaml_text), source, "");
   } catch (const YAML::Exception& e) {
     throw CellConfigError(source + ": not valid YAML: " + e.what());
   }
@@ -180,7 +209,8 @@ CellModel parse_cell_model(const std::string& yaml_text, const std::string& sour
 
 CellModel load_cell_model(const std::string& path) {
   try {
-    return cell_or_error(YAML::LoadFile(path), path);
+    return cell_or_error(YAML::LoadFile(path), path,
+                         std::filesystem::path(path).parent_path().string());
   } catch (const YAML::BadFile&) {
     throw CellConfigError(path + ": cannot open the file");
   } catch (const YAML::Exception& e) {
