@@ -83,17 +83,24 @@ TEST(GraspFeasibility, FacesAlongTheArmsAreTurnableAtHome) {
   }
 }
 
-TEST(GraspFeasibility, EveryFaceIsTurnableInSomeOrientation) {
+TEST(GraspFeasibility, EveryFaceIsTurnableInAThirdOfTheOrientations) {
+  // A face can be turned when it looks along the line between the arms (at +x or -x): 8 of the
+  // 24 orientations put it there.
   const GraspFeasibility feasibility(cell());
   for (Face face : kAllFaces) {
-    bool any = false;
-    for (int o = 0; o < 24 && !any; ++o)
+    int orientations = 0;
+    for (int o = 0; o < 24; ++o) {
+      bool any = false;
       for (const auto& pair : turn_grasp_pairs(face, geometry()))
         if (feasibility.check_turn(cube_at_home(o), pair, 2).feasible()) {
           any = true;
           break;
         }
-    EXPECT_TRUE(any) << face_letter(face);
+      const Eigen::Vector3d n = cube_orientations()[std::size_t(o)] * face_normal(face);
+      EXPECT_EQ(any, std::abs(n.x()) > 0.5) << face_letter(face) << " orientation " << o;
+      orientations += any ? 1 : 0;
+    }
+    EXPECT_EQ(orientations, 8) << face_letter(face);
   }
 }
 
