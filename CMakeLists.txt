@@ -36,6 +36,7 @@ add_subdirectory(src/robot)
 add_subdirectory(src/control)
 add_subdirectory(src/plant)
 add_subdirectory(src/skill)
+add_subdirectory(bench/kinematics)  # KDL baseline, linked into `bimanip bench kinematics`
 add_subdirectory(src/app)
 
 add_library(bimanip INTERFACE)

@@ -12,3 +12,7 @@ bimanip_warnings(bench_solver)
 add_executable(bench_skill_engine bench_skill_engine.cpp)
 target_link_libraries(bench_skill_engine PRIVATE bimanip::skill_library bimanip::plant benchmark::benchmark)
 bimanip_warnings(bench_skill_engine)
+
+add_executable(bench_kinematics bench_kinematics.cpp)
+target_link_libraries(bench_kinematics PRIVATE bimanip_bench_kinematics)
+bimanip_warnings(bench_kinematics)

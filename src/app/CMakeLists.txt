@@ -1,13 +1,19 @@
 # The `bimanip` command. Each layer contributes its sub-commands in <layer>_commands.cpp.
+# One source and one library per line, so that branches adding a layer merge cleanly.
 add_executable(bimanip_cli
   main.cpp
   cube_commands.cpp
   solve_commands.cpp
   run_command.cpp
   skill_commands.cpp
+  robot_commands.cpp
 )
 set_target_properties(bimanip_cli PROPERTIES OUTPUT_NAME bimanip)
 target_include_directories(bimanip_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(bimanip_cli PRIVATE bimanip::cube bimanip::robot bimanip::skill_library bimanip::plant CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(bimanip_cli PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(bimanip_cli PRIVATE bimanip::cube)
+target_link_libraries(bimanip_cli PRIVATE bimanip::robot)
+target_link_libraries(bimanip_cli PRIVATE bimanip_bench_kinematics)
+target_link_libraries(bimanip_cli PRIVATE bimanip::skill_library bimanip::plant)
 bimanip_warnings(bimanip_cli)
 install(TARGETS bimanip_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
