@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# A compiler cache, when installed, makes rebuilds of unchanged sources (CI, presets) cheap.
+find_program(BIMANIP_CCACHE ccache)
+if(BIMANIP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${BIMANIP_CCACHE})
+endif()
+
 option(BIMANIP_BUILD_TESTS "Build the unit and integration tests" ON)
 option(BIMANIP_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(BIMANIP_BUILD_EXAMPLES "Build the examples in examples/" ON)
