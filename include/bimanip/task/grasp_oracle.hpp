@@ -1,0 +1,33 @@
+#pragma once
+// What the planner needs to know about the two arms: for a tool pose in the world, the joint
+// solutions within limits (or why there are none), the nearest solution to a seed (to follow a
+// wrist turn continuously), and forward kinematics (to re-check a plan independently).
+// CellGraspOracle implements it with robot/'s ArmKinematics; tests may use simpler arms.
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bimanip/robot/arm_kinematics.hpp"
+
+namespace bimanip::task {
+
+using robot::JointVector;
+
+class GraspOracle {
+ public:
+  virtual ~GraspOracle() = default;
+  // All solutions of `arm` (0 or 1) reaching T_world_tool within the joint limits; when there
+  // is none, `why` (if given) says which limit or reach fails.
+  [[nodiscard]] virtual std::vector<JointVector> solutions(int arm,
+                                                           const Eigen::Isometry3d& T_world_tool,
+                                                           std::string* why) const = 0;
+  [[nodiscard]] virtual std::optional<JointVector> nearest(int arm,
+                                                           const Eigen::Isometry3d& T_world_tool,
+                                                           const JointVector& seed) const = 0;
+  [[nodiscard]] virtual Eigen::Isometry3d forward(int arm, const JointVector& q) const = 0;
+  [[nodiscard]] virtual bool within_limits(int arm, const JointVector& q) const = 0;
+};
+
+}  // namespace bimanip::task

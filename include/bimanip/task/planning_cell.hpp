@@ -1,0 +1,85 @@
+#pragma once
+// The cell as the planner sees it: the cube's possible placements, every arm state (grasp x
+// placement x joint solution within limits, from the oracle's inverse kinematics, computed once)
+// and, per face, every configuration in which one arm holds that face's layer (f1) and the other
+// the two remaining layers from the opposite side (f2) -- eq. (3)-(4) of the paper.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bimanip/task/grasp_state.hpp"
+#include "bimanip/task/motion_time_model.hpp"
+
+namespace bimanip::task {
+
+struct CellLayout {
+  double cube_size_m = 0.057;
+  // Where the holder may put the cube in the shared workspace (world positions; [0] = home).
+  std::vector<Eigen::Vector3d> cube_positions{Eigen::Vector3d::Zero()};
+  int start_orientation = 0;  // the cube's orientation at home before the first grasp
+  std::array<JointVector, 2> home_q{JointVector::Zero(), JointVector::Zero()};
+};
+
+class PlanningCell {
+ public:
+  PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, CellLayout layout);
+
+  [[nodiscard]] const GraspOracle& oracle() const { return *oracle_; }
+  [[nodiscard]] const MotionTimeModel& motion() const { return motion_; }
+  [[nodiscard]] const CellLayout& layout() const { return layout_; }
+
+  [[nodiscard]] int placements() const {
+    return static_cast<int>(layout_.cube_positions.size()) * 24;
+  }
+  [[nodiscard]] int start_placement() const { return layout_.start_orientation; }
+  [[nodiscard]] Eigen::Isometry3d T_world_cube(int placement) const;
+  [[nodiscard]] Eigen::Isometry3d T_world_tool(int placement, const Grasp& g) const;
+
+  [[nodiscard]] const ArmState& state(int id) const {
+    return states_.at(static_cast<std::size_t>(id));
+  }
+  [[nodiscard]] int state_count() const { return static_cast<int>(states_.size()); }
+  // Ids of the arm states of `arm` holding `g` at `placement` (one per joint solution).
+  [[nodiscard]] const std::vector<int>& states(int arm, int placement, const Grasp& g) const;
+  // The id of the state with joint vector q (within 1e-3 rad), or -1.
+  [[nodiscard]] int find_state(int arm, int placement, const Grasp& g, const JointVector& q) const;
+
+  // Configurations ready to turn `face` (f1 on it, f2 on the opposite side), all placements.
+  [[nodiscard]] const std::vector<CellConfig>& turn_ready(cube::Face face) const;
+  // Why no configuration can turn `face` (the inverse-kinematics reasons), if none can.
+  [[nodiscard]] std::string why_not_turnable(cube::Face face) const;
+
+  // Rest-to-rest joint motion time between two states of one arm (tabulated for speed).
+  [[nodiscard]] double motion_s(int from, int to) const;
+  // jaws_conflict of two states' grasps (tabulated).
+  [[nodiscard]] bool conflict(int a, int b) const {
+    return conflict_[static_cast<std::size_t>(grasp_index(state(a).grasp) * kGrasps +
+                                              grasp_index(state(b).grasp))];
+  }
+
+  // Where the wrist of state `id` ends after turning its tool by signed_quarters * 90 degrees
+  // about the tool's z axis, following the turn within the limits (cached: not thread-safe).
+  [[nodiscard]] const std::optional<JointVector>& wrist_turn_end(int id, int signed_quarters) const;
+
+ private:
+  [[nodiscard]] std::size_t slot(int arm, int placement, const Grasp& g) const;
+
+  const GraspOracle* oracle_;
+  MotionTimeModel motion_;
+  CellLayout layout_;
+  std::vector<ArmState> states_;
+  std::vector<std::vector<int>> by_slot_;  // (arm, placement, grasp) -> state ids
+  std::vector<std::string> slot_failure_;  // the oracle's reason when a slot is empty
+  std::array<std::vector<CellConfig>, 6> turn_ready_;
+  std::array<int, 3> arm_begin_{};   // states of arm a: [arm_begin_[a], arm_begin_[a+1])
+  std::vector<float> motion_table_;  // per arm, row-major, when small enough
+  std::array<std::size_t, 2> motion_offset_{};
+  std::vector<bool> conflict_;
+  mutable std::vector<std::optional<JointVector>> turn_end_;  // (state, +1 -1 +2 -2)
+  mutable std::vector<bool> turn_known_;
+};
+
+}  // namespace bimanip::task

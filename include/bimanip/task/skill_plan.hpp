@@ -1,0 +1,40 @@
+#pragma once
+// A manipulation plan as the skill layer consumes it: a flat list of parameterised skills
+// (Reach, Grasp, Turn, Release, Transfer), each for one arm, with its joint goal and the poses
+// that define it. Plain data: nothing here runs anything.
+
+#include <Eigen/Geometry>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bimanip/task/manipulation_plan.hpp"
+
+namespace bimanip::task {
+
+enum class SkillKind { Reach, Grasp, Turn, Release, Transfer };
+std::string_view skill_name(SkillKind kind);
+
+struct SkillStep {
+  SkillKind skill = SkillKind::Reach;
+  int arm = 0;              // 0 or 1 (arm1, arm2)
+  double duration_s = 0.0;  // estimated by the motion-time model
+  std::string purpose;  // "first grasp", "slide", "full re-grasp", "transfer", "turn", "release"
+  JointVector q_target = JointVector::Zero();  // joint goal (Release: where it opens)
+  Eigen::Isometry3d T_world_tool = Eigen::Isometry3d::Identity();  // tool pose at q_target
+  // Grasp: what is held and from where.
+  GraspType grasp_type = GraspType::F1;
+  cube::Face cube_face = cube::Face::U;  // the face the gripper approaches (cube frame)
+  int roll = 0;
+  Eigen::Vector3d approach_world = Eigen::Vector3d::Zero();  // unit, towards the cube
+  // Turn: the face turned, about which world axis (the turner's tool z) and by how much.
+  cube::FaceTurn move;
+  Eigen::Vector3d axis_world = Eigen::Vector3d::Zero();
+  double angle_rad = 0.0;
+  // Transfer: where the holder puts the cube.
+  Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
+};
+
+std::vector<SkillStep> to_skills(const PlanningCell& cell, const ManipulationPlan& plan);
+
+}  // namespace bimanip::task

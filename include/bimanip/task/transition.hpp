@@ -1,0 +1,58 @@
+#pragma once
+// The ways the arms get from the grasps of one face turn to those of the next, each a short
+// sequence of single-arm operations in which the other arm holds the cube:
+//   slide      open, shift one layer along the axis (f1 <-> f2 on the same side), close;
+//   full       release, retract, move, approach another side or roll, grasp;
+//   transfer   the other arm releases, the holder moves the cube to another placement of the
+//              shared workspace, the other arm grasps again there.
+// Plus the first grasps from the arms' home poses and the final release.
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "bimanip/task/planning_cell.hpp"
+
+namespace bimanip::task {
+
+enum class OpKind { Grasp, Slide, FullRegrasp, Transfer, Release };
+std::string_view op_kind_name(OpKind kind);
+
+struct Operation {
+  OpKind kind = OpKind::Grasp;
+  int arm = 0;          // the arm that changes its grasp (Transfer: the holder moving the cube)
+  int from_state = -1;  // -1: the arm comes from its home pose (Grasp) / goes home (Release)
+  int to_state = -1;
+  int other_from = -1;  // Transfer: the other arm lets go of other_from ...
+  int other_to = -1;    // ... and grasps other_to at the new placement
+  double cost_s = 0.0;
+};
+
+struct Transition {
+  std::array<Operation, 3> ops{};
+  int count = 0;
+  double cost_s = 0.0;
+  void add(const Operation& op) {
+    ops[static_cast<std::size_t>(count++)] = op;
+    cost_s += op.cost_s;
+  }
+};
+
+// Every transition choice of the model from `from` to `to` (both: both arms holding), appended
+// to `out` (cleared first). Infeasible ones (jaws that would collide midway) are not produced.
+void enumerate_transitions(const PlanningCell& cell, const CellConfig& from, const CellConfig& to,
+                           std::vector<Transition>& out);
+// The cost of the cheapest of those (infinity if none), without building them: the planner's
+// inner loop. Must agree with the minimum over enumerate_transitions (tested).
+double cheapest_transition_cost(const PlanningCell& cell, const CellConfig& from,
+                                const CellConfig& to);
+// The first grasps: from the home poses (cube at the start placement) to `to`.
+void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
+                       std::vector<Transition>& out);
+// Both arms let go and retract after the last turn.
+Transition final_release(const PlanningCell& cell, const CellConfig& last);
+
+// Gripper closures an operation makes.
+int closures(const Operation& op);
+
+}  // namespace bimanip::task

@@ -1,0 +1,163 @@
+#include "bimanip/task/planning_cell.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "bimanip/task/cube_orientation.hpp"
+#include "bimanip/task/turn_option.hpp"
+
+namespace bimanip::task {
+
+PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, CellLayout layout)
+    : oracle_(&oracle), motion_(std::move(motion)), layout_(std::move(layout)) {
+  if (layout_.cube_positions.empty())
+    throw std::invalid_argument("planner cell: at least one cube position is needed");
+  if (!(layout_.cube_size_m > 0.0))
+    throw std::invalid_argument("planner cell: cube size must be positive");
+  if (layout_.start_orientation < 0 || layout_.start_orientation >= kOrientations)
+    throw std::invalid_argument("planner cell: start orientation must be 0..23");
+
+  by_slot_.resize(static_cast<std::size_t>(2 * placements() * kGrasps));
+  slot_failure_.resize(by_slot_.size());
+  for (int arm = 0; arm < 2; ++arm) {
+    for (int p = 0; p < placements(); ++p) {
+      for (int gi = 0; gi < kGrasps; ++gi) {
+        const Grasp g = grasp_from_index(gi);
+        const std::size_t s = slot(arm, p, g);
+        for (const JointVector& q : oracle.solutions(arm, T_world_tool(p, g), &slot_failure_[s])) {
+          by_slot_[s].push_back(static_cast<int>(states_.size()));
+          states_.push_back(ArmState{arm, p, g, q});
+        }
+      }
+    }
+  }
+  // States are stored arm by arm; tabulate each arm's motion times if the table stays small.
+  arm_begin_ = {0, 0, state_count()};
+  for (int id = 0; id < state_count(); ++id)
+    if (state(id).arm == 0) arm_begin_[1] = id + 1;
+  constexpr std::size_t kMaxTable = 40'000'000;
+  std::size_t total = 0;
+  for (std::size_t a = 0; a < 2; ++a) {
+    const auto n = static_cast<std::size_t>(arm_begin_[a + 1] - arm_begin_[a]);
+    motion_offset_[a] = total;
+    total += n * n;
+  }
+  if (total <= kMaxTable) {
+    motion_table_.resize(total);
+    for (std::size_t a = 0; a < 2; ++a)
+      for (int i = arm_begin_[a]; i < arm_begin_[a + 1]; ++i)
+        for (int j = arm_begin_[a]; j < arm_begin_[a + 1]; ++j)
+          motion_table_[motion_offset_[a] +
+                        static_cast<std::size_t>(i - arm_begin_[a]) *
+                            static_cast<std::size_t>(arm_begin_[a + 1] - arm_begin_[a]) +
+                        static_cast<std::size_t>(j - arm_begin_[a])] =
+              static_cast<float>(
+                  motion_.joint_motion_s(static_cast<int>(a), state(i).q, state(j).q));
+  }
+  conflict_.resize(kGrasps * kGrasps);
+  for (int a = 0; a < kGrasps; ++a)
+    for (int b = 0; b < kGrasps; ++b)
+      conflict_[static_cast<std::size_t>(a * kGrasps + b)] =
+          jaws_conflict(grasp_from_index(a), grasp_from_index(b));
+  turn_end_.resize(states_.size() * 4);
+  turn_known_.resize(states_.size() * 4, false);
+  for (int f = 0; f < cube::kFaces; ++f) {
+    const auto face = static_cast<cube::Face>(f);
+    for (int p = 0; p < placements(); ++p) {
+      for (int f1_arm = 0; f1_arm < 2; ++f1_arm) {
+        for (int r1 = 0; r1 < 4; ++r1) {
+          for (int r2 = 0; r2 < 4; ++r2) {
+            const Grasp g1{face, GraspType::F1, r1};
+            const Grasp g2{opposite(face), GraspType::F2, r2};
+            for (int s1 : states(f1_arm, p, g1)) {
+              for (int s2 : states(1 - f1_arm, p, g2)) {
+                CellConfig c{p, {}};
+                c.state[static_cast<std::size_t>(f1_arm)] = s1;
+                c.state[static_cast<std::size_t>(1 - f1_arm)] = s2;
+                turn_ready_[static_cast<std::size_t>(f)].push_back(c);
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+std::size_t PlanningCell::slot(int arm, int placement, const Grasp& g) const {
+  return static_cast<std::size_t>((arm * placements() + placement) * kGrasps + grasp_index(g));
+}
+
+Eigen::Isometry3d PlanningCell::T_world_cube(int placement) const {
+  const Placement p = Placement::from_index(placement);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = orientation_matrix(p.orientation);
+  T.translation() = layout_.cube_positions.at(static_cast<std::size_t>(p.position));
+  return T;
+}
+
+Eigen::Isometry3d PlanningCell::T_world_tool(int placement, const Grasp& g) const {
+  return T_world_cube(placement) * T_cube_tool(g, layout_.cube_size_m);
+}
+
+const std::vector<int>& PlanningCell::states(int arm, int placement, const Grasp& g) const {
+  return by_slot_.at(slot(arm, placement, g));
+}
+
+int PlanningCell::find_state(int arm, int placement, const Grasp& g, const JointVector& q) const {
+  for (int id : states(arm, placement, g))
+    if ((state(id).q - q).cwiseAbs().maxCoeff() < 1e-3) return id;
+  return -1;
+}
+
+const std::vector<CellConfig>& PlanningCell::turn_ready(cube::Face face) const {
+  return turn_ready_.at(static_cast<std::size_t>(face));
+}
+
+double PlanningCell::motion_s(int from, int to) const {
+  const ArmState& a = state(from);
+  if (motion_table_.empty()) return motion_.joint_motion_s(a.arm, a.q, state(to).q);
+  const auto arm = static_cast<std::size_t>(a.arm);
+  const auto n = static_cast<std::size_t>(arm_begin_[arm + 1] - arm_begin_[arm]);
+  return motion_table_[motion_offset_[arm] + static_cast<std::size_t>(from - arm_begin_[arm]) * n +
+                       static_cast<std::size_t>(to - arm_begin_[arm])];
+}
+
+const std::optional<JointVector>& PlanningCell::wrist_turn_end(int id, int signed_quarters) const {
+  const int code = signed_quarters == 1    ? 0
+                   : signed_quarters == -1 ? 1
+                   : signed_quarters == 2  ? 2
+                                           : 3;
+  const auto k = static_cast<std::size_t>(id * 4 + code);
+  if (!turn_known_.at(k)) {
+    turn_end_[k] =
+        follow_wrist_turn(*oracle_, state(id).arm, state(id).q, signed_quarters * M_PI / 2.0);
+    turn_known_[k] = true;
+  }
+  return turn_end_[k];
+}
+
+std::string PlanningCell::why_not_turnable(cube::Face face) const {
+  if (!turn_ready(face).empty()) return {};
+  // Report the home placement's reasons for both arms and both grasp types: the usual cause.
+  std::map<std::string, int> reasons;
+  for (int arm = 0; arm < 2; ++arm)
+    for (int r = 0; r < 4; ++r)
+      for (const Grasp g :
+           {Grasp{face, GraspType::F1, r}, Grasp{opposite(face), GraspType::F2, r}}) {
+        const std::string& why = slot_failure_[slot(arm, start_placement(), g)];
+        if (!why.empty())
+          ++reasons["arm" + std::to_string(arm + 1) + " " + grasp_name(g) + ": " + why];
+      }
+  std::string out =
+      std::string("no placement lets both arms grasp face ") + cube::face_letter(face);
+  int shown = 0;
+  for (const auto& [why, n] : reasons) {
+    if (shown++ == 3) break;
+    out += "; " + why;
+  }
+  return out;
+}
+
+}  // namespace bimanip::task

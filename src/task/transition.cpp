@@ -1,0 +1,226 @@
+#include "bimanip/task/transition.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace bimanip::task {
+namespace {
+
+const Grasp& grasp_of(const PlanningCell& cell, int state) { return cell.state(state).grasp; }
+
+bool can_slide(const PlanningCell& cell, int a, int b) {
+  const Grasp& ga = grasp_of(cell, a);
+  const Grasp& gb = grasp_of(cell, b);
+  return ga.side == gb.side && ga.roll == gb.roll && ga.type != gb.type;
+}
+
+double full_cost(const PlanningCell& cell, int a, int b) {
+  const auto& t = cell.motion().times();
+  return t.gripper_open_s + t.retract_s + cell.motion_s(a, b) + t.approach_s + t.gripper_close_s;
+}
+
+double slide_cost(const PlanningCell& cell, int a, int b) {
+  const auto& t = cell.motion().times();
+  return t.gripper_open_s + std::max(t.slide_s, cell.motion_s(a, b)) + t.gripper_close_s;
+}
+
+// The cheapest single-arm change from a to b at one placement (0 when a == b).
+double cheapest_change(const PlanningCell& cell, int a, int b) {
+  if (a == b) return 0.0;
+  const double full = full_cost(cell, a, b);
+  return can_slide(cell, a, b) ? std::min(full, slide_cost(cell, a, b)) : full;
+}
+
+// The single-arm operations taking `arm` from state a to state b at one placement.
+int arm_options(const PlanningCell& cell, int arm, int a, int b, std::array<Operation, 2>& out) {
+  if (a == b) return 0;
+  int n = 0;
+  if (can_slide(cell, a, b))
+    out[static_cast<std::size_t>(n++)] = {OpKind::Slide, arm, a, b, -1, -1, slide_cost(cell, a, b)};
+  out[static_cast<std::size_t>(n++)] = {OpKind::FullRegrasp,  arm, a, b, -1, -1,
+                                        full_cost(cell, a, b)};
+  return n;
+}
+
+// Both arms change in turn at one placement: `first` moves while the other holds, then the other.
+void same_placement(const PlanningCell& cell, const CellConfig& from, const CellConfig& to,
+                    std::vector<Transition>& out) {
+  std::array<std::array<Operation, 2>, 2> opts;
+  std::array<int, 2> n{};
+  for (int arm = 0; arm < 2; ++arm)
+    n[static_cast<std::size_t>(arm)] =
+        arm_options(cell, arm, from.state[static_cast<std::size_t>(arm)],
+                    to.state[static_cast<std::size_t>(arm)], opts[static_cast<std::size_t>(arm)]);
+  if (n[0] == 0 && n[1] == 0) {
+    out.emplace_back();
+    return;
+  }
+  for (int first = 0; first < 2; ++first) {
+    const auto f = static_cast<std::size_t>(first);
+    const auto s = static_cast<std::size_t>(1 - first);
+    if (n[f] == 0) continue;
+    // Midway the first arm already holds its new grasp and the second still its old one.
+    if (n[s] > 0 && cell.conflict(to.state[f], from.state[s])) continue;
+    for (int i = 0; i < n[f]; ++i) {
+      if (n[s] == 0) {
+        Transition t;
+        t.add(opts[f][static_cast<std::size_t>(i)]);
+        out.push_back(t);
+        continue;
+      }
+      for (int j = 0; j < n[s]; ++j) {
+        Transition t;
+        t.add(opts[f][static_cast<std::size_t>(i)]);
+        t.add(opts[s][static_cast<std::size_t>(j)]);
+        out.push_back(t);
+      }
+    }
+    if (n[s] == 0) break;  // only one arm moves: one order
+  }
+}
+
+// The holder keeps its grasp and carries the cube to the new placement; the other arm lets go
+// and grasps its final state there; then the holder changes its grasp if it must.
+void with_transfer(const PlanningCell& cell, const CellConfig& from, const CellConfig& to,
+                   std::vector<Transition>& out) {
+  const auto& t = cell.motion().times();
+  for (int holder = 0; holder < 2; ++holder) {
+    const auto h = static_cast<std::size_t>(holder);
+    const auto o = static_cast<std::size_t>(1 - holder);
+    const ArmState& held = cell.state(from.state[h]);
+    if (cell.conflict(from.state[h], to.state[o])) continue;
+    for (int mid : cell.states(holder, to.placement, held.grasp)) {
+      const double carry =
+          std::max(cell.motion_s(from.state[h], mid), cell.motion_s(from.state[o], to.state[o]));
+      const Operation transfer{
+          OpKind::Transfer,
+          holder,
+          from.state[h],
+          mid,
+          from.state[o],
+          to.state[o],
+          t.gripper_open_s + t.retract_s + carry + t.approach_s + t.gripper_close_s};
+      std::array<Operation, 2> opts;
+      const int n = arm_options(cell, holder, mid, to.state[h], opts);
+      if (n == 0) {
+        Transition tr;
+        tr.add(transfer);
+        out.push_back(tr);
+      }
+      for (int i = 0; i < n; ++i) {
+        Transition tr;
+        tr.add(transfer);
+        tr.add(opts[static_cast<std::size_t>(i)]);
+        out.push_back(tr);
+      }
+    }
+  }
+}
+
+// From the home pose to `state`; `overlap_s` of the reach happens while the other arm carries.
+Operation first_grasp(const PlanningCell& cell, int arm, int state, double overlap_s = 0.0) {
+  const auto& t = cell.motion().times();
+  const double reach = cell.motion().joint_motion_s(
+      arm, cell.layout().home_q[static_cast<std::size_t>(arm)], cell.state(state).q);
+  return {OpKind::Grasp,
+          arm,
+          -1,
+          state,
+          -1,
+          -1,
+          std::max(0.0, reach - overlap_s) + t.approach_s + t.gripper_close_s};
+}
+
+}  // namespace
+
+std::string_view op_kind_name(OpKind kind) {
+  switch (kind) {
+    case OpKind::Grasp:
+      return "grasp";
+    case OpKind::Slide:
+      return "slide";
+    case OpKind::FullRegrasp:
+      return "full";
+    case OpKind::Transfer:
+      return "transfer";
+    case OpKind::Release:
+      return "release";
+  }
+  return "?";
+}
+
+void enumerate_transitions(const PlanningCell& cell, const CellConfig& from, const CellConfig& to,
+                           std::vector<Transition>& out) {
+  out.clear();
+  if (from.placement == to.placement)
+    same_placement(cell, from, to, out);
+  else
+    with_transfer(cell, from, to, out);
+}
+
+double cheapest_transition_cost(const PlanningCell& cell, const CellConfig& from,
+                                const CellConfig& to) {
+  const auto& t = cell.motion().times();
+  double best = std::numeric_limits<double>::infinity();
+  if (from.placement == to.placement) {
+    const std::array<int, 2> a = from.state;
+    const std::array<int, 2> b = to.state;
+    const bool order01 = a[1] == b[1] || !cell.conflict(b[0], a[1]);
+    const bool order10 = a[0] == b[0] || !cell.conflict(b[1], a[0]);
+    if (order01 || order10)
+      best = cheapest_change(cell, a[0], b[0]) + cheapest_change(cell, a[1], b[1]);
+    return best;
+  }
+  const double fixed = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
+  for (std::size_t h = 0; h < 2; ++h) {
+    const std::size_t o = 1 - h;
+    if (cell.conflict(from.state[h], to.state[o])) continue;
+    const double other = cell.motion_s(from.state[o], to.state[o]);
+    for (int mid : cell.states(static_cast<int>(h), to.placement, grasp_of(cell, from.state[h]))) {
+      const double c = fixed + std::max(cell.motion_s(from.state[h], mid), other) +
+                       cheapest_change(cell, mid, to.state[h]);
+      best = std::min(best, c);
+    }
+  }
+  return best;
+}
+
+void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
+                       std::vector<Transition>& out) {
+  out.clear();
+  if (to.placement == cell.start_placement()) {
+    Transition t;
+    t.add(first_grasp(cell, 0, to.state[0]));
+    t.add(first_grasp(cell, 1, to.state[1]));
+    out.push_back(t);
+    return;
+  }
+  // One arm takes the cube at the start placement with its final grasp and carries it over.
+  for (int holder = 0; holder < 2; ++holder) {
+    const auto h = static_cast<std::size_t>(holder);
+    const ArmState& final_state = cell.state(to.state[h]);
+    for (int pick : cell.states(holder, cell.start_placement(), final_state.grasp)) {
+      Transition t;
+      t.add(first_grasp(cell, holder, pick));
+      const double carry = cell.motion_s(pick, to.state[h]);
+      t.add({OpKind::Transfer, holder, pick, to.state[h], -1, -1, carry});
+      t.add(first_grasp(cell, 1 - holder, to.state[1 - h], carry));
+      out.push_back(t);
+    }
+  }
+}
+
+Transition final_release(const PlanningCell& cell, const CellConfig& last) {
+  const auto& t = cell.motion().times();
+  Transition tr;
+  for (int arm = 0; arm < 2; ++arm)
+    tr.add({OpKind::Release, arm, last.state[static_cast<std::size_t>(arm)], -1, -1, -1,
+            t.gripper_open_s + t.retract_s});
+  return tr;
+}
+
+int closures(const Operation& op) {
+  return op.kind == OpKind::Release ? 0 : (op.kind == OpKind::Transfer && op.other_to < 0 ? 0 : 1);
+}
+
+}  // namespace bimanip::task

@@ -1,0 +1,110 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "bimanip/task/manipulation_planner.hpp"
+#include "planner_fixture.hpp"
+
+namespace bimanip::task {
+namespace {
+
+using test::random_turns;
+using test::ToyArmOracle;
+
+// Brute force: every initial grasp, turn option and transition choice along the sequence.
+class Exhaustive {
+ public:
+  Exhaustive(const PlanningCell& cell, const std::vector<cube::FaceTurn>& moves)
+      : cell_(cell), moves_(moves) {}
+
+  double best() {
+    std::vector<Transition> initial;
+    for (const auto& c : cell_.turn_ready(moves_[0].face)) {
+      enumerate_initial(cell_, c, initial);
+      for (const auto& t : initial) turn(0, c, t.cost_s);
+    }
+    return best_;
+  }
+  long paths() const { return paths_; }
+
+ private:
+  void turn(std::size_t k, const CellConfig& before, double cost) {
+    std::vector<TurnOption> options;
+    enumerate_turns(cell_, before, moves_[k], options);
+    for (const auto& opt : options) {
+      const double c = cost + opt.cost_s;
+      if (k + 1 == moves_.size()) {
+        ++paths_;
+        best_ = std::min(best_, c + final_release(cell_, opt.after).cost_s);
+        continue;
+      }
+      std::vector<Transition> transitions;
+      for (const auto& next : cell_.turn_ready(moves_[k + 1].face)) {
+        enumerate_transitions(cell_, opt.after, next, transitions);
+        for (const auto& t : transitions) turn(k + 1, next, c + t.cost_s);
+      }
+    }
+  }
+
+  const PlanningCell& cell_;
+  const std::vector<cube::FaceTurn>& moves_;
+  double best_ = std::numeric_limits<double>::infinity();
+  long paths_ = 0;
+};
+
+TEST(ManipulationPlanner, MatchesExhaustiveSearchOnShortRandomSequences) {
+  // A tight wrist (120 degrees) keeps the brute force small and makes the winding matter.
+  const auto oracle = ToyArmOracle::facing(2.1, 120.0);
+  const auto cell = test::toy_cell(oracle);
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    auto moves = random_turns(2, seed);
+    for (auto& m : moves)
+      m.quarter_turns = m.quarter_turns == 2 ? 1 : m.quarter_turns;  // no half turn fits
+    const ManipulationPlan plan = plan_optimal(cell, moves);
+    Exhaustive search(cell, moves);
+    const double best = search.best();
+    ASSERT_TRUE(plan.feasible) << plan.reason;
+    EXPECT_GT(search.paths(), 1);
+    EXPECT_NEAR(plan.estimated_time_s, best, 1e-9) << "seed " << seed;
+  }
+}
+
+TEST(ManipulationPlanner, PlanTimeIsTheSumOfItsParts) {
+  const auto oracle = ToyArmOracle::facing();
+  const auto cell = test::toy_cell(oracle);
+  const auto moves = random_turns(12, 7);
+  const ManipulationPlan plan = plan_optimal(cell, moves);
+  ASSERT_TRUE(plan.feasible) << plan.reason;
+  ASSERT_EQ(plan.turns.size(), moves.size());
+  ASSERT_EQ(plan.between.size(), moves.size() - 1);
+  double sum = plan.initial.cost_s + plan.release.cost_s;
+  for (const auto& t : plan.turns) sum += t.option.cost_s;
+  for (const auto& t : plan.between) sum += t.cost_s;
+  EXPECT_NEAR(plan.estimated_time_s, sum, 1e-9);
+  // Consecutive parts connect: each transition starts where the turn before it ended.
+  for (std::size_t k = 0; k + 1 < plan.turns.size(); ++k) {
+    const auto& t = plan.between[k];
+    EXPECT_EQ(plan.turns[k + 1].before.placement == plan.turns[k].option.after.placement,
+              t.count == 0 || t.ops[0].kind != OpKind::Transfer);
+  }
+}
+
+TEST(ManipulationPlanner, EmptySequenceIsAnEmptyFeasiblePlan) {
+  const auto oracle = ToyArmOracle::facing();
+  const auto cell = test::toy_cell(oracle);
+  const ManipulationPlan plan = plan_optimal(cell, {});
+  EXPECT_TRUE(plan.feasible);
+  EXPECT_EQ(plan.estimated_time_s, 0.0);
+}
+
+TEST(ManipulationPlanner, UnreachableFaceIsInfeasibleWithAReason) {
+  // Bases 4 m apart: the toy arms (1.4 m reach) cannot touch the cube.
+  const auto oracle = ToyArmOracle::facing(4.0);
+  const auto cell = test::toy_cell(oracle);
+  const ManipulationPlan plan = plan_optimal(cell, random_turns(3, 1));
+  EXPECT_FALSE(plan.feasible);
+  EXPECT_NE(plan.reason.find("out of reach"), std::string::npos) << plan.reason;
+}
+
+}  // namespace
+}  // namespace bimanip::task
