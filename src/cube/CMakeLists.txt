@@ -1,4 +1,23 @@
 bimanip_layer(cube
   SOURCES
+    cube_error.cpp
     cubie_cube.cpp
+    facelet_cube.cpp
+    move.cpp
+    random_cube.cpp
+    coordinates.cpp
+    symmetry.cpp
+    move_tables.cpp
+    sym_classes.cpp
+    pruning_tables.cpp
+    solver_tables.cpp
+    table_cache.cpp
+    two_phase_solver.cpp
+    optimal_solver.cpp
+    solver_benchmark.cpp
+  PRIVATE_DEPS
+    spdlog::spdlog
+    fmt::fmt
+  PUBLIC_DEPS
+    nlohmann_json::nlohmann_json
 )
