@@ -20,5 +20,6 @@ function(bimanip_add_test name)
 endfunction()
 
 add_subdirectory(cube)
+add_subdirectory(robot)
 add_subdirectory(task)
 add_subdirectory(app)
