@@ -24,4 +24,5 @@ CLI::App* bench_command(CLI::App& app);
 void add_cube_commands(CLI::App& app);
 void add_solve_commands(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_plan_commands(CLI::App& app);
 }  // namespace bimanip::app

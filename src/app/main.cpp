@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   add_cube_commands(app);
   add_solve_commands(app);
   add_run_command(app);
+  add_plan_commands(app);
 
   try {
     app.parse(argc, argv);

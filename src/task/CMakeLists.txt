@@ -13,6 +13,10 @@ bimanip_layer(task
     skill_plan.cpp
     plan_verifier.cpp
     plan_output.cpp
-  PUBLIC_DEPS bimanip::cube Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+    cell_grasp_oracle.cpp
+    planner_setup.cpp
+    plan_request.cpp
+  PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt
 )
+target_compile_definitions(bimanip_task PRIVATE BIMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

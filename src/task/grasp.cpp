@@ -55,18 +55,16 @@ std::string grasp_name(const Grasp& g) {
          std::to_string(g.roll);
 }
 
-Eigen::Isometry3d T_cube_tool(const Grasp& g, double cube_size_m) {
-  const Eigen::Vector3d n = face_normal(g.side);
-  const Eigen::Vector3d z = -n;
+robot::Grasp robot_grasp(const Grasp& g, const robot::GraspGeometry& geometry) {
+  const auto type = g.type == GraspType::F1 ? robot::GraspType::F1 : robot::GraspType::F2;
   const Eigen::Vector3d y = jaw_direction(g);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = y.cross(z);
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  // Centre of the held layers: one layer spans [a/6, a/2] along n, two span [-a/6, a/2].
-  const double offset = g.type == GraspType::F1 ? cube_size_m / 3.0 : cube_size_m / 6.0;
-  T.translation() = n * offset;
-  return T;
+  for (const robot::Grasp& r : robot::grasps_from(type, g.side, geometry))
+    if (r.T_cube_feature.linear().col(1).dot(y) > 0.9) return r;
+  throw std::logic_error("robot_grasp: no robot grasp has the jaws of " + grasp_name(g));
+}
+
+Eigen::Isometry3d T_cube_tool(const Grasp& g, const robot::GraspGeometry& geometry) {
+  return robot_grasp(g, geometry).T_cube_feature;
 }
 
 Grasp turned(const Grasp& g, int quarter_turns) {

@@ -25,7 +25,8 @@ struct Hand {
 
 class Replay {
  public:
-  Replay(const GraspOracle& oracle, double a, const Eigen::Isometry3d& T, const cube::CubieCube& c)
+  Replay(const GraspOracle& oracle, const robot::GraspGeometry& a, const Eigen::Isometry3d& T,
+         const cube::CubieCube& c)
       : oracle_(oracle), a_(a), T_world_cube_(T) {
     result_.final_cube = c;
   }
@@ -132,8 +133,13 @@ class Replay {
     result_.turns_made.push_back({face, static_cast<std::uint8_t>(clockwise)});
   }
 
+  bool arms_clear(int arm, const JointVector& q, const JointVector& other_q) const {
+    return arm == 0 ? oracle_.arms_clear(q, other_q, nullptr)
+                    : oracle_.arms_clear(other_q, q, nullptr);
+  }
+
   const GraspOracle& oracle_;
-  double a_;
+  robot::GraspGeometry a_;
   Eigen::Isometry3d T_world_cube_;
   std::array<Hand, 2> hands_{};
   bool released_both_ = false;
@@ -143,10 +149,10 @@ class Replay {
 
 }  // namespace
 
-Verification verify_plan(const GraspOracle& oracle, double cube_size_m,
+Verification verify_plan(const GraspOracle& oracle, const robot::GraspGeometry& geometry,
                          const Eigen::Isometry3d& start_T_world_cube, const cube::CubieCube& start,
                          const std::vector<SkillStep>& steps) {
-  return Replay(oracle, cube_size_m, start_T_world_cube, start).run(steps);
+  return Replay(oracle, geometry, start_T_world_cube, start).run(steps);
 }
 
 }  // namespace bimanip::task

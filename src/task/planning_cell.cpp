@@ -13,11 +13,14 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
     : oracle_(&oracle), motion_(std::move(motion)), layout_(std::move(layout)) {
   if (layout_.cube_positions.empty())
     throw std::invalid_argument("planner cell: at least one cube position is needed");
-  if (!(layout_.cube_size_m > 0.0))
+  if (!(layout_.geometry.cube_size_m > 0.0))
     throw std::invalid_argument("planner cell: cube size must be positive");
-  if (layout_.start_orientation < 0 || layout_.start_orientation >= kOrientations)
-    throw std::invalid_argument("planner cell: start orientation must be 0..23");
+  if (layout_.start_orientation < -1 || layout_.start_orientation >= kOrientations)
+    throw std::invalid_argument("planner cell: start orientation must be 0..23 or -1 (any)");
 
+  for (int gi = 0; gi < kGrasps; ++gi)
+    tool_frames_[static_cast<std::size_t>(gi)] =
+        T_cube_tool(grasp_from_index(gi), layout_.geometry);
   by_slot_.resize(static_cast<std::size_t>(2 * placements() * kGrasps));
   slot_failure_.resize(by_slot_.size());
   for (int arm = 0; arm < 2; ++arm) {
@@ -60,11 +63,24 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
     for (int b = 0; b < kGrasps; ++b)
       conflict_[static_cast<std::size_t>(a * kGrasps + b)] =
           jaws_conflict(grasp_from_index(a), grasp_from_index(b));
+  clear_cache_.assign(static_cast<std::size_t>(arm_begin_[1]) *
+                          static_cast<std::size_t>(arm_begin_[2] - arm_begin_[1]),
+                      0);
+  stations_.resize(2 * kGrasps * kGrasps);
+  for (int holder = 0; holder < 2; ++holder)
+    for (int p = 0; p < placements(); ++p)
+      for (int gh = 0; gh < kGrasps; ++gh)
+        for (int go = 0; go < kGrasps; ++go)
+          if (!states(holder, p, grasp_from_index(gh)).empty() &&
+              !states(1 - holder, p, grasp_from_index(go)).empty())
+            stations_[static_cast<std::size_t>((holder * kGrasps + gh) * kGrasps + go)].push_back(
+                p);
   turn_end_.resize(states_.size() * 4);
   turn_known_.resize(states_.size() * 4, false);
   for (int f = 0; f < cube::kFaces; ++f) {
     const auto face = static_cast<cube::Face>(f);
     for (int p = 0; p < placements(); ++p) {
+      if (layout_.turn_at_home_only && Placement::from_index(p).position != 0) continue;
       for (int f1_arm = 0; f1_arm < 2; ++f1_arm) {
         for (int r1 = 0; r1 < 4; ++r1) {
           for (int r2 = 0; r2 < 4; ++r2) {
@@ -72,6 +88,7 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
             const Grasp g2{opposite(face), GraspType::F2, r2};
             for (int s1 : states(f1_arm, p, g1)) {
               for (int s2 : states(1 - f1_arm, p, g2)) {
+                if (!compatible(s1, s2)) continue;
                 CellConfig c{p, {}};
                 c.state[static_cast<std::size_t>(f1_arm)] = s1;
                 c.state[static_cast<std::size_t>(1 - f1_arm)] = s2;
@@ -98,7 +115,7 @@ Eigen::Isometry3d PlanningCell::T_world_cube(int placement) const {
 }
 
 Eigen::Isometry3d PlanningCell::T_world_tool(int placement, const Grasp& g) const {
-  return T_world_cube(placement) * T_cube_tool(g, layout_.cube_size_m);
+  return T_world_cube(placement) * tool_frames_[static_cast<std::size_t>(grasp_index(g))];
 }
 
 const std::vector<int>& PlanningCell::states(int arm, int placement, const Grasp& g) const {
@@ -113,6 +130,17 @@ int PlanningCell::find_state(int arm, int placement, const Grasp& g, const Joint
 
 const std::vector<CellConfig>& PlanningCell::turn_ready(cube::Face face) const {
   return turn_ready_.at(static_cast<std::size_t>(face));
+}
+
+bool PlanningCell::compatible(int a, int b) const {
+  if (conflict(a, b)) return false;
+  if (state(a).arm == 1) std::swap(a, b);
+  const std::size_t k =
+      static_cast<std::size_t>(a) * static_cast<std::size_t>(arm_begin_[2] - arm_begin_[1]) +
+      static_cast<std::size_t>(b - arm_begin_[1]);
+  if (clear_cache_[k] == 0)
+    clear_cache_[k] = oracle_->arms_clear(state(a).q, state(b).q, nullptr) ? 1 : -1;
+  return clear_cache_[k] > 0;
 }
 
 double PlanningCell::motion_s(int from, int to) const {

@@ -60,7 +60,7 @@ void same_placement(const PlanningCell& cell, const CellConfig& from, const Cell
     const auto s = static_cast<std::size_t>(1 - first);
     if (n[f] == 0) continue;
     // Midway the first arm already holds its new grasp and the second still its old one.
-    if (n[s] > 0 && cell.conflict(to.state[f], from.state[s])) continue;
+    if (n[s] > 0 && !cell.compatible(to.state[f], from.state[s])) continue;
     for (int i = 0; i < n[f]; ++i) {
       if (n[s] == 0) {
         Transition t;
@@ -88,7 +88,7 @@ void with_transfer(const PlanningCell& cell, const CellConfig& from, const CellC
     const auto h = static_cast<std::size_t>(holder);
     const auto o = static_cast<std::size_t>(1 - holder);
     const ArmState& held = cell.state(from.state[h]);
-    if (cell.conflict(from.state[h], to.state[o])) continue;
+    if (!cell.compatible(from.state[h], to.state[o])) continue;
     for (int mid : cell.states(holder, to.placement, held.grasp)) {
       const double carry =
           std::max(cell.motion_s(from.state[h], mid), cell.motion_s(from.state[o], to.state[o]));
@@ -118,6 +118,37 @@ void with_transfer(const PlanningCell& cell, const CellConfig& from, const CellC
 }
 
 // From the home pose to `state`; `overlap_s` of the reach happens while the other arm carries.
+// Hand-over through a station: the holder h carries the cube (keeping its grasp) to a placement
+// where the other arm o takes it with the grasp o needs in the end; o carries it to the final
+// placement while h grasps its final state. Changes the axis both arms hold when the arms can
+// only approach from their own side.
+template <class Visit>
+void through_stations(const PlanningCell& cell, const CellConfig& from, const CellConfig& to,
+                      Visit&& visit) {
+  const auto& t = cell.motion().times();
+  const double fixed = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
+  for (int holder = 0; holder < 2; ++holder) {
+    const auto h = static_cast<std::size_t>(holder);
+    const auto o = static_cast<std::size_t>(1 - holder);
+    const Grasp& gh = grasp_of(cell, from.state[h]);
+    const Grasp& go = grasp_of(cell, to.state[o]);
+    for (int station : cell.stations(holder, gh, go)) {
+      if (station == from.placement || station == to.placement) continue;
+      for (int mid : cell.states(holder, station, gh)) {
+        const double carry_h = cell.motion_s(from.state[h], mid);
+        const double back_h = cell.motion_s(mid, to.state[h]);
+        for (int x : cell.states(1 - holder, station, go)) {
+          if (!cell.compatible(mid, x)) continue;
+          const double first = fixed + std::max(carry_h, cell.motion_s(from.state[o], x));
+          const double second = fixed + std::max(cell.motion_s(x, to.state[o]), back_h);
+          visit(Operation{OpKind::Transfer, holder, from.state[h], mid, from.state[o], x, first},
+                Operation{OpKind::Transfer, 1 - holder, x, to.state[o], mid, to.state[h], second});
+        }
+      }
+    }
+  }
+}
+
 Operation first_grasp(const PlanningCell& cell, int arm, int state, double overlap_s = 0.0) {
   const auto& t = cell.motion().times();
   const double reach = cell.motion().joint_motion_s(
@@ -156,25 +187,34 @@ void enumerate_transitions(const PlanningCell& cell, const CellConfig& from, con
     same_placement(cell, from, to, out);
   else
     with_transfer(cell, from, to, out);
+  through_stations(cell, from, to, [&](const Operation& a, const Operation& b) {
+    Transition t;
+    t.add(a);
+    t.add(b);
+    out.push_back(t);
+  });
 }
 
 double cheapest_transition_cost(const PlanningCell& cell, const CellConfig& from,
                                 const CellConfig& to) {
   const auto& t = cell.motion().times();
   double best = std::numeric_limits<double>::infinity();
+  through_stations(cell, from, to, [&](const Operation& a, const Operation& b) {
+    best = std::min(best, a.cost_s + b.cost_s);
+  });
   if (from.placement == to.placement) {
     const std::array<int, 2> a = from.state;
     const std::array<int, 2> b = to.state;
-    const bool order01 = a[1] == b[1] || !cell.conflict(b[0], a[1]);
-    const bool order10 = a[0] == b[0] || !cell.conflict(b[1], a[0]);
+    const bool order01 = a[1] == b[1] || cell.compatible(b[0], a[1]);
+    const bool order10 = a[0] == b[0] || cell.compatible(b[1], a[0]);
     if (order01 || order10)
-      best = cheapest_change(cell, a[0], b[0]) + cheapest_change(cell, a[1], b[1]);
+      best = std::min(best, cheapest_change(cell, a[0], b[0]) + cheapest_change(cell, a[1], b[1]));
     return best;
   }
   const double fixed = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
   for (std::size_t h = 0; h < 2; ++h) {
     const std::size_t o = 1 - h;
-    if (cell.conflict(from.state[h], to.state[o])) continue;
+    if (!cell.compatible(from.state[h], to.state[o])) continue;
     const double other = cell.motion_s(from.state[o], to.state[o]);
     for (int mid : cell.states(static_cast<int>(h), to.placement, grasp_of(cell, from.state[h]))) {
       const double c = fixed + std::max(cell.motion_s(from.state[h], mid), other) +
@@ -188,7 +228,7 @@ double cheapest_transition_cost(const PlanningCell& cell, const CellConfig& from
 void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
                        std::vector<Transition>& out) {
   out.clear();
-  if (to.placement == cell.start_placement()) {
+  if (cell.is_start(to.placement)) {
     Transition t;
     t.add(first_grasp(cell, 0, to.state[0]));
     t.add(first_grasp(cell, 1, to.state[1]));

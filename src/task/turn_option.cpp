@@ -60,7 +60,8 @@ void enumerate_turns(const PlanningCell& cell, const CellConfig& before, cube::F
         id1 = cell.find_state(f1, placement, g1_after, s1.q);
         id2 = cell.find_state(f2, placement, s2.grasp, *q_end);
       }
-      if (id1 < 0 || id2 < 0) continue;  // the end pose is not one the table knows: skip it
+      if (id1 < 0 || id2 < 0) continue;          // the end pose is not one the table knows: skip it
+      if (!cell.compatible(id1, id2)) continue;  // the arms would touch at the end of the turn
       opt.after.placement = placement;
       opt.after.state[static_cast<std::size_t>(f1)] = id1;
       opt.after.state[static_cast<std::size_t>(f2)] = id2;

@@ -81,11 +81,20 @@ TEST(ManipulationPlanner, PlanTimeIsTheSumOfItsParts) {
   for (const auto& t : plan.turns) sum += t.option.cost_s;
   for (const auto& t : plan.between) sum += t.cost_s;
   EXPECT_NEAR(plan.estimated_time_s, sum, 1e-9);
-  // Consecutive parts connect: each transition starts where the turn before it ended.
+  // Consecutive parts connect: each transition starts where the turn before it ended and
+  // ends where the next turn starts.
   for (std::size_t k = 0; k + 1 < plan.turns.size(); ++k) {
     const auto& t = plan.between[k];
-    EXPECT_EQ(plan.turns[k + 1].before.placement == plan.turns[k].option.after.placement,
-              t.count == 0 || t.ops[0].kind != OpKind::Transfer);
+    if (t.count == 0) {
+      EXPECT_EQ(plan.turns[k].option.after, plan.turns[k + 1].before);
+      continue;
+    }
+    const Operation& first = t.ops[0];
+    const Operation& last = t.ops[static_cast<std::size_t>(t.count - 1)];
+    const auto& after = plan.turns[k].option.after.state;
+    const auto& before = plan.turns[k + 1].before.state;
+    EXPECT_EQ(first.from_state, after[static_cast<std::size_t>(first.arm)]);
+    EXPECT_EQ(last.to_state, before[static_cast<std::size_t>(last.arm)]);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bimanip/cube/cubie_cube.hpp"
+#include "bimanip/robot/grasp.hpp"
 
 namespace bimanip::task {
 
@@ -26,9 +27,12 @@ int grasp_index(const Grasp& g);
 Grasp grasp_from_index(int index);
 std::string grasp_name(const Grasp& g);  // e.g. "f1@R/r2"
 
-// Tool frame F_e relative to F_o: z along the approach (into the cube), y along the jaw-closing
-// direction, origin at the jaw centre (the centre of the held layers on the face's axis).
-Eigen::Isometry3d T_cube_tool(const Grasp& g, double cube_size_m);
+// Tool frame F_e relative to F_o when holding `g`: robot/'s grasp feature frame (eq. 2, z along
+// the approach into the cube, y along the jaw-closing direction), whose diagonal and jaw side
+// are the ones at this grasp's roll.
+Eigen::Isometry3d T_cube_tool(const Grasp& g, const robot::GraspGeometry& geometry);
+// robot/'s description of the same grasp.
+robot::Grasp robot_grasp(const Grasp& g, const robot::GraspGeometry& geometry);
 
 // The grasp's roll after the layer it holds turned by `quarter_turns` clockwise (seen from
 // outside `side`) relative to the cube frame.

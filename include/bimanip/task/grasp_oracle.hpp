@@ -28,6 +28,13 @@ class GraspOracle {
                                                            const JointVector& seed) const = 0;
   [[nodiscard]] virtual Eigen::Isometry3d forward(int arm, const JointVector& q) const = 0;
   [[nodiscard]] virtual bool within_limits(int arm, const JointVector& q) const = 0;
+  // Whether the two arms at q0 (arm 0) and q1 (arm 1) keep clear of each other while both
+  // hold the cube; `why` names the colliding parts. Arms without a body model are always clear.
+  [[nodiscard]] virtual bool arms_clear(const JointVector& q0, const JointVector& q1,
+                                        std::string* why) const {
+    (void)q0, (void)q1, (void)why;
+    return true;
+  }
 };
 
 }  // namespace bimanip::task

@@ -24,7 +24,7 @@ struct Verification {
 };
 
 // `start_T_world_cube`: the cube's pose before the first grasp.
-Verification verify_plan(const GraspOracle& oracle, double cube_size_m,
+Verification verify_plan(const GraspOracle& oracle, const robot::GraspGeometry& geometry,
                          const Eigen::Isometry3d& start_T_world_cube, const cube::CubieCube& start,
                          const std::vector<SkillStep>& steps);
 

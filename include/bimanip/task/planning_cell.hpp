@@ -5,7 +5,9 @@
 // the two remaining layers from the opposite side (f2) -- eq. (3)-(4) of the paper.
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,10 +18,15 @@
 namespace bimanip::task {
 
 struct CellLayout {
-  double cube_size_m = 0.057;
+  robot::GraspGeometry geometry;  // cube size and jaw depth: where the grasp frames are
   // Where the holder may put the cube in the shared workspace (world positions; [0] = home).
   std::vector<Eigen::Vector3d> cube_positions{Eigen::Vector3d::Zero()};
-  int start_orientation = 0;  // the cube's orientation at home before the first grasp
+  // The cube's orientation at home before the first grasp; -1: any (the identification phase
+  // that precedes the turns leaves the cube in whichever orientation the plan wants).
+  int start_orientation = -1;
+  // Face turns only at cube_positions[0]; the others are hand-over stations. Keeps the search
+  // small; the plan stays optimal within this model.
+  bool turn_at_home_only = true;
   std::array<JointVector, 2> home_q{JointVector::Zero(), JointVector::Zero()};
 };
 
@@ -34,7 +41,12 @@ class PlanningCell {
   [[nodiscard]] int placements() const {
     return static_cast<int>(layout_.cube_positions.size()) * 24;
   }
-  [[nodiscard]] int start_placement() const { return layout_.start_orientation; }
+  // Whether the first grasps may take the cube at `placement`.
+  [[nodiscard]] bool is_start(int placement) const {
+    return layout_.start_orientation < 0 ? placement < 24 : placement == layout_.start_orientation;
+  }
+  // The start placement (the first one allowed).
+  [[nodiscard]] int start_placement() const { return std::max(0, layout_.start_orientation); }
   [[nodiscard]] Eigen::Isometry3d T_world_cube(int placement) const;
   [[nodiscard]] Eigen::Isometry3d T_world_tool(int placement, const Grasp& g) const;
 
@@ -60,6 +72,18 @@ class PlanningCell {
                                               grasp_index(state(b).grasp))];
   }
 
+  // Placements where arm `holder` can hold grasp gh while the other arm holds go: where a
+  // hand-over may stop to change the grasp across axes.
+  [[nodiscard]] const std::vector<int>& stations(int holder, const Grasp& gh,
+                                                 const Grasp& go) const {
+    return stations_[static_cast<std::size_t>((holder * kGrasps + grasp_index(gh)) * kGrasps +
+                                              grasp_index(go))];
+  }
+
+  // Whether both arms may hold the cube in these states at once: the jaws grip different
+  // cubies and the arms' bodies keep clear (oracle.arms_clear, cached: not thread-safe).
+  [[nodiscard]] bool compatible(int a, int b) const;
+
   // Where the wrist of state `id` ends after turning its tool by signed_quarters * 90 degrees
   // about the tool's z axis, following the turn within the limits (cached: not thread-safe).
   [[nodiscard]] const std::optional<JointVector>& wrist_turn_end(int id, int signed_quarters) const;
@@ -70,6 +94,7 @@ class PlanningCell {
   const GraspOracle* oracle_;
   MotionTimeModel motion_;
   CellLayout layout_;
+  std::array<Eigen::Isometry3d, kGrasps> tool_frames_;
   std::vector<ArmState> states_;
   std::vector<std::vector<int>> by_slot_;  // (arm, placement, grasp) -> state ids
   std::vector<std::string> slot_failure_;  // the oracle's reason when a slot is empty
@@ -78,6 +103,8 @@ class PlanningCell {
   std::vector<float> motion_table_;  // per arm, row-major, when small enough
   std::array<std::size_t, 2> motion_offset_{};
   std::vector<bool> conflict_;
+  std::vector<std::vector<int>> stations_;
+  mutable std::vector<std::int8_t> clear_cache_;  // arm-0 state x arm-1 state: 0 unknown, 1, -1
   mutable std::vector<std::optional<JointVector>> turn_end_;  // (state, +1 -1 +2 -2)
   mutable std::vector<bool> turn_known_;
 };

@@ -1,0 +1,53 @@
+#pragma once
+// The planner on the real cell, ready to use: reads config/task.yaml (motion times, workspace
+// positions), builds robot/'s cell kinematics from config/cell.yaml, the oracle on them and the
+// planning cell. Owns all of them (they refer to each other), so it is neither copied nor moved.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bimanip/robot/arm_model.hpp"
+#include "bimanip/robot/cell_kinematics.hpp"
+#include "bimanip/task/cell_grasp_oracle.hpp"
+#include "bimanip/task/planning_cell.hpp"
+
+namespace bimanip::task {
+
+struct PlannerConfig {
+  MotionTimes times;
+  std::vector<Eigen::Vector3d> cube_offsets{Eigen::Vector3d::Zero()};
+  int start_orientation = -1;
+};
+
+// Parses the `planner:` section; std::invalid_argument naming the key ("planner.times.slide_s:
+// must be positive, got -1") on bad input. `source` names the text in messages.
+PlannerConfig parse_planner_config(const std::string& yaml_text, const std::string& source);
+PlannerConfig load_planner_config(const std::string& path);
+// config/task.yaml of the source tree (BIMANIP_PLANNER_CONFIG overrides it).
+std::string default_planner_config_path();
+
+class PlannerSetup {
+ public:
+  // Throws std::invalid_argument when the cell cannot hold the cube at all (jaw width).
+  PlannerSetup(robot::CellModel cell, const PlannerConfig& config);
+  // From files (the defaults when empty).
+  static std::unique_ptr<PlannerSetup> load(const std::string& cell_path = {},
+                                            const std::string& planner_path = {});
+  PlannerSetup(const PlannerSetup&) = delete;
+  PlannerSetup& operator=(const PlannerSetup&) = delete;
+
+  [[nodiscard]] const robot::CellKinematics& kinematics() const { return *kinematics_; }
+  [[nodiscard]] const CellGraspOracle& oracle() const { return *oracle_; }
+  [[nodiscard]] const PlanningCell& cell() const { return *cell_; }
+  [[nodiscard]] Eigen::Isometry3d start_T_world_cube() const {
+    return cell_->T_world_cube(cell_->start_placement());
+  }
+
+ private:
+  std::unique_ptr<robot::CellKinematics> kinematics_;
+  std::unique_ptr<CellGraspOracle> oracle_;
+  std::unique_ptr<PlanningCell> cell_;
+};
+
+}  // namespace bimanip::task
