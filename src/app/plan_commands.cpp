@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
+#include "bimanip/task/plan_benchmark.hpp"
 #include "bimanip/task/plan_output.hpp"
 #include "bimanip/task/plan_request.hpp"
 
@@ -85,6 +86,44 @@ void add_plan_commands(CLI::App& app) {
                   "Planner file (default config/task.yaml)");
   sub->add_flag("--json", args->json, "Print the plan as JSON (docs/plan-schema.md)");
   on_run(sub, [args] { return run_plan(*args); });
+
+  auto* bench = bench_command(app)->add_subcommand(
+      "plan",
+      "Plan random cube states: feasibility, robot time vs the fixed rule, co-optimization gain");
+  auto options = std::make_shared<task::PlanBenchOptions>();
+  auto json = std::make_shared<bool>(false);
+  bench->add_option("--states", options->states, "Random cube states (default 100)")
+      ->check(CLI::Range(1, 100000));
+  bench->add_option("--seed", options->seed, "Seed of the first state (default 1)");
+  bench
+      ->add_option("--alternatives", options->alternatives, "Solver solutions compared (default 8)")
+      ->check(CLI::Range(1, 200));
+  bench->add_flag("--json", *json, "Print the figures as JSON");
+  on_run(bench, [options, json] {
+    const auto setup = task::PlannerSetup::load();
+    const nlohmann::json figures = task::run_plan_benchmark(*setup, *options);
+    if (*json) {
+      std::cout << figures.dump(2) << '\n';
+      return 0;
+    }
+    const auto& r = figures["time_ratio_vs_fixed"];
+    const auto& p = figures["planning_time_ms"];
+    std::cout << fmt::format("{} states: feasible {}%, solved {}%, fixed rule feasible {}%\n",
+                             options->states, figures["feasible_pct"].get<double>(),
+                             figures["solved_pct"].get<double>(),
+                             figures["fixed_feasible_pct"].get<double>());
+    if (!r.is_null())
+      std::cout << fmt::format(
+          "robot time / fixed rule: mean {:.3f}, median {:.3f}, p10 {:.3f}, p90 {:.3f}\n",
+          r["mean"].get<double>(), r["median"].get<double>(), r["p10"].get<double>(),
+          r["p90"].get<double>());
+    std::cout << fmt::format("co-optimization gain: mean {:.2f} s ({:.2f}%)\n",
+                             figures["co_optimization_gain_s"]["mean"].get<double>(),
+                             figures["co_optimization_gain_pct"]["mean"].get<double>());
+    std::cout << fmt::format("planning time: median {:.1f} ms, p90 {:.1f} ms (solver included)\n",
+                             p["median"].get<double>(), p["p90"].get<double>());
+    return 0;
+  });
 }
 
 }  // namespace bimanip::app

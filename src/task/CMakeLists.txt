@@ -16,6 +16,7 @@ bimanip_layer(task
     cell_grasp_oracle.cpp
     planner_setup.cpp
     plan_request.cpp
+    plan_benchmark.cpp
   PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt
 )

@@ -22,15 +22,15 @@ MotionTimes load_motion_times(const YAML::Node& section) {
   for (const auto& entry : section) {
     const auto key = entry.first.as<std::string>();
     const auto it = keys.find(key);
-    if (it == keys.end()) throw std::invalid_argument("planner." + key + ": unknown key");
+    if (it == keys.end()) throw std::invalid_argument("planner.times." + key + ": unknown key");
     double value = 0.0;
     try {
       value = entry.second.as<double>();
     } catch (const YAML::Exception&) {
-      throw std::invalid_argument("planner." + key + ": expected a number");
+      throw std::invalid_argument("planner.times." + key + ": expected a number");
     }
     if (!(value > 0.0) || !std::isfinite(value))
-      throw std::invalid_argument("planner." + key + ": must be positive, got " +
+      throw std::invalid_argument("planner.times." + key + ": must be positive, got " +
                                   entry.second.as<std::string>());
     *it->second = value;
   }

@@ -1,4 +1,8 @@
 bimanip_add_test(test_task
   SOURCES
     test_manipulation_planner.cpp
+    test_real_cell.cpp
   LIBS bimanip::task)
+
+bimanip_add_test(test_plan_cli SOURCES test_plan_cli.cpp LIBS bimanip::task LABELS cli)
+add_dependencies(test_plan_cli bimanip_cli)

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "bimanip/task/manipulation_planner.hpp"
+#include "bimanip/task/planner_setup.hpp"
 #include "planner_fixture.hpp"
 
 namespace bimanip::task {
@@ -70,8 +71,9 @@ TEST(ManipulationPlanner, MatchesExhaustiveSearchOnShortRandomSequences) {
 }
 
 TEST(ManipulationPlanner, PlanTimeIsTheSumOfItsParts) {
-  const auto oracle = ToyArmOracle::facing();
-  const auto cell = test::toy_cell(oracle);
+  // On the real cell (the toy one is too permissive for a quick long plan).
+  const auto setup = PlannerSetup::load();
+  const PlanningCell& cell = setup->cell();
   const auto moves = random_turns(12, 7);
   const ManipulationPlan plan = plan_optimal(cell, moves);
   ASSERT_TRUE(plan.feasible) << plan.reason;
