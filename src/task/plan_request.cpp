@@ -24,9 +24,16 @@ PlanResult make_plan(const PlannerSetup& setup, cube::TwoPhaseSolver& solver,
   if (request.cube) {
     // The fixed rule takes the solver's shortest; the optimal planner compares alternatives.
     const int count = request.strategy == "fixed" ? 1 : request.alternatives;
-    for (auto& s :
-         solver.alternatives(*request.cube, count, request.max_extra_moves, request.solver_time_ms))
-      candidates.push_back(std::move(s.turns));
+    try {
+      for (auto& s : solver.alternatives(*request.cube, count, request.max_extra_moves,
+                                         request.solver_time_ms))
+        candidates.push_back(std::move(s.turns));
+    } catch (const cube::SolveError&) {
+      // A loaded machine can miss the short budget: one plain solve with a generous one.
+      cube::SolveOptions options;
+      options.time_limit_ms = 20 * request.solver_time_ms;
+      candidates.push_back(solver.solve(*request.cube, options).turns);
+    }
     if (candidates.empty()) throw std::runtime_error("the solver found no solution in its budget");
   } else {
     candidates.push_back(request.moves);
