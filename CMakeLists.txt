@@ -43,6 +43,7 @@ add_subdirectory(src/control)
 add_subdirectory(src/plant)
 add_subdirectory(src/skill)
 add_subdirectory(bench/kinematics)  # KDL baseline, linked into `bimanip bench kinematics`
+add_subdirectory(src/task)
 add_subdirectory(src/app)
 
 add_library(bimanip INTERFACE)

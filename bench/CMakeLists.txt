@@ -16,3 +16,7 @@ bimanip_warnings(bench_skill_engine)
 add_executable(bench_kinematics bench_kinematics.cpp)
 target_link_libraries(bench_kinematics PRIVATE bimanip_bench_kinematics)
 bimanip_warnings(bench_kinematics)
+
+add_executable(bench_plan bench_plan.cpp)
+target_link_libraries(bench_plan PRIVATE bimanip::task)
+bimanip_warnings(bench_plan)

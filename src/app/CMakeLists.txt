@@ -4,6 +4,7 @@ add_executable(bimanip_cli
   main.cpp
   cube_commands.cpp
   solve_commands.cpp
+  plan_commands.cpp
   run_command.cpp
   skill_commands.cpp
   robot_commands.cpp
@@ -15,5 +16,6 @@ target_link_libraries(bimanip_cli PRIVATE bimanip::cube)
 target_link_libraries(bimanip_cli PRIVATE bimanip::robot)
 target_link_libraries(bimanip_cli PRIVATE bimanip_bench_kinematics)
 target_link_libraries(bimanip_cli PRIVATE bimanip::skill_library bimanip::plant)
+target_link_libraries(bimanip_cli PRIVATE bimanip::task fmt::fmt)
 bimanip_warnings(bimanip_cli)
 install(TARGETS bimanip_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   add_run_command(app);
   add_robot_commands(app);
   add_skill_commands(app);
+  add_plan_commands(app);
 
   try {
     app.parse(argc, argv);
