@@ -21,3 +21,4 @@ endfunction()
 
 add_subdirectory(cube)
 add_subdirectory(app)
+add_subdirectory(sim)

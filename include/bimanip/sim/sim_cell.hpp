@@ -1,0 +1,69 @@
+#pragma once
+// The simulated two-arm cell: MuJoCo behind the CellHardware contract (the EDP of the paper).
+// One step() is one servo period: the joint servos (PD + velocity feed-forward + gravity
+// compensation) and the gripper servos compute their torques, the physics advances, the cube
+// mechanism updates its layer locks, and the sensors are read. MuJoCo types stay in the pimpl.
+
+#include <memory>
+#include <span>
+#include <string>
+
+#include "bimanip/cube/cubie_cube.hpp"
+#include "bimanip/effector/cell_hardware.hpp"
+#include "bimanip/robot/arm_model.hpp"
+#include "bimanip/sim/sim_config.hpp"
+
+namespace bimanip::sim {
+
+// Ground truth for tests and benchmarks only: skills must use the sensors.
+struct CubeTruth {
+  cube::CubieCube state;                    // the discrete cube after all completed quarter turns
+  std::string shown_facelets;               // the sticker colours the model displays (URFDLB)
+  Eigen::Isometry3d T_world_cube;           // pose of the cube's core
+  std::array<double, 6> layer_angle_rad{};  // per face (URFDLB), relative to its locked position
+  int turning_face = -1;                    // face index of the layer now free to turn, or -1
+  int completed_quarter_turns = 0;
+  int jams = 0;  // how many turn starts jammed so far
+};
+
+class SimCell final : public effector::CellHardware {
+ public:
+  SimCell(const robot::CellModel& model, const SimConfig& config);
+  ~SimCell() override;
+  SimCell(const SimCell&) = delete;
+  SimCell& operator=(const SimCell&) = delete;
+
+  [[nodiscard]] double servo_period_s() const override;
+  [[nodiscard]] double time_s() const override;
+  [[nodiscard]] const effector::ArmSensors& read(effector::Arm arm) const override;
+  void write(effector::Arm arm, const effector::ArmCommand& command) override;
+  void step() override;
+
+  [[nodiscard]] std::vector<effector::CameraInfo> cameras() const override;
+  effector::Image capture(std::string_view camera,
+                          effector::CameraInfo* info_out = nullptr) override;
+
+  // Puts the arm at q at rest, with its servo reference there too (set-up, not physics).
+  void set_joint_positions(effector::Arm arm, const effector::JointVector& q);
+  // Applies face turns to the cube instantly (a scramble before a run).
+  void scramble(std::span<const cube::FaceTurn> turns);
+
+  [[nodiscard]] CubeTruth cube_truth() const;
+  // The pose of arm's base the physics uses (the model's plus any calibration error).
+  [[nodiscard]] Eigen::Isometry3d real_base_pose(effector::Arm arm) const;
+  // MuJoCo's forward kinematics of the tool site, in the world frame.
+  [[nodiscard]] Eigen::Isometry3d T_world_tool(effector::Arm arm) const;
+  // Mass the wrist sensor carries when the gripper holds nothing (housing + jaws).
+  [[nodiscard]] double gripper_mass_kg() const;
+  [[nodiscard]] const std::string& mjcf() const;
+
+  // Test hook: a torque about the layer's outward axis, added each step to the layer's rotor
+  // (as if a gripper twisted it), while `hold_core` pins the cube's core where it is.
+  void debug_twist_layer(cube::Face face, double torque_nm, bool hold_core = true);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bimanip::sim

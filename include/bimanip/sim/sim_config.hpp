@@ -1,0 +1,87 @@
+#pragma once
+// How the simulated cell is built and which faults it injects. Loaded from YAML; every field has
+// a default, so an empty file is the nominal, fault-free cell. Unknown keys and bad values are
+// rejected with the key's full path ("faults.ft.force_noise_n").
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "bimanip/effector/cell_hardware.hpp"
+
+namespace bimanip::sim {
+
+// The joint servo of the driver: PD on position with velocity feed-forward, plus gravity
+// compensation from the driver's own model of the arm and gripper.
+struct ServoConfig {
+  std::array<double, effector::kArmDof> kp{30000, 30000, 30000, 2000, 2000, 2000};  // N m/rad
+  std::array<double, effector::kArmDof> kd{200, 200, 200, 20, 20, 20};              // N m s/rad
+  std::array<double, effector::kArmDof> armature{1.5, 1.5, 1.5, 0.1, 0.1, 0.1};     // kg m^2
+  double gripper_kp = 4000.0;  // N/m on each jaw
+  double gripper_kd = 40.0;    // N s/m
+};
+
+// Mechanical parameters of the Rubik's cube's layers.
+struct CubeConfig {
+  double breakaway_torque_nm = 0.6;   // lock torque a layer needs before it starts turning
+  double detent_torque_nm = 0.08;     // peak of the -k sin(4 theta) detent
+  double friction_torque_nm = 0.03;   // dry friction while turning
+  double jam_probability = 0.0;       // chance that a turn jams as it starts
+  double jam_breakaway_factor = 6.0;  // a jammed layer needs this many times the break-away torque
+  double mass_kg = 0.1;
+  bool on_pedestal = true;  // a fixed post under the cube's start pose holds it
+  std::optional<Eigen::Isometry3d> T_world_cube;  // start pose; the model's home pose if unset
+};
+
+// The real base of `arm` is the model's one moved by this error (in the base frame).
+struct BaseCalibrationError {
+  effector::Arm arm = effector::Arm::A2;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw about x, y, z
+};
+
+struct ForceTorqueFault {
+  double force_noise_n = 0.0;  // standard deviation, per axis
+  double torque_noise_nm = 0.0;
+  Eigen::Vector3d force_bias_n = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_bias_nm = Eigen::Vector3d::Zero();
+};
+
+struct CameraFault {
+  double noise_std = 0.0;    // Gaussian pixel noise, in 8-bit levels
+  double light_scale = 1.0;  // scales every light's diffuse and ambient term
+};
+
+struct GripperFault {
+  double friction_scale = 1.0;  // < 1 makes the jaws slip
+};
+
+struct Faults {
+  BaseCalibrationError base_error;
+  ForceTorqueFault ft;
+  CameraFault camera;
+  GripperFault gripper;
+};
+
+struct SimConfig {
+  std::uint64_t seed = 1;
+  double servo_period_s = 0.002;  // one step() = one servo period = one physics step
+  int image_width = 640;
+  int image_height = 480;
+  double camera_fovy_rad = 0.7;  // vertical field of view of every camera
+  double gripper_mass_kg = 1.2;  // housing, without the jaws
+  double jaw_mass_kg = 0.1;      // each jaw
+  double pad_friction = 1.2;     // jaw pad on cube, before the slip fault
+  ServoConfig servo;
+  CubeConfig cube;
+  Faults faults;
+};
+
+// Parses YAML text; `source` names it in error messages.
+SimConfig parse_sim_config(const std::string& yaml_text, const std::string& source = "sim config");
+SimConfig load_sim_config(const std::string& path);
+
+}  // namespace bimanip::sim

@@ -1,0 +1,15 @@
+find_package(mujoco REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+bimanip_layer(sim
+  SOURCES
+    cube_mechanism.cpp
+    mjcf_generator.cpp
+    mujoco_errors.cpp
+    renderer.cpp
+    sensors.cpp
+    sim_cell.cpp
+    sim_config.cpp
+    sticker_cube.cpp
+  PUBLIC_DEPS bimanip::cube Eigen3::Eigen
+  PRIVATE_DEPS mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog
+)

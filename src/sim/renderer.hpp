@@ -1,0 +1,36 @@
+#pragma once
+// Off-screen rendering of the cell's cameras with EGL on Mesa's surfaceless platform: no
+// display, no X server, works in CI. Private to sim/.
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace bimanip::sim {
+
+class Renderer {
+ public:
+  // Creates the EGL context and MuJoCo's GPU resources; throws std::runtime_error naming the
+  // EGL call that failed.
+  Renderer(const mjModel* m, int width, int height);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders camera `camera_id` into 8-bit RGB, top row first.
+  void render(const mjModel* m, mjData* d, int camera_id, std::vector<std::uint8_t>& rgb);
+
+ private:
+  void make_current() const;
+
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+  int width_, height_;
+  mjvScene scene_{};
+  mjvOption option_{};
+  mjrContext gpu_{};
+  std::vector<std::uint8_t> flipped_;
+};
+
+}  // namespace bimanip::sim

@@ -1,0 +1,181 @@
+// YAML to SimConfig. Every key is checked against the ones this file reads, so a typo in a
+// fault name is an error rather than a silently fault-free run.
+#include "bimanip/sim/sim_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <stdexcept>
+
+namespace bimanip::sim {
+namespace {
+
+class Reader {
+ public:
+  Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& why) const {
+    throw std::invalid_argument(source_ + ": " + key + ": " + why);
+  }
+
+  void expect_keys(const YAML::Node& node, const std::string& path,
+                   std::initializer_list<const char*> keys) const {
+    if (!node) return;
+    if (!node.IsMap()) fail(path.empty() ? "(top level)" : path, "expected a mapping");
+    for (const auto& kv : node) {
+      const std::string k = kv.first.as<std::string>();
+      bool known = false;
+      for (const char* allowed : keys) known = known || k == allowed;
+      if (!known) fail(join(path, k), "unknown key");
+    }
+  }
+
+  void number(const YAML::Node& node, const std::string& path, double& out, double lo,
+              double hi) const {
+    if (!node) return;
+    double v = 0;
+    try {
+      v = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(path, "expected a number");
+    }
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      std::ostringstream os;
+      os << "value " << v << " is outside [" << lo << ", " << hi << "]";
+      fail(path, os.str());
+    }
+    out = v;
+  }
+
+  void vector3(const YAML::Node& node, const std::string& path, Eigen::Vector3d& out,
+               double bound) const {
+    if (!node) return;
+    if (!node.IsSequence() || node.size() != 3) fail(path, "expected a list of 3 numbers");
+    for (int i = 0; i < 3; ++i)
+      number(node[i], path + "[" + std::to_string(i) + "]", out[i], -bound, bound);
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+ private:
+  std::string source_;
+};
+
+void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
+  r.expect_keys(n, "cube",
+                {"breakaway_torque_nm", "detent_torque_nm", "friction_torque_nm", "jam_probability",
+                 "jam_breakaway_factor", "mass_kg", "on_pedestal", "position_m", "rpy_rad"});
+  if (!n) return;
+  r.number(n["breakaway_torque_nm"], "cube.breakaway_torque_nm", c.breakaway_torque_nm, 1e-4, 100);
+  r.number(n["detent_torque_nm"], "cube.detent_torque_nm", c.detent_torque_nm, 0, 100);
+  r.number(n["friction_torque_nm"], "cube.friction_torque_nm", c.friction_torque_nm, 0, 100);
+  r.number(n["jam_probability"], "cube.jam_probability", c.jam_probability, 0, 1);
+  r.number(n["jam_breakaway_factor"], "cube.jam_breakaway_factor", c.jam_breakaway_factor, 1, 1e3);
+  r.number(n["mass_kg"], "cube.mass_kg", c.mass_kg, 1e-3, 10);
+  if (n["on_pedestal"]) {
+    try {
+      c.on_pedestal = n["on_pedestal"].as<bool>();
+    } catch (const YAML::Exception&) {
+      r.fail("cube.on_pedestal", "expected true or false");
+    }
+  }
+  if (n["position_m"] || n["rpy_rad"]) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+    r.vector3(n["position_m"], "cube.position_m", p, 100);
+    r.vector3(n["rpy_rad"], "cube.rpy_rad", rpy, 10);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = p;
+    T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+    c.T_world_cube = T;
+  }
+}
+
+void read_faults(const Reader& r, const YAML::Node& n, Faults& f) {
+  r.expect_keys(n, "faults", {"base_error", "ft", "camera", "gripper"});
+  if (!n) return;
+  const YAML::Node be = n["base_error"];
+  r.expect_keys(be, "faults.base_error", {"arm", "position_m", "rpy_rad"});
+  if (be) {
+    if (be["arm"]) {
+      const std::string arm = be["arm"].as<std::string>();
+      if (arm == "arm1")
+        f.base_error.arm = effector::Arm::A1;
+      else if (arm == "arm2")
+        f.base_error.arm = effector::Arm::A2;
+      else
+        r.fail("faults.base_error.arm", "expected arm1 or arm2, got '" + arm + "'");
+    }
+    r.vector3(be["position_m"], "faults.base_error.position_m", f.base_error.position_m, 0.5);
+    r.vector3(be["rpy_rad"], "faults.base_error.rpy_rad", f.base_error.rpy_rad, 0.5);
+  }
+  const YAML::Node ft = n["ft"];
+  r.expect_keys(ft, "faults.ft",
+                {"force_noise_n", "torque_noise_nm", "force_bias_n", "torque_bias_nm"});
+  if (ft) {
+    r.number(ft["force_noise_n"], "faults.ft.force_noise_n", f.ft.force_noise_n, 0, 1e3);
+    r.number(ft["torque_noise_nm"], "faults.ft.torque_noise_nm", f.ft.torque_noise_nm, 0, 1e2);
+    r.vector3(ft["force_bias_n"], "faults.ft.force_bias_n", f.ft.force_bias_n, 1e3);
+    r.vector3(ft["torque_bias_nm"], "faults.ft.torque_bias_nm", f.ft.torque_bias_nm, 1e2);
+  }
+  const YAML::Node cam = n["camera"];
+  r.expect_keys(cam, "faults.camera", {"noise_std", "light_scale"});
+  if (cam) {
+    r.number(cam["noise_std"], "faults.camera.noise_std", f.camera.noise_std, 0, 128);
+    r.number(cam["light_scale"], "faults.camera.light_scale", f.camera.light_scale, 0, 10);
+  }
+  const YAML::Node g = n["gripper"];
+  r.expect_keys(g, "faults.gripper", {"friction_scale"});
+  if (g)
+    r.number(g["friction_scale"], "faults.gripper.friction_scale", f.gripper.friction_scale, 0, 10);
+}
+
+}  // namespace
+
+SimConfig parse_sim_config(const std::string& yaml_text, const std::string& source) {
+  const Reader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(source + ": not valid YAML: " + e.what());
+  }
+  SimConfig c;
+  if (root.IsNull()) return c;
+  r.expect_keys(root, "",
+                {"seed", "servo_period_s", "image_width", "image_height", "camera_fovy_rad",
+                 "gripper_mass_kg", "jaw_mass_kg", "pad_friction", "cube", "faults"});
+  double seed = static_cast<double>(c.seed);
+  r.number(root["seed"], "seed", seed, 0, 9.0e15);
+  c.seed = static_cast<std::uint64_t>(seed);
+  r.number(root["servo_period_s"], "servo_period_s", c.servo_period_s, 1e-4, 0.01);
+  double w = c.image_width, h = c.image_height;
+  r.number(root["image_width"], "image_width", w, 16, 4096);
+  r.number(root["image_height"], "image_height", h, 16, 4096);
+  c.image_width = static_cast<int>(w);
+  c.image_height = static_cast<int>(h);
+  r.number(root["camera_fovy_rad"], "camera_fovy_rad", c.camera_fovy_rad, 0.05, 3.0);
+  r.number(root["gripper_mass_kg"], "gripper_mass_kg", c.gripper_mass_kg, 0.01, 100);
+  r.number(root["jaw_mass_kg"], "jaw_mass_kg", c.jaw_mass_kg, 0.001, 10);
+  r.number(root["pad_friction"], "pad_friction", c.pad_friction, 0.01, 10);
+  read_cube(r, root["cube"], c.cube);
+  read_faults(r, root["faults"], c.faults);
+  return c;
+}
+
+SimConfig load_sim_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("sim config: cannot open '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_sim_config(ss.str(), path);
+}
+
+}  // namespace bimanip::sim

@@ -1,0 +1,8 @@
+bimanip_add_test(test_sim
+  SOURCES
+    test_cube_mechanism.cpp
+    test_rendering.cpp
+    test_sim_cell.cpp
+    test_sim_config.cpp
+    test_sticker_cube.cpp
+  LIBS bimanip::sim)

@@ -1,0 +1,134 @@
+// The cube's layers: break-away, quarter-turn locking, state advance, blocking, jams.
+#include <gtest/gtest.h>
+
+#include "bimanip/sim/sim_cell.hpp"
+#include "cell_fixture.hpp"
+#include "kociemba_facelets.hpp"
+
+namespace bimanip::sim {
+namespace {
+
+using cube::Face;
+
+constexpr int U = static_cast<int>(Face::U);
+constexpr int R = static_cast<int>(Face::R);
+
+// The core is pinned by the test hook in mid-air: a pedestal would block layers turning about
+// a horizontal axis (as a table does).
+SimConfig floating_cube() {
+  SimConfig config;
+  config.cube.on_pedestal = false;
+  return config;
+}
+
+// Steps until `done` or `seconds` of sim time; returns whether `done` happened.
+template <typename Done>
+bool run_until(SimCell& cell, double seconds, Done done) {
+  const int n = static_cast<int>(seconds / cell.servo_period_s());
+  for (int i = 0; i < n; ++i) {
+    cell.step();
+    if (done()) return true;
+  }
+  return false;
+}
+
+TEST(CubeMechanism, TorqueBelowBreakAwayDoesNotTurn) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  cell.debug_twist_layer(Face::U, -0.5);  // break-away is 0.6 N m
+  EXPECT_FALSE(run_until(cell, 0.3, [&] { return cell.cube_truth().turning_face >= 0; }));
+  EXPECT_LT(std::abs(cell.cube_truth().layer_angle_rad[U]), 0.005);
+}
+
+TEST(CubeMechanism, TorqueAboveBreakAwayTurnsAQuarterAndAdvancesTheState) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  cell.debug_twist_layer(Face::U, -0.8);  // negative about the outward normal: clockwise
+  ASSERT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().completed_quarter_turns == 1; }));
+  cell.debug_twist_layer(Face::U, 0.0);
+  run_until(cell, 0.2, [] { return false; });
+  const CubeTruth t = cell.cube_truth();
+  cube::CubieCube expected;
+  cube::apply_face_turn(expected, Face::U, 1);
+  EXPECT_EQ(t.state, expected);
+  EXPECT_EQ(t.shown_facelets, test::kociemba_facelets(expected));
+  EXPECT_EQ(t.turning_face, -1);
+  EXPECT_EQ(t.completed_quarter_turns, 1);
+  for (int f = 0; f < cube::kFaces; ++f) EXPECT_LT(std::abs(t.layer_angle_rad[f]), 0.01) << f;
+}
+
+TEST(CubeMechanism, CounterClockwiseTorqueTurnsPrime) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  cell.debug_twist_layer(Face::R, 0.8);
+  ASSERT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().completed_quarter_turns == 1; }));
+  cube::CubieCube expected;
+  cube::apply_face_turn(expected, Face::R, 3);
+  EXPECT_EQ(cell.cube_truth().state, expected);
+}
+
+TEST(CubeMechanism, PerpendicularLayerStaysLockedWhileALayerIsMisaligned) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  cell.debug_twist_layer(Face::U, -0.8);
+  ASSERT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().layer_angle_rad[U] < -0.5; }));
+  // U is 30 degrees off; twist R hard while U drifts back under its detent.
+  cell.debug_twist_layer(Face::R, 2.0);
+  int misaligned_steps = 0;
+  run_until(cell, 1.0, [&] {
+    const CubeTruth t = cell.cube_truth();
+    if (t.turning_face == U) {
+      ++misaligned_steps;
+      EXPECT_LT(std::abs(t.layer_angle_rad[R]), 0.005);
+    }
+    return t.turning_face != U;
+  });
+  EXPECT_GT(misaligned_steps, 20);
+  EXPECT_EQ(cell.cube_truth().completed_quarter_turns, 0);
+  // Once U is back in line, R is free to turn.
+  EXPECT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().completed_quarter_turns == 1; }));
+  cube::CubieCube expected;
+  cube::apply_face_turn(expected, Face::R, 3);
+  EXPECT_EQ(cell.cube_truth().state, expected);
+}
+
+TEST(CubeMechanism, AJamHoldsTheLayerAboveBreakAway) {
+  SimConfig config = floating_cube();
+  config.cube.jam_probability = 1.0;
+  SimCell cell(test::irp6_like_cell(), config);
+  cell.debug_twist_layer(Face::U, -1.2);  // twice the break-away, below the jam's 6x
+  EXPECT_FALSE(run_until(cell, 0.5, [&] { return cell.cube_truth().turning_face >= 0; }));
+  EXPECT_LT(std::abs(cell.cube_truth().layer_angle_rad[U]), 0.005);
+  EXPECT_GE(cell.cube_truth().jams, 1);
+  cell.debug_twist_layer(Face::U, -4.0);  // forcing through the jam
+  EXPECT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().completed_quarter_turns == 1; }));
+}
+
+TEST(CubeMechanism, JamsAreSeeded) {
+  auto jams_with = [](std::uint64_t seed) {
+    SimConfig config = floating_cube();
+    config.seed = seed;
+    config.cube.jam_probability = 0.5;
+    SimCell cell(test::irp6_like_cell(), config);
+    std::string pattern;
+    for (int attempt = 0; attempt < 6; ++attempt) {
+      const int before = cell.cube_truth().jams;
+      cell.debug_twist_layer(Face::U, -0.8);
+      run_until(cell, 0.05, [] { return false; });
+      pattern += cell.cube_truth().jams > before ? 'J' : '-';
+      cell.debug_twist_layer(Face::U, 0.0);  // let go: a jam clears, a started turn goes back
+      run_until(cell, 0.6, [&] { return false; });
+    }
+    return pattern;
+  };
+  EXPECT_EQ(jams_with(3), jams_with(3));
+}
+
+TEST(CubeMechanism, ScrambleShowsTheScrambledState) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  const cube::FaceTurn scramble[] = {{Face::R, 1}, {Face::U, 2}, {Face::F, 3}};
+  cell.scramble(scramble);
+  cube::CubieCube expected;
+  for (const auto& t : scramble) cube::apply(expected, t);
+  EXPECT_EQ(cell.cube_truth().state, expected);
+  EXPECT_EQ(cell.cube_truth().shown_facelets, test::kociemba_facelets(expected));
+}
+
+}  // namespace
+}  // namespace bimanip::sim

@@ -1,0 +1,54 @@
+// Headless rendering (EGL surfaceless): the global camera sees the cube's colours.
+#include <gtest/gtest.h>
+
+#include "bimanip/sim/sim_cell.hpp"
+#include "cell_fixture.hpp"
+
+namespace bimanip::sim {
+namespace {
+
+// Pixels whose colour is near a saturated sticker colour (any brightness).
+int count_pixels(const effector::Image& img, bool (*is)(int, int, int)) {
+  int n = 0;
+  for (std::size_t i = 0; i + 2 < img.rgb.size(); i += 3)
+    n += is(img.rgb[i], img.rgb[i + 1], img.rgb[i + 2]);
+  return n;
+}
+bool red(int r, int g, int b) { return r > 100 && g < r / 3 && b < r / 3; }
+bool green(int r, int g, int b) { return g > 80 && r < g / 2 && b < g / 2; }
+
+TEST(Rendering, GlobalCameraSeesTheStickersAndAUTurnShowsRedOnTheFront) {
+  SimConfig config;
+  config.image_width = 320;
+  config.image_height = 240;
+  SimCell cell(test::irp6_like_cell(), config);
+  effector::CameraInfo info;
+  const effector::Image before = cell.capture("global", &info);
+  ASSERT_EQ(before.width, 320);
+  ASSERT_EQ(before.rgb.size(), 320u * 240u * 3u);
+  EXPECT_EQ(info.name, "global");
+  // The cube's centre projects inside the image through the reported intrinsics and pose.
+  const Eigen::Vector3d p =
+      info.T_world_camera.inverse() * cell.cube_truth().T_world_cube.translation();
+  ASSERT_GT(p.z(), 0.0);
+  const double u = info.intrinsics.fx * p.x() / p.z() + info.intrinsics.cx;
+  const double v = info.intrinsics.fy * p.y() / p.z() + info.intrinsics.cy;
+  EXPECT_NEAR(u, 160, 5);
+  EXPECT_NEAR(v, 120, 5);
+  const int green_before = count_pixels(before, green);  // the front face F
+  EXPECT_GT(green_before, 30);
+  EXPECT_LT(count_pixels(before, red), 5);  // R faces sideways, out of view
+  const cube::FaceTurn u_turn[] = {{cube::Face::U, 1}};
+  cell.scramble(u_turn);  // F's top row now shows R's red
+  const effector::Image after = cell.capture("global");
+  EXPECT_GT(count_pixels(after, red), green_before / 5);
+  EXPECT_LT(count_pixels(after, green), green_before);
+}
+
+TEST(Rendering, UnknownCameraIsAnError) {
+  SimCell cell(test::irp6_like_cell(), SimConfig{});
+  EXPECT_THROW(cell.capture("nope"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace bimanip::sim

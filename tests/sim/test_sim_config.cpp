@@ -1,0 +1,55 @@
+#include <gtest/gtest.h>
+
+#include "bimanip/sim/sim_config.hpp"
+
+namespace bimanip::sim {
+namespace {
+
+TEST(SimConfig, EmptyIsNominal) {
+  const SimConfig c = parse_sim_config("");
+  EXPECT_DOUBLE_EQ(c.servo_period_s, 0.002);
+  EXPECT_DOUBLE_EQ(c.cube.jam_probability, 0.0);
+  EXPECT_TRUE(c.faults.base_error.position_m.isZero());
+}
+
+TEST(SimConfig, ReadsFaults) {
+  const SimConfig c = parse_sim_config(R"(
+seed: 7
+cube: {jam_probability: 0.25, breakaway_torque_nm: 0.8}
+faults:
+  base_error: {arm: arm1, position_m: [0.002, 0, 0], rpy_rad: [0, 0, 0.0087]}
+  ft: {force_noise_n: 0.5, force_bias_n: [1, 2, 3]}
+  camera: {noise_std: 4, light_scale: 0.5}
+  gripper: {friction_scale: 0.3}
+)");
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_DOUBLE_EQ(c.cube.jam_probability, 0.25);
+  EXPECT_EQ(c.faults.base_error.arm, effector::Arm::A1);
+  EXPECT_DOUBLE_EQ(c.faults.base_error.position_m.x(), 0.002);
+  EXPECT_DOUBLE_EQ(c.faults.base_error.rpy_rad.z(), 0.0087);
+  EXPECT_DOUBLE_EQ(c.faults.ft.force_bias_n.z(), 3.0);
+  EXPECT_DOUBLE_EQ(c.faults.camera.light_scale, 0.5);
+  EXPECT_DOUBLE_EQ(c.faults.gripper.friction_scale, 0.3);
+}
+
+void expect_error(const std::string& yaml, const std::string& key) {
+  try {
+    parse_sim_config(yaml);
+    FAIL() << "accepted: " << yaml;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+  }
+}
+
+TEST(SimConfig, ErrorsNameTheKey) {
+  expect_error("faults: {ft: {force_noise: 1}}", "faults.ft.force_noise");
+  expect_error("cube: {jam_probability: 2}", "cube.jam_probability");
+  expect_error("faults: {base_error: {arm: arm3}}", "faults.base_error.arm");
+  expect_error("faults: {base_error: {position_m: [1, 2]}}", "faults.base_error.position_m");
+  expect_error("servo_period_s: fast", "servo_period_s");
+  expect_error("seeed: 1", "seeed");
+  expect_error("[1, 2", "not valid YAML");
+}
+
+}  // namespace
+}  // namespace bimanip::sim
