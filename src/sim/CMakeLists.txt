@@ -10,6 +10,6 @@ bimanip_layer(sim
     sim_cell.cpp
     sim_config.cpp
     sticker_cube.cpp
-  PUBLIC_DEPS bimanip::cube Eigen3::Eigen
+  PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen
   PRIVATE_DEPS mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog
 )

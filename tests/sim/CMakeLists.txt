@@ -1,5 +1,6 @@
 bimanip_add_test(test_sim
   SOURCES
+    test_cell_yaml.cpp
     test_cube_mechanism.cpp
     test_rendering.cpp
     test_sim_cell.cpp

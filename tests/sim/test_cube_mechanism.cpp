@@ -132,3 +132,50 @@ TEST(CubeMechanism, ScrambleShowsTheScrambledState) {
 
 }  // namespace
 }  // namespace bimanip::sim
+
+namespace bimanip::sim {
+namespace {
+
+// The physical path: the gripper pinches the layer nearest to it and the wrist rolls a quarter
+// turn while the core is pinned; only friction at the pads drives the layer.
+TEST(CubeMechanism, AGrippedLayerFollowsTheWristRoll) {
+  const robot::CellModel model = test::irp6_like_cell();
+  SimConfig config = floating_cube();
+  const test::Joints q0 = test::horizontal_tool_pose();
+  Eigen::Isometry3d T_world_cube = model.T_world_base[0] * test::chain_fk(model.arms[0], q0);
+  // Cube axes = tool axes; shifting the cube a third along the approach puts the pads on D.
+  T_world_cube.translation() += T_world_cube.linear().col(2) * (model.cube_size_m / 3);
+  config.cube.T_world_cube = T_world_cube;
+  SimCell cell(model, config);
+  cell.set_joint_positions(effector::Arm::A1, q0);
+  cell.debug_twist_layer(Face::D, 0.0, /*hold_core=*/true);
+  effector::ArmCommand cmd;
+  cmd.position = q0;
+  cmd.gripper_width_m = 0.04;
+  cmd.gripper_max_force_n = 30.0;
+  cell.write(effector::Arm::A1, cmd);
+  run_until(cell, 0.3, [] { return false; });
+  ASSERT_TRUE(cell.read(effector::Arm::A1).gripper.jaw_contact[0]);
+  // Roll joint 6 (about the approach, i.e. about -D's normal) by +90 deg in 1 s: a clockwise D.
+  const double duration = 1.0;
+  double peak_twist = 0.0;
+  const int n = static_cast<int>(duration / cell.servo_period_s());
+  for (int i = 1; i <= n + 200; ++i) {
+    const double s = std::min(1.0, i / static_cast<double>(n));
+    cmd.position[5] = q0[5] + s * M_PI / 2;
+    cmd.velocity[5] = i <= n ? M_PI / 2 / duration : 0.0;
+    cell.write(effector::Arm::A1, cmd);
+    cell.step();
+    peak_twist = std::max(peak_twist, std::abs(cell.read(effector::Arm::A1).wrist.torque.z()));
+  }
+  const CubeTruth t = cell.cube_truth();
+  cube::CubieCube expected;
+  cube::apply_face_turn(expected, Face::D, 1);
+  EXPECT_EQ(t.completed_quarter_turns, 1);
+  EXPECT_EQ(t.state, expected);
+  EXPECT_EQ(t.shown_facelets, test::kociemba_facelets(expected));
+  EXPECT_GT(peak_twist, config.cube.breakaway_torque_nm);  // the wrist felt the break-away
+}
+
+}  // namespace
+}  // namespace bimanip::sim
