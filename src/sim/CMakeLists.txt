@@ -10,6 +10,7 @@ bimanip_layer(sim
     sim_cell.cpp
     sim_config.cpp
     sticker_cube.cpp
+    two_hand_turn.cpp
   PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen
   PRIVATE_DEPS mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog
 )

@@ -17,6 +17,10 @@ namespace {
 
 using effector::Arm;
 
+// The post under the cube is narrower than the middle layer, so no layer's turn about a
+// horizontal axis rubs on it.
+constexpr double kPedestalHalf = 0.008;
+
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream os;
   os.precision(10);
@@ -137,9 +141,10 @@ class Writer {
       if (top > 0.01) {
         Eigen::Vector3d c = T_cube.translation();
         c.z() = top / 2;
-        os_ << "<geom name=\"pedestal\" type=\"box\" size=\"0.02 0.02 " << top / 2 << "\" pos=\""
-            << vec(c) << "\" rgba=\"0.3 0.3 0.35 1\" contype=\"" << names::kStaticBit
-            << "\" conaffinity=\"" << names::kCubeBit << "\"/>\n";
+        os_ << "<geom name=\"pedestal\" type=\"box\" size=\"" << kPedestalHalf << " "
+            << kPedestalHalf << " " << top / 2 << "\" pos=\"" << vec(c)
+            << "\" rgba=\"0.3 0.3 0.35 1\" contype=\"" << names::kStaticBit << "\" conaffinity=\""
+            << names::kCubeBit << "\"/>\n";
       }
     }
     // The global camera looks at the cube's home from the front, above.

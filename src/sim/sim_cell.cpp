@@ -317,6 +317,25 @@ Eigen::Isometry3d SimCell::T_world_tool(Arm arm) const {
 }
 
 double SimCell::gripper_mass_kg() const { return impl_->gripper_mass; }
+
+effector::Wrench SimCell::gripper_gravity_wrench(Arm arm) const {
+  const Impl& s = *impl_;
+  const ArmIds& id = s.ids[index(arm)];
+  const int site = mj_name2id(s.m.get(), mjOBJ_SITE, names::ft_site(arm).c_str());
+  const Eigen::Isometry3d T_world_sensor =
+      pose_of(s.d->site_xpos + 3 * site, s.d->site_xmat + 9 * site);
+  const Eigen::Vector3d com_world(s.d->subtree_com + 3 * id.gripper_body);
+  const Eigen::Vector3d g(s.m->opt.gravity[0], s.m->opt.gravity[1], s.m->opt.gravity[2]);
+  const Eigen::Matrix3d R_sensor_world = T_world_sensor.linear().transpose();
+  effector::Wrench w;
+  w.force = R_sensor_world * (s.gripper_mass * g);
+  w.torque = (R_sensor_world * (com_world - T_world_sensor.translation())).cross(w.force);
+  return w;
+}
+
+std::array<int, 2> SimCell::contacts_and_constraints() const {
+  return {impl_->d->ncon, impl_->d->nefc};
+}
 const std::string& SimCell::mjcf() const { return impl_->xml; }
 
 void SimCell::debug_twist_layer(cube::Face face, double torque_nm, bool hold_core) {

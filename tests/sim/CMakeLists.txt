@@ -6,4 +6,5 @@ bimanip_add_test(test_sim
     test_sim_cell.cpp
     test_sim_config.cpp
     test_sticker_cube.cpp
+    test_two_hand_turn.cpp
   LIBS bimanip::sim)

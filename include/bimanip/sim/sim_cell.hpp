@@ -55,6 +55,11 @@ class SimCell final : public effector::CellHardware {
   [[nodiscard]] Eigen::Isometry3d T_world_tool(effector::Arm arm) const;
   // Mass the wrist sensor carries when the gripper holds nothing (housing + jaws).
   [[nodiscard]] double gripper_mass_kg() const;
+  // The wrench the empty gripper's weight exerts on the wrist sensor at the current pose (F_s,
+  // the reading's convention): what a gravity compensation with a perfect model subtracts.
+  [[nodiscard]] effector::Wrench gripper_gravity_wrench(effector::Arm arm) const;
+  // MuJoCo's contact count and constraint rows of the last step (for benchmarks).
+  [[nodiscard]] std::array<int, 2> contacts_and_constraints() const;
   [[nodiscard]] const std::string& mjcf() const;
 
   // Test hook: a torque about the layer's outward axis, added each step to the layer's rotor

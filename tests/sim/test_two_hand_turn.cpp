@@ -1,0 +1,34 @@
+// The closed-chain turn under pure position control: fine with exact bases, internal force
+// builds up with a base calibration error (the paper's claim, measured in full by the
+// control layer's closed-chain bench).
+#include <gtest/gtest.h>
+
+#include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/sim/two_hand_turn.hpp"
+
+namespace bimanip::sim {
+namespace {
+
+TEST(TwoHandTurn, ExactBasesTurnRWithLittleInternalForce) {
+  const robot::CellModel model = robot::load_cell_model(robot::default_cell_path());
+  SimCell cell(model, SimConfig{});
+  const TwoHandGrasp grasp = plan_r_turn_grasp(model, model.T_world_cube_home);
+  const PositionTurnResult r = position_controlled_turn(cell, grasp);
+  EXPECT_TRUE(r.completed);
+  EXPECT_LT(r.grasp.peak_force_n, 5.0);
+  EXPECT_LT(r.turn.peak_force_n, 10.0);
+}
+
+TEST(TwoHandTurn, ACalibrationErrorBuildsInternalForce) {
+  const robot::CellModel model = robot::load_cell_model(robot::default_cell_path());
+  SimConfig config;
+  config.faults.base_error.position_m = Eigen::Vector3d(0.002, 0, 0);
+  config.faults.base_error.rpy_rad = Eigen::Vector3d(0, 0, 0.5 * M_PI / 180);
+  SimCell cell(model, config);
+  const PositionTurnResult r =
+      position_controlled_turn(cell, plan_r_turn_grasp(model, model.T_world_cube_home));
+  EXPECT_GT(std::max(r.grasp.peak_force_n, r.turn.peak_force_n), 40.0);
+}
+
+}  // namespace
+}  // namespace bimanip::sim
