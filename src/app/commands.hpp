@@ -22,4 +22,5 @@ CLI::App* bench_command(CLI::App& app);
 
 // One registration function per layer; main() calls each (add yours there too).
 void add_cube_commands(CLI::App& app);
+void add_sim_commands(CLI::App& app);
 }  // namespace bimanip::app

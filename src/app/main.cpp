@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "bimanip 0.1.0");
   app.require_subcommand(1);
   add_cube_commands(app);
+  add_sim_commands(app);
 
   try {
     app.parse(argc, argv);

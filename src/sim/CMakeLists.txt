@@ -8,9 +8,10 @@ bimanip_layer(sim
     renderer.cpp
     sensors.cpp
     sim_cell.cpp
+    sim_bench.cpp
     sim_config.cpp
     sticker_cube.cpp
     two_hand_turn.cpp
   PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen
-  PRIVATE_DEPS mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog
+  PRIVATE_DEPS mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
 )

@@ -1,9 +1,10 @@
 #include "bimanip/sim/two_hand_turn.hpp"
 
 #include <cmath>
-#include <ctime>
 #include <optional>
 #include <stdexcept>
+
+#include "sim/cpu_clock.hpp"
 
 namespace bimanip::sim {
 namespace {
@@ -50,13 +51,6 @@ robot::JointVector solve(const robot::CellModel& model, Arm arm,
 
 // Internal wrench at each wrist: the reading minus the empty gripper's weight at the current
 // pose minus what it was when the phase began (the grasp's own squeeze, the cube's weight).
-// CPU time of this thread: throughput figures that do not depend on what else the machine runs.
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 effector::Wrench compensated(const SimCell& cell, Arm a) {
   effector::Wrench w = cell.read(a).wrist;
   const effector::Wrench g = cell.gripper_gravity_wrench(a);
@@ -155,6 +149,11 @@ PositionTurnResult position_controlled_turn(SimCell& cell, const TwoHandGrasp& g
     cell.step();
     turning.add(cell);
     ++result.turn_steps;
+    if (i == n / 2) {
+      const auto counts = cell.contacts_and_constraints();
+      result.contacts = counts[0];
+      result.constraint_rows = counts[1];
+    }
   }
   result.turn_cpu_s = thread_cpu_seconds() - t0;
   result.turn = turning.result();

@@ -8,3 +8,5 @@ bimanip_add_test(test_sim
     test_sticker_cube.cpp
     test_two_hand_turn.cpp
   LIBS bimanip::sim)
+bimanip_add_test(test_sim_cli SOURCES test_sim_cli.cpp LABELS cli)
+add_dependencies(test_sim_cli bimanip_cli)

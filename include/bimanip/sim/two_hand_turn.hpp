@@ -35,6 +35,7 @@ struct PositionTurnResult {
   TurnPhaseStats grasp;    // while both grippers close
   TurnPhaseStats turn;     // while joint 6 turns and holds
   int turn_steps = 0;
+  int contacts = 0, constraint_rows = 0;  // MuJoCo's counts mid-turn
   double turn_cpu_s = 0.0;  // this thread's CPU time for the turn phase (throughput figures)
 };
 

@@ -1,0 +1,153 @@
+// Simulated-cell sub-commands: `sim-turn` (the closed-chain face turn under pure position
+// control), `sim-render` (a camera image of the cell) and `bench sim` (throughput figures).
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "app/commands.hpp"
+#include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/sim/sim_bench.hpp"
+#include "bimanip/sim/sim_cell.hpp"
+#include "bimanip/sim/two_hand_turn.hpp"
+
+namespace bimanip::app {
+namespace {
+
+struct CellOptions {
+  std::string cell_path = robot::default_cell_path();
+  std::string config_path;
+};
+
+void add_cell_options(CLI::App* sub, CellOptions& o) {
+  sub->add_option("--cell", o.cell_path, "robot model YAML (default: config/cell.yaml)");
+  sub->add_option("--config", o.config_path,
+                  "sim config YAML: seed, cube, faults (default: nominal)");
+}
+
+sim::SimConfig load_config(const CellOptions& o) {
+  return o.config_path.empty() ? sim::SimConfig{} : sim::load_sim_config(o.config_path);
+}
+
+nlohmann::json to_json(const sim::TurnPhaseStats& s) {
+  return {{"peak_force_n", s.peak_force_n},
+          {"rms_force_n", s.rms_force_n},
+          {"peak_torque_nm", s.peak_torque_nm},
+          {"peak_force_per_arm_n", s.peak_force_per_arm_n}};
+}
+
+void add_sim_turn(CLI::App& app) {
+  auto* sub = app.add_subcommand("sim-turn",
+                                 "Turn the cube's R face with both grippers closed, pure joint "
+                                 "position control; print the wrist forces");
+  auto o = std::make_shared<CellOptions>();
+  auto error_mm = std::make_shared<double>(0.0);
+  auto error_deg = std::make_shared<double>(0.0);
+  auto json = std::make_shared<bool>(false);
+  add_cell_options(sub, *o);
+  sub->add_option("--error-mm", *error_mm,
+                  "arm2 base calibration error along x, mm (overrides the config)");
+  sub->add_option("--error-deg", *error_deg,
+                  "arm2 base calibration error in yaw, degrees (overrides the config)");
+  sub->add_flag("--json", *json, "print one JSON object");
+  on_run(sub, [=] {
+    const robot::CellModel model = robot::load_cell_model(o->cell_path);
+    sim::SimConfig config = load_config(*o);
+    if (*error_mm != 0.0 || *error_deg != 0.0) {
+      config.faults.base_error.arm = effector::Arm::A2;
+      config.faults.base_error.position_m = Eigen::Vector3d(*error_mm / 1000.0, 0, 0);
+      config.faults.base_error.rpy_rad = Eigen::Vector3d(0, 0, *error_deg * M_PI / 180.0);
+    }
+    sim::SimCell cell(model, config);
+    const sim::PositionTurnResult r =
+        sim::position_controlled_turn(cell, sim::plan_r_turn_grasp(model, model.T_world_cube_home));
+    const auto& e = config.faults.base_error;
+    if (*json) {
+      const nlohmann::json j = {
+          {"controller", "position"},
+          {"base_error",
+           {{"arm", effector::name(e.arm)},
+            {"position_m", {e.position_m.x(), e.position_m.y(), e.position_m.z()}},
+            {"rpy_rad", {e.rpy_rad.x(), e.rpy_rad.y(), e.rpy_rad.z()}}}},
+          {"completed", r.completed},
+          {"grasp", to_json(r.grasp)},
+          {"turn", to_json(r.turn)}};
+      std::cout << j.dump(2) << '\n';
+    } else {
+      std::cout << "base error of " << effector::name(e.arm) << ": " << e.position_m.norm() * 1000
+                << " mm, " << e.rpy_rad.norm() * 180 / M_PI << " deg\n"
+                << "grasp: peak internal force " << r.grasp.peak_force_n << " N, peak torque "
+                << r.grasp.peak_torque_nm << " N m\n"
+                << "turn:  peak internal force " << r.turn.peak_force_n << " N (rms "
+                << r.turn.rms_force_n << "), peak torque " << r.turn.peak_torque_nm << " N m\n"
+                << "turn completed: " << (r.completed ? "yes" : "no") << '\n';
+    }
+    return r.completed ? 0 : 3;
+  });
+}
+
+void write_ppm(const std::string& path, const effector::Image& img) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << "P6\n" << img.width << ' ' << img.height << "\n255\n";
+  out.write(reinterpret_cast<const char*>(img.rgb.data()),
+            static_cast<std::streamsize>(img.rgb.size()));
+}
+
+void add_sim_render(CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "sim-render", "Render one camera of the simulated cell (headless) to a PPM image");
+  auto o = std::make_shared<CellOptions>();
+  auto camera = std::make_shared<std::string>("global");
+  auto out = std::make_shared<std::string>();
+  add_cell_options(sub, *o);
+  sub->add_option("--camera", *camera, "global, arm1_eye or arm2_eye");
+  sub->add_option("--out", *out, "output file (.ppm)")->required();
+  on_run(sub, [=] {
+    sim::SimCell cell(robot::load_cell_model(o->cell_path), load_config(*o));
+    effector::CameraInfo info;
+    write_ppm(*out, cell.capture(*camera, &info));
+    std::cout << "wrote " << *out << " (" << info.intrinsics.width << "x" << info.intrinsics.height
+              << ", fx " << info.intrinsics.fx << ")\n";
+    return 0;
+  });
+}
+
+void add_bench_sim(CLI::App& app) {
+  auto* sub = bench_command(app)->add_subcommand(
+      "sim", "Simulated cell throughput (x real time, one core) and render fps");
+  auto json = std::make_shared<bool>(false);
+  auto no_render = std::make_shared<bool>(false);
+  auto cell_path = std::make_shared<std::string>(robot::default_cell_path());
+  sub->add_flag("--json", *json, "print one JSON object");
+  sub->add_flag("--no-render", *no_render, "skip the rendering figures");
+  sub->add_option("--cell", *cell_path, "robot model YAML");
+  on_run(sub, [=] {
+    const sim::SimBenchFigures f =
+        sim::run_sim_bench(robot::load_cell_model(*cell_path), !*no_render);
+    if (*json) {
+      std::cout << sim::to_json(f) << '\n';
+    } else {
+      std::cout << "free motion: " << f.free_motion_x_realtime << "x real time\n"
+                << "two-hand turn: " << f.turn_x_realtime << "x real time (" << f.turn_contacts
+                << " contacts)\n"
+                << "render 640x480: global " << f.render_fps_global << " fps, eye "
+                << f.render_fps_eye << " fps\n";
+    }
+    return 0;
+  });
+}
+
+}  // namespace
+
+void add_sim_commands(CLI::App& app) {
+  add_sim_turn(app);
+  add_sim_render(app);
+  add_bench_sim(app);
+}
+
+}  // namespace bimanip::app
