@@ -20,6 +20,9 @@ using effector::Arm;
 // The post under the cube is narrower than the middle layer, so no layer's turn about a
 // horizontal axis rubs on it.
 constexpr double kPedestalHalf = 0.008;
+// MuJoCo combines a contact's friction as the larger of the two geoms': the cube's is low, so
+// the jaw pads' friction (and the slip fault that scales it) decides the grip.
+constexpr double kCubeFriction = 0.01;
 
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream os;
@@ -257,8 +260,8 @@ class Writer {
     // The middle slab of each axis; only the active axis's one collides (see cube_mechanism).
     for (int axis = 0; axis < 3; ++axis) {
       os_ << "<geom name=\"" << names::middle_box(axis) << "\" type=\"box\" size=\""
-          << slab_size(axis) << "\" group=\"3\" rgba=\"0 0 0 0\" friction=\"1 0.005 0.0001\" "
-          << (axis == 2 ? collide : idle) << "/>\n";
+          << slab_size(axis) << "\" group=\"3\" rgba=\"0 0 0 0\" friction=\"" << kCubeFriction
+          << " 0.005 0.0001\" " << (axis == 2 ? collide : idle) << "/>\n";
     }
     const auto& grid = cubie_grid();
     for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -288,7 +291,7 @@ class Writer {
           << "\" diaginertia=\"" << vec(Eigen::Vector3d::Constant(m / 12 * s * s / 6)) << "\"/>\n"
           << "<geom name=\"" << names::rotor_box(face) << "\" type=\"box\" size=\""
           << slab_size(axis) << "\" pos=\"" << vec(n.cast<double>() * t)
-          << "\" group=\"3\" rgba=\"0 0 0 0\" friction=\"1 0.005 0.0001\" "
+          << "\" group=\"3\" rgba=\"0 0 0 0\" friction=\"" << kCubeFriction << " 0.005 0.0001\" "
           << (axis == 2 ? collide : idle) << "/>\n"
           << "</body>\n";
     }

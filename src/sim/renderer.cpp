@@ -74,8 +74,9 @@ Renderer::Renderer(const mjModel* m, int width, int height) : width_(width), hei
 }
 
 Renderer::~Renderer() {
-  make_current();
-  mjr_freeContext(&gpu_);
+  // No throwing here: if the context cannot be made current, the GPU resources die with it.
+  if (eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE)
+    mjr_freeContext(&gpu_);
   mjv_freeScene(&scene_);
   eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display_, context_);

@@ -1,6 +1,8 @@
 // The cube's layers: break-away, quarter-turn locking, state advance, blocking, jams.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "bimanip/sim/sim_cell.hpp"
 #include "cell_fixture.hpp"
 #include "kociemba_facelets.hpp"
@@ -137,10 +139,12 @@ namespace bimanip::sim {
 namespace {
 
 // The physical path: the gripper pinches the layer nearest to it and the wrist rolls a quarter
-// turn while the core is pinned; only friction at the pads drives the layer.
-TEST(CubeMechanism, AGrippedLayerFollowsTheWristRoll) {
+// turn while the core is pinned; only friction at the pads drives the layer. Returns the
+// cube afterwards and the peak wrist torque about the approach axis.
+std::pair<CubeTruth, double> roll_gripped_layer(double friction_scale) {
   const robot::CellModel model = test::irp6_like_cell();
   SimConfig config = floating_cube();
+  config.faults.gripper.friction_scale = friction_scale;
   const test::Joints q0 = test::horizontal_tool_pose();
   Eigen::Isometry3d T_world_cube = model.T_world_base[0] * test::chain_fk(model.arms[0], q0);
   // Cube axes = tool axes; shifting the cube a third along the approach puts the pads on D.
@@ -155,7 +159,7 @@ TEST(CubeMechanism, AGrippedLayerFollowsTheWristRoll) {
   cmd.gripper_max_force_n = 30.0;
   cell.write(effector::Arm::A1, cmd);
   run_until(cell, 0.3, [] { return false; });
-  ASSERT_TRUE(cell.read(effector::Arm::A1).gripper.jaw_contact[0]);
+  EXPECT_TRUE(cell.read(effector::Arm::A1).gripper.jaw_contact[0]);
   // Roll joint 6 (about the approach, i.e. about -D's normal) by +90 deg in 1 s: a clockwise D.
   const double duration = 1.0;
   double peak_twist = 0.0;
@@ -168,13 +172,46 @@ TEST(CubeMechanism, AGrippedLayerFollowsTheWristRoll) {
     cell.step();
     peak_twist = std::max(peak_twist, std::abs(cell.read(effector::Arm::A1).wrist.torque.z()));
   }
-  const CubeTruth t = cell.cube_truth();
+  return {cell.cube_truth(), peak_twist};
+}
+
+TEST(CubeMechanism, AGrippedLayerFollowsTheWristRoll) {
+  const auto [t, peak_twist] = roll_gripped_layer(1.0);
   cube::CubieCube expected;
   cube::apply_face_turn(expected, Face::D, 1);
   EXPECT_EQ(t.completed_quarter_turns, 1);
   EXPECT_EQ(t.state, expected);
   EXPECT_EQ(t.shown_facelets, test::kociemba_facelets(expected));
-  EXPECT_GT(peak_twist, config.cube.breakaway_torque_nm);  // the wrist felt the break-away
+  EXPECT_GT(peak_twist, SimConfig{}.cube.breakaway_torque_nm);  // the wrist felt the break-away
+}
+
+// The slip fault: the cube hangs in a closed gripper by friction alone (no pedestal) and falls
+// out when the pads' friction is scaled down. (Twisting a layer is not a slip test: flat jaws
+// on a square layer also hold it by shape.)
+double drop_in_grip(double friction_scale) {
+  const robot::CellModel model = test::irp6_like_cell();
+  SimConfig config = floating_cube();
+  config.faults.gripper.friction_scale = friction_scale;
+  const test::Joints q0 = test::horizontal_tool_pose();
+  config.cube.T_world_cube = model.T_world_base[0] * test::chain_fk(model.arms[0], q0);
+  SimCell cell(model, config);
+  cell.set_joint_positions(effector::Arm::A1, q0);
+  cell.debug_twist_layer(Face::U, 0.0, /*hold_core=*/true);  // held while the jaws close
+  effector::ArmCommand cmd;
+  cmd.position = q0;
+  cmd.gripper_width_m = 0.04;
+  cmd.gripper_max_force_n = 30.0;
+  cell.write(effector::Arm::A1, cmd);
+  run_until(cell, 0.3, [] { return false; });
+  const double z0 = cell.cube_truth().T_world_cube.translation().z();
+  cell.debug_twist_layer(Face::U, 0.0, /*hold_core=*/false);
+  run_until(cell, 0.3, [] { return false; });
+  return z0 - cell.cube_truth().T_world_cube.translation().z();
+}
+
+TEST(CubeMechanism, ReducedPadFrictionLetsTheCubeSlipOut) {
+  EXPECT_LT(drop_in_grip(1.0), 0.002);
+  EXPECT_GT(drop_in_grip(0.005), 0.05);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Headless rendering (EGL surfaceless): the global camera sees the cube's colours.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "bimanip/sim/sim_cell.hpp"
 #include "cell_fixture.hpp"
 
@@ -43,6 +45,37 @@ TEST(Rendering, GlobalCameraSeesTheStickersAndAUTurnShowsRedOnTheFront) {
   const effector::Image after = cell.capture("global");
   EXPECT_GT(count_pixels(after, red), green_before / 5);
   EXPECT_LT(count_pixels(after, green), green_before);
+}
+
+double mean(const effector::Image& img) {
+  double sum = 0;
+  for (auto px : img.rgb) sum += px;
+  return sum / static_cast<double>(img.rgb.size());
+}
+
+TEST(Rendering, CameraNoiseAndLightingFaults) {
+  SimConfig config;
+  config.image_width = 160;
+  config.image_height = 120;
+  SimCell clean(test::irp6_like_cell(), config);
+  config.faults.camera.noise_std = 8.0;
+  SimCell noisy(test::irp6_like_cell(), config);
+  config.faults.camera.noise_std = 0.0;
+  config.faults.camera.light_scale = 0.4;
+  SimCell dim(test::irp6_like_cell(), config);
+  const effector::Image a = clean.capture("global"), b = noisy.capture("global"),
+                        c = dim.capture("global");
+  double sq = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+    if (a.rgb[i] < 40 || a.rgb[i] > 215) continue;  // away from clipping
+    const double d = static_cast<double>(b.rgb[i]) - a.rgb[i];
+    sq += d * d;
+    ++n;
+  }
+  ASSERT_GT(n, 1000);
+  EXPECT_NEAR(std::sqrt(sq / n), 8.0, 1.0);
+  EXPECT_LT(mean(c), 0.7 * mean(a));
 }
 
 TEST(Rendering, UnknownCameraIsAnError) {

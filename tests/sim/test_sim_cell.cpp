@@ -1,9 +1,11 @@
 // The cell's arms, servo, gripper and sensors.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include "bimanip/sim/mjcf_generator.hpp"
 #include "bimanip/sim/sim_cell.hpp"
 #include "cell_fixture.hpp"
+#include "sim/mujoco_errors.hpp"
 
 namespace bimanip::sim {
 namespace {
@@ -171,6 +173,18 @@ TEST(SimCell, RejectsNonFiniteCommands) {
   effector::ArmCommand cmd;
   cmd.position[2] = std::nan("");
   EXPECT_THROW(cell.write(Arm::A2, cmd), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace bimanip::sim
+
+namespace bimanip::sim {
+namespace {
+
+TEST(MujocoErrors, BecomeExceptionsInsteadOfWaitingForEnter) {
+  install_mujoco_handlers();
+  EXPECT_THROW(mju_error("simulated failure"), std::runtime_error);
+  mju_warning("a warning is logged and returns");
 }
 
 }  // namespace
