@@ -138,6 +138,19 @@ TEST(CubeMechanism, ScrambleShowsTheScrambledState) {
 namespace bimanip::sim {
 namespace {
 
+// Arm 1 at q0 squeezes the cube at 30 N for 0.3 s while the core is pinned; returns the command.
+effector::ArmCommand close_on_pinned_cube(SimCell& cell, const test::Joints& q0) {
+  cell.set_joint_positions(effector::Arm::A1, q0);
+  cell.debug_twist_layer(Face::D, 0.0, /*hold_core=*/true);
+  effector::ArmCommand cmd;
+  cmd.position = q0;
+  cmd.gripper_width_m = 0.04;
+  cmd.gripper_max_force_n = 30.0;
+  cell.write(effector::Arm::A1, cmd);
+  run_until(cell, 0.3, [] { return false; });
+  return cmd;
+}
+
 // The physical path: the gripper pinches the layer nearest to it and the wrist rolls a quarter
 // turn while the core is pinned; only friction at the pads drives the layer. Returns the
 // cube afterwards and the peak wrist torque about the approach axis.
@@ -151,14 +164,7 @@ std::pair<CubeTruth, double> roll_gripped_layer(double friction_scale) {
   T_world_cube.translation() += T_world_cube.linear().col(2) * (model.cube_size_m / 3);
   config.cube.T_world_cube = T_world_cube;
   SimCell cell(model, config);
-  cell.set_joint_positions(effector::Arm::A1, q0);
-  cell.debug_twist_layer(Face::D, 0.0, /*hold_core=*/true);
-  effector::ArmCommand cmd;
-  cmd.position = q0;
-  cmd.gripper_width_m = 0.04;
-  cmd.gripper_max_force_n = 30.0;
-  cell.write(effector::Arm::A1, cmd);
-  run_until(cell, 0.3, [] { return false; });
+  effector::ArmCommand cmd = close_on_pinned_cube(cell, q0);
   EXPECT_TRUE(cell.read(effector::Arm::A1).gripper.jaw_contact[0]);
   // Roll joint 6 (about the approach, i.e. about -D's normal) by +90 deg in 1 s: a clockwise D.
   const double duration = 1.0;
@@ -195,14 +201,7 @@ double drop_in_grip(double friction_scale) {
   const test::Joints q0 = test::horizontal_tool_pose();
   config.cube.T_world_cube = model.T_world_base[0] * test::chain_fk(model.arms[0], q0);
   SimCell cell(model, config);
-  cell.set_joint_positions(effector::Arm::A1, q0);
-  cell.debug_twist_layer(Face::U, 0.0, /*hold_core=*/true);  // held while the jaws close
-  effector::ArmCommand cmd;
-  cmd.position = q0;
-  cmd.gripper_width_m = 0.04;
-  cmd.gripper_max_force_n = 30.0;
-  cell.write(effector::Arm::A1, cmd);
-  run_until(cell, 0.3, [] { return false; });
+  close_on_pinned_cube(cell, q0);
   const double z0 = cell.cube_truth().T_world_cube.translation().z();
   cell.debug_twist_layer(Face::U, 0.0, /*hold_core=*/false);
   run_until(cell, 0.3, [] { return false; });
