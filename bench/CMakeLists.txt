@@ -20,3 +20,7 @@ bimanip_warnings(bench_kinematics)
 add_executable(bench_plan bench_plan.cpp)
 target_link_libraries(bench_plan PRIVATE bimanip::task)
 bimanip_warnings(bench_plan)
+
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE bimanip::sim bimanip::robot)
+bimanip_warnings(bench_sim)

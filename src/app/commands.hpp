@@ -27,4 +27,5 @@ void add_run_command(CLI::App& app);
 void add_skill_commands(CLI::App& app);
 void add_robot_commands(CLI::App& app);
 void add_plan_commands(CLI::App& app);
+void add_sim_commands(CLI::App& app);
 }  // namespace bimanip::app

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   add_robot_commands(app);
   add_skill_commands(app);
   add_plan_commands(app);
+  add_sim_commands(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,12 @@
+bimanip_add_test(test_sim
+  SOURCES
+    test_cell_yaml.cpp
+    test_cube_mechanism.cpp
+    test_rendering.cpp
+    test_sim_cell.cpp
+    test_sim_config.cpp
+    test_sticker_cube.cpp
+    test_two_hand_turn.cpp
+  LIBS bimanip::sim)
+bimanip_add_test(test_sim_cli SOURCES test_sim_cli.cpp LABELS cli)
+add_dependencies(test_sim_cli bimanip_cli)

@@ -1,0 +1,217 @@
+// The cube's layers: break-away, quarter-turn locking, state advance, blocking, jams.
+#include <gtest/gtest.h>
+
+#include <utility>
+
+#include "bimanip/sim/sim_cell.hpp"
+#include "cell_fixture.hpp"
+#include "kociemba_facelets.hpp"
+
+namespace bimanip::sim {
+namespace {
+
+using cube::Face;
+
+constexpr int U = static_cast<int>(Face::U);
+constexpr int R = static_cast<int>(Face::R);
+
+// The core is pinned by the test hook in mid-air: a pedestal would block layers turning about
+// a horizontal axis (as a table does).
+SimConfig floating_cube() {
+  SimConfig config;
+  config.cube.on_pedestal = false;
+  return config;
+}
+
+// Steps until `done` or `seconds` of sim time; returns whether `done` happened.
+template <typename Done>
+bool run_until(SimCell& cell, double seconds, Done done) {
+  const int n = static_cast<int>(seconds / cell.servo_period_s());
+  for (int i = 0; i < n; ++i) {
+    cell.step();
+    if (done()) return true;
+  }
+  return false;
+}
+
+TEST(CubeMechanism, TorqueBelowBreakAwayDoesNotTurn) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  cell.debug_twist_layer(Face::U, -0.5);  // break-away is 0.6 N m
+  EXPECT_FALSE(run_until(cell, 0.3, [&] { return cell.cube_truth().turning_face >= 0; }));
+  EXPECT_LT(std::abs(cell.cube_truth().layer_angle_rad[U]), 0.005);
+}
+
+TEST(CubeMechanism, TorqueAboveBreakAwayTurnsAQuarterAndAdvancesTheState) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  cell.debug_twist_layer(Face::U, -0.8);  // negative about the outward normal: clockwise
+  ASSERT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().completed_quarter_turns == 1; }));
+  cell.debug_twist_layer(Face::U, 0.0);
+  run_until(cell, 0.2, [] { return false; });
+  const CubeTruth t = cell.cube_truth();
+  cube::CubieCube expected;
+  cube::apply_face_turn(expected, Face::U, 1);
+  EXPECT_EQ(t.state, expected);
+  EXPECT_EQ(t.shown_facelets, test::kociemba_facelets(expected));
+  EXPECT_EQ(t.turning_face, -1);
+  EXPECT_EQ(t.completed_quarter_turns, 1);
+  for (int f = 0; f < cube::kFaces; ++f) EXPECT_LT(std::abs(t.layer_angle_rad[f]), 0.01) << f;
+}
+
+TEST(CubeMechanism, CounterClockwiseTorqueTurnsPrime) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  cell.debug_twist_layer(Face::R, 0.8);
+  ASSERT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().completed_quarter_turns == 1; }));
+  cube::CubieCube expected;
+  cube::apply_face_turn(expected, Face::R, 3);
+  EXPECT_EQ(cell.cube_truth().state, expected);
+}
+
+TEST(CubeMechanism, PerpendicularLayerStaysLockedWhileALayerIsMisaligned) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  cell.debug_twist_layer(Face::U, -0.8);
+  ASSERT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().layer_angle_rad[U] < -0.5; }));
+  // U is 30 degrees off; twist R hard while U drifts back under its detent.
+  cell.debug_twist_layer(Face::R, 2.0);
+  int misaligned_steps = 0;
+  run_until(cell, 1.0, [&] {
+    const CubeTruth t = cell.cube_truth();
+    if (t.turning_face == U) {
+      ++misaligned_steps;
+      EXPECT_LT(std::abs(t.layer_angle_rad[R]), 0.005);
+    }
+    return t.turning_face != U;
+  });
+  EXPECT_GT(misaligned_steps, 20);
+  EXPECT_EQ(cell.cube_truth().completed_quarter_turns, 0);
+  // Once U is back in line, R is free to turn.
+  EXPECT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().completed_quarter_turns == 1; }));
+  cube::CubieCube expected;
+  cube::apply_face_turn(expected, Face::R, 3);
+  EXPECT_EQ(cell.cube_truth().state, expected);
+}
+
+TEST(CubeMechanism, AJamHoldsTheLayerAboveBreakAway) {
+  SimConfig config = floating_cube();
+  config.cube.jam_probability = 1.0;
+  SimCell cell(test::irp6_like_cell(), config);
+  cell.debug_twist_layer(Face::U, -1.2);  // twice the break-away, below the jam's 6x
+  EXPECT_FALSE(run_until(cell, 0.5, [&] { return cell.cube_truth().turning_face >= 0; }));
+  EXPECT_LT(std::abs(cell.cube_truth().layer_angle_rad[U]), 0.005);
+  EXPECT_GE(cell.cube_truth().jams, 1);
+  cell.debug_twist_layer(Face::U, -4.0);  // forcing through the jam
+  EXPECT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().completed_quarter_turns == 1; }));
+}
+
+TEST(CubeMechanism, JamsAreSeeded) {
+  auto jams_with = [](std::uint64_t seed) {
+    SimConfig config = floating_cube();
+    config.seed = seed;
+    config.cube.jam_probability = 0.5;
+    SimCell cell(test::irp6_like_cell(), config);
+    std::string pattern;
+    for (int attempt = 0; attempt < 6; ++attempt) {
+      const int before = cell.cube_truth().jams;
+      cell.debug_twist_layer(Face::U, -0.8);
+      run_until(cell, 0.05, [] { return false; });
+      pattern += cell.cube_truth().jams > before ? 'J' : '-';
+      cell.debug_twist_layer(Face::U, 0.0);  // let go: a jam clears, a started turn goes back
+      run_until(cell, 0.6, [&] { return false; });
+    }
+    return pattern;
+  };
+  EXPECT_EQ(jams_with(3), jams_with(3));
+}
+
+TEST(CubeMechanism, ScrambleShowsTheScrambledState) {
+  SimCell cell(test::irp6_like_cell(), floating_cube());
+  const cube::FaceTurn scramble[] = {{Face::R, 1}, {Face::U, 2}, {Face::F, 3}};
+  cell.scramble(scramble);
+  cube::CubieCube expected;
+  for (const auto& t : scramble) cube::apply(expected, t);
+  EXPECT_EQ(cell.cube_truth().state, expected);
+  EXPECT_EQ(cell.cube_truth().shown_facelets, test::kociemba_facelets(expected));
+}
+
+}  // namespace
+}  // namespace bimanip::sim
+
+namespace bimanip::sim {
+namespace {
+
+// Arm 1 at q0 squeezes the cube at 30 N for 0.3 s while the core is pinned; returns the command.
+effector::ArmCommand close_on_pinned_cube(SimCell& cell, const test::Joints& q0) {
+  cell.set_joint_positions(effector::Arm::A1, q0);
+  cell.debug_twist_layer(Face::D, 0.0, /*hold_core=*/true);
+  effector::ArmCommand cmd;
+  cmd.position = q0;
+  cmd.gripper_width_m = 0.04;
+  cmd.gripper_max_force_n = 30.0;
+  cell.write(effector::Arm::A1, cmd);
+  run_until(cell, 0.3, [] { return false; });
+  return cmd;
+}
+
+// The physical path: the gripper pinches the layer nearest to it and the wrist rolls a quarter
+// turn while the core is pinned; only friction at the pads drives the layer. Returns the
+// cube afterwards and the peak wrist torque about the approach axis.
+std::pair<CubeTruth, double> roll_gripped_layer(double friction_scale) {
+  const robot::CellModel model = test::irp6_like_cell();
+  SimConfig config = floating_cube();
+  config.faults.gripper.friction_scale = friction_scale;
+  const test::Joints q0 = test::horizontal_tool_pose();
+  Eigen::Isometry3d T_world_cube = model.T_world_base[0] * test::chain_fk(model.arms[0], q0);
+  // Cube axes = tool axes; shifting the cube a third along the approach puts the pads on D.
+  T_world_cube.translation() += T_world_cube.linear().col(2) * (model.cube_size_m / 3);
+  config.cube.T_world_cube = T_world_cube;
+  SimCell cell(model, config);
+  effector::ArmCommand cmd = close_on_pinned_cube(cell, q0);
+  EXPECT_TRUE(cell.read(effector::Arm::A1).gripper.jaw_contact[0]);
+  // Roll joint 6 (about the approach, i.e. about -D's normal) by +90 deg in 1 s: a clockwise D.
+  const double duration = 1.0;
+  double peak_twist = 0.0;
+  const int n = static_cast<int>(duration / cell.servo_period_s());
+  for (int i = 1; i <= n + 200; ++i) {
+    const double s = std::min(1.0, i / static_cast<double>(n));
+    cmd.position[5] = q0[5] + s * M_PI / 2;
+    cmd.velocity[5] = i <= n ? M_PI / 2 / duration : 0.0;
+    cell.write(effector::Arm::A1, cmd);
+    cell.step();
+    peak_twist = std::max(peak_twist, std::abs(cell.read(effector::Arm::A1).wrist.torque.z()));
+  }
+  return {cell.cube_truth(), peak_twist};
+}
+
+TEST(CubeMechanism, AGrippedLayerFollowsTheWristRoll) {
+  const auto [t, peak_twist] = roll_gripped_layer(1.0);
+  cube::CubieCube expected;
+  cube::apply_face_turn(expected, Face::D, 1);
+  EXPECT_EQ(t.completed_quarter_turns, 1);
+  EXPECT_EQ(t.state, expected);
+  EXPECT_EQ(t.shown_facelets, test::kociemba_facelets(expected));
+  EXPECT_GT(peak_twist, SimConfig{}.cube.breakaway_torque_nm);  // the wrist felt the break-away
+}
+
+// The slip fault: the cube hangs in a closed gripper by friction alone (no pedestal) and falls
+// out when the pads' friction is scaled down. (Twisting a layer is not a slip test: flat jaws
+// on a square layer also hold it by shape.)
+double drop_in_grip(double friction_scale) {
+  const robot::CellModel model = test::irp6_like_cell();
+  SimConfig config = floating_cube();
+  config.faults.gripper.friction_scale = friction_scale;
+  const test::Joints q0 = test::horizontal_tool_pose();
+  config.cube.T_world_cube = model.T_world_base[0] * test::chain_fk(model.arms[0], q0);
+  SimCell cell(model, config);
+  close_on_pinned_cube(cell, q0);
+  const double z0 = cell.cube_truth().T_world_cube.translation().z();
+  cell.debug_twist_layer(Face::U, 0.0, /*hold_core=*/false);
+  run_until(cell, 0.3, [] { return false; });
+  return z0 - cell.cube_truth().T_world_cube.translation().z();
+}
+
+TEST(CubeMechanism, ReducedPadFrictionLetsTheCubeSlipOut) {
+  EXPECT_LT(drop_in_grip(1.0), 0.002);
+  EXPECT_GT(drop_in_grip(0.005), 0.05);
+}
+
+}  // namespace
+}  // namespace bimanip::sim
