@@ -32,6 +32,7 @@ find_package(Threads REQUIRED)
 
 # Layers, bottom first: each may link only to the ones above it in this list.
 add_subdirectory(src/cube)
+add_subdirectory(src/vision)
 add_subdirectory(src/app)
 
 add_library(bimanip INTERFACE)

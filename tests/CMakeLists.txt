@@ -20,4 +20,5 @@ function(bimanip_add_test name)
 endfunction()
 
 add_subdirectory(cube)
+add_subdirectory(vision)
 add_subdirectory(app)

@@ -21,4 +21,5 @@ namespace bimanip::app {
 CLI::App* bench_command(CLI::App& app);
 
 // One registration function per layer; main() calls each (add yours there too).
+void add_vision_commands(CLI::App& app);
 }  // namespace bimanip::app

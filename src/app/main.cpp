@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   CLI::App app{"bimanip: skill-based two-arm manipulation (Rubik's cube showcase)"};
   app.set_version_flag("--version", "bimanip 0.1.0");
   app.require_subcommand(1);
+  add_vision_commands(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,9 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+bimanip_layer(vision
+  SOURCES
+    colour_resolver.cpp
+    sticker_colour_file.cpp
+  PUBLIC_DEPS bimanip::cube Eigen3::Eigen ${OpenCV_LIBS}
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp
+)
+target_include_directories(bimanip_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

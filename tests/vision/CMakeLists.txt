@@ -1,0 +1,3 @@
+bimanip_add_test(test_vision_colours SOURCES test_colour_resolver.cpp LIBS bimanip::vision)
+bimanip_add_test(test_vision_cli SOURCES test_vision_cli.cpp LIBS bimanip::vision LABELS cli)
+add_dependencies(test_vision_cli bimanip_cli)

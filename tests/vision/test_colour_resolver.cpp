@@ -1,0 +1,186 @@
+// Colour resolution on real measured colours and on perturbed and synthetic cubes.
+// Real data: github.com/dwalton76/rubiks-color-resolver (tests/test-data/, MIT licence,
+// Copyright (c) 2019 Daniel Walton), copied to ../shared/data/cube-colours/ with expected answers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "bimanip/vision/colour_resolver.hpp"
+#include "bimanip/vision/sticker_colour_file.hpp"
+#include "vision/facelet_tables.hpp"
+
+namespace bimanip::vision {
+namespace {
+
+const std::string kDataDir = std::string(BIMANIP_SHARED_DATA_DIR) + "/cube-colours/";
+
+struct RealCase {
+  std::string file, expected;
+};
+
+std::vector<RealCase> real_cases() {
+  std::ifstream in(kDataDir + "expected.tsv");
+  std::vector<RealCase> cases;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    RealCase c;
+    ss >> c.file >> c.expected;
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+double srgb_to_linear(double v) {
+  v /= 255.0;
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+double linear_to_srgb(double v) {
+  v = std::clamp(v, 0.0, 1.0);
+  return 255.0 * (v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055);
+}
+
+// Unknown white balance and exposure (per-channel gains in linear light), a colour cast, sensor
+// noise, and clipping, as a different camera under different light would give.
+CubeColours perturb(const CubeColours& in, std::mt19937& rng, double gain_spread, double noise) {
+  std::uniform_real_distribution<double> gain(1.0 - gain_spread, 1.0 + gain_spread);
+  std::uniform_real_distribution<double> cast(-0.03, 0.03);
+  std::normal_distribution<double> n(0.0, noise);
+  const double exposure = gain(rng);
+  const std::array<double, 3> g{exposure * gain(rng), exposure * gain(rng), exposure * gain(rng)};
+  const std::array<double, 3> c{cast(rng), cast(rng), cast(rng)};
+  CubeColours out = in;
+  for (auto& s : out)
+    for (int k = 0; k < 3; ++k)
+      s[k] = std::clamp(linear_to_srgb(srgb_to_linear(s[k]) * g[k] + c[k]) + n(rng), 0.0, 255.0);
+  return out;
+}
+
+TEST(ColourResolver, ReadsEveryRealMeasurementExactly) {
+  const auto cases = real_cases();
+  ASSERT_EQ(cases.size(), 4u);
+  for (const auto& c : cases) {
+    const ColourReading r = resolve_colours(load_sticker_colours(kDataDir + c.file));
+    EXPECT_EQ(r.status, ReadingStatus::kOk) << c.file << ": " << r.message;
+    EXPECT_EQ(r.facelets, c.expected) << c.file;
+    std::printf("%s margin %.1f mean distance %.1f\n", c.file.c_str(), r.margin, r.mean_distance);
+  }
+}
+
+TEST(ColourResolver, ReadsPerturbedRealMeasurements) {
+  std::mt19937 rng(7);
+  int wrong = 0, ambiguous = 0, total = 0;
+  for (const auto& c : real_cases()) {
+    const CubeColours base = load_sticker_colours(kDataDir + c.file);
+    for (int trial = 0; trial < 25; ++trial) {
+      const ColourReading r = resolve_colours(perturb(base, rng, 0.25, 3.0));
+      ++total;
+      if (r.status == ReadingStatus::kAmbiguous)
+        ++ambiguous;
+      else if (r.facelets != c.expected)
+        ++wrong;
+    }
+  }
+  std::printf("perturbed real: %d cases, %d wrong, %d ambiguous\n", total, wrong, ambiguous);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_LE(ambiguous, total / 20);
+}
+
+// A scrambled cube in a palette with the real world's trouble: a warm white near yellow, red
+// and orange close, a dark blue; per-sticker shading (lightness varies across the faces) and noise.
+CubeColours synthetic_cube(std::mt19937& rng, std::string* facelets) {
+  cube::CubieCube c;
+  std::uniform_int_distribution<int> face(0, 5), turns(1, 3);
+  for (int i = 0; i < 40; ++i)
+    cube::apply_face_turn(c, static_cast<cube::Face>(face(rng)), turns(rng));
+  const auto faces = detail::facelet_faces(c);
+  *facelets = detail::facelet_string(faces);
+  const std::array<StickerRgb, 6> palette{{{235, 232, 210},
+                                           {190, 35, 40},
+                                           {30, 150, 80},
+                                           {225, 215, 70},
+                                           {235, 100, 35},
+                                           {25, 55, 140}}};
+  std::uniform_real_distribution<double> shade(0.7, 1.1);
+  std::normal_distribution<double> noise(0.0, 4.0);
+  CubeColours out{};
+  for (int i = 0; i < detail::kFacelets; ++i) {
+    const double s = shade(rng);
+    for (int k = 0; k < 3; ++k)
+      out[i][k] = std::clamp(linear_to_srgb(srgb_to_linear(palette[faces[i]][k]) * s) + noise(rng),
+                             0.0, 255.0);
+  }
+  return out;
+}
+
+TEST(ColourResolver, ReadsSyntheticScrambledCubesUnderCastsAndNoise) {
+  std::mt19937 rng(11);
+  int wrong = 0, ambiguous = 0;
+  const int total = 200;
+  for (int trial = 0; trial < total; ++trial) {
+    std::string expected;
+    const CubeColours colours = perturb(synthetic_cube(rng, &expected), rng, 0.2, 2.0);
+    const ColourReading r = resolve_colours(colours);
+    if (r.status == ReadingStatus::kAmbiguous)
+      ++ambiguous;
+    else if (r.facelets != expected)
+      ++wrong;
+  }
+  std::printf("synthetic: %d cubes, %d wrong, %d ambiguous\n", total, wrong, ambiguous);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_LE(ambiguous, total / 20);
+}
+
+TEST(ColourResolver, ReportsAmbiguityWhenTwoColourClassesMerge) {
+  // Make the two closest-coloured faces' non-centre stickers identical: only the centres differ,
+  // so many readings explain the colours equally; the resolver must say so rather than guess.
+  const RealCase c = real_cases().at(0);
+  CubeColours colours = load_sticker_colours(kDataDir + c.file);
+  const int a = 1, b = 4;  // R and L, opposite faces
+  for (int i = 0; i < detail::kFacelets; ++i) {
+    const int f = c.expected[i] == 'R' ? a : c.expected[i] == 'L' ? b : -1;
+    if (f < 0 || i % 9 == 4) continue;
+    colours[i] = {128, 128, 128};
+  }
+  const ColourReading r = resolve_colours(colours);
+  EXPECT_EQ(r.status, ReadingStatus::kAmbiguous) << r.facelets;
+  EXPECT_FALSE(r.runner_up.empty());
+  EXPECT_NE(r.runner_up, r.facelets);
+}
+
+TEST(ColourResolver, SameCentreColoursAreImpossible) {
+  CubeColours colours = load_sticker_colours(kDataDir + real_cases().at(0).file);
+  colours[13] = colours[4];  // R centre painted like U's
+  const ColourReading r = resolve_colours(colours);
+  EXPECT_EQ(r.status, ReadingStatus::kImpossible);
+  EXPECT_NE(r.message.find("centres of U and R"), std::string::npos) << r.message;
+}
+
+TEST(StickerColourFile, ErrorsNameTheProblem) {
+  const auto message = [](const std::string& text) {
+    try {
+      parse_sticker_colours(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("not json").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(message("{\"1\": [1, 2, 3]}").find("square 2 is missing"), std::string::npos);
+  std::string text = "{";
+  for (int i = 1; i <= 54; ++i)
+    text.append(1, '"')
+        .append(std::to_string(i))
+        .append(i == 7 ? "\": [1, 2, 300]," : "\": [1, 2, 3],");
+  text.back() = '}';
+  EXPECT_NE(message(text).find("square 7 value 300 is out of range"), std::string::npos);
+  EXPECT_NE(message("{\"99\": [1, 2, 3]}").find("unknown square '99'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bimanip::vision
