@@ -3,6 +3,12 @@ bimanip_layer(vision
   SOURCES
     colour_resolver.cpp
     sticker_colour_file.cpp
+    cube_geometry.cpp
+    cube_renderer.cpp
+    face_grid.cpp
+    face_reader.cpp
+    grid_detector.cpp
+    image_conversion.cpp
   PUBLIC_DEPS bimanip::cube Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp
 )

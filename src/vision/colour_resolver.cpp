@@ -43,7 +43,7 @@ using EdgeSearch = detail::CubiePlacementSearch<cube::kEdges, 2>;
 
 class Solver {
  public:
-  explicit Solver(const std::array<Vec, kFacelets>& lab) : lab_(lab) {}
+  Solver(const std::array<Vec, kFacelets>& lab, const StickerWeights& w) : lab_(lab), w_(w) {}
 
   // The best and second-best valid readings whose cost is at most upper_bound.
   std::array<Candidate, 2> solve(const std::array<Vec, 6>& means, double upper_bound) {
@@ -63,11 +63,11 @@ class Solver {
         for (int o = 0; o < 2; ++o) {
           double c = 0;
           for (int n = 0; n < 2; ++n)
-            c += sq(lab_[detail::kEdgeFacelet[s][(n + o) % 2]], means[detail::kEdgeColour[j][n]]);
+            c += cost(detail::kEdgeFacelet[s][(n + o) % 2], means[detail::kEdgeColour[j][n]]);
           ec[s][j][o] = c;
         }
     double centres = 0;
-    for (int f = 0; f < 6; ++f) centres += sq(lab_[f * 9 + 4], means[f]);
+    for (int f = 0; f < 6; ++f) centres += cost(f * 9 + 4, means[f]);
     // Each half is bounded using the cheapest conceivable cost of the other half.
     const double corner_floor = min_total(cc), edge_floor = min_total(ec);
     const auto corners = corner_search_.run(cc, upper_bound - centres - edge_floor);
@@ -91,6 +91,8 @@ class Solver {
   }
 
  private:
+  double cost(int facelet, const Vec& mean) const { return w_[facelet] * sq(lab_[facelet], mean); }
+
   template <typename Costs>
   static double min_total(const Costs& costs) {
     double total = 0;
@@ -114,6 +116,7 @@ class Solver {
   }
 
   const std::array<Vec, kFacelets>& lab_;
+  const StickerWeights& w_;
   CornerSearch corner_search_;
   EdgeSearch edge_search_;
 };
@@ -126,7 +129,10 @@ std::array<Vec, 6> class_means(const std::array<Vec, kFacelets>& lab,
   return sum;
 }
 
-void check_input(const CubeColours& rgb) {
+void check_input(const CubeColours& rgb, const StickerWeights& w) {
+  for (int i = 0; i < kFacelets; ++i)
+    if (!(w[i] >= 0.0 && w[i] <= 1.0))
+      throw std::invalid_argument("weight of facelet " + std::to_string(i) + " is not in 0..1");
   for (int i = 0; i < kFacelets; ++i)
     for (double v : rgb[i])
       if (!(v >= 0.0 && v <= 255.0))
@@ -149,7 +155,17 @@ const char* to_string(ReadingStatus status) {
 }
 
 ColourReading resolve_colours(const CubeColours& rgb, const ResolverOptions& options) {
-  check_input(rgb);
+  StickerWeights w;
+  w.fill(1.0);
+  return resolve_colours(rgb, w, options);
+}
+
+ColourReading resolve_colours(const CubeColours& rgb, const StickerWeights& weights,
+                              const ResolverOptions& options) {
+  StickerWeights w = weights;
+  for (int f = 0; f < 6; ++f)
+    w[f * 9 + 4] = std::max(w[f * 9 + 4], 0.5);  // centres name the classes
+  check_input(rgb, weights);
   const auto lab = to_weighted_lab(rgb, options.lightness_weight);
   ColourReading reading;
   std::array<Vec, 6> means{};
@@ -162,7 +178,7 @@ ColourReading resolve_colours(const CubeColours& rgb, const ResolverOptions& opt
         return reading;
       }
 
-  Solver solver(lab);
+  Solver solver(lab, w);
   std::array<Candidate, 2> best{};
   double sigma2 = 1.0;
   // First pass: widen a bound above the unconstrained optimum until a valid reading fits under it,
@@ -170,7 +186,7 @@ ColourReading resolve_colours(const CubeColours& rgb, const ResolverOptions& opt
   double upper_bound = 0;
   for (int i = 0; i < kFacelets; ++i) {
     double m = kInf;
-    for (const Vec& mean : means) m = std::min(m, sq(lab[i], mean));
+    for (const Vec& mean : means) m = std::min(m, w[i] * sq(lab[i], mean));
     upper_bound += m;
   }
   for (double slack = 200.0; best[0].cost == kInf; slack *= 4.0)
@@ -186,7 +202,7 @@ ColourReading resolve_colours(const CubeColours& rgb, const ResolverOptions& opt
     if (next == means) break;
     means = next;
     double cost = 0;  // the incumbent's cost under the new means bounds the next search
-    for (int i = 0; i < kFacelets; ++i) cost += sq(lab[i], means[best[0].faces[i]]);
+    for (int i = 0; i < kFacelets; ++i) cost += w[i] * sq(lab[i], means[best[0].faces[i]]);
     upper_bound = cost + 4.0 * options.ambiguity_margin * sigma2;
   }
   // The runner-up matters only within the ambiguity margin; search that far past the best.

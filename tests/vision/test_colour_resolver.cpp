@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bimanip/vision/colour_resolver.hpp"
+#include "bimanip/vision/srgb.hpp"
 #include "bimanip/vision/sticker_colour_file.hpp"
 #include "vision/facelet_tables.hpp"
 
@@ -34,15 +35,6 @@ std::vector<RealCase> real_cases() {
     cases.push_back(c);
   }
   return cases;
-}
-
-double srgb_to_linear(double v) {
-  v /= 255.0;
-  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-}
-double linear_to_srgb(double v) {
-  v = std::clamp(v, 0.0, 1.0);
-  return 255.0 * (v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055);
 }
 
 // Unknown white balance and exposure (per-channel gains in linear light), a colour cast, sensor

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "../app/cli_runner.hpp"
+#include "scenes.hpp"
 
 namespace bimanip::test {
 namespace {
@@ -35,6 +38,26 @@ TEST(ReadColoursCli, ImpossibleReadingExitsNonZero) {
   const CliResult r = run_cli("read-colours " + path);
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.out.find("impossible"), std::string::npos) << r.out;
+}
+
+TEST(ReadFacesCli, ReadsSixRenderedPhotosAndWritesTheGrids) {
+  std::mt19937_64 rng(21);
+  vision::CubeScene scene;
+  scene.facelet_faces = vision::test::random_facelets(rng);
+  scene.intrinsics = vision::test::intrinsics(640, 480, 600);
+  const std::string dir = testing::TempDir() + "/read-faces";
+  std::filesystem::create_directories(dir);
+  std::string args;
+  for (int f = 0; f < 6; ++f) {
+    scene.T_camera_cube = vision::test::photo_of_face(f, 0.2, rng);
+    const std::string path = dir + "/" + "URFDLB"[f] + ".png";
+    cv::imwrite(path, vision::render_cube(scene, vision::RenderOptions{}));
+    args += " " + path;
+  }
+  const CliResult r = run_cli("read-faces" + args + " --debug " + dir + "/debug");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out, vision::detail::facelet_string(scene.facelet_faces) + "\n");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/debug/F-grid.png"));
 }
 
 }  // namespace

@@ -43,7 +43,13 @@ struct ResolverOptions {
   int max_iterations = 6;
 };
 
+// How much each sticker's colour counts (0..1): a sticker partly hidden or seen only through a
+// fitted grid counts less, and one of weight 0 is read from the cube's constraints alone.
+using StickerWeights = std::array<double, 54>;
+
 ColourReading resolve_colours(const CubeColours& rgb, const ResolverOptions& options = {});
+ColourReading resolve_colours(const CubeColours& rgb, const StickerWeights& weights,
+                              const ResolverOptions& options = {});
 
 const char* to_string(ReadingStatus status);
 

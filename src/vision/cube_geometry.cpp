@@ -1,0 +1,34 @@
+#include "bimanip/vision/cube_geometry.hpp"
+
+#include <stdexcept>
+
+namespace bimanip::vision {
+
+const FaceFrame& face_frame(int face) {
+  using V = Eigen::Vector3d;
+  static const std::array<FaceFrame, 6> kFrames{{
+      {V::UnitZ(), V::UnitX(), -V::UnitY()},    // U: B at the top
+      {V::UnitX(), V::UnitY(), -V::UnitZ()},    // R
+      {-V::UnitY(), V::UnitX(), -V::UnitZ()},   // F
+      {-V::UnitZ(), V::UnitX(), V::UnitY()},    // D: F at the top
+      {-V::UnitX(), -V::UnitY(), -V::UnitZ()},  // L
+      {V::UnitY(), -V::UnitX(), -V::UnitZ()},   // B
+  }};
+  if (face < 0 || face >= 6) throw std::out_of_range("face_frame: face must be 0..5");
+  return kFrames[static_cast<std::size_t>(face)];
+}
+
+Eigen::Vector3d sticker_centre(const CubeGeometry& g, int face, int row, int col) {
+  const FaceFrame& f = face_frame(face);
+  return 0.5 * g.edge * f.normal + (col - 1) * g.pitch() * f.right + (row - 1) * g.pitch() * f.down;
+}
+
+std::array<Eigen::Vector3d, 4> sticker_corners(const CubeGeometry& g, int face, int row, int col) {
+  const FaceFrame& f = face_frame(face);
+  const Eigen::Vector3d c = sticker_centre(g, face, row, col);
+  const double h = 0.5 * g.sticker;
+  return {c - h * f.right - h * f.down, c + h * f.right - h * f.down, c + h * f.right + h * f.down,
+          c - h * f.right + h * f.down};
+}
+
+}  // namespace bimanip::vision
