@@ -3,7 +3,9 @@ bimanip_layer(vision
   SOURCES
     colour_resolver.cpp
     sticker_colour_file.cpp
+    sticker_classifier.cpp
     cube_geometry.cpp
+    cube_localizer.cpp
     cube_renderer.cpp
     face_grid.cpp
     face_reader.cpp

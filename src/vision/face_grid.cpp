@@ -10,19 +10,13 @@ int FaceGrid::detected_count() const {
 
 FaceGrid rotate_grid(const FaceGrid& grid, int quarter_turns) {
   FaceGrid out = grid;
-  for (int t = 0; t < ((quarter_turns % 4) + 4) % 4; ++t) {
-    const FaceGrid in = out;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) {
-        const int from = r * 3 + c, to = c * 3 + (2 - r);  // (row, col) -> (col, 2 - row)
-        out.centres[to] = in.centres[from];
-        out.detected[to] = in.detected[from];
-        out.colours[to] = in.colours[from];
-      }
-    // New lattice (x', y') = (-y, x), so old (x, y) = (y', -x').
-    const cv::Matx33d new_to_old(0, 1, 0, -1, 0, 0, 0, 0, 1);
-    out.homography = in.homography * new_to_old;
-  }
+  out.centres = rotate_cells(grid.centres, quarter_turns);
+  out.detected = rotate_cells(grid.detected, quarter_turns);
+  out.colours = rotate_cells(grid.colours, quarter_turns);
+  // A turn maps new lattice (x', y') = (-y, x), so old (x, y) = (y', -x').
+  const cv::Matx33d new_to_old(0, 1, 0, -1, 0, 0, 0, 0, 1);
+  for (int t = 0; t < ((quarter_turns % 4) + 4) % 4; ++t)
+    out.homography = out.homography * new_to_old;
   return out;
 }
 

@@ -158,7 +158,7 @@ std::optional<std::pair<P, P>> aligned_sides(const Quad& q, const P& A, const P&
   if (b.dot(B) < 0) b = -b;
   const auto similar = [](const P& u, const P& v) {
     const double r = norm(u) / norm(v);
-    return r > 0.6 && r < 1.6 && std::abs(cross(u, v)) / (norm(u) * norm(v)) < 0.35;
+    return r > 0.75 && r < 1.33 && std::abs(cross(u, v)) / (norm(u) * norm(v)) < 0.2;
   };
   if (!similar(a, A) || !similar(b, B)) return std::nullopt;
   return std::pair{a, b};
@@ -169,7 +169,7 @@ struct Lattice {
   P A, B;                                    // the seed's sides
 };
 
-Lattice grow_lattice(const std::vector<Quad>& quads, int seed, std::vector<bool>& visited) {
+Lattice grow_lattice(const std::vector<Quad>& quads, int seed, std::vector<bool> visited) {
   Lattice l;
   l.A = quads[seed].a;
   l.B = quads[seed].b;
@@ -207,16 +207,23 @@ Lattice grow_lattice(const std::vector<Quad>& quads, int seed, std::vector<bool>
   return l;
 }
 
+// Median colour of a square patch; specular glare (near-white pixels) is left out unless it is
+// most of the patch (then the sticker itself is white).
 StickerRgb median_patch(const cv::Mat& bgr, const P& c, double radius) {
   const int r = std::max(1, static_cast<int>(radius));
   const int x0 = std::max(0, cvRound(c.x) - r), x1 = std::min(bgr.cols - 1, cvRound(c.x) + r);
   const int y0 = std::max(0, cvRound(c.y) - r), y1 = std::min(bgr.rows - 1, cvRound(c.y) + r);
-  std::array<std::vector<std::uint8_t>, 3> v;
+  std::array<std::vector<std::uint8_t>, 3> all, matte;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const cv::Vec3b px = bgr.at<cv::Vec3b>(y, x);
-      for (int k = 0; k < 3; ++k) v[k].push_back(px[k]);
+      const bool glare = std::min({px[0], px[1], px[2]}) > 235;
+      for (int k = 0; k < 3; ++k) {
+        all[k].push_back(px[k]);
+        if (!glare) matte[k].push_back(px[k]);
+      }
     }
+  auto& v = matte[0].size() >= all[0].size() / 4 ? matte : all;
   StickerRgb rgb{0, 0, 0};
   for (int k = 0; k < 3; ++k) {
     if (v[k].empty()) continue;
@@ -229,7 +236,8 @@ StickerRgb median_patch(const cv::Mat& bgr, const P& c, double radius) {
 
 // Fits the face grid to a lattice whose cells fit in 3x3; nullopt if it is not a planar 3x3 grid.
 std::optional<FaceGrid> fit_grid(const Lattice& l, const std::vector<Quad>& quads,
-                                 const cv::Mat& bgr, double scale, const GridDetectorOptions& o) {
+                                 const cv::Mat& bgr, double scale, const GridDetectorOptions& o,
+                                 std::vector<int>& used) {
   // Faces seen from outside are right-handed in the image (x right, y down); mirror y if not.
   const int ysign = cross(l.A, l.B) > 0 ? 1 : -1;
   // The 3x3 window holding the most stickers (a stray quad may have joined at the rim).
@@ -252,6 +260,7 @@ std::optional<FaceGrid> fit_grid(const Lattice& l, const std::vector<Quad>& quad
   if (most < o.min_stickers) return std::nullopt;
   FaceGrid g;
   std::vector<cv::Point2d> lattice, image;
+  std::vector<int> members;
   const auto to_full = [scale](const P& p) {
     return (p + P(0.5, 0.5)) * (1.0 / scale) - P(0.5, 0.5);
   };
@@ -259,6 +268,7 @@ std::optional<FaceGrid> fit_grid(const Lattice& l, const std::vector<Quad>& quad
     const int col = cell.first - x0, row = ysign * cell.second - y0;
     if (col < 0 || col > 2 || row < 0 || row > 2) continue;
     lattice.emplace_back(col - 1, row - 1);
+    members.push_back(q);
     image.push_back(to_full(quads[static_cast<std::size_t>(q)].centre));
     g.centres[static_cast<std::size_t>(row * 3 + col)] = image.back();
     g.detected[static_cast<std::size_t>(row * 3 + col)] = true;
@@ -295,6 +305,7 @@ std::optional<FaceGrid> fit_grid(const Lattice& l, const std::vector<Quad>& quad
     const P d = apply(g.homography, lattice[i]) - image[i];
     sq += d.dot(d);
     ++inliers;
+    used.push_back(members[i]);
   }
   if (inliers < o.min_stickers) return std::nullopt;
   g.residual_px = std::sqrt(sq / inliers);
@@ -326,7 +337,7 @@ std::vector<FaceGrid> detect_face_grids(const cv::Mat& bgr, const GridDetectorOp
   cv::Mat small = bgr;
   if (scale < 1.0) cv::resize(bgr, small, cv::Size(), scale, scale, cv::INTER_AREA);
   const std::vector<Quad> quads = find_quads(small, o);
-  std::vector<bool> visited(quads.size(), false);
+  std::vector<bool> claimed(quads.size(), false);
   std::vector<FaceGrid> grids;
   // Seed from the largest stickers first: the nearest, best-seen face.
   std::vector<int> order(quads.size());
@@ -334,9 +345,14 @@ std::vector<FaceGrid> detect_face_grids(const cv::Mat& bgr, const GridDetectorOp
   std::sort(order.begin(), order.end(),
             [&](int x, int y) { return quads[x].area > quads[y].area; });
   for (int seed : order) {
-    if (visited[static_cast<std::size_t>(seed)]) continue;
-    const Lattice l = grow_lattice(quads, seed, visited);
-    if (auto g = fit_grid(l, quads, bgr, scale, o)) grids.push_back(*g);
+    if (claimed[static_cast<std::size_t>(seed)]) continue;
+    // Quads outside the accepted window stay free to seed or join another face.
+    const Lattice l = grow_lattice(quads, seed, claimed);
+    std::vector<int> used;
+    if (auto g = fit_grid(l, quads, bgr, scale, o, used)) {
+      grids.push_back(*g);
+      for (int q : used) claimed[static_cast<std::size_t>(q)] = true;
+    }
   }
   return grids;
 }

@@ -50,3 +50,49 @@ inline effector::CameraIntrinsics intrinsics(int width, int height, double fx) {
 }
 
 }  // namespace bimanip::vision::test
+
+namespace bimanip::vision::test {
+
+// A cube resting on the table (any face down, any heading, tilted up to 8° as if held), seen by
+// a 640x480 global camera from 0.3-0.5 m, 25-65° above the table, not necessarily centred.
+struct LocalizeScene {
+  CubeScene scene;
+  effector::CameraInfo camera;
+  Eigen::Isometry3d T_world_cube;
+};
+
+inline LocalizeScene random_localize_scene(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  LocalizeScene s;
+  s.scene.facelet_faces = random_facelets(rng);
+  s.scene.intrinsics = intrinsics(640, 480, 600);
+  s.camera.name = "global";
+  s.camera.intrinsics = s.scene.intrinsics;
+  s.T_world_cube = Eigen::Isometry3d::Identity();
+  // Face-down choice: a quarter or half turn about x or y, then any heading about z.
+  std::uniform_int_distribution<int> down(0, 5);
+  const int d = down(rng);
+  const Eigen::Matrix3d face_down =
+      d < 4 ? Eigen::AngleAxisd(d * M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix()
+            : Eigen::AngleAxisd((d == 4 ? 1 : -1) * M_PI / 2, Eigen::Vector3d::UnitY())
+                  .toRotationMatrix();
+  s.T_world_cube.linear() = small_rotation(rng, 0.14) *
+                            Eigen::AngleAxisd(M_PI * u(rng), Eigen::Vector3d::UnitZ()) * face_down;
+  s.T_world_cube.translation() = Eigen::Vector3d(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.0285);
+  const double azimuth = M_PI * u(rng), elevation = (45.0 + 20.0 * u(rng)) * M_PI / 180.0;
+  const Eigen::Vector3d dir(std::cos(elevation) * std::cos(azimuth),
+                            std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+  const double distance = 0.4 + 0.1 * u(rng);
+  const Eigen::Vector3d eye = s.T_world_cube.translation() + distance * dir;
+  const Eigen::Vector3d target =
+      s.T_world_cube.translation() + 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d(u(rng), u(rng), u(rng))).normalized();
+  s.camera.T_world_camera = Eigen::Isometry3d::Identity();
+  s.camera.T_world_camera.linear() << x, z.cross(x), z;
+  s.camera.T_world_camera.translation() = eye;
+  s.scene.T_camera_cube = s.camera.T_world_camera.inverse() * s.T_world_cube;
+  return s;
+}
+
+}  // namespace bimanip::vision::test

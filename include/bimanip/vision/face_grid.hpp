@@ -23,6 +23,19 @@ struct FaceGrid {
   [[nodiscard]] int detected_count() const;
 };
 
+// Per-sticker values moved as the lattice turns by `quarter_turns` x 90° (see rotate_grid).
+template <typename T>
+std::array<T, 9> rotate_cells(const std::array<T, 9>& cells, int quarter_turns) {
+  std::array<T, 9> out = cells;
+  for (int t = 0; t < ((quarter_turns % 4) + 4) % 4; ++t) {
+    const std::array<T, 9> in = out;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        out[c * 3 + (2 - r)] = in[r * 3 + c];  // (row, col) -> (col, 2 - row)
+  }
+  return out;
+}
+
 // The same grid with its lattice turned by `quarter_turns` x 90° (clockwise in the image):
 // what was the top row becomes the right column.
 FaceGrid rotate_grid(const FaceGrid& grid, int quarter_turns);

@@ -1,0 +1,54 @@
+#pragma once
+// Localize: the cube's pose in the world from one colour image of a calibrated camera.
+//
+// Face grids are found (grid_detector.hpp); the colour of each grid's centre sticker names its face
+// (sticker_classifier.hpp against the colour scheme), which fixes the 24-fold symmetry up to each
+// grid's four in-plane turns. For every turn of the best-seen grid, IPPE on its sticker centres
+// gives candidate poses; the other grids take the turn that agrees with each, and Levenberg-
+// Marquardt refines the pose on all detected sticker centres (centres, not corners: they do not
+// move with sticker size or edge blur). The best hypothesis must beat every other one clearly,
+// else the result is "ambiguous" (always so with a single face seen: its four turns fit equally).
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "bimanip/effector/cell_hardware.hpp"
+#include "bimanip/vision/colour_scheme.hpp"
+#include "bimanip/vision/cube_geometry.hpp"
+#include "bimanip/vision/grid_detector.hpp"
+
+namespace bimanip::vision {
+
+struct LocalizeOptions {
+  CubeGeometry geometry;
+  ColourScheme scheme;
+  GridDetectorOptions detector;
+  double max_rms_px = 1.5;          // a fit worse than this is no cube
+  double ambiguity_ratio = 2.0;     // the runner-up's RMS must be this many times the best's...
+  double ambiguity_floor_px = 1.0;  // ...and at least this much worse
+};
+
+struct SeenFace {
+  int face = 0;          // URFDLB
+  std::string facelets;  // its 9 stickers' colours as face letters, net order; '?' not seen whole
+  std::array<bool, 9> detected{};
+};
+
+struct CubePose {
+  bool found = false;
+  std::string failure;  // "no cube found", "ambiguous: ...", ... when !found
+  Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_camera_cube = Eigen::Isometry3d::Identity();
+  double confidence = 0;  // 0..1
+  double rms_px = 0;      // reprojection RMS of the sticker centres
+  double runner_up_rms_px = 0;
+  int points = 0;  // sticker centres used
+  std::vector<SeenFace> faces;
+};
+
+CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
+                       const LocalizeOptions& options = {});
+
+}  // namespace bimanip::vision

@@ -1,0 +1,220 @@
+#include "bimanip/vision/cube_localizer.hpp"
+
+#include <cmath>
+#include <limits>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include "bimanip/vision/sticker_classifier.hpp"
+
+namespace bimanip::vision {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct IdentifiedGrid {
+  FaceGrid grid;  // as detected
+  int face = 0;
+  std::array<int, 9> labels{};
+};
+
+struct Hypothesis {
+  cv::Vec3d rvec, tvec;
+  double rms = kInf;
+  std::vector<int> turns;  // per grid: the rotation that maps it onto its face's net lattice
+};
+
+cv::Point3d cv_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+// Object and image points of one grid's detected stickers, with the grid turned `turn` times.
+void add_points(const IdentifiedGrid& g, int turn, const CubeGeometry& geo,
+                std::vector<cv::Point3d>& obj, std::vector<cv::Point2d>& img) {
+  const FaceGrid t = rotate_grid(g.grid, turn);
+  for (int i = 0; i < 9; ++i) {
+    if (!t.detected[i]) continue;
+    obj.push_back(cv_point(sticker_centre(geo, g.face, i / 3, i % 3)));
+    img.push_back(t.centres[i]);
+  }
+}
+
+double rms(const std::vector<cv::Point3d>& obj, const std::vector<cv::Point2d>& img,
+           const cv::Vec3d& rvec, const cv::Vec3d& tvec, const cv::Matx33d& K) {
+  std::vector<cv::Point2d> proj;
+  cv::projectPoints(obj, rvec, tvec, K, cv::noArray(), proj);
+  double s = 0;
+  for (std::size_t i = 0; i < obj.size(); ++i) s += std::pow(cv::norm(proj[i] - img[i]), 2);
+  return std::sqrt(s / static_cast<double>(obj.size()));
+}
+
+bool faces_camera(int face, const cv::Vec3d& rvec, const cv::Vec3d& tvec, const CubeGeometry& geo) {
+  cv::Matx33d R;
+  cv::Rodrigues(rvec, R);
+  const Eigen::Vector3d n = face_frame(face).normal;
+  const cv::Vec3d nc = R * cv::Vec3d(n.x(), n.y(), n.z());
+  const cv::Vec3d c =
+      R * cv::Vec3d(0.5 * geo.edge * n.x(), 0.5 * geo.edge * n.y(), 0.5 * geo.edge * n.z()) + tvec;
+  return nc.dot(c) < 0;
+}
+
+// Completes a pose seeded from grid 0 (turn t0): each other grid takes its best-fitting turn.
+Hypothesis complete(const std::vector<IdentifiedGrid>& grids, int t0, const cv::Vec3d& rvec0,
+                    const cv::Vec3d& tvec0, const cv::Matx33d& K, const CubeGeometry& geo) {
+  Hypothesis h;
+  h.rvec = rvec0;
+  h.tvec = tvec0;
+  h.turns.assign(grids.size(), 0);
+  h.turns[0] = t0;
+  if (!faces_camera(grids[0].face, rvec0, tvec0, geo) || tvec0[2] <= 0) return h;
+  for (std::size_t g = 1; g < grids.size(); ++g) {
+    if (!faces_camera(grids[g].face, rvec0, tvec0, geo))
+      return h;  // this pose cannot show that face
+    double best = kInf;
+    for (int t = 0; t < 4; ++t) {
+      std::vector<cv::Point3d> obj;
+      std::vector<cv::Point2d> img;
+      add_points(grids[g], t, geo, obj, img);
+      const double e = rms(obj, img, rvec0, tvec0, K);
+      if (e < best) best = e, h.turns[g] = t;
+    }
+  }
+  std::vector<cv::Point3d> obj;
+  std::vector<cv::Point2d> img;
+  for (std::size_t g = 0; g < grids.size(); ++g) add_points(grids[g], h.turns[g], geo, obj, img);
+  cv::solvePnPRefineLM(obj, img, K, cv::noArray(), h.rvec, h.tvec);
+  h.rms = rms(obj, img, h.rvec, h.tvec, K);
+  // Once more without centres far off the fit (a sticker outline cut by a finger or glare).
+  std::vector<cv::Point2d> proj;
+  cv::projectPoints(obj, h.rvec, h.tvec, K, cv::noArray(), proj);
+  std::vector<cv::Point3d> obj_in;
+  std::vector<cv::Point2d> img_in;
+  for (std::size_t i = 0; i < obj.size(); ++i)
+    if (cv::norm(proj[i] - img[i]) < std::max(2.5 * h.rms, 0.2))
+      obj_in.push_back(obj[i]), img_in.push_back(img[i]);
+  if (obj_in.size() >= 6 && obj_in.size() < obj.size()) {
+    cv::solvePnPRefineLM(obj_in, img_in, K, cv::noArray(), h.rvec, h.tvec);
+    h.rms = rms(obj_in, img_in, h.rvec, h.tvec, K);
+  }
+  return h;
+}
+
+double rotation_angle(const cv::Vec3d& a, const cv::Vec3d& b) {
+  cv::Matx33d Ra, Rb;
+  cv::Rodrigues(a, Ra);
+  cv::Rodrigues(b, Rb);
+  cv::Vec3d r;
+  cv::Rodrigues(Ra.t() * Rb, r);
+  return cv::norm(r);
+}
+
+Eigen::Isometry3d to_isometry(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
+  cv::Matx33d R;
+  cv::Rodrigues(rvec, R);
+  Eigen::Matrix3d Re;
+  cv::cv2eigen(R, Re);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Re;
+  T.translation() = Eigen::Vector3d(tvec[0], tvec[1], tvec[2]);
+  return T;
+}
+
+// Labels every sticker of every grid and keeps one grid per face (the best-seen one).
+std::vector<IdentifiedGrid> identify(const std::vector<FaceGrid>& grids,
+                                     const ColourScheme& scheme) {
+  std::vector<StickerRgb> rgb;
+  std::vector<double> weights;
+  for (const FaceGrid& g : grids)
+    for (int i = 0; i < 9; ++i) {
+      rgb.push_back(g.colours[i]);
+      weights.push_back(g.detected[i] ? 1.0 : 0.1);
+    }
+  const std::vector<int> labels = classify_stickers(rgb, weights, scheme);
+  std::vector<IdentifiedGrid> out;
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    IdentifiedGrid ig{grids[g], 0, {}};
+    for (int i = 0; i < 9; ++i) ig.labels[i] = labels[g * 9 + static_cast<std::size_t>(i)];
+    ig.face = ig.labels[4];
+    if (!grids[g].detected[4]) continue;  // a hidden centre cannot name the face
+    bool duplicate = false;
+    for (auto& other : out)
+      if (other.face == ig.face) {
+        duplicate = true;
+        if (ig.grid.detected_count() > other.grid.detected_count()) other = ig;
+      }
+    if (!duplicate) out.push_back(ig);
+  }
+  std::sort(out.begin(), out.end(), [](const IdentifiedGrid& a, const IdentifiedGrid& b) {
+    return a.grid.detected_count() * a.grid.pitch_px > b.grid.detected_count() * b.grid.pitch_px;
+  });
+  return out;
+}
+
+}  // namespace
+
+CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
+                       const LocalizeOptions& o) {
+  CubePose pose;
+  const auto& k = camera.intrinsics;
+  if (bgr.cols != k.width || bgr.rows != k.height)
+    throw std::invalid_argument("localize: image is " + std::to_string(bgr.cols) + "x" +
+                                std::to_string(bgr.rows) + " but camera '" + camera.name + "' is " +
+                                std::to_string(k.width) + "x" + std::to_string(k.height));
+  const cv::Matx33d K(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  const std::vector<IdentifiedGrid> grids = identify(detect_face_grids(bgr, o.detector), o.scheme);
+  if (grids.empty()) {
+    pose.failure = "no cube found";
+    return pose;
+  }
+  std::vector<Hypothesis> hyps;
+  for (int t0 = 0; t0 < 4; ++t0) {
+    std::vector<cv::Point3d> obj;
+    std::vector<cv::Point2d> img;
+    add_points(grids[0], t0, o.geometry, obj, img);
+    if (obj.size() < 4) continue;
+    std::vector<cv::Mat> rvecs, tvecs;
+    cv::solvePnPGeneric(obj, img, K, cv::noArray(), rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
+    for (std::size_t s = 0; s < rvecs.size(); ++s)
+      hyps.push_back(complete(grids, t0, cv::Vec3d(rvecs[s]), cv::Vec3d(tvecs[s]), K, o.geometry));
+  }
+  std::sort(hyps.begin(), hyps.end(),
+            [](const Hypothesis& a, const Hypothesis& b) { return a.rms < b.rms; });
+  if (hyps.empty() || !(hyps[0].rms <= o.max_rms_px)) {
+    pose.failure = "no cube found (no pose fits the sticker grids)";
+    return pose;
+  }
+  const Hypothesis& best = hyps[0];
+  double runner_up = kInf;
+  for (std::size_t i = 1; i < hyps.size(); ++i)
+    if (rotation_angle(hyps[i].rvec, best.rvec) > 0.1 ||
+        cv::norm(hyps[i].tvec - best.tvec) > 0.005) {
+      runner_up = hyps[i].rms;
+      break;
+    }
+  pose.rms_px = best.rms;
+  pose.runner_up_rms_px = runner_up;
+  if (runner_up < std::max(o.ambiguity_ratio * best.rms, best.rms + o.ambiguity_floor_px)) {
+    pose.failure = grids.size() == 1 ? "ambiguous: only one face seen, its rotation is unknown"
+                                     : "ambiguous: two cube orientations fit the stickers";
+    return pose;
+  }
+  pose.found = true;
+  pose.T_camera_cube = to_isometry(best.rvec, best.tvec);
+  pose.T_world_cube = camera.T_world_camera * pose.T_camera_cube;
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    const FaceGrid t = rotate_grid(grids[g].grid, best.turns[g]);
+    pose.points += t.detected_count();
+    SeenFace f{grids[g].face, std::string(9, '?'), t.detected};
+    const std::array<int, 9> labels = rotate_cells(grids[g].labels, best.turns[g]);
+    // A sticker not seen whole (a finger over it, glare) is not read: '?'.
+    for (int i = 0; i < 9; ++i) f.facelets[i] = t.detected[i] ? "URFDLB"[labels[i]] : '?';
+    pose.faces.push_back(f);
+  }
+  // Confidence: how well the grid fits (a fraction of a pixel is normal), how many stickers
+  // carry it, and how far ahead of the runner-up it is.
+  const double fit = std::exp(-0.5 * std::pow(best.rms / 0.5, 2));
+  const double support = std::min(1.0, pose.points / 18.0);
+  const double margin = std::isfinite(runner_up) ? 1.0 - best.rms / runner_up : 1.0;
+  pose.confidence = std::clamp(fit * support * margin, 0.0, 1.0);
+  return pose;
+}
+
+}  // namespace bimanip::vision
