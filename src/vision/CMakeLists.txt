@@ -4,6 +4,7 @@ bimanip_layer(vision
     colour_resolver.cpp
     sticker_colour_file.cpp
     sticker_classifier.cpp
+    camera_config.cpp
     cube_geometry.cpp
     cube_localizer.cpp
     cube_renderer.cpp

@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "../app/cli_runner.hpp"
 #include "scenes.hpp"
@@ -58,6 +60,58 @@ TEST(ReadFacesCli, ReadsSixRenderedPhotosAndWritesTheGrids) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(r.out, vision::detail::facelet_string(scene.facelet_faces) + "\n");
   EXPECT_TRUE(std::filesystem::exists(dir + "/debug/F-grid.png"));
+}
+
+std::string camera_yaml(const effector::CameraInfo& c) {
+  const Eigen::Quaterniond q(c.T_world_camera.linear());
+  const Eigen::Vector3d t = c.T_world_camera.translation();
+  std::ostringstream y;
+  y.precision(17);
+  y << "name: global\nintrinsics: {width: " << c.intrinsics.width
+    << ", height: " << c.intrinsics.height << ", fx: " << c.intrinsics.fx
+    << ", fy: " << c.intrinsics.fy << ", cx: " << c.intrinsics.cx << ", cy: " << c.intrinsics.cy
+    << "}\nT_world_camera:\n  translation: [" << t.x() << ", " << t.y() << ", " << t.z()
+    << "]\n  quaternion: [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z() << "]\n";
+  return y.str();
+}
+
+TEST(LocalizeCli, PrintsThePoseAsJson) {
+  std::mt19937_64 rng(8);
+  vision::test::LocalizeScene s = vision::test::random_localize_scene(rng);
+  const std::string dir = testing::TempDir();
+  cv::imwrite(dir + "/scene.png", vision::render_cube(s.scene, vision::RenderOptions{}));
+  std::ofstream(dir + "/camera.yaml") << camera_yaml(s.camera);
+  const CliResult r = run_cli("localize " + dir + "/scene.png --camera " + dir + "/camera.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["found"].get<bool>());
+  const Eigen::Vector3d p(j["position"][0], j["position"][1], j["position"][2]);
+  EXPECT_LT((p - s.T_world_cube.translation()).norm(), 0.002) << r.out;
+  const auto& q = j["quaternion_wxyz"];
+  const Eigen::Quaterniond qe(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(),
+                              q[3].get<double>());
+  EXPECT_LT(qe.angularDistance(Eigen::Quaterniond(s.T_world_cube.linear())), 1.0 * M_PI / 180)
+      << r.out;
+  EXPECT_GE(j["faces_seen"].size(), 2u);
+}
+
+TEST(LocalizeCli, CameraFileErrorsNameTheKey) {
+  const std::string path = testing::TempDir() + "/bad-camera.yaml";
+  std::ofstream(path) << "intrinsics: {width: 640, height: 480, fx: 600, fy: 600, cx: 320}\n";
+  const CliResult r = run_cli("localize " + path + " --camera " + path);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.out.find("'intrinsics.cy' is missing"), std::string::npos) << r.out;
+}
+
+TEST(LocalizeCli, NoCubeIsAFailureWithNonZeroExit) {
+  const std::string dir = testing::TempDir();
+  cv::imwrite(dir + "/empty.png", cv::Mat(480, 640, CV_8UC3, cv::Scalar(50, 100, 150)));
+  effector::CameraInfo c;
+  c.intrinsics = vision::test::intrinsics(640, 480, 600);
+  std::ofstream(dir + "/camera2.yaml") << camera_yaml(c);
+  const CliResult r = run_cli("localize " + dir + "/empty.png --camera " + dir + "/camera2.yaml");
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("no cube found"), std::string::npos) << r.out;
 }
 
 }  // namespace
