@@ -1,5 +1,7 @@
 // vision/ sub-commands: read-colours (measured RGB -> facelets).
 
+#include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -11,6 +13,7 @@
 #include "bimanip/vision/camera_config.hpp"
 #include "bimanip/vision/colour_resolver.hpp"
 #include "bimanip/vision/cube_localizer.hpp"
+#include "bimanip/vision/cube_renderer.hpp"
 #include "bimanip/vision/face_reader.hpp"
 #include "bimanip/vision/sticker_colour_file.hpp"
 
@@ -113,9 +116,68 @@ void add_localize(CLI::App& app) {
   });
 }
 
+// Mean CPU and wall milliseconds of `run` over `n` calls.
+template <typename F>
+std::pair<double, double> time_ms(int n, F run) {
+  const std::clock_t c0 = std::clock();
+  const auto w0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < n; ++i) run();
+  const double cpu = 1e3 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / n;
+  const double wall =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count() / n;
+  return {cpu, wall};
+}
+
+// A solved cube seen obliquely by a 640x480 camera, and its sticker colours.
+void add_bench(CLI::App& app) {
+  auto* sub = bench_command(app)->add_subcommand("vision",
+                                                 "Time colour resolution and Localize (one core)");
+  auto json = std::make_shared<bool>(false);
+  sub->add_flag("--json", *json, "print JSON");
+  on_run(sub, [json] {
+    cv::setNumThreads(1);
+    vision::CubeScene scene;
+    for (int i = 0; i < 54; ++i) scene.facelet_faces[i] = i / 9;
+    scene.intrinsics = {640, 480, 600, 600, 319.5, 239.5};
+    const Eigen::Vector3d eye = 0.4 * Eigen::Vector3d(0.6, -0.7, 0.8).normalized();
+    const Eigen::Vector3d z = -eye.normalized(), x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+    Eigen::Isometry3d T_cube_camera = Eigen::Isometry3d::Identity();
+    T_cube_camera.linear() << x, z.cross(x), z;
+    T_cube_camera.translation() = eye;
+    scene.T_camera_cube = T_cube_camera.inverse();
+    effector::CameraInfo camera;
+    camera.intrinsics = scene.intrinsics;
+    const cv::Mat image = vision::render_cube(scene, vision::RenderOptions::random(7));
+    vision::CubeColours colours{};
+    for (int i = 0; i < 54; ++i) {
+      const double shade = 0.75 + 0.25 * ((i * 7) % 5) / 4.0;
+      for (int c = 0; c < 3; ++c)
+        colours[i][c] = scene.scheme.rgb[scene.facelet_faces[i]][c] * shade;
+    }
+    const auto resolve = time_ms(200, [&] { (void)vision::resolve_colours(colours); });
+    const auto localize = time_ms(50, [&] { (void)vision::localize_cube(image, camera); });
+    const bool found = vision::localize_cube(image, camera).found;
+    if (*json) {
+      nlohmann::json j{{"resolve_colours_cpu_ms", resolve.first},
+                       {"resolve_colours_wall_ms", resolve.second},
+                       {"localize_640x480_cpu_ms", localize.first},
+                       {"localize_640x480_wall_ms", localize.second},
+                       {"localize_found", found}};
+      std::cout << j.dump(2) << '\n';
+    } else {
+      std::cout << "resolve_colours: " << resolve.first << " ms CPU (" << resolve.second
+                << " ms wall)\n"
+                << "localize 640x480: " << localize.first << " ms CPU (" << localize.second
+                << " ms wall)" << (found ? "" : " [cube not found]") << '\n';
+    }
+    return 0;
+  });
+}
+
 }  // namespace
 
 void add_vision_commands(CLI::App& app) {
+  add_bench(app);
   add_read_colours(app);
   add_read_faces(app);
   add_localize(app);

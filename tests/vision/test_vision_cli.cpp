@@ -114,5 +114,14 @@ TEST(LocalizeCli, NoCubeIsAFailureWithNonZeroExit) {
   EXPECT_NE(r.out.find("no cube found"), std::string::npos) << r.out;
 }
 
+TEST(BenchVisionCli, PrintsFiguresAsJson) {
+  const CliResult r = run_cli("bench vision --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["resolve_colours_cpu_ms"].get<double>(), 0.0);
+  EXPECT_GT(j["localize_640x480_cpu_ms"].get<double>(), 0.0);
+  EXPECT_TRUE(j["localize_found"].get<bool>());
+}
+
 }  // namespace
 }  // namespace bimanip::test

@@ -1,0 +1,73 @@
+// Vision timings on one core: colour resolution of the real measurements, and Localize and grid
+// detection on rendered 640x480 scenes. Prints figures; asserts nothing.
+
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core/utility.hpp>
+
+#include "bimanip/vision/colour_resolver.hpp"
+#include "bimanip/vision/cube_localizer.hpp"
+#include "bimanip/vision/sticker_colour_file.hpp"
+#include "vision/scenes.hpp"
+
+namespace {
+
+using namespace bimanip::vision;
+
+const char* const kColourFiles[] = {"3x3x3-solved-01.txt", "3x3x3-checkerboard.txt", "3x3x3-random-01.txt",
+                                    "3x3x3-random-02.txt"};
+
+void BM_ResolveColours(benchmark::State& state) {
+  const CubeColours colours = load_sticker_colours(std::string(BIMANIP_SHARED_DATA_DIR) + "/cube-colours/" +
+                                                   kColourFiles[state.range(0)]);
+  state.SetLabel(kColourFiles[state.range(0)]);
+  for (auto _ : state) benchmark::DoNotOptimize(resolve_colours(colours));
+}
+BENCHMARK(BM_ResolveColours)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+struct Scenes {
+  std::vector<cv::Mat> images;
+  std::vector<bimanip::effector::CameraInfo> cameras;
+  Scenes() {
+    std::mt19937_64 rng(99);
+    for (int i = 0; i < 20; ++i) {
+      const auto s = test::random_localize_scene(rng);
+      images.push_back(render_cube(s.scene, RenderOptions::random(500 + static_cast<std::uint64_t>(i))));
+      cameras.push_back(s.camera);
+    }
+  }
+};
+const Scenes& scenes() {
+  static const Scenes s;
+  return s;
+}
+
+void BM_Localize640x480(benchmark::State& state) {
+  const Scenes& s = scenes();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(localize_cube(s.images[i], s.cameras[i]));
+    i = (i + 1) % s.images.size();
+  }
+}
+BENCHMARK(BM_Localize640x480)->Unit(benchmark::kMillisecond);
+
+void BM_DetectGrids640x480(benchmark::State& state) {
+  const Scenes& s = scenes();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(detect_face_grids(s.images[i]));
+    i = (i + 1) % s.images.size();
+  }
+}
+BENCHMARK(BM_DetectGrids640x480)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cv::setNumThreads(1);  // one core
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
