@@ -21,5 +21,6 @@ namespace bimanip::app {
 CLI::App* bench_command(CLI::App& app);
 
 // One registration function per layer; main() calls each (add yours there too).
+void add_cube_commands(CLI::App& app);
 void add_vision_commands(CLI::App& app);
 }  // namespace bimanip::app

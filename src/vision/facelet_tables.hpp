@@ -1,16 +1,19 @@
 #pragma once
 // Where each corner and edge cubie shows its stickers in the 54-facelet string (URFDLB, each face
-// row-major as in the usual net), in Kociemba's conventions. Private to vision/ until the cube
-// layer's parse_facelets/to_facelets land; then these fold into those.
+// row-major as in the usual net), in Kociemba's conventions: the colour resolver prices every
+// (cubie, slot, orientation) from them. The cube layer keeps the same tables privately;
+// test_facelet_tables checks these against its to_facelets().
 
 #include <array>
 #include <string>
+#include <string_view>
 
 #include "bimanip/cube/cubie_cube.hpp"
+#include "bimanip/cube/facelet_cube.hpp"
 
 namespace bimanip::vision::detail {
 
-inline constexpr int kFacelets = 54;
+using cube::kFacelets;
 
 // Facelet index of face f, position p (0..8): f * 9 + p, faces in URFDLB order.
 inline constexpr std::array<std::array<int, 3>, cube::kCorners> kCornerFacelet{{
@@ -65,12 +68,10 @@ inline constexpr std::array<std::array<int, 2>, cube::kEdges> kEdgeColour{{
 
 // Face index (URFDLB) shown at each facelet of a cube.
 inline std::array<int, kFacelets> facelet_faces(const cube::CubieCube& c) {
+  const std::string letters = cube::to_facelets(c);
   std::array<int, kFacelets> f{};
-  for (int i = 0; i < kFacelets; ++i) f[i] = i / 9;
-  for (int i = 0; i < cube::kCorners; ++i)
-    for (int n = 0; n < 3; ++n) f[kCornerFacelet[i][(n + c.co[i]) % 3]] = kCornerColour[c.cp[i]][n];
-  for (int i = 0; i < cube::kEdges; ++i)
-    for (int n = 0; n < 2; ++n) f[kEdgeFacelet[i][(n + c.eo[i]) % 2]] = kEdgeColour[c.ep[i]][n];
+  for (int i = 0; i < kFacelets; ++i)
+    f[i] = static_cast<int>(std::string_view("URFDLB").find(letters[i]));
   return f;
 }
 

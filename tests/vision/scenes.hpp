@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "bimanip/cube/cubie_cube.hpp"
+#include "bimanip/cube/random_cube.hpp"
 #include "bimanip/vision/cube_renderer.hpp"
 #include "vision/facelet_tables.hpp"
 

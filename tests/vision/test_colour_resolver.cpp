@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "bimanip/cube/random_cube.hpp"
 #include "bimanip/vision/colour_resolver.hpp"
 #include "bimanip/vision/srgb.hpp"
 #include "bimanip/vision/sticker_colour_file.hpp"
@@ -172,6 +173,25 @@ TEST(StickerColourFile, ErrorsNameTheProblem) {
   text.back() = '}';
   EXPECT_NE(message(text).find("square 7 value 300 is out of range"), std::string::npos);
   EXPECT_NE(message("{\"99\": [1, 2, 3]}").find("unknown square '99'"), std::string::npos);
+}
+
+TEST(FaceletTables, AgreeWithTheCubeLayer) {
+  // The resolver's cubie-to-facelet tables must place stickers exactly as cube::to_facelets does.
+  std::mt19937_64 rng(4);
+  for (int trial = 0; trial < 100; ++trial) {
+    const cube::CubieCube c = cube::random_cube(rng);
+    std::string expected(detail::kFacelets, '?');
+    for (int i = 0; i < detail::kFacelets; ++i) expected[i] = "URFDLB"[i / 9];
+    for (int s = 0; s < cube::kCorners; ++s)
+      for (int n = 0; n < 3; ++n)
+        expected[detail::kCornerFacelet[s][(n + c.co[s]) % 3]] =
+            "URFDLB"[detail::kCornerColour[c.cp[s]][n]];
+    for (int s = 0; s < cube::kEdges; ++s)
+      for (int n = 0; n < 2; ++n)
+        expected[detail::kEdgeFacelet[s][(n + c.eo[s]) % 2]] =
+            "URFDLB"[detail::kEdgeColour[c.ep[s]][n]];
+    ASSERT_EQ(expected, cube::to_facelets(c));
+  }
 }
 
 }  // namespace
