@@ -96,7 +96,7 @@ std::optional<Quad> fit_quad(const std::vector<cv::Point>& contour, const cv::Ma
     lo = std::min(lo, norm(q[(k + 1) % 4] - q[k]));
     hi = std::max(hi, norm(q[(k + 1) % 4] - q[k]));
   }
-  if (lo < min_side || lo < 0.3 * hi) return std::nullopt;
+  if (lo < min_side || lo < 0.2 * hi) return std::nullopt;
   Quad out;
   out.p = refine_corners(contour, q);
   for (int k = 0; k < 4; ++k)
@@ -105,11 +105,17 @@ std::optional<Quad> fit_quad(const std::vector<cv::Point>& contour, const cv::Ma
   out.a = 0.5 * ((out.p[1] - out.p[0]) + (out.p[2] - out.p[3]));
   out.b = 0.5 * ((out.p[3] - out.p[0]) + (out.p[2] - out.p[1]));
   out.area = quad_area;
-  // A sticker is brighter than the body just outside each of its sides.
+  // A sticker is brighter than the body just outside each of its sides (sampled a fixed few
+  // pixels out, so a thin, foreshortened sticker is judged as fairly as a big one).
   const double inside = mean_at(value, ring(out, 0.5, 4));
-  const std::vector<P> outside = ring(out, 1.14, 6);
+  const double offset = std::max(2.0, 0.07 * hi);
   for (int k = 0; k < 4; ++k) {
-    const std::vector<P> side(outside.begin() + 6 * k, outside.begin() + 6 * (k + 1));
+    const P a = out.p[k], b = out.p[(k + 1) % 4];
+    P n(b.y - a.y, a.x - b.x);
+    n *= 1.0 / std::max(norm(n), 1e-9);
+    if (n.dot(0.5 * (a + b) - out.centre) < 0) n = -n;
+    std::vector<P> side;
+    for (int i = 0; i < 6; ++i) side.push_back(a + (b - a) * ((i + 0.5) / 6) + n * offset);
     if (inside < 1.4 * mean_at(value, side) + 10) return std::nullopt;
   }
   return out;
@@ -207,15 +213,19 @@ Lattice grow_lattice(const std::vector<Quad>& quads, int seed, std::vector<bool>
   return l;
 }
 
-// Median colour of a square patch; specular glare (near-white pixels) is left out unless it is
-// most of the patch (then the sticker itself is white).
-StickerRgb median_patch(const cv::Mat& bgr, const P& c, double radius) {
-  const int r = std::max(1, static_cast<int>(radius));
-  const int x0 = std::max(0, cvRound(c.x) - r), x1 = std::min(bgr.cols - 1, cvRound(c.x) + r);
-  const int y0 = std::max(0, cvRound(c.y) - r), y1 = std::min(bgr.rows - 1, cvRound(c.y) + r);
+// Median colour of the inner part of sticker `cell` (0.6 of its pitch, sampled through the
+// homography so a foreshortened sticker is sampled inside its outline); specular glare
+// (near-white pixels) is left out unless it is most of the patch (then the sticker is white).
+StickerRgb median_patch(const cv::Mat& bgr, const cv::Matx33d& H, int cell, double pitch_px) {
+  const int n = std::clamp(static_cast<int>(0.5 * pitch_px), 5, 25);
   std::array<std::vector<std::uint8_t>, 3> all, matte;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double u = cell % 3 - 1 + 0.6 * ((i + 0.5) / n - 0.5),
+                   v = cell / 3 - 1 + 0.6 * ((j + 0.5) / n - 0.5);
+      const cv::Vec3d p = H * cv::Vec3d(u, v, 1.0);
+      const int x = cvRound(p[0] / p[2]), y = cvRound(p[1] / p[2]);
+      if (x < 0 || y < 0 || x >= bgr.cols || y >= bgr.rows) continue;
       const cv::Vec3b px = bgr.at<cv::Vec3b>(y, x);
       const bool glare = std::min({px[0], px[1], px[2]}) > 235;
       for (int k = 0; k < 3; ++k) {
@@ -322,8 +332,7 @@ std::optional<FaceGrid> fit_grid(const Lattice& l, const std::vector<Quad>& quad
   g.pitch_px = pitch / 12.0;
   if (g.residual_px > 0.05 * g.pitch_px) return std::nullopt;
   for (int i = 0; i < 9; ++i)
-    g.colours[static_cast<std::size_t>(i)] =
-        median_patch(bgr, g.centres[static_cast<std::size_t>(i)], 0.2 * g.pitch_px);
+    g.colours[static_cast<std::size_t>(i)] = median_patch(bgr, g.homography, i, g.pitch_px);
   return g;
 }
 

@@ -10,7 +10,7 @@
 namespace bimanip::vision::test {
 
 struct LocalizeTally {
-  int trials = 0, found = 0, failures_reported = 0, wrong = 0;
+  int trials = 0, found = 0, failures_reported = 0, one_face_views = 0, wrong = 0;
   int faces_seen = 0, facelets_read = 0, facelets_unread = 0, facelets_wrong = 0;
   double max_position_mm = 0, max_angle_deg = 0;
 };
@@ -30,6 +30,9 @@ inline LocalizeTally run_localize_trials(int trials, std::uint64_t seed, bool ve
     ++t.trials;
     if (!p.found) {
       ++t.failures_reported;
+      // Faces turned at most ~70° from the camera: a view with one of them only is ambiguous.
+      if (visible_faces(s.scene.T_camera_cube, s.scene.geometry, 0.34).size() < 2)
+        ++t.one_face_views;
       if (verbose) std::printf("trial %d: %s\n", i, p.failure.c_str());
       continue;
     }
@@ -61,11 +64,12 @@ inline LocalizeTally run_localize_trials(int trials, std::uint64_t seed, bool ve
     }
   }
   std::printf(
-      "localize: %d trials, %d found, %d failures reported, %d wrong; %d faces, %d facelets read, "
+      "localize: %d trials, %d found, %d failures reported (%d of them views with one face within "
+      "70°), %d wrong; %d faces, %d facelets read, "
       "%d misread, %d not seen "
       "whole; max error %.2f mm %.3f deg\n",
-      t.trials, t.found, t.failures_reported, t.wrong, t.faces_seen, t.facelets_read,
-      t.facelets_wrong, t.facelets_unread, t.max_position_mm, t.max_angle_deg);
+      t.trials, t.found, t.failures_reported, t.one_face_views, t.wrong, t.faces_seen,
+      t.facelets_read, t.facelets_wrong, t.facelets_unread, t.max_position_mm, t.max_angle_deg);
   return t;
 }
 

@@ -19,7 +19,7 @@ namespace bimanip::vision {
 struct GridDetectorOptions {
   int max_side = 800;         // detection runs on the image scaled down to at most this size
   int min_stickers = 5;       // detected sticker outlines needed to accept a face
-  double min_sticker_px = 6;  // side of the smallest sticker considered (detection scale)
+  double min_sticker_px = 4;  // side of the smallest sticker considered (detection scale)
 };
 
 std::vector<FaceGrid> detect_face_grids(const cv::Mat& bgr,
