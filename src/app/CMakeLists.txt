@@ -9,6 +9,7 @@ add_executable(bimanip_cli
   skill_commands.cpp
   robot_commands.cpp
   sim_commands.cpp
+  vision_commands.cpp
 )
 set_target_properties(bimanip_cli PROPERTIES OUTPUT_NAME bimanip)
 target_include_directories(bimanip_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -19,5 +20,6 @@ target_link_libraries(bimanip_cli PRIVATE bimanip_bench_kinematics)
 target_link_libraries(bimanip_cli PRIVATE bimanip::skill_library bimanip::plant)
 target_link_libraries(bimanip_cli PRIVATE bimanip::task fmt::fmt)
 target_link_libraries(bimanip_cli PRIVATE bimanip::sim)
+target_link_libraries(bimanip_cli PRIVATE bimanip::vision)
 bimanip_warnings(bimanip_cli)
 install(TARGETS bimanip_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   add_skill_commands(app);
   add_plan_commands(app);
   add_sim_commands(app);
+  add_vision_commands(app);
 
   try {
     app.parse(argc, argv);
