@@ -47,7 +47,10 @@ struct GripperState {
 // Everything one arm's sensors report in one servo cycle.
 struct ArmSensors {
   JointState joints;
-  Wrench wrist;  // raw wrist F/T (bias and gravity not compensated), in F_s
+  // Raw wrist F/T in F_s, bias and gravity not compensated: the wrench the tool side (gripper
+  // and whatever it holds or touches) exerts on the sensor. At rest it is the gripper's weight;
+  // after bias and gravity compensation it is the external wrench acting on the tool.
+  Wrench wrist;
   GripperState gripper;
 };
 
