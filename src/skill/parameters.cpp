@@ -161,7 +161,8 @@ ParameterSchema& ParameterSchema::pose(std::string name,
 }
 
 ParameterSet ParameterSchema::validate(const ParameterSet& given) const {
-  for (const auto& [name, value] : given.values()) {
+  for (const auto& entry : given.values()) {
+    const std::string& name = entry.first;  // not a structured binding: clang 14 cannot capture one
     if (std::none_of(specs_.begin(), specs_.end(), [&](const auto& s) { return s.name == name; })) {
       std::vector<std::string> known;
       for (const auto& s : specs_) known.push_back(s.name);
