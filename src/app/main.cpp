@@ -62,16 +62,15 @@ int main(int argc, char** argv) {
   // The action belongs to the deepest chosen sub-command (`bench solver` runs solver's).
   const CLI::App* chosen = &app;
   while (!chosen->get_subcommands().empty()) chosen = chosen->get_subcommands().front();
-  for (const CLI::App* sub : {chosen}) {
-    auto it = actions().find(sub);
-    if (it == actions().end()) continue;
-    try {
-      return it->second();
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << '\n';
-      return 1;
-    }
+  const auto it = actions().find(chosen);
+  if (it == actions().end()) {
+    std::cerr << "error: no action for the chosen command\n";
+    return 2;
   }
-  std::cerr << "error: no action for the chosen command\n";
-  return 2;
+  try {
+    return it->second();
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  }
 }
