@@ -9,10 +9,12 @@ planner:
     slide_s: 0.4              # shift one layer along the axis with the jaws open
     turn_overhead_s: 0.5      # compliant start and stop of a face turn
     turn_speed_scale: 0.5     # fraction of the wrist's limits used while turning (closed chain)
-  cube_positions:             # where the holder may put the cube: offsets (m) from the cell's cube home
-    - [0.0, 0.0, 0.0]         # home: both arms reach it from their own side (turns happen here)
-    - [-0.15, 0.0, -0.3]      # near and below arm1: arm1 can also grasp from above (hand-over station)
-    - [0.15, 0.0, -0.3]       # the same for arm2
-    - [-0.15, -0.2, 0.0]      # arm1 can also grasp from the +y side
-    - [0.15, 0.2, 0.0]        # arm2 can also grasp from the -y side
+  cube_positions:             # where the holder may put the cube (offsets in m from the cell's cube home)
+    - [0.0, 0.0, 0.0]         # home: axis-aligned, the arms reach only the axis between them (R-L here)
+    # The turning site: the cube's body diagonal along the line between the arms (rpy: the
+    # rotation that maps the cube's R-B-U corner direction onto world +x, then 30 degrees of roll
+    # about it), 12 cm above home: the roll and height where a scan found every orientation usable. Every face then has a normal at 54.7 degrees
+    # from that line on each arm's side, so both arms reach all three axes in all 24 orientations
+    # and a change of axis needs no transfer (`bimanip plan` prints the grasps; tests check it).
+    - {offset: [0.0, 0.0, 0.12], rpy_deg: [0.0, 45.0, -35.264390], turns: true}
   start_orientation: -1       # the cube's orientation at home before the first grasp (0..23; -1 any)

@@ -117,11 +117,16 @@ void add_plan_commands(CLI::App& app) {
           "robot time / fixed rule: mean {:.3f}, median {:.3f}, p10 {:.3f}, p90 {:.3f}\n",
           r["mean"].get<double>(), r["median"].get<double>(), r["p10"].get<double>(),
           r["p90"].get<double>());
+    if (const auto& f = figures["floor_ratio_vs_fixed"]; !f.is_null())
+      std::cout << fmt::format("model floor / fixed rule (no plan can beat it): mean {:.3f}\n",
+                               f["mean"].get<double>());
     std::cout << fmt::format("co-optimization gain: mean {:.2f} s ({:.2f}%)\n",
                              figures["co_optimization_gain_s"]["mean"].get<double>(),
                              figures["co_optimization_gain_pct"]["mean"].get<double>());
-    std::cout << fmt::format("planning time: median {:.1f} ms, p90 {:.1f} ms (solver included)\n",
-                             p["median"].get<double>(), p["p90"].get<double>());
+    std::cout << fmt::format(
+        "planning time: median {:.1f} ms, p90 {:.1f} ms (solver included); tables built once in "
+        "{:.0f} ms\n",
+        p["median"].get<double>(), p["p90"].get<double>(), figures["precompute_ms"].get<double>());
     return 0;
   });
 }

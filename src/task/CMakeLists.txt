@@ -5,6 +5,7 @@ bimanip_layer(task
     motion_time_model.cpp
     planning_cell.cpp
     turn_option.cpp
+    turn_graph.cpp
     transition.cpp
     manipulation_plan.cpp
     manipulation_planner.cpp

@@ -2,25 +2,11 @@
 
 #include <algorithm>
 #include <limits>
-#include <unordered_map>
+
+#include "bimanip/task/turn_graph.hpp"
 
 namespace bimanip::task {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct PreNode {
-  double value = kInf;
-  int from_post = -1;  // index in the previous post layer (-1: from the start)
-  Transition via;
-};
-
-struct PostNode {
-  CellConfig config;
-  double value = kInf;
-  int from_pre = -1;
-  TurnOption option;
-};
 
 std::optional<Transition> cheapest(const std::vector<Transition>& options) {
   std::optional<Transition> best;
@@ -29,49 +15,59 @@ std::optional<Transition> cheapest(const std::vector<Transition>& options) {
   return best;
 }
 
-std::uint64_t key(const CellConfig& c, int states) {
-  return (static_cast<std::uint64_t>(c.placement) * static_cast<std::uint64_t>(states) +
-          static_cast<std::uint64_t>(c.state[0])) *
-             static_cast<std::uint64_t>(states) +
-         static_cast<std::uint64_t>(c.state[1]);
-}
+// One layer of the dynamic program: the best value of each node and where it came from.
+struct Layer {
+  std::vector<double> value;
+  std::vector<int> from;  // pre: node of the previous post layer (-1: first grasps)
+  std::vector<int> edge;  // post: index into the turn edges of node `from`
+  void reset(std::size_t n) {
+    value.assign(n, kNoPath);
+    from.assign(n, -1);
+    edge.assign(n, -1);
+  }
+};
 
-// Best predecessor of every configuration in `next`. Exact, but skips pairs that cannot win:
-// posts are visited cheapest first, and a change of placement costs at least a release, a
-// retract, an approach and a grasp.
-void relax_transitions(const PlanningCell& cell, const std::vector<PostNode>& posts,
-                       const std::vector<CellConfig>& next, std::vector<PreNode>& out,
-                       std::vector<Transition>& scratch) {
-  std::vector<std::size_t> order(posts.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return posts[a].value < posts[b].value; });
-  const auto& t = cell.motion().times();
-  const double move_bound = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
-  std::unordered_map<int, std::vector<std::size_t>> by_placement;
-  for (std::size_t p : order) by_placement[posts[p].config.placement].push_back(p);
-  auto relax = [&](PreNode& best, const CellConfig& to, std::size_t p) {
-    const PostNode& from = posts[p];
-    if (from.value + cheapest_transition_cost(cell, from.config, to) >= best.value) return;
-    enumerate_transitions(cell, from.config, to, scratch);
-    for (const auto& tr : scratch)
-      if (from.value + tr.cost_s < best.value)
-        best = {from.value + tr.cost_s, static_cast<int>(p), tr};
-  };
-  for (std::size_t j = 0; j < next.size(); ++j) {
-    PreNode& best = out[j];
-    // Same placement first (cheap transitions set a tight bound), then the transfers, cheapest
-    // first, until not even the fixed part of a transfer could improve.
-    if (auto it = by_placement.find(next[j].placement); it != by_placement.end())
-      for (std::size_t p : it->second) {
-        if (posts[p].value >= best.value) break;
-        relax(best, next[j], p);
+// post[a] = min over pre nodes i and their turn edges i -> a of pre[i] + turn cost.
+void relax_turns(const TurnGraph& graph, cube::FaceTurn move, const Layer& pre, Layer& post) {
+  post.reset(pre.value.size());
+  for (std::size_t i = 0; i < pre.value.size(); ++i) {
+    if (pre.value[i] == kNoPath) continue;
+    const auto& edges = graph.turns(move.face, static_cast<int>(i), move.quarter_turns);
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const auto to = static_cast<std::size_t>(edges[e].to);
+      const double v = pre.value[i] + edges[e].option.cost_s;
+      if (v < post.value[to]) {
+        post.value[to] = v;
+        post.from[to] = static_cast<int>(i);
+        post.edge[to] = static_cast<int>(e);
       }
-    for (std::size_t p : order) {
-      if (posts[p].value + move_bound >= best.value) break;
-      if (posts[p].config.placement != next[j].placement) relax(best, next[j], p);
     }
   }
+}
+
+// pre[j] = min over post nodes a of post[a] + cheapest transition a -> j (a dense min-plus
+// product with the precomputed matrix).
+void relax_transitions(const TurnGraph& graph, cube::Face from, cube::Face to, const Layer& post,
+                       Layer& pre) {
+  const auto& matrix = graph.transitions(from, to);
+  const std::size_t m = graph.nodes(to).size();
+  pre.reset(m);
+  for (std::size_t a = 0; a < post.value.size(); ++a) {
+    const double base = post.value[a];
+    if (base == kNoPath) continue;
+    const double* row = matrix.data() + a * m;
+    for (std::size_t j = 0; j < m; ++j) {
+      const double v = base + row[j];
+      if (v < pre.value[j]) {
+        pre.value[j] = v;
+        pre.from[j] = static_cast<int>(a);
+      }
+    }
+  }
+}
+
+bool any_reached(const Layer& layer) {
+  return std::any_of(layer.value.begin(), layer.value.end(), [](double v) { return v < kNoPath; });
 }
 
 }  // namespace
@@ -102,39 +98,24 @@ ManipulationPlan plan_shell(const PlanningCell& cell, const std::vector<cube::Fa
 }
 
 ManipulationPlan plan_optimal(const PlanningCell& cell, const std::vector<cube::FaceTurn>& moves) {
+  return plan_optimal(cell.graph(), moves);
+}
+
+ManipulationPlan plan_optimal(const TurnGraph& graph, const std::vector<cube::FaceTurn>& moves) {
+  const PlanningCell& cell = graph.cell();
   bool complete = false;
   ManipulationPlan plan = plan_shell(cell, moves, "optimal", complete);
   if (complete) return plan;
 
   const std::size_t n = moves.size();
-  std::vector<std::vector<PreNode>> pre(n);
-  std::vector<std::vector<PostNode>> post(n);
-  std::vector<Transition> scratch;
-  std::vector<TurnOption> turns;
-
-  const auto& first = cell.turn_ready(moves[0].face);
-  pre[0].resize(first.size());
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    enumerate_initial(cell, first[i], scratch);
-    if (auto t = cheapest(scratch)) pre[0][i] = {t->cost_s, -1, *t};
-  }
-
+  std::vector<Layer> pre(n);
+  std::vector<Layer> post(n);
+  const auto& first = graph.initial(moves[0].face);
+  pre[0].reset(first.size());
+  pre[0].value = first;
   for (std::size_t k = 0; k < n; ++k) {
-    const auto& ready = cell.turn_ready(moves[k].face);
-    std::unordered_map<std::uint64_t, int> index;
-    for (std::size_t i = 0; i < ready.size(); ++i) {
-      if (pre[k][i].value == kInf) continue;
-      enumerate_turns(cell, ready[i], moves[k], turns);
-      for (const auto& opt : turns) {
-        const double v = pre[k][i].value + opt.cost_s;
-        auto [it, fresh] =
-            index.try_emplace(key(opt.after, cell.state_count()), static_cast<int>(post[k].size()));
-        if (fresh) post[k].push_back({opt.after, kInf, -1, {}});
-        PostNode& node = post[k][static_cast<std::size_t>(it->second)];
-        if (v < node.value) node = {opt.after, v, static_cast<int>(i), opt};
-      }
-    }
-    if (post[k].empty()) {
+    relax_turns(graph, moves[k], pre[k], post[k]);
+    if (!any_reached(post[k])) {
       plan.reason = k == 0 ? std::string(
                                  "the cube cannot be taken from its start placement into a "
                                  "configuration that can make the first turn (") +
@@ -144,40 +125,37 @@ ManipulationPlan plan_optimal(const PlanningCell& cell, const std::vector<cube::
       return plan;
     }
     if (k + 1 == n) break;
-    const auto& next = cell.turn_ready(moves[k + 1].face);
-    pre[k + 1].resize(next.size());
-    relax_transitions(cell, post[k], next, pre[k + 1], scratch);
-    bool reached = false;
-    for (const auto& node : pre[k + 1]) reached = reached || node.value < kInf;
-    if (!reached) {
+    relax_transitions(graph, moves[k].face, moves[k + 1].face, post[k], pre[k + 1]);
+    if (!any_reached(pre[k + 1])) {
       plan.reason = "no feasible transition leads from turn " + std::to_string(k + 1) +
                     " to a configuration that turns " + cube::face_letter(moves[k + 1].face);
       return plan;
     }
   }
 
-  // The cheapest end, then back along the pointers.
-  int at = -1;
-  for (std::size_t p = 0; p < post[n - 1].size(); ++p)
-    if (at < 0 || post[n - 1][p].value < post[n - 1][static_cast<std::size_t>(at)].value)
-      at = static_cast<int>(p);
-  if (post[n - 1][static_cast<std::size_t>(at)].value == kInf) {
-    plan.reason = "no feasible sequence of grasps connects the turns";
-    return plan;
-  }
+  // The cheapest end (the final release costs the same from every node), then back along the
+  // pointers; the transitions themselves are rebuilt for the chosen pairs only.
+  const auto& last = post[n - 1].value;
+  int at = static_cast<int>(std::min_element(last.begin(), last.end()) - last.begin());
   plan.turns.resize(n);
   plan.between.resize(n - 1);
+  std::vector<Transition> scratch;
   for (std::size_t k = n; k-- > 0;) {
-    const PostNode& node = post[k][static_cast<std::size_t>(at)];
-    const PreNode& before = pre[k][static_cast<std::size_t>(node.from_pre)];
-    plan.turns[k] = {moves[k],
-                     cell.turn_ready(moves[k].face)[static_cast<std::size_t>(node.from_pre)],
-                     node.option};
-    if (k == 0)
-      plan.initial = before.via;
-    else
-      plan.between[k - 1] = before.via;
-    at = before.from_post;
+    const auto a = static_cast<std::size_t>(at);
+    const int i = post[k].from[a];
+    const auto& nodes = graph.nodes(moves[k].face);
+    const auto& edge = graph.turns(moves[k].face, i, moves[k].quarter_turns)
+                           .at(static_cast<std::size_t>(post[k].edge[a]));
+    plan.turns[k] = {moves[k], nodes[static_cast<std::size_t>(i)], edge.option};
+    const int before = pre[k].from[static_cast<std::size_t>(i)];
+    if (k == 0) {
+      enumerate_initial(cell, plan.turns[0].before, scratch);
+      plan.initial = *cheapest(scratch);
+    } else {
+      const CellConfig& from = graph.nodes(moves[k - 1].face)[static_cast<std::size_t>(before)];
+      plan.between[k - 1] = *best_transition(cell, from, plan.turns[k].before, scratch);
+    }
+    at = before;
   }
   plan.release = final_release(cell, plan.turns.back().option.after);
   plan.feasible = true;

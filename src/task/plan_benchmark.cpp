@@ -1,13 +1,17 @@
 #include "bimanip/task/plan_benchmark.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <limits>
 #include <numeric>
 #include <vector>
 
 #include "bimanip/cube/random_cube.hpp"
+#include "bimanip/task/cube_orientation.hpp"
 #include "bimanip/task/fixed_rule_planner.hpp"
 #include "bimanip/task/plan_request.hpp"
 #include "bimanip/task/plan_verifier.hpp"
+#include "bimanip/task/turn_graph.hpp"
 
 namespace bimanip::task {
 namespace {
@@ -32,6 +36,31 @@ bool verified(const PlannerSetup& setup, const cube::CubieCube& start, const Man
   return v.ok && v.final_cube.is_solved() && v.turns_made == plan.moves;
 }
 
+// A floor under the robot time of any plan of `moves` in this cell's model, joint motions
+// aside: every turn at least the cheapest way the graph knows to make it; between turns both
+// grippers must change grasp (on another axis each a release, retract, approach and grasp; on
+// the same axis at least an open, a slide and a close); first grasps and the final release.
+// Shows how close to the model's limit a plan is, whatever the baseline.
+double time_floor(const PlanningCell& cell, const std::vector<cube::FaceTurn>& moves) {
+  const auto& t = cell.motion().times();
+  const double regrasp = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
+  const double slide =
+      t.gripper_open_s + std::min(t.slide_s, t.retract_s + t.approach_s) + t.gripper_close_s;
+  double floor = 2 * (t.approach_s + t.gripper_close_s) + 2 * (t.gripper_open_s + t.retract_s);
+  for (std::size_t k = 0; k < moves.size(); ++k) {
+    double turn = std::numeric_limits<double>::infinity();
+    const auto& nodes = cell.graph().nodes(moves[k].face);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      for (const auto& e :
+           cell.graph().turns(moves[k].face, static_cast<int>(i), moves[k].quarter_turns))
+        turn = std::min(turn, e.option.cost_s);
+    floor += turn;
+    if (k == 0 || moves[k].face == moves[k - 1].face) continue;
+    floor += 2 * (moves[k].face == opposite(moves[k - 1].face) ? slide : regrasp);
+  }
+  return floor;
+}
+
 }  // namespace
 
 Eigen::Isometry3d plan_start_pose(const PlanningCell& cell, const ManipulationPlan& plan) {
@@ -40,7 +69,14 @@ Eigen::Isometry3d plan_start_pose(const PlanningCell& cell, const ManipulationPl
 }
 
 nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOptions& options) {
+  // The per-cell tables are built once, before the clock runs for any state: their cost is
+  // reported on its own (precompute_ms), not spread over the first plans.
+  const auto t0 = std::chrono::steady_clock::now();
+  setup.cell().graph().precompute();
+  const double precompute_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   cube::TwoPhaseSolver solver;
+  std::vector<double> candidates, solver_ms, floor_ratio, optimal_vs_floor;
   std::vector<double> ratio, gain_s, gain_pct, planning_ms, optimal_s, fixed_s, turns, closures;
   int feasible = 0, fixed_feasible = 0, solved = 0;
   RegraspCounts kinds;
@@ -57,8 +93,13 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
     fixed_feasible += fixed_ok ? 1 : 0;
     solved += ok && cube::solves(start, r.plan.moves) ? 1 : 0;
     planning_ms.push_back(r.planning_ms);
+    solver_ms.push_back(r.solver_ms);
+    candidates.push_back(r.candidates);
     if (!ok || !fixed_ok) continue;
     ratio.push_back(r.plan.estimated_time_s / fixed.estimated_time_s);
+    const double floor = time_floor(setup.cell(), r.plan.moves);
+    floor_ratio.push_back(floor / fixed.estimated_time_s);
+    optimal_vs_floor.push_back(r.plan.estimated_time_s / floor);
     gain_s.push_back(r.shortest_time_s - r.plan.estimated_time_s);
     gain_pct.push_back(100.0 * (r.shortest_time_s - r.plan.estimated_time_s) / r.shortest_time_s);
     optimal_s.push_back(r.plan.estimated_time_s);
@@ -78,11 +119,16 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
           {"fixed_feasible_pct", 100.0 * fixed_feasible / n},
           {"solved_pct", 100.0 * solved / n},
           {"time_ratio_vs_fixed", distribution(ratio)},
+          {"floor_ratio_vs_fixed", distribution(floor_ratio)},
+          {"time_vs_floor", distribution(optimal_vs_floor)},
           {"estimated_time_s", distribution(optimal_s)},
           {"fixed_time_s", distribution(fixed_s)},
           {"co_optimization_gain_s", distribution(gain_s)},
           {"co_optimization_gain_pct", distribution(gain_pct)},
+          {"precompute_ms", precompute_ms},
           {"planning_time_ms", distribution(planning_ms)},
+          {"solver_time_ms", distribution(solver_ms)},
+          {"candidates_planned", distribution(candidates)},
           {"turns", distribution(turns)},
           {"gripper_closures", distribution(closures)},
           {"regrasps_per_turn",

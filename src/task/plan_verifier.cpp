@@ -74,6 +74,8 @@ class Replay {
           fail("the gripper is not at grasp " + grasp_name(g) + " on the cube where it is");
         if (other.holding && jaws_conflict(g, other.grasp))
           fail("the jaws of the two grippers collide");
+        if (other.holding && !arms_clear(s.arm, s.q_target, other.q))
+          fail("the arms collide while both hold the cube");
         me = {true, g, s.q_target, true};
         ++result_.grasps_checked;
         break;
@@ -126,6 +128,7 @@ class Replay {
       const Eigen::Isometry3d T1 = oracle_.forward(s.arm, s.q_target);
       T_world_cube_ = T1 * T0.inverse() * T_world_cube_;
     }
+    if (!arms_clear(s.arm, s.q_target, other.q)) return fail("the arms collide after the turn");
     Hand& f1_hand = me.grasp.type == GraspType::F1 ? me : other;
     f1_hand.grasp = turned(f1_hand.grasp, clockwise);
     me.q = s.q_target;

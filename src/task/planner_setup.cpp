@@ -9,29 +9,64 @@
 #include <stdexcept>
 
 #include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/robot/pose.hpp"
 
 namespace bimanip::task {
 namespace {
 
-std::vector<Eigen::Vector3d> parse_offsets(const YAML::Node& node) {
-  if (!node.IsSequence() || node.size() == 0)
-    throw std::invalid_argument("planner.cube_positions: expected a non-empty list of [x, y, z]");
-  std::vector<Eigen::Vector3d> out;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    const std::string key = "planner.cube_positions[" + std::to_string(i) + "]";
-    if (!node[i].IsSequence() || node[i].size() != 3)
-      throw std::invalid_argument(key + ": expected [x, y, z] in metres");
-    Eigen::Vector3d v;
-    for (int k = 0; k < 3; ++k) {
-      try {
-        v[k] = node[i][static_cast<std::size_t>(k)].as<double>();
-      } catch (const YAML::Exception&) {
-        throw std::invalid_argument(key + ": expected numbers");
-      }
-      if (!std::isfinite(v[k])) throw std::invalid_argument(key + ": expected finite numbers");
+Eigen::Vector3d parse_vector(const YAML::Node& node, const std::string& key, const char* unit) {
+  if (!node.IsSequence() || node.size() != 3)
+    throw std::invalid_argument(key + ": expected [x, y, z] in " + unit);
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) {
+    try {
+      v[k] = node[static_cast<std::size_t>(k)].as<double>();
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument(key + ": expected numbers");
     }
-    out.push_back(v);
+    if (!std::isfinite(v[k])) throw std::invalid_argument(key + ": expected finite numbers");
   }
+  return v;
+}
+
+// One site: [x, y, z] (an axis-aligned hand-over station; turns only at the first), or
+// {offset: [x, y, z], rpy_deg: [r, p, y], turns: bool}.
+CubeSite parse_site(const YAML::Node& node, std::size_t i) {
+  const std::string key = "planner.cube_positions[" + std::to_string(i) + "]";
+  CubeSite site;
+  site.turns = i == 0;
+  if (!node.IsMap()) {
+    site.position = parse_vector(node, key, "metres");
+    return site;
+  }
+  for (const auto& entry : node) {
+    const auto name = entry.first.as<std::string>();
+    if (name == "offset") {
+      site.position = parse_vector(entry.second, key + ".offset", "metres");
+    } else if (name == "rpy_deg") {
+      const Eigen::Vector3d rpy = parse_vector(entry.second, key + ".rpy_deg", "degrees");
+      site.rotation =
+          robot::pose_from_xyz_rpy(Eigen::Vector3d::Zero(), rpy * M_PI / 180.0).linear();
+    } else if (name == "turns") {
+      try {
+        site.turns = entry.second.as<bool>();
+      } catch (const YAML::Exception&) {
+        throw std::invalid_argument(key + ".turns: expected true or false");
+      }
+    } else {
+      throw std::invalid_argument(key + "." + name + ": unknown key (offset, rpy_deg, turns)");
+    }
+  }
+  if (i == 0 && !site.rotation.isIdentity(1e-12))
+    throw std::invalid_argument(key + ": the first site is the cube's home, it cannot be rotated");
+  return site;
+}
+
+std::vector<CubeSite> parse_sites(const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() == 0)
+    throw std::invalid_argument("planner.cube_positions: expected a non-empty list of sites");
+  std::vector<CubeSite> out;
+  for (std::size_t i = 0; i < node.size(); ++i) out.push_back(parse_site(node[i], i));
   return out;
 }
 
@@ -54,7 +89,7 @@ PlannerConfig parse_planner_config(const std::string& yaml_text, const std::stri
       if (key == "times") {
         config.times = load_motion_times(entry.second);
       } else if (key == "cube_positions") {
-        config.cube_offsets = parse_offsets(entry.second);
+        config.cube_sites = parse_sites(entry.second);
       } else if (key == "start_orientation") {
         const int o = entry.second.as<int>();
         if (o < -1 || o >= 24)
@@ -96,9 +131,8 @@ PlannerSetup::PlannerSetup(robot::CellModel model, const PlannerConfig& config) 
   CellLayout layout;
   layout.geometry = robot::GraspGeometry::from(model);
   layout.start_orientation = config.start_orientation;
-  layout.cube_positions.clear();
-  for (const auto& offset : config.cube_offsets)
-    layout.cube_positions.push_back(model.T_world_cube_home.translation() + offset);
+  layout.cube_sites = config.cube_sites;
+  for (auto& site : layout.cube_sites) site.position += model.T_world_cube_home.translation();
   // The home orientation of the cell's cube frame is folded into orientation 0 = identity: the
   // planner's placements are axis-aligned with the world.
   MotionTimeModel motion(model.arms, config.times);

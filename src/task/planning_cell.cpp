@@ -5,14 +5,15 @@
 #include <stdexcept>
 
 #include "bimanip/task/cube_orientation.hpp"
+#include "bimanip/task/turn_graph.hpp"
 #include "bimanip/task/turn_option.hpp"
 
 namespace bimanip::task {
 
 PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, CellLayout layout)
     : oracle_(&oracle), motion_(std::move(motion)), layout_(std::move(layout)) {
-  if (layout_.cube_positions.empty())
-    throw std::invalid_argument("planner cell: at least one cube position is needed");
+  if (layout_.cube_sites.empty())
+    throw std::invalid_argument("planner cell: at least one cube site is needed");
   if (!(layout_.geometry.cube_size_m > 0.0))
     throw std::invalid_argument("planner cell: cube size must be positive");
   if (layout_.start_orientation < -1 || layout_.start_orientation >= kOrientations)
@@ -80,7 +81,8 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
   for (int f = 0; f < cube::kFaces; ++f) {
     const auto face = static_cast<cube::Face>(f);
     for (int p = 0; p < placements(); ++p) {
-      if (layout_.turn_at_home_only && Placement::from_index(p).position != 0) continue;
+      if (!layout_.cube_sites[static_cast<std::size_t>(Placement::from_index(p).position)].turns)
+        continue;
       for (int f1_arm = 0; f1_arm < 2; ++f1_arm) {
         for (int r1 = 0; r1 < 4; ++r1) {
           for (int r2 = 0; r2 < 4; ++r2) {
@@ -102,6 +104,13 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
   }
 }
 
+PlanningCell::~PlanningCell() = default;
+
+const TurnGraph& PlanningCell::graph() const {
+  if (!graph_) graph_ = std::make_unique<TurnGraph>(*this);
+  return *graph_;
+}
+
 std::size_t PlanningCell::slot(int arm, int placement, const Grasp& g) const {
   return static_cast<std::size_t>((arm * placements() + placement) * kGrasps + grasp_index(g));
 }
@@ -109,8 +118,9 @@ std::size_t PlanningCell::slot(int arm, int placement, const Grasp& g) const {
 Eigen::Isometry3d PlanningCell::T_world_cube(int placement) const {
   const Placement p = Placement::from_index(placement);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = orientation_matrix(p.orientation);
-  T.translation() = layout_.cube_positions.at(static_cast<std::size_t>(p.position));
+  const CubeSite& site = layout_.cube_sites.at(static_cast<std::size_t>(p.position));
+  T.linear() = site.rotation * orientation_matrix(p.orientation);
+  T.translation() = site.position;
   return T;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "bimanip/task/cube_orientation.hpp"
+
 namespace bimanip::task {
 namespace {
 
@@ -88,8 +90,9 @@ void with_transfer(const PlanningCell& cell, const CellConfig& from, const CellC
     const auto h = static_cast<std::size_t>(holder);
     const auto o = static_cast<std::size_t>(1 - holder);
     const ArmState& held = cell.state(from.state[h]);
-    if (!cell.compatible(from.state[h], to.state[o])) continue;
     for (int mid : cell.states(holder, to.placement, held.grasp)) {
+      // Both hold the cube at the new placement before the holder changes its grasp.
+      if (!cell.compatible(mid, to.state[o])) continue;
       const double carry =
           std::max(cell.motion_s(from.state[h], mid), cell.motion_s(from.state[o], to.state[o]));
       const Operation transfer{
@@ -214,9 +217,9 @@ double cheapest_transition_cost(const PlanningCell& cell, const CellConfig& from
   const double fixed = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
   for (std::size_t h = 0; h < 2; ++h) {
     const std::size_t o = 1 - h;
-    if (!cell.compatible(from.state[h], to.state[o])) continue;
     const double other = cell.motion_s(from.state[o], to.state[o]);
     for (int mid : cell.states(static_cast<int>(h), to.placement, grasp_of(cell, from.state[h]))) {
+      if (!cell.compatible(mid, to.state[o])) continue;
       const double c = fixed + std::max(cell.motion_s(from.state[h], mid), other) +
                        cheapest_change(cell, mid, to.state[h]);
       best = std::min(best, c);
@@ -235,17 +238,20 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
     out.push_back(t);
     return;
   }
-  // One arm takes the cube at the start placement with its final grasp and carries it over.
+  // One arm takes the cube at a start placement with its final grasp and carries it over.
   for (int holder = 0; holder < 2; ++holder) {
     const auto h = static_cast<std::size_t>(holder);
     const ArmState& final_state = cell.state(to.state[h]);
-    for (int pick : cell.states(holder, cell.start_placement(), final_state.grasp)) {
-      Transition t;
-      t.add(first_grasp(cell, holder, pick));
-      const double carry = cell.motion_s(pick, to.state[h]);
-      t.add({OpKind::Transfer, holder, pick, to.state[h], -1, -1, carry});
-      t.add(first_grasp(cell, 1 - holder, to.state[1 - h], carry));
-      out.push_back(t);
+    for (int start = 0; start < kOrientations; ++start) {
+      if (!cell.is_start(start)) continue;
+      for (int pick : cell.states(holder, start, final_state.grasp)) {
+        Transition t;
+        t.add(first_grasp(cell, holder, pick));
+        const double carry = cell.motion_s(pick, to.state[h]);
+        t.add({OpKind::Transfer, holder, pick, to.state[h], -1, -1, carry});
+        t.add(first_grasp(cell, 1 - holder, to.state[1 - h], carry));
+        out.push_back(t);
+      }
     }
   }
 }

@@ -11,7 +11,7 @@ namespace bimanip::test {
 
 inline task::PlanningCell toy_cell(const ToyArmOracle& oracle) {
   task::CellLayout layout;
-  layout.cube_positions = {Eigen::Vector3d(0, 0, 0)};
+  layout.cube_sites = {task::CubeSite{}};
   return task::PlanningCell(oracle, task::MotionTimeModel(toy_arm_models(), {}), layout);
 }
 

@@ -2,14 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "bimanip/cube/move.hpp"
 #include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/task/cube_orientation.hpp"
 #include "bimanip/task/fixed_rule_planner.hpp"
 #include "bimanip/task/manipulation_planner.hpp"
 #include "bimanip/task/plan_benchmark.hpp"
 #include "bimanip/task/plan_output.hpp"
 #include "bimanip/task/plan_verifier.hpp"
 #include "bimanip/task/planner_setup.hpp"
+#include "bimanip/task/turn_graph.hpp"
 #include "planner_fixture.hpp"
 
 namespace bimanip::task {
@@ -127,6 +131,27 @@ TEST(RealCell, BadPlannerConfigNamesTheKey) {
             std::string::npos);
   EXPECT_NE(message("planner: {start_orientation: 30}").find("start_orientation"),
             std::string::npos);
+  EXPECT_NE(message("planner: {cube_positions: [[0, 0, 0], {offset: [0, 0, 0.1], spin: 1}]}")
+                .find("cube_positions[1].spin: unknown key"),
+            std::string::npos);
+  EXPECT_NE(message("planner: {cube_positions: [[0, 0, 0], {rpy_deg: [0, 45]}]}")
+                .find("cube_positions[1].rpy_deg"),
+            std::string::npos);
+  EXPECT_NE(
+      message("planner: {cube_positions: [{offset: [0, 0, 0], rpy_deg: [0, 0, 90]}]}").find("home"),
+      std::string::npos);
+  EXPECT_NE(message("planner: {cube_positions: [[0, 0, 0], {turns: maybe}]}")
+                .find("cube_positions[1].turns"),
+            std::string::npos);
+  const PlannerConfig ok = parse_planner_config(
+      "planner: {cube_positions: [[0, 0, 0], [0.1, 0, 0], {offset: [0, 0, 0.1], rpy_deg: [90, 0, "
+      "0], turns: true}]}",
+      "test.yaml");
+  ASSERT_EQ(ok.cube_sites.size(), 3U);
+  EXPECT_TRUE(ok.cube_sites[0].turns);
+  EXPECT_FALSE(ok.cube_sites[1].turns);  // a plain position is a hand-over station
+  EXPECT_TRUE(ok.cube_sites[2].turns);
+  EXPECT_NEAR((ok.cube_sites[2].rotation * Eigen::Vector3d::UnitY()).z(), 1.0, 1e-12);
 }
 
 TEST(RealCell, CellTheJawsCannotHoldIsRejected) {
@@ -147,6 +172,99 @@ TEST(RealCell, ArmsTooFarApartGiveAnInfeasiblePlanWithTheReason) {
   const auto plan = plan_optimal(far.cell(), test::random_turns(2, 1));
   EXPECT_FALSE(plan.feasible);
   EXPECT_NE(plan.reason.find("arm1"), std::string::npos) << plan.reason;
+}
+
+TEST(RealCell, HomeTurnsOnlyTheAxisBetweenTheArmsTheDiagonalSiteTurnsEveryFace) {
+  // Why the diagonal site exists: at home (axis-aligned) each orientation lets the arms turn only
+  // the two faces facing them; at the site with a body diagonal along the line between the arms,
+  // every face can be turned in every orientation (by the arm on whose side it faces), and over
+  // the orientations each arm holds each face's layer.
+  const PlanningCell& cell = setup().cell();
+  ASSERT_EQ(cell.layout().cube_sites.size(), 2U);
+  for (int f = 0; f < cube::kFaces; ++f) {
+    std::array<bool, 2> f1_arms{};
+    for (int o = 0; o < kOrientations; ++o) {
+      bool home = false;
+      bool diagonal = false;
+      for (const auto& c : cell.turn_ready(static_cast<cube::Face>(f))) {
+        const Placement p = Placement::from_index(c.placement);
+        if (p.orientation != o) continue;
+        (p.position == 0 ? home : diagonal) = true;
+        if (p.position == 1) f1_arms[static_cast<std::size_t>(f1_arm(cell, c))] = true;
+      }
+      EXPECT_TRUE(diagonal) << "face " << f << " orientation " << o;
+      // At home the face must lie on the world x axis (8 of the 24 orientations).
+      const double along_x =
+          std::abs((orientation_matrix(o) * face_normal(static_cast<cube::Face>(f))).x());
+      EXPECT_EQ(home, along_x > 0.5) << "face " << f << " orientation " << o;
+    }
+    EXPECT_TRUE(f1_arms[0] && f1_arms[1]) << "face " << f;
+  }
+}
+
+TEST(RealCell, PrecomputedTransitionCostsAreTheCheapestEnumeratedTransition) {
+  const PlanningCell& cell = setup().cell();
+  std::mt19937 rng(3);
+  std::vector<Transition> all;
+  int finite = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const auto from = static_cast<cube::Face>(rng() % 6);
+    const auto to = static_cast<cube::Face>(rng() % 6);
+    const auto& a = cell.graph().nodes(from);
+    const auto& b = cell.graph().nodes(to);
+    const std::size_t i = rng() % a.size();
+    const std::size_t j = rng() % b.size();
+    const double table = cell.graph().transitions(from, to)[i * b.size() + j];
+    enumerate_transitions(cell, a[i], b[j], all);
+    double best = kNoPath;
+    for (const auto& t : all) best = std::min(best, t.cost_s);
+    if (best == kNoPath) {
+      EXPECT_EQ(table, kNoPath);
+      continue;
+    }
+    ++finite;
+    EXPECT_NEAR(table, best, 1e-9) << "trial " << trial;
+  }
+  EXPECT_GT(finite, 60);  // many random pairs have no transition in the model
+}
+
+// The real oracle, except that its arms always touch: a replay that checks clearance must fail.
+class CollidingOracle : public GraspOracle {
+ public:
+  explicit CollidingOracle(const GraspOracle& real) : real_(real) {}
+  std::vector<JointVector> solutions(int arm, const Eigen::Isometry3d& T,
+                                     std::string* why) const override {
+    return real_.solutions(arm, T, why);
+  }
+  std::optional<JointVector> nearest(int arm, const Eigen::Isometry3d& T,
+                                     const JointVector& seed) const override {
+    return real_.nearest(arm, T, seed);
+  }
+  Eigen::Isometry3d forward(int arm, const JointVector& q) const override {
+    return real_.forward(arm, q);
+  }
+  bool within_limits(int arm, const JointVector& q) const override {
+    return real_.within_limits(arm, q);
+  }
+  bool arms_clear(const JointVector&, const JointVector&, std::string*) const override {
+    return false;
+  }
+
+ private:
+  const GraspOracle& real_;
+};
+
+TEST(RealCell, ReplayChecksTheArmsClearanceWhileBothHold) {
+  const auto plan = plan_optimal(setup().cell(), test::random_turns(2, 5));
+  ASSERT_TRUE(plan.feasible);
+  const auto steps = to_skills(setup().cell(), plan);
+  EXPECT_TRUE(replay(plan).ok) << replay(plan).error;
+  const CollidingOracle colliding(setup().oracle());
+  const Verification v =
+      verify_plan(colliding, setup().cell().layout().geometry,
+                  plan_start_pose(setup().cell(), plan), scrambled_for(plan.moves), steps);
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.error.find("arms collide"), std::string::npos) << v.error;
 }
 
 }  // namespace

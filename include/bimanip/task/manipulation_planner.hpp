@@ -8,10 +8,13 @@
 #include <vector>
 
 #include "bimanip/task/manipulation_plan.hpp"
+#include "bimanip/task/turn_graph.hpp"
 
 namespace bimanip::task {
 
+// On the cell's precomputed graph (cell.graph()).
 ManipulationPlan plan_optimal(const PlanningCell& cell, const std::vector<cube::FaceTurn>& moves);
+ManipulationPlan plan_optimal(const TurnGraph& graph, const std::vector<cube::FaceTurn>& moves);
 
 // The cheapest of the transitions the model allows from `from` to `to` (nothing if none).
 std::optional<Transition> best_transition(const PlanningCell& cell, const CellConfig& from,

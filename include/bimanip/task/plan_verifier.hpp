@@ -1,10 +1,10 @@
 #pragma once
 // Re-checks a skill plan without the planner: replays the skills on a model of the cell that
-// only knows forward kinematics, joint limits and the cube, and checks every grasp's tool pose
-// (FK of its joint goal against the grasp it claims on the cube where the cube is at that
-// moment), that the cube is always held, that turns are made with one f1 and one f2 grasp on
-// the turned face's axis and sweep the wrist through the claimed angle within the limits, and
-// applies the turns to the cube.
+// only knows forward kinematics, joint limits, the arms' clearance and the cube, and checks every
+// grasp's tool pose (FK of its joint goal against the grasp it claims on the cube where the cube
+// is at that moment), that the arms keep clear whenever both hold the cube, that the cube is
+// always held, that turns are made with one f1 and one f2 grasp on the turned face's axis and
+// sweep the wrist through the claimed angle within the limits, and applies the turns to the cube.
 
 #include <string>
 #include <vector>

@@ -16,7 +16,7 @@ namespace bimanip::task {
 
 struct PlannerConfig {
   MotionTimes times;
-  std::vector<Eigen::Vector3d> cube_offsets{Eigen::Vector3d::Zero()};
+  std::vector<CubeSite> cube_sites{CubeSite{}};  // positions relative to the cell's cube home
   int start_orientation = -1;
 };
 

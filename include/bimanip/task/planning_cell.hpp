@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,30 +18,43 @@
 
 namespace bimanip::task {
 
+// A pose of the shared workspace where the holder may put the cube. The cube's 24 orientations
+// there are `rotation * orientation_matrix(o)`: a site whose rotation puts a body diagonal of the
+// cube along the line between the arms lets both arms reach all three axes (docs/architecture.md).
+struct CubeSite {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  bool turns = true;  // face turns may happen here (else only hand-overs)
+};
+
 struct CellLayout {
   robot::GraspGeometry geometry;  // cube size and jaw depth: where the grasp frames are
-  // Where the holder may put the cube in the shared workspace (world positions; [0] = home).
-  std::vector<Eigen::Vector3d> cube_positions{Eigen::Vector3d::Zero()};
+  // Where the holder may put the cube in the shared workspace ([0] = home, axis-aligned: the
+  // cube's start pose).
+  std::vector<CubeSite> cube_sites{CubeSite{}};
   // The cube's orientation at home before the first grasp; -1: any (the identification phase
   // that precedes the turns leaves the cube in whichever orientation the plan wants).
   int start_orientation = -1;
-  // Face turns only at cube_positions[0]; the others are hand-over stations. Keeps the search
-  // small; the plan stays optimal within this model.
-  bool turn_at_home_only = true;
   std::array<JointVector, 2> home_q{JointVector::Zero(), JointVector::Zero()};
 };
+
+class TurnGraph;
 
 class PlanningCell {
  public:
   PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, CellLayout layout);
+  PlanningCell(const PlanningCell&) = delete;  // its graph refers to it (return it by value only)
+  PlanningCell& operator=(const PlanningCell&) = delete;
+  ~PlanningCell();
+
+  // The planner's precomputed search graph on this cell (built on first use, not thread-safe).
+  [[nodiscard]] const TurnGraph& graph() const;
 
   [[nodiscard]] const GraspOracle& oracle() const { return *oracle_; }
   [[nodiscard]] const MotionTimeModel& motion() const { return motion_; }
   [[nodiscard]] const CellLayout& layout() const { return layout_; }
 
-  [[nodiscard]] int placements() const {
-    return static_cast<int>(layout_.cube_positions.size()) * 24;
-  }
+  [[nodiscard]] int placements() const { return static_cast<int>(layout_.cube_sites.size()) * 24; }
   // Whether the first grasps may take the cube at `placement`.
   [[nodiscard]] bool is_start(int placement) const {
     return layout_.start_orientation < 0 ? placement < 24 : placement == layout_.start_orientation;
@@ -107,6 +121,7 @@ class PlanningCell {
   mutable std::vector<std::int8_t> clear_cache_;  // arm-0 state x arm-1 state: 0 unknown, 1, -1
   mutable std::vector<std::optional<JointVector>> turn_end_;  // (state, +1 -1 +2 -2)
   mutable std::vector<bool> turn_known_;
+  mutable std::unique_ptr<TurnGraph> graph_;
 };
 
 }  // namespace bimanip::task
