@@ -27,6 +27,8 @@ void GripperController::open(double width_m) {
         fmt::format("gripper: width {:.4f} m is outside the jaw range [{:.3f}, {:.3f}] m", width_m,
                     model_.min_width_m, model_.max_width_m));
   }
+  // After a close the reference is past the travel stop; opening starts from the stop.
+  if (closing_) width_cmd_ = std::max(width_cmd_, model_.min_width_m);
   target_ = width_m;
   closing_ = false;
 }
@@ -36,7 +38,9 @@ void GripperController::close(double grip_force_n) {
     throw std::invalid_argument(fmt::format("gripper: grip force {:.1f} N is outside (0, {:.1f}] N",
                                             grip_force_n, model_.max_force_n));
   }
-  target_ = model_.min_width_m;
+  // The reference runs past the travel's closed end, so that the driver's force limit, not its
+  // servo stiffness, sets the squeeze whatever the object's width.
+  target_ = 0.0;
   force_ = grip_force_n;
   closing_ = true;
 }

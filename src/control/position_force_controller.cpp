@@ -20,6 +20,12 @@ AxisSettings compliant_turn(double torque_setpoint_nm) {
   return axes;
 }
 
+AxisSettings compliant_translation() {
+  AxisSettings axes = compliant_turn(0.0);
+  axes[5] = AxisSetting{};
+  return axes;
+}
+
 PositionForceController::PositionForceController(const robot::ArmKinematics& kinematics,
                                                  PositionForceConfig config)
     : kin_(&kinematics), config_(config) {}

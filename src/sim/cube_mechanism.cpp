@@ -107,7 +107,9 @@ void CubeMechanism::after_step(mjData* d, int wanted_axis) {
       continue;
     }
     if (tau <= config_.breakaway_torque_nm) continue;
-    if (std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < config_.jam_probability) {
+    const bool forced = jams_ < config_.jammed_turns;
+    if (forced ||
+        std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < config_.jam_probability) {
       jammed_[f] = true;
       ++jams_;
       continue;

@@ -67,14 +67,21 @@ class Reader {
 };
 
 void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
-  r.expect_keys(n, "cube",
-                {"breakaway_torque_nm", "detent_torque_nm", "friction_torque_nm", "jam_probability",
-                 "jam_breakaway_factor", "mass_kg", "on_pedestal", "position_m", "rpy_rad"});
+  r.expect_keys(
+      n, "cube",
+      {"breakaway_torque_nm", "detent_torque_nm", "friction_torque_nm", "jam_probability",
+       "jammed_turns", "jam_breakaway_factor", "mass_kg", "on_pedestal", "position_m", "rpy_rad"});
   if (!n) return;
   r.number(n["breakaway_torque_nm"], "cube.breakaway_torque_nm", c.breakaway_torque_nm, 1e-4, 100);
   r.number(n["detent_torque_nm"], "cube.detent_torque_nm", c.detent_torque_nm, 0, 100);
   r.number(n["friction_torque_nm"], "cube.friction_torque_nm", c.friction_torque_nm, 0, 100);
   r.number(n["jam_probability"], "cube.jam_probability", c.jam_probability, 0, 1);
+  if (n["jammed_turns"]) {
+    double v = c.jammed_turns;
+    r.number(n["jammed_turns"], "cube.jammed_turns", v, 0, 1000);
+    if (v != std::floor(v)) r.fail("cube.jammed_turns", "expected a whole number");
+    c.jammed_turns = static_cast<int>(v);
+  }
   r.number(n["jam_breakaway_factor"], "cube.jam_breakaway_factor", c.jam_breakaway_factor, 1, 1e3);
   r.number(n["mass_kg"], "cube.mass_kg", c.mass_kg, 1e-3, 10);
   if (n["on_pedestal"]) {

@@ -134,9 +134,12 @@ TEST(GripperController, RateLimitsTheWidthAndValidatesGoals) {
   g.update(0.1);
   EXPECT_NEAR(g.width_command(), 0.085, 1e-12);  // 5 cm/s for 0.1 s
   EXPECT_EQ(g.force_limit(), 30.0);
-  for (int i = 0; i < 100; ++i) g.update(0.01);
-  EXPECT_NEAR(g.width_command(), model.min_width_m, 1e-12);
+  for (int i = 0; i < 200; ++i) g.update(0.01);
+  EXPECT_NEAR(g.width_command(), 0.0, 1e-12);  // past the closed end: the force limit squeezes
   EXPECT_TRUE(g.reference_settled());
+  g.open(0.06);  // opening starts from the closed end, not from the reference past it
+  g.update(0.1);
+  EXPECT_NEAR(g.width_command(), 0.058, 1e-12);
   EXPECT_THROW(g.open(0.2), std::invalid_argument);
   EXPECT_THROW(g.close(500.0), std::invalid_argument);
 }

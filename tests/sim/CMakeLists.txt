@@ -10,3 +10,5 @@ bimanip_add_test(test_sim
   LIBS bimanip::sim)
 bimanip_add_test(test_sim_cli SOURCES test_sim_cli.cpp LABELS cli)
 add_dependencies(test_sim_cli bimanip_cli)
+bimanip_add_test(test_sim_skills SOURCES test_face_turn_sim.cpp
+  LIBS bimanip::sim bimanip::skill_library)

@@ -1,7 +1,7 @@
 #pragma once
 // Gripper width and force control: opening to a width, or closing with a grip-force set-point
-// (the width reference runs past the object to the minimum width and the driver's force limit
-// sets the squeeze). The width reference moves at a bounded speed so the jaws meet the object
+// (the width reference runs past the object and the travel's closed end, and the driver's force
+// limit sets the squeeze). The width reference moves at a bounded speed so the jaws meet the object
 // gently.
 
 #include "bimanip/robot/arm_model.hpp"

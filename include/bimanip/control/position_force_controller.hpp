@@ -32,6 +32,9 @@ using AxisSettings = std::array<AxisSetting, 6>;
 AxisSettings all_position();
 // Compliant in Fx, Fy, Fz (zero force) and Tz (torque set-point), position in Tx, Ty.
 AxisSettings compliant_turn(double torque_setpoint_nm);
+// Compliant in Fx, Fy, Fz (zero force), position in all rotations: a hand that must not fight
+// another one holding the same object.
+AxisSettings compliant_translation();
 
 struct PositionForceConfig {
   double ik_gain = 0.5;        // fraction of the pose error corrected per servo step

@@ -30,6 +30,7 @@ struct CubeConfig {
   double detent_torque_nm = 0.08;     // peak of the -k sin(4 theta) detent
   double friction_torque_nm = 0.03;   // dry friction while turning
   double jam_probability = 0.0;       // chance that a turn jams as it starts
+  int jammed_turns = 0;               // the first this many turn starts jam (deterministic)
   double jam_breakaway_factor = 6.0;  // a jammed layer needs this many times the break-away torque
   double mass_kg = 0.1;
   bool on_pedestal = true;  // a fixed post under the cube's start pose holds it

@@ -10,6 +10,8 @@ bimanip_layer(skill_library
     turn.cpp
     release.cpp
     skill_library.cpp
+    grasp_type.cpp
+    face_turn.cpp
   PUBLIC_DEPS bimanip::skill bimanip::control
   PRIVATE_DEPS fmt::fmt
 )

@@ -1,8 +1,10 @@
-// Grasp: preshape the jaws, close them with a grip-force set-point, let the grip settle and
-// optionally lift to test it. Failure edges: no object between the jaws, lost contact and slip
+// Grasp: preshape the jaws, optionally insert them to the grasp type's depth (f1: one layer,
+// f2: two), close them with a grip-force set-point, let the grip settle and optionally lift to
+// test it. Failure edges: no object between the jaws, lost contact and slip
 // (from the tactile pads and the wrist F/T).
 #include <fmt/format.h>
 
+#include "bimanip/skill/library/grasp_type.hpp"
 #include "bimanip/skill/library/skill_definition.hpp"
 
 namespace bimanip::skills {
@@ -24,6 +26,11 @@ SkillDefinition grasp_skill() {
         .real("slip_ratio", "", 0.8, 0.05, 1.0,
               "tangential load over friction capacity that means slip")
         .boolean("compliant", false, "close compliant in x, y, z (the object is held elsewhere)")
+        .choice("grasp_type", {"f1", "f2"}, std::string("f1"),
+                "layers the jaws immobilise: f1 one, f2 two (sets the insertion depth)")
+        .boolean("insert", false,
+                 "start with the jaw tips at the face and advance them to the grasp type's depth")
+        .real("clearance_m", "m", 0.002, 0.0, 0.01, "insertion stops this short of the next layer")
         .real("timeout_s", "s", 3.0, 0.05, 60.0, "longest time in each mode");
     return s;
   };
@@ -42,10 +49,17 @@ SkillDefinition grasp_skill() {
     const std::string prefix(effector::name(arm));
     const double lift = p.real("lift_m");
     const bool compliant = p.boolean("compliant");
+    const double insertion =
+        p.boolean("insert") ? grasp_insertion_m(parse_grasp_type(p.choice("grasp_type")),
+                                                io.cell().cube_size_m, gm, p.real("clearance_m"))
+                            : 0.0;
+    const control::AxisSettings axes =
+        compliant ? control::compliant_translation() : control::all_position();
     auto a = std::make_shared<Automaton>(fmt::format("{}.grasp", prefix), io.space(),
                                          "grasp the object");
-    a->mode("preshape", "open the jaws to the preshape width")
-        .mode("close", "close with the grip-force set-point")
+    a->mode("preshape", "open the jaws to the preshape width");
+    if (insertion > 0) a->mode("insert", "advance the jaws along the approach to the layer depth");
+    a->mode("close", "close with the grip-force set-point")
         .mode("squeeze", "both pads pressing: let the grip settle");
     if (lift > 0) a->mode("lift", "lift the object to test the grasp");
     a->mode("let_go", "halting: open the jaws")
@@ -65,12 +79,23 @@ SkillDefinition grasp_skill() {
                       [=](skill::FlowContext& c) {
                         if (!c.entered) return;
                         iop->controller(arm).gripper().close(force);
-                        control::AxisSettings axes =
-                            compliant ? control::compliant_turn(0.0) : control::all_position();
-                        if (compliant) axes[5].mode = control::AxisMode::Position;
                         iop->controller(arm).hold();
                         iop->controller(arm).set_axes(axes);
                       }});
+    if (insertion > 0) {
+      a->flow("insert", {fmt::format("Cartesian move {:g} m along +z of the tool ({})", insertion,
+                                     p.choice("grasp_type")),
+                         {},
+                         [=](skill::FlowContext& c) {
+                           if (!c.entered) return;
+                           iop->controller(arm).hold();
+                           const Eigen::Isometry3d T =
+                               iop->cell().T_world_base[index(arm)] *
+                               iop->controller(arm).T_base_tool_commanded() *
+                               Eigen::Translation3d(0, 0, insertion);
+                           iop->move_tool_world(arm, T, {0.05, 0.2, 0.5, 1.0}, axes);
+                         }});
+    }
     if (lift > 0) {
       a->flow("lift",
               {fmt::format("Cartesian move up {:g} m", lift), {}, [=](skill::FlowContext& c) {
@@ -89,7 +114,12 @@ SkillDefinition grasp_skill() {
     const Guard lost = Guard::is_false("lost_contact", s.both_contacts);
     const Guard slip = Guard::above("slip", s.slip_ratio, p.real("slip_ratio"));
     const Guard opened = Guard::above("opened", s.width, preshape - 0.001);
-    a->edge("preshape", "close", opened);
+    if (insertion > 0) {
+      a->edge("preshape", "insert", opened);
+      a->edge("insert", "close", motion_finished(io, arm, "inserted"));
+    } else {
+      a->edge("preshape", "close", opened);
+    }
     a->edge("close", "squeeze",
             (both && Guard::above("pressing", s.normal_force, 0.8 * force)).named("gripped"));
     a->edge("close", "no_object",
@@ -107,6 +137,10 @@ SkillDefinition grasp_skill() {
     const double timeout = p.real("timeout_s");
     for (const char* m : {"preshape", "close", "let_go"})
       a->invariant(m, within_time("in_time", timeout));
+    if (insertion > 0) {
+      a->invariant("insert", within_time("in_time", timeout));
+      a->halt_path("insert", "let_go");
+    }
     if (lift > 0) a->invariant("lift", within_time("in_time", timeout));
     for (const char* m : {"close", "squeeze"}) a->halt_path(m, "let_go");
     if (lift > 0) a->halt_path("lift", "let_go");

@@ -43,10 +43,8 @@ SkillDefinition release_skill() {
                      [=](skill::FlowContext& c) {
                        if (!c.entered) return;
                        iop->controller(arm).gripper().open(width);
-                       control::AxisSettings axes = control::compliant_turn(0.0);
-                       axes[5].mode = control::AxisMode::Position;
                        iop->controller(arm).hold();
-                       iop->controller(arm).set_axes(axes);
+                       iop->controller(arm).set_axes(control::compliant_translation());
                      }});
     a->flow("retreat", {fmt::format("Cartesian move {:g} m back along -z of the tool", retreat),
                         {},

@@ -35,7 +35,11 @@ SkillDefinition turn_skill() {
         .integer("max_retries", 2, 0, 10, "wiggle-and-retry attempts before the jam is a failure")
         .real("tolerance_rad", "rad", 0.08, 0.001, 0.5,
               "angle short of the goal at which settling starts")
-        .real("timeout_s", "s", 20.0, 0.1, 300.0, "longest time in each mode");
+        .real("timeout_s", "s", 20.0, 0.1, 300.0, "longest time in each mode")
+        .choice("control", {"position_force", "position"}, std::string("position_force"),
+                "position_force: compliant in Fx Fy Fz, torque set-point about z (the paper's); "
+                "position: every axis position-controlled (the rigid baseline)")
+        .real("speed_radps", "rad/s", 1.5, 0.05, 6.0, "turn rate of the position-controlled turn");
     return s;
   };
   d.build = [schema = d.schema](CellIo& io, Arm arm, const ParameterSet& given) {
@@ -63,6 +67,8 @@ SkillDefinition turn_skill() {
     const double sign = angle > 0 ? 1.0 : -1.0;
     const double torque = p.real("torque_nm");
     const double wiggle = p.real("wiggle_torque_nm");
+    const bool rigid = p.choice("control") == "position";
+    const double speed = p.real("speed_radps");
     auto a = std::make_shared<Automaton>(fmt::format("{}.turn", prefix), io.space(),
                                          "turn the gripped layer");
     a->mode("begin", "remember where the turn starts")
@@ -83,9 +89,25 @@ SkillDefinition turn_skill() {
         iop->controller(arm).set_axes(control::compliant_turn(setpoint));
       };
     };
-    a->flow("rotate", {fmt::format("admittance: Fx = Fy = Fz = 0 N, Tz = {:g} N m", sign * torque),
-                       {},
-                       torque_mode(sign * torque)});
+    const auto rigid_turn = [=](skill::FlowContext& c) {
+      if (!c.entered) return;
+      iop->controller(arm).hold();
+      iop->move_tool_world(arm,
+                           c.x.get(start_pose) * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()),
+                           {0.05, 0.1, speed, 4 * speed});
+    };
+    if (rigid) {
+      a->flow("rotate",
+              {fmt::format("Cartesian move to start * Rz({:g}) at {:g} rad/s, all axes position",
+                           angle, speed),
+               {},
+               rigid_turn});
+    } else {
+      a->flow("rotate",
+              {fmt::format("admittance: Fx = Fy = Fz = 0 N, Tz = {:g} N m", sign * torque),
+               {},
+               torque_mode(sign * torque)});
+    }
     a->flow("wiggle", {fmt::format("admittance: Fx = Fy = Fz = 0 N, Tz = {:g} N m", -sign * wiggle),
                        {},
                        torque_mode(-sign * wiggle)});
@@ -94,8 +116,8 @@ SkillDefinition turn_skill() {
                        {},
                        [=](skill::FlowContext& c) {
                          if (!c.entered) return;
-                         control::AxisSettings axes = control::compliant_turn(0.0);
-                         axes[5].mode = control::AxisMode::Position;
+                         const control::AxisSettings axes =
+                             rigid ? control::all_position() : control::compliant_translation();
                          const Eigen::Isometry3d goal =
                              c.x.get(start_pose) *
                              Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ());

@@ -1,0 +1,86 @@
+// The library's face turn on the MuJoCo cell: Reach, Grasp (holder f2, turner f1), Turn under
+// position-force control and Release, through CellIo, with a base calibration error.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <numbers>
+
+#include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/sim/sim_cell.hpp"
+#include "bimanip/skill/library/face_turn.hpp"
+
+namespace bimanip::sim {
+namespace {
+
+using effector::Arm;
+using skills::GraspType;
+
+const robot::CellModel& model() {
+  static const robot::CellModel m = robot::load_cell_model(robot::default_cell_path());
+  return m;
+}
+
+SimConfig with_error(double mm, double deg) {
+  SimConfig c;
+  c.faults.base_error.arm = Arm::A2;
+  c.faults.base_error.position_m = Eigen::Vector3d(mm / 1000, 0, 0);
+  c.faults.base_error.rpy_rad = Eigen::Vector3d(0, 0, deg * std::numbers::pi / 180);
+  return c;
+}
+
+// The R turn at home: arm1 holds L and M from -x (f2), arm2 grips R from +x (f1).
+skills::FaceTurnRequest r_turn(double angle = std::numbers::pi / 2) {
+  const Eigen::Isometry3d T = model().T_world_cube_home;
+  skills::FaceTurnRequest r;
+  r.turner = Arm::A2;
+  r.holder = skills::flat_grasp(model(), T, GraspType::F2, Eigen::Vector3d::UnitX(),
+                                Eigen::Vector3d::UnitY());
+  r.turner_grasp = skills::flat_grasp(model(), T, GraspType::F1, -Eigen::Vector3d::UnitX(),
+                                      -Eigen::Vector3d::UnitY());
+  r.axis_world = T.linear() * Eigen::Vector3d::UnitX();  // R's outward normal
+  r.angle_rad = -angle;                                  // clockwise seen from outside R
+  return r;
+}
+
+// Both arms start at their pre-approach poses (IK on the model's bases).
+void place_arms(SimCell& cell, skills::CellIo& io, const skills::FaceTurnRequest& r) {
+  for (Arm a : effector::kArms) {
+    const skills::HandGrasp& g = a == r.turner ? r.turner_grasp : r.holder;
+    const Eigen::Isometry3d pre = g.T_world_tool * Eigen::Translation3d(0, 0, -0.09);
+    const auto q = io.controller(a).kinematics().inverse_nearest(io.T_world_base(a).inverse() * pre,
+                                                                 effector::JointVector::Zero());
+    ASSERT_TRUE(q.has_value());
+    cell.set_joint_positions(a, *q);
+  }
+  // Settle at rest so that CellIo's F/T tare sees the steady gripper weight.
+  for (int i = 0; i < 50; ++i) cell.step();
+}
+
+skills::CellIoConfig io_config(const SimCell& cell) {
+  skills::CellIoConfig c;
+  c.controller.payload = {cell.gripper_mass_kg(), Eigen::Vector3d(0, 0, 0.12)};
+  return c;
+}
+
+TEST(FaceTurnSim, PositionForceTurnsRWithACalibrationError) {
+  SimCell cell(model(), with_error(2.0, 0.5));
+  skills::CellIo io(cell, model(), io_config(cell));
+  const auto request = r_turn();
+  place_arms(cell, io, request);
+  const auto before = cell.cube_truth();
+  const skills::FaceTurnResult r = skills::turn_face(io, request);
+  ASSERT_EQ(r.status, skill::Status::Succeeded) << r.failure << "\n" << r.summary;
+  cube::CubieCube expected = before.state;
+  cube::apply_face_turn(expected, cube::Face::R, 1);
+  const auto after = cell.cube_truth();
+  EXPECT_EQ(after.completed_quarter_turns, before.completed_quarter_turns + 1);
+  EXPECT_TRUE(after.state == expected);
+  const auto closed = r.stats({skills::FaceTurnPhase::Grasp, skills::FaceTurnPhase::Turn});
+  EXPECT_LT(closed.peak_force_n, 20.0);
+  std::printf("closed chain: peak %.2f N rms %.2f N peak torque %.2f N m, %.2f s\n",
+              closed.peak_force_n, closed.rms_force_n, closed.peak_torque_nm, r.samples.back().t_s);
+  EXPECT_GT(closed.peak_torque_nm, 0.5);  // the turner did apply its torque
+}
+
+}  // namespace
+}  // namespace bimanip::sim
