@@ -9,6 +9,8 @@ add_executable(bimanip_cli
   skill_commands.cpp
   robot_commands.cpp
   sim_commands.cpp
+  closed_chain_bench.cpp
+  line_plot.cpp
   vision_commands.cpp
 )
 set_target_properties(bimanip_cli PROPERTIES OUTPUT_NAME bimanip)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/closed_chain_bench.hpp"
 #include "app/commands.hpp"
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/sim/sim_bench.hpp"
@@ -127,14 +128,26 @@ void add_bench_sim(CLI::App& app) {
   sub->add_flag("--no-render", *no_render, "skip the rendering figures");
   sub->add_option("--cell", *cell_path, "robot model YAML");
   on_run(sub, [=] {
-    const sim::SimBenchFigures f =
-        sim::run_sim_bench(robot::load_cell_model(*cell_path), !*no_render);
+    const robot::CellModel model = robot::load_cell_model(*cell_path);
+    const sim::SimBenchFigures f = sim::run_sim_bench(model, !*no_render);
+    // The whole cell: both arms, cube, sensors, the control programs and the skills of a face
+    // turn (reach, grasp, turn, release), no rendering.
+    const ClosedChainRun cell =
+        run_closed_chain(model, sim::SimConfig{}, 0.0, 0.0, skills::TurnControl::PositionForce);
+    const double cell_x = cell.cpu_s > 0 ? cell.sim_s / cell.cpu_s : 0.0;
     if (*json) {
-      std::cout << sim::to_json(f) << '\n';
+      nlohmann::json j = nlohmann::json::parse(sim::to_json(f));
+      j["face_turn_with_skills"] = {{"sim_s", cell.sim_s},
+                                    {"cpu_s", cell.cpu_s},
+                                    {"x_realtime", cell_x},
+                                    {"completed", cell.completed}};
+      std::cout << j.dump(2) << '\n';
     } else {
       std::cout << "free motion: " << f.free_motion_x_realtime << "x real time\n"
                 << "two-hand turn: " << f.turn_x_realtime << "x real time (" << f.turn_contacts
                 << " contacts)\n"
+                << "face turn with controllers and skills: " << cell_x << "x real time ("
+                << cell.sim_s << " s simulated)\n"
                 << "render 640x480: global " << f.render_fps_global << " fps, eye "
                 << f.render_fps_eye << " fps\n";
     }
@@ -142,9 +155,72 @@ void add_bench_sim(CLI::App& app) {
   });
 }
 
+nlohmann::json to_json(const ClosedChainRun& r) {
+  return {{"peak_force_n", r.closed.peak_force_n},
+          {"rms_force_n", r.closed.rms_force_n},
+          {"peak_torque_nm", r.closed.peak_torque_nm},
+          {"completed", r.completed},
+          {"status", std::string(skill::to_string(r.result.status))},
+          {"wiggles", r.result.wiggles},
+          {"x_realtime", r.cpu_s > 0 ? r.sim_s / r.cpu_s : 0.0},
+          {"failure", r.result.failure}};
+}
+
+void add_bench_closed_chain(CLI::App& app) {
+  auto* sub = bench_command(app)->add_subcommand(
+      "closed-chain",
+      "Internal wrist forces of the two-hand R turn with a base calibration error: pure position "
+      "control against position-force control (the skill library on the simulated cell)");
+  auto o = std::make_shared<CellOptions>();
+  auto error_mm = std::make_shared<double>(2.0);
+  auto error_deg = std::make_shared<double>(0.5);
+  auto json = std::make_shared<bool>(false);
+  auto plots = std::make_shared<std::string>();
+  add_cell_options(sub, *o);
+  sub->add_option("--error-mm", *error_mm, "arm2 base error along x, mm (default 2)")
+      ->check(CLI::Range(0.0, 20.0));
+  sub->add_option("--error-deg", *error_deg, "arm2 base error in yaw, degrees (default 0.5)")
+      ->check(CLI::Range(0.0, 5.0));
+  sub->add_flag("--json", *json, "print one JSON object");
+  sub->add_option("--plots", *plots,
+                  "also write the calibration sweep and the turner's wrench plots (PNG + CSV) "
+                  "into this directory");
+  on_run(sub, [=] {
+    const robot::CellModel model = robot::load_cell_model(o->cell_path);
+    const sim::SimConfig config = load_config(*o);
+    const ClosedChainRun p =
+        run_closed_chain(model, config, *error_mm, *error_deg, skills::TurnControl::Position);
+    const ClosedChainRun f =
+        run_closed_chain(model, config, *error_mm, *error_deg, skills::TurnControl::PositionForce);
+    std::vector<std::string> files;
+    if (!plots->empty()) files = write_closed_chain_plots(model, config, *plots);
+    const double ratio =
+        f.closed.peak_force_n > 0 ? p.closed.peak_force_n / f.closed.peak_force_n : 0.0;
+    if (*json) {
+      nlohmann::json j = {
+          {"base_error", {{"arm", "arm2"}, {"position_mm", *error_mm}, {"yaw_deg", *error_deg}}},
+          {"position", to_json(p)},
+          {"position_force", to_json(f)},
+          {"peak_force_ratio", ratio}};
+      if (!files.empty()) j["files"] = files;
+      std::cout << j.dump(2) << '\n';
+    } else {
+      for (const auto& [name, r] : {std::pair{"position", &p}, std::pair{"position-force", &f}}) {
+        std::cout << name << ": peak internal force " << r->closed.peak_force_n << " N (rms "
+                  << r->closed.rms_force_n << "), peak torque " << r->closed.peak_torque_nm
+                  << " N m, completed " << (r->completed ? "yes" : "no") << '\n';
+      }
+      std::cout << "position / position-force peak force: " << ratio << "x\n";
+      for (const auto& file : files) std::cout << "wrote " << file << '\n';
+    }
+    return f.completed ? 0 : 3;
+  });
+}
+
 }  // namespace
 
 void add_sim_commands(CLI::App& app) {
+  add_bench_closed_chain(app);
   add_sim_turn(app);
   add_sim_render(app);
   add_bench_sim(app);

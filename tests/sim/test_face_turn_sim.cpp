@@ -7,7 +7,10 @@
 
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/sim/sim_cell.hpp"
+#include "bimanip/skill/compose.hpp"
+#include "bimanip/skill/executor.hpp"
 #include "bimanip/skill/library/face_turn.hpp"
+#include "bimanip/skill/library/skill_definition.hpp"
 
 namespace bimanip::sim {
 namespace {
@@ -80,6 +83,50 @@ TEST(FaceTurnSim, PositionForceTurnsRWithACalibrationError) {
   std::printf("closed chain: peak %.2f N rms %.2f N peak torque %.2f N m, %.2f s\n",
               closed.peak_force_n, closed.rms_force_n, closed.peak_torque_nm, r.samples.back().t_s);
   EXPECT_GT(closed.peak_torque_nm, 0.5);  // the turner did apply its torque
+}
+
+// f2 goes two layers deep, f1 one: the jaw centre ends a layer (less nothing) further in.
+TEST(FaceTurnSim, GraspTypeSetsTheInsertionDepth) {
+  const auto& gm = model().arms[0].gripper;
+  const double f1 = skills::grasp_insertion_m(GraspType::F1, model().cube_size_m, gm);
+  const double f2 = skills::grasp_insertion_m(GraspType::F2, model().cube_size_m, gm);
+  EXPECT_NEAR(f1, 0.057 / 3 - 0.002, 1e-12);
+  EXPECT_NEAR(f2, 0.030, 1e-12);  // two layers less the clearance exceed the jaws' depth
+  const Eigen::Isometry3d T = model().T_world_cube_home;
+  const auto h1 = skills::flat_grasp(model(), T, GraspType::F1, Eigen::Vector3d::UnitX(),
+                                     Eigen::Vector3d::UnitY());
+  const auto h2 = skills::flat_grasp(model(), T, GraspType::F2, Eigen::Vector3d::UnitX(),
+                                     Eigen::Vector3d::UnitY());
+  EXPECT_NEAR(h2.T_world_tool.translation().x() - h1.T_world_tool.translation().x(), f2 - f1,
+              1e-12);
+
+  // On the sim: the holder's Grasp with insert ends that much deeper for f2 than for f1.
+  auto depth_after_grasp = [&](GraspType type) {
+    SimCell cell(model(), SimConfig{});
+    skills::CellIo io(cell, model(), io_config(cell));
+    auto request = r_turn();
+    request.holder =
+        skills::flat_grasp(model(), T, type, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+    place_arms(cell, io, request);
+    io.initialize();
+    const Eigen::Isometry3d at_face =
+        request.holder.T_world_tool *
+        Eigen::Translation3d(0, 0, -skills::grasp_insertion_m(type, model().cube_size_m, gm));
+    auto task = skill::sequence(
+        "holder",
+        {skills::find_skill("reach").build(io, Arm::A1, skill::ParameterSet().set("goal", at_face)),
+         skills::find_skill("grasp").build(
+             io, Arm::A1,
+             skill::ParameterSet()
+                 .set("grasp_type", std::string(skills::to_string(type)))
+                 .set("insert", true))});
+    skill::Executor ex(task, &io);
+    EXPECT_EQ(ex.run(20.0), skill::Status::Succeeded);
+    EXPECT_TRUE(cell.read(Arm::A1).gripper.jaw_contact[0] &&
+                cell.read(Arm::A1).gripper.jaw_contact[1]);
+    return cell.T_world_tool(Arm::A1).translation().x();
+  };
+  EXPECT_NEAR(depth_after_grasp(GraspType::F2) - depth_after_grasp(GraspType::F1), f2 - f1, 0.002);
 }
 
 }  // namespace

@@ -178,6 +178,7 @@ std::shared_ptr<skill::Automaton> face_turn_task(CellIo& io, const FaceTurnReque
   const bool rigid = r.control == TurnControl::Position;
   skill::ParameterSet turn = r.turn_parameters;
   turn.set("angle_rad", angle).set("control", std::string(rigid ? "position" : "position_force"));
+  if (rigid) turn.set("follow_plan", true).set("planned_start", r.turner_grasp.T_world_tool);
   // Slot order of parallel_phases is (arm1, arm2).
   auto pair = [&](AutomatonPtr holder, AutomatonPtr turner) {
     return h == Arm::A1 ? std::make_pair(holder, turner) : std::make_pair(turner, holder);
@@ -188,10 +189,11 @@ std::shared_ptr<skill::Automaton> face_turn_task(CellIo& io, const FaceTurnReque
   const AutomatonPtr holder_grasp =
       r.holder_is_holding ? nullptr : grasp(io, h, r.holder, r.grip_force_n, false);
   phases.push_back(pair(holder_reach, reach(io, t, r.turner_grasp, r.approach_distance_m)));
-  // The holder closes first and rigidly; the turner then closes compliant (unless rigid), so
-  // closing the chain does not load it.
+  // The holder closes first and rigidly; the turner then closes compliant, so closing the chain
+  // does not load it (a rigid close cannot centre the coupled jaws on a cube that is not where
+  // the model says: with 2 mm / 0.5 deg of base error it stalls on one pad).
   if (holder_grasp) phases.push_back(pair(holder_grasp, nullptr));
-  phases.push_back(pair(nullptr, grasp(io, t, r.turner_grasp, r.grip_force_n, !rigid)));
+  phases.push_back(pair(nullptr, grasp(io, t, r.turner_grasp, r.grip_force_n, true)));
   phases.push_back(pair(nullptr, find_skill("turn").build(io, t, turn)));
   phases.push_back(pair(r.release_holder ? find_skill("release").build(io, h, {}) : nullptr,
                         find_skill("release").build(io, t, {})));

@@ -39,7 +39,12 @@ SkillDefinition turn_skill() {
         .choice("control", {"position_force", "position"}, std::string("position_force"),
                 "position_force: compliant in Fx Fy Fz, torque set-point about z (the paper's); "
                 "position: every axis position-controlled (the rigid baseline)")
-        .real("speed_radps", "rad/s", 1.5, 0.05, 6.0, "turn rate of the position-controlled turn");
+        .real("speed_radps", "rad/s", 1.5, 0.05, 6.0, "turn rate of the position-controlled turn")
+        .boolean("follow_plan", false,
+                 "position control turns from planned_start (the plan's grasp pose), not from "
+                 "where the hand is: the rigid arm tracks the planned trajectory")
+        .pose("planned_start", Eigen::Isometry3d::Identity(),
+              "the planned tool pose at the start of the turn (world), for follow_plan");
     return s;
   };
   d.build = [schema = d.schema](CellIo& io, Arm arm, const ParameterSet& given) {
@@ -89,11 +94,13 @@ SkillDefinition turn_skill() {
         iop->controller(arm).set_axes(control::compliant_turn(setpoint));
       };
     };
+    const bool follow_plan = p.boolean("follow_plan");
+    const Eigen::Isometry3d planned = p.pose("planned_start");
     const auto rigid_turn = [=](skill::FlowContext& c) {
       if (!c.entered) return;
       iop->controller(arm).hold();
-      iop->move_tool_world(arm,
-                           c.x.get(start_pose) * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()),
+      const Eigen::Isometry3d from = follow_plan ? planned : c.x.get(start_pose);
+      iop->move_tool_world(arm, from * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()),
                            {0.05, 0.1, speed, 4 * speed});
     };
     if (rigid) {
@@ -118,9 +125,10 @@ SkillDefinition turn_skill() {
                          if (!c.entered) return;
                          const control::AxisSettings axes =
                              rigid ? control::all_position() : control::compliant_translation();
+                         const Eigen::Isometry3d from =
+                             rigid && follow_plan ? planned : c.x.get(start_pose);
                          const Eigen::Isometry3d goal =
-                             c.x.get(start_pose) *
-                             Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ());
+                             from * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ());
                          iop->controller(arm).hold();
                          iop->move_tool_world(arm, goal, {0.05, 0.1, 0.5, 1.0}, axes);
                        }});

@@ -31,6 +31,9 @@ HandGrasp flat_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_wo
                      GraspType type, const Eigen::Vector3d& approach_cube,
                      const Eigen::Vector3d& closing_cube);
 
+// PositionForce: the turner compliant in Fx, Fy, Fz with a torque set-point about z (MRROC++).
+// Position: the rigid baseline; after the same compliant grasp the turner tracks the planned turn
+// (from its planned grasp pose) with every axis position-controlled.
 enum class TurnControl { PositionForce, Position };
 
 struct FaceTurnRequest {
@@ -45,7 +48,8 @@ struct FaceTurnRequest {
   bool release_holder = true;      // the holder lets go at the end too (the cube must rest)
   TurnControl control = TurnControl::PositionForce;
   double approach_distance_m = 0.06;  // Reach's pre-approach, back from the jaw tips at the face
-  double grip_force_n = 30.0;
+  // 30 N slips at about 2 N m on a face (two pads, mu 1.2, 28 mm out): under the 2.5 N m set-point.
+  double grip_force_n = 50.0;
   skill::ParameterSet
       turn_parameters;  // overrides for the Turn skill (torque, jam thresholds, ...)
 };
