@@ -127,7 +127,9 @@ std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config,
   const char* axis[3] = {"x", "y", "z"};
   const Rgb colours[3] = {{200, 40, 40}, {40, 150, 40}, {30, 90, 200}};
   LinePlot force, torque;
-  force.title = "arm2 (turner) wrist force, R turn with a jam, 2 mm / 0.5 deg base error";
+  force.title =
+      std::string("arm2 wrist force: R turn, jammed start, 2 mm / 0.5 deg; layer turned: ") +
+      (run.completed ? "yes" : "no");
   force.y_label = "F, N (tool frame)";
   torque.title = "arm2 (turner) wrist torque";
   torque.y_label = "T, N m (tool frame)";

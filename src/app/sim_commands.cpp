@@ -162,6 +162,7 @@ nlohmann::json to_json(const ClosedChainRun& r) {
           {"completed", r.completed},
           {"status", std::string(skill::to_string(r.result.status))},
           {"wiggles", r.result.wiggles},
+          {"jams", r.jams},
           {"x_realtime", r.cpu_s > 0 ? r.sim_s / r.cpu_s : 0.0},
           {"failure", r.result.failure}};
 }
