@@ -5,6 +5,10 @@
 // compliant in Fx, Fy, Fz, torque set-point about z, as MRROC++ did), then the turner and, if
 // asked, the holder release. Works on any CellHardware through CellIo (the MuJoCo cell, the
 // test plant); grasps come as world tool poses, e.g. from task::SkillStep::T_world_tool.
+// On the MuJoCo cell, whose jaws are flat pads, only grasps closing on two opposite faces
+// (flat_grasp) turn the layer: robot/'s diagonal grasps close and "succeed" but the cube turns
+// in the pads instead of the layer (the paper's jaws are V-shaped). A Turn success is the
+// turner's roll, not proof that the layer turned.
 
 #include <array>
 #include <memory>
