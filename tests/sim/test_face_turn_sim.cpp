@@ -85,6 +85,32 @@ TEST(FaceTurnSim, PositionForceTurnsRWithACalibrationError) {
   EXPECT_GT(closed.peak_torque_nm, 0.5);  // the turner did apply its torque
 }
 
+// A jammed start (the paper's Fig. 6): the turner's torque reaches the holder instead of turning
+// the layer. Whatever the outcome, a success must mean the layer really turned.
+TEST(FaceTurnSim, AJamIsNeverASilentSuccess) {
+  SimConfig config = with_error(2.0, 0.5);
+  config.cube.jammed_turns = 1;
+  SimCell cell(model(), config);
+  skills::CellIo io(cell, model(), io_config(cell));
+  const auto request = r_turn();
+  place_arms(cell, io, request);
+  const skills::FaceTurnResult r = skills::turn_face(io, request);
+  EXPECT_EQ(cell.cube_truth().jams, 1);
+  std::printf("jam: %s, %d wiggles, %d quarter turns\n%s\n",
+              std::string(skill::to_string(r.status)).c_str(), r.wiggles,
+              cell.cube_truth().completed_quarter_turns, r.failure.c_str());
+  EXPECT_GE(r.wiggles, 1);
+  if (r.status == skill::Status::Succeeded) {
+    EXPECT_EQ(cell.cube_truth().completed_quarter_turns, 1);
+  } else {
+    EXPECT_NE(r.failure.find("jam"), std::string::npos) << r.failure;
+  }
+  for (Arm a : effector::kArms) {  // either way both hands have let go
+    EXPECT_GT(cell.read(a).gripper.width_m, 0.085) << effector::name(a);
+    EXPECT_FALSE(cell.read(a).gripper.jaw_contact[0] || cell.read(a).gripper.jaw_contact[1]);
+  }
+}
+
 // f2 goes two layers deep, f1 one: the jaw centre ends a layer (less nothing) further in.
 TEST(FaceTurnSim, GraspTypeSetsTheInsertionDepth) {
   const auto& gm = model().arms[0].gripper;

@@ -102,12 +102,22 @@ class RecordingEnvironment final : public skill::Environment {
     out_.push_back(s);
   }
   [[nodiscard]] double servo_period_s() const override { return io_.servo_period_s(); }
+  [[nodiscard]] double time_s() const { return io_.hardware().time_s(); }
   FaceTurnPhase phase = FaceTurnPhase::Approach;
 
  private:
   CellIo& io_;
   std::vector<FaceTurnSample>& out_;
 };
+
+// Steps until the task ends or the cell's clock reaches t_end, tagging samples by phase.
+void run_until_done(skill::Executor& ex, RecordingEnvironment& env, double t_end) {
+  ex.start();
+  while (!skill::is_terminal(ex.status()) && env.time_s() < t_end) {
+    env.phase = phase_of(ex.active_modes());
+    ex.step();
+  }
+}
 
 class TeeTrace final : public skill::TraceSink {
  public:
@@ -178,6 +188,7 @@ std::shared_ptr<skill::Automaton> face_turn_task(CellIo& io, const FaceTurnReque
   const bool rigid = r.control == TurnControl::Position;
   skill::ParameterSet turn = r.turn_parameters;
   turn.set("angle_rad", angle).set("control", std::string(rigid ? "position" : "position_force"));
+  turn.set("holder", std::string(effector::name(h)));
   if (rigid) turn.set("follow_plan", true).set("planned_start", r.turner_grasp.T_world_tool);
   // Slot order of parallel_phases is (arm1, arm2).
   auto pair = [&](AutomatonPtr holder, AutomatonPtr turner) {
@@ -211,16 +222,21 @@ FaceTurnResult turn_face(CellIo& io, const FaceTurnRequest& request, double max_
   TeeTrace tee(trace);
   skill::ExecutorOptions options;
   options.trace = &tee;
+  const double t_end = io.hardware().time_s() + max_duration_s;
   skill::Executor ex(task, &env, options);
-  ex.start();
-  while (!skill::is_terminal(ex.status()) && ex.time_s() < max_duration_s) {
-    env.phase = phase_of(ex.active_modes());
-    ex.step();
-  }
+  run_until_done(ex, env, t_end);
   result.status = ex.status();
   if (ex.failure() != nullptr) result.failure = ex.failure()->to_string();
   if (!skill::is_terminal(result.status))
     result.failure = fmt::format("face turn did not finish within {:g} s", max_duration_s);
+  if (result.status == skill::Status::Failed && request.release_on_failure) {
+    // Let go with both hands so the cell is left open; the outcome stays the failure.
+    auto release = skill::parallel_phases("release_after_failure",
+                                          {{find_skill("release").build(io, Arm::A1, {}),
+                                            find_skill("release").build(io, Arm::A2, {})}});
+    skill::Executor rex(release, &env, options);
+    run_until_done(rex, env, t_end);
+  }
   for (const skill::TraceEvent& e : tee.memory.events()) {
     if (e.kind == skill::TraceEvent::Kind::Edge && e.mode == "rotate" && e.to == "wiggle")
       ++result.wiggles;

@@ -40,6 +40,9 @@ SkillDefinition turn_skill() {
                 "position_force: compliant in Fx Fy Fz, torque set-point about z (the paper's); "
                 "position: every axis position-controlled (the rigid baseline)")
         .real("speed_radps", "rad/s", 1.5, 0.05, 6.0, "turn rate of the position-controlled turn")
+        .choice("holder", {"none", "arm1", "arm2"}, std::string("none"),
+                "the arm holding the object; its reaction torque at jam_torque_nm also means a "
+                "jam")
         .boolean("follow_plan", false,
                  "position control turns from planned_start (the plan's grasp pose), not from "
                  "where the hand is: the rigid arm tracks the planned trajectory")
@@ -158,6 +161,16 @@ SkillDefinition turn_skill() {
                         return sign * c.x.get(s.applied_tz) >= jam_torque &&
                                sign * (c.x.get(s.roll) - c.x.get(start_roll)) < stall;
                       });
+    if (p.choice("holder") != "none") {
+      // The torque reaching the other hand: the gripped layer does not turn on the part it
+      // holds (a jammed layer, or the whole object slipping round in that hand).
+      const Arm holder = p.choice("holder") == "arm1" ? Arm::A1 : Arm::A2;
+      const auto& tz = io.signals(holder).applied_tz;
+      const Guard reaction = Guard::custom(
+          "holder_reaction", fmt::format("|{}| >= {:g} N m", tz.name(), jam_torque), {tz},
+          [=](const skill::GuardContext& c) { return std::abs(c.x.get(tz)) >= jam_torque; });
+      jam = (jam || reaction).named("jam");
+    }
     jam = (jam && Guard::after("stalled", jam_time)).named("jam");
     const Guard lost = Guard::is_false("lost_grip", s.both_contacts);
     a->edge("rotate", "lost_grip", lost);

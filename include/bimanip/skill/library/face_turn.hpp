@@ -50,6 +50,7 @@ struct FaceTurnRequest {
   double angle_rad = 1.5707963267948966;
   bool holder_is_holding = false;  // the holder grips the cube already: skip its reach and grasp
   bool release_holder = true;      // the holder lets go at the end too (the cube must rest)
+  bool release_on_failure = true;  // after a failure both hands open and retreat
   TurnControl control = TurnControl::PositionForce;
   double approach_distance_m = 0.06;  // Reach's pre-approach, back from the jaw tips at the face
   // 30 N slips at about 2 N m on a face (two pads, mu 1.2, 28 mm out): under the 2.5 N m set-point.
@@ -91,7 +92,8 @@ struct FaceTurnResult {
 // field at fault (axis not along the turner's approach, angle, joint 6 without room).
 std::shared_ptr<skill::Automaton> face_turn_task(CellIo& io, const FaceTurnRequest& request);
 
-// Builds and runs the task on io (io.initialize() is called first: no contact at the start).
+// Builds and runs the task on io (io.initialize() is called first: no contact at the start);
+// max_duration_s bounds the task and any release after a failure together.
 FaceTurnResult turn_face(CellIo& io, const FaceTurnRequest& request, double max_duration_s = 40.0,
                          skill::TraceSink* trace = nullptr);
 
