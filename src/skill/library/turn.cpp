@@ -35,7 +35,19 @@ SkillDefinition turn_skill() {
         .integer("max_retries", 2, 0, 10, "wiggle-and-retry attempts before the jam is a failure")
         .real("tolerance_rad", "rad", 0.08, 0.001, 0.5,
               "angle short of the goal at which settling starts")
-        .real("timeout_s", "s", 20.0, 0.1, 300.0, "longest time in each mode");
+        .real("timeout_s", "s", 20.0, 0.1, 300.0, "longest time in each mode")
+        .choice("control", {"position_force", "position"}, std::string("position_force"),
+                "position_force: compliant in Fx Fy Fz, torque set-point about z (the paper's); "
+                "position: every axis position-controlled (the rigid baseline)")
+        .real("speed_radps", "rad/s", 1.5, 0.05, 6.0, "turn rate of the position-controlled turn")
+        .choice("holder", {"none", "arm1", "arm2"}, std::string("none"),
+                "the arm holding the object; its reaction torque at jam_torque_nm also means a "
+                "jam")
+        .boolean("follow_plan", false,
+                 "position control turns from planned_start (the plan's grasp pose), not from "
+                 "where the hand is: the rigid arm tracks the planned trajectory")
+        .pose("planned_start", Eigen::Isometry3d::Identity(),
+              "the planned tool pose at the start of the turn (world), for follow_plan");
     return s;
   };
   d.build = [schema = d.schema](CellIo& io, Arm arm, const ParameterSet& given) {
@@ -63,6 +75,8 @@ SkillDefinition turn_skill() {
     const double sign = angle > 0 ? 1.0 : -1.0;
     const double torque = p.real("torque_nm");
     const double wiggle = p.real("wiggle_torque_nm");
+    const bool rigid = p.choice("control") == "position";
+    const double speed = p.real("speed_radps");
     auto a = std::make_shared<Automaton>(fmt::format("{}.turn", prefix), io.space(),
                                          "turn the gripped layer");
     a->mode("begin", "remember where the turn starts")
@@ -83,9 +97,27 @@ SkillDefinition turn_skill() {
         iop->controller(arm).set_axes(control::compliant_turn(setpoint));
       };
     };
-    a->flow("rotate", {fmt::format("admittance: Fx = Fy = Fz = 0 N, Tz = {:g} N m", sign * torque),
-                       {},
-                       torque_mode(sign * torque)});
+    const bool follow_plan = p.boolean("follow_plan");
+    const Eigen::Isometry3d planned = p.pose("planned_start");
+    const auto rigid_turn = [=](skill::FlowContext& c) {
+      if (!c.entered) return;
+      iop->controller(arm).hold();
+      const Eigen::Isometry3d from = follow_plan ? planned : c.x.get(start_pose);
+      iop->move_tool_world(arm, from * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()),
+                           {0.05, 0.1, speed, 4 * speed});
+    };
+    if (rigid) {
+      a->flow("rotate",
+              {fmt::format("Cartesian move to start * Rz({:g}) at {:g} rad/s, all axes position",
+                           angle, speed),
+               {},
+               rigid_turn});
+    } else {
+      a->flow("rotate",
+              {fmt::format("admittance: Fx = Fy = Fz = 0 N, Tz = {:g} N m", sign * torque),
+               {},
+               torque_mode(sign * torque)});
+    }
     a->flow("wiggle", {fmt::format("admittance: Fx = Fy = Fz = 0 N, Tz = {:g} N m", -sign * wiggle),
                        {},
                        torque_mode(-sign * wiggle)});
@@ -94,11 +126,12 @@ SkillDefinition turn_skill() {
                        {},
                        [=](skill::FlowContext& c) {
                          if (!c.entered) return;
-                         control::AxisSettings axes = control::compliant_turn(0.0);
-                         axes[5].mode = control::AxisMode::Position;
+                         const control::AxisSettings axes =
+                             rigid ? control::all_position() : control::compliant_translation();
+                         const Eigen::Isometry3d from =
+                             rigid && follow_plan ? planned : c.x.get(start_pose);
                          const Eigen::Isometry3d goal =
-                             c.x.get(start_pose) *
-                             Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ());
+                             from * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ());
                          iop->controller(arm).hold();
                          iop->move_tool_world(arm, goal, {0.05, 0.1, 0.5, 1.0}, axes);
                        }});
@@ -128,6 +161,16 @@ SkillDefinition turn_skill() {
                         return sign * c.x.get(s.applied_tz) >= jam_torque &&
                                sign * (c.x.get(s.roll) - c.x.get(start_roll)) < stall;
                       });
+    if (p.choice("holder") != "none") {
+      // The torque reaching the other hand: the gripped layer does not turn on the part it
+      // holds (a jammed layer, or the whole object slipping round in that hand).
+      const Arm holder = p.choice("holder") == "arm1" ? Arm::A1 : Arm::A2;
+      const auto& tz = io.signals(holder).applied_tz;
+      const Guard reaction = Guard::custom(
+          "holder_reaction", fmt::format("|{}| >= {:g} N m", tz.name(), jam_torque), {tz},
+          [=](const skill::GuardContext& c) { return std::abs(c.x.get(tz)) >= jam_torque; });
+      jam = (jam || reaction).named("jam");
+    }
     jam = (jam && Guard::after("stalled", jam_time)).named("jam");
     const Guard lost = Guard::is_false("lost_grip", s.both_contacts);
     a->edge("rotate", "lost_grip", lost);
