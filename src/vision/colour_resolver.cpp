@@ -53,8 +53,7 @@ class Solver {
         for (int o = 0; o < 3; ++o) {
           double c = 0;
           for (int n = 0; n < 3; ++n)
-            c += sq(lab_[detail::kCornerFacelet[s][(n + o) % 3]],
-                    means[detail::kCornerColour[j][n]]);
+            c += cost(detail::kCornerFacelet[s][(n + o) % 3], means[detail::kCornerColour[j][n]]);
           cc[s][j][o] = c;
         }
     EdgeSearch::Costs ec{};

@@ -65,6 +65,17 @@ TEST(ColourResolver, ReadsEveryRealMeasurementExactly) {
   }
 }
 
+// Equal weights on all stickers, corners included, read as no weights (a corner sticker's
+// colour once ignored its weight while the search bound used it, and misread the cube).
+TEST(ColourResolver, EqualWeightsReadAsNoWeights) {
+  StickerWeights equal;
+  equal.fill(0.3);
+  for (const auto& c : real_cases()) {
+    const CubeColours rgb = load_sticker_colours(kDataDir + c.file);
+    EXPECT_EQ(resolve_colours(rgb, equal).facelets, c.expected) << c.file;
+  }
+}
+
 TEST(ColourResolver, ReadsPerturbedRealMeasurements) {
   std::mt19937 rng(7);
   int wrong = 0, ambiguous = 0, total = 0;
