@@ -5,3 +5,5 @@ bimanip_add_test(test_vision_grids SOURCES test_grid_detector.cpp single_thread.
 bimanip_add_test(test_vision_localize SOURCES test_cube_localizer.cpp single_thread.cpp LIBS bimanip::vision)
 bimanip_add_test(test_vision_localize_slow SOURCES test_cube_localizer_slow.cpp single_thread.cpp
   LIBS bimanip::vision LABELS slow)
+bimanip_add_test(test_vision_sampler SOURCES test_sticker_sampler.cpp single_thread.cpp
+  LIBS bimanip::vision bimanip::sim)
