@@ -4,6 +4,7 @@
 #include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
+#include <tuple>
 
 #include "bimanip/vision/sticker_classifier.hpp"
 
@@ -21,7 +22,9 @@ struct IdentifiedGrid {
 struct Hypothesis {
   cv::Vec3d rvec, tvec;
   double rms = kInf;
-  std::vector<int> turns;  // per grid: the rotation that maps it onto its face's net lattice
+  std::vector<int> turns;
+  std::vector<cv::Point3d> obj;  // the sticker centres the final fit used
+  std::vector<cv::Point2d> img;  // per grid: the rotation that maps it onto its face's net lattice
 };
 
 cv::Point3d cv_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
@@ -93,7 +96,11 @@ Hypothesis complete(const std::vector<IdentifiedGrid>& grids, int t0, const cv::
   if (obj_in.size() >= 6 && obj_in.size() < obj.size()) {
     cv::solvePnPRefineLM(obj_in, img_in, K, cv::noArray(), h.rvec, h.tvec);
     h.rms = rms(obj_in, img_in, h.rvec, h.tvec, K);
+    obj = std::move(obj_in);
+    img = std::move(img_in);
   }
+  h.obj = std::move(obj);
+  h.img = std::move(img);
   return h;
 }
 
@@ -115,6 +122,29 @@ Eigen::Isometry3d to_isometry(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
   T.linear() = Re;
   T.translation() = Eigen::Vector3d(tvec[0], tvec[1], tvec[2]);
   return T;
+}
+
+// Standard deviations of the fitted pose (largest principal axis): position of the cube's centre
+// (m) and rotation (rad), from the reprojection Jacobian and the residual noise.
+std::pair<double, double> pose_sigma(const Hypothesis& h, const cv::Matx33d& K,
+                                     double min_noise_px) {
+  const auto n = static_cast<int>(h.obj.size());
+  if (n < 4) return {kInf, kInf};
+  std::vector<cv::Point2d> proj;
+  cv::Mat J;
+  cv::projectPoints(h.obj, h.rvec, h.tvec, K, cv::noArray(), proj, J);
+  double ssr = 0;
+  for (int i = 0; i < n; ++i) ssr += std::pow(cv::norm(proj[i] - h.img[i]), 2);
+  const double var = std::max(ssr / std::max(2 * n - 6, 1), min_noise_px * min_noise_px);
+  const cv::Mat J6 = J.colRange(0, 6);
+  cv::Mat cov;
+  if (cv::invert(J6.t() * J6, cov, cv::DECOMP_SVD) == 0) return {kInf, kInf};
+  cov *= var;
+  cv::Mat ev_r, ev_t;
+  cv::eigen(cov(cv::Rect(0, 0, 3, 3)), ev_r);
+  cv::eigen(cov(cv::Rect(3, 3, 3, 3)), ev_t);
+  return {std::sqrt(std::max(ev_t.at<double>(0), 0.0)),
+          std::sqrt(std::max(ev_r.at<double>(0), 0.0))};
 }
 
 // Labels every sticker of every grid and keeps one grid per face (the best-seen one).
@@ -194,6 +224,14 @@ CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
   if (runner_up < std::max(o.ambiguity_ratio * best.rms, best.rms + o.ambiguity_floor_px)) {
     pose.failure = grids.size() == 1 ? "ambiguous: only one face seen, its rotation is unknown"
                                      : "ambiguous: two cube orientations fit the stickers";
+    return pose;
+  }
+  std::tie(pose.position_sigma_m, pose.angle_sigma_rad) = pose_sigma(best, K, o.min_noise_px);
+  if (o.sigmas * pose.position_sigma_m > o.max_position_error_m ||
+      o.sigmas * pose.angle_sigma_rad > o.max_angle_error_rad) {
+    pose.failure = "pose too uncertain: " + std::to_string(1e3 * pose.position_sigma_m) + " mm, " +
+                   std::to_string(pose.angle_sigma_rad * 180 / M_PI) +
+                   " deg standard deviation (cube too small in the image or too few stickers)";
     return pose;
   }
   pose.found = true;

@@ -105,10 +105,12 @@ std::optional<Quad> fit_quad(const std::vector<cv::Point>& contour, const cv::Ma
   out.a = 0.5 * ((out.p[1] - out.p[0]) + (out.p[2] - out.p[3]));
   out.b = 0.5 * ((out.p[3] - out.p[0]) + (out.p[2] - out.p[1]));
   out.area = quad_area;
-  // A sticker is brighter than the body just outside each of its sides (sampled a fixed few
-  // pixels out, so a thin, foreshortened sticker is judged as fairly as a big one).
+  // A sticker is brighter than the body just outside its sides (sampled at the middle of the
+  // gap to the next sticker, ~0.09 of its side out). At least two sides: a sticker on a face's rim
+  // may have the background just past its outer sides, and a corner sticker has two inner sides.
   const double inside = mean_at(value, ring(out, 0.5, 4));
-  const double offset = std::max(2.0, 0.07 * hi);
+  const double offset = std::max(1.0, 0.09 * hi);
+  int dark_sides = 0;
   for (int k = 0; k < 4; ++k) {
     const P a = out.p[k], b = out.p[(k + 1) % 4];
     P n(b.y - a.y, a.x - b.x);
@@ -116,27 +118,38 @@ std::optional<Quad> fit_quad(const std::vector<cv::Point>& contour, const cv::Ma
     if (n.dot(0.5 * (a + b) - out.centre) < 0) n = -n;
     std::vector<P> side;
     for (int i = 0; i < 6; ++i) side.push_back(a + (b - a) * ((i + 0.5) / 6) + n * offset);
-    if (inside < 1.4 * mean_at(value, side) + 10) return std::nullopt;
+    dark_sides += inside >= 1.4 * mean_at(value, side) + 10 ? 1 : 0;
   }
+  if (dark_sides < 2) return std::nullopt;
   return out;
+}
+
+// Candidate sticker outlines in one single-channel image, at several thresholds.
+void add_quads(const cv::Mat& channel, const GridDetectorOptions& o, std::vector<Quad>& quads) {
+  for (int t : {45, 80, 120, 170}) {
+    cv::Mat bin = channel > t;
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(bin, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+    for (const auto& c : contours) {
+      if (c.size() < 12 || c.size() > static_cast<std::size_t>(bin.cols + bin.rows)) continue;
+      if (auto q = fit_quad(c, channel, o.min_sticker_px)) quads.push_back(*q);
+    }
+  }
 }
 
 std::vector<Quad> find_quads(const cv::Mat& bgr_small, const GridDetectorOptions& o) {
   std::array<cv::Mat, 3> ch;
   cv::split(bgr_small, ch);
-  cv::Mat value;
+  cv::Mat value, low;
   cv::max(ch[0], ch[1], value);
   cv::max(value, ch[2], value);
+  cv::min(ch[0], ch[1], low);
+  cv::min(low, ch[2], low);
   std::vector<Quad> quads;
-  for (int t : {45, 80, 120, 170}) {
-    cv::Mat bin = value > t;
-    std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(bin, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
-    for (const auto& c : contours) {
-      if (c.size() < 12 || c.size() > static_cast<std::size_t>(bin.cols + bin.rows)) continue;
-      if (auto q = fit_quad(c, value, o.min_sticker_px)) quads.push_back(*q);
-    }
-  }
+  // Brightness (max of R, G, B) separates stickers from the black body; chroma (max - min) also
+  // separates coloured stickers from a bright grey background they touch at a face's rim.
+  add_quads(value, o, quads);
+  add_quads(value - low, o, quads);
   // The same sticker found at several thresholds: keep the median-sized outline.
   std::sort(quads.begin(), quads.end(),
             [](const Quad& x, const Quad& y) { return x.area < y.area; });

@@ -7,3 +7,7 @@ bimanip_add_test(test_vision_localize_slow SOURCES test_cube_localizer_slow.cpp 
   LIBS bimanip::vision LABELS slow)
 bimanip_add_test(test_vision_sampler SOURCES test_sticker_sampler.cpp single_thread.cpp
   LIBS bimanip::vision bimanip::sim)
+bimanip_add_test(test_vision_sim_localize SOURCES test_sim_localize.cpp single_thread.cpp
+  LIBS bimanip::vision bimanip::sim)
+bimanip_add_test(test_vision_sim_localize_slow SOURCES test_sim_localize_slow.cpp single_thread.cpp
+  LIBS bimanip::vision bimanip::sim LABELS slow)

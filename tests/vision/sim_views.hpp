@@ -3,6 +3,7 @@
 // (no physics step, so it stays there), scrambled, seen by the global camera.
 
 #include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <vector>
 
@@ -43,6 +44,12 @@ inline SimView render_sim_view(const Eigen::Isometry3d& T_world_cube,
                                const std::vector<cube::FaceTurn>& scramble,
                                const sim::CameraFault& fault = {}, std::uint64_t seed = 1) {
   sim::SimConfig config;
+  // Knobs for exploring camera set-ups by hand (the tests run the cell's defaults).
+  if (const char* w = getenv("BIMANIP_SIM_WIDTH")) {
+    config.image_width = std::atoi(w);
+    config.image_height = config.image_width * 3 / 4;
+  }
+  if (const char* f = getenv("BIMANIP_SIM_FOVY")) config.camera_fovy_rad = std::atof(f);
   config.seed = seed;
   config.cube.T_world_cube = T_world_cube;
   config.cube.on_pedestal = false;
@@ -53,6 +60,18 @@ inline SimView render_sim_view(const Eigen::Isometry3d& T_world_cube,
   v.image = cell.capture("global", &v.camera);
   v.truth = cell.cube_truth();
   return v;
+}
+
+// The region of `img` around the cube, scaled to 480x480 (for debugging images).
+inline cv::Mat crop_to_cube(const cv::Mat& img, const SimView& v) {
+  const Eigen::Vector3d p = v.camera.T_world_camera.inverse() * v.truth.T_world_cube.translation();
+  const auto& k = v.camera.intrinsics;
+  const int u = cvRound(k.fx * p.x() / p.z() + k.cx), w = cvRound(k.fy * p.y() / p.z() + k.cy);
+  const int r = cvRound(1.5 * k.fx * 0.057 / p.z());
+  const cv::Rect roi = cv::Rect(u - r, w - r, 2 * r, 2 * r) & cv::Rect(0, 0, img.cols, img.rows);
+  cv::Mat big;
+  cv::resize(img(roi), big, cv::Size(480, 480), 0, 0, cv::INTER_NEAREST);
+  return big;
 }
 
 }  // namespace bimanip::vision::test

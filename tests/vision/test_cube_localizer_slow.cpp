@@ -3,16 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "localize_trials.hpp"
+#include "tally_checks.hpp"
 
 namespace bimanip::vision {
 namespace {
 
 TEST(CubeLocalizerSlow, TwoHundredRandomScenes) {
-  const test::LocalizeTally t = test::run_localize_trials(200, 2026, true);
-  EXPECT_EQ(t.trials, 200);
-  EXPECT_EQ(t.wrong, 0);
-  EXPECT_EQ(t.facelets_wrong, 0);
-  EXPECT_EQ(t.found + t.failures_reported, t.trials);
+  test::expect_right_or_reported(test::run_localize_trials(200, 2026, true), 200);
 }
 
 }  // namespace

@@ -8,8 +8,11 @@
 // Marquardt refines the pose on all detected sticker centres (centres, not corners: they do not
 // move with sticker size or edge blur). The best hypothesis must beat every other one clearly,
 // else the result is "ambiguous" (always so with a single face seen: its four turns fit equally).
+// A pose whose predicted error is over 2 mm or 1° is "pose too uncertain" (a cube a few dozen
+// pixels across: depth is poorly fixed by its size in the image).
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -28,6 +31,12 @@ struct LocalizeOptions {
   double max_rms_px = 1.5;          // a fit worse than this is no cube
   double ambiguity_ratio = 2.0;     // the runner-up's RMS must be this many times the best's...
   double ambiguity_floor_px = 1.0;  // ...and at least this much worse
+  // A pose whose predicted error (this many standard deviations, from the fit's Jacobian and
+  // residuals) exceeds these is reported as too uncertain rather than returned.
+  double sigmas = 2.5;
+  double max_position_error_m = 0.002;
+  double max_angle_error_rad = 1.0 * M_PI / 180.0;
+  double min_noise_px = 0.1;  // floor of the centre noise (a near-perfect fit is not exact)
 };
 
 struct SeenFace {
@@ -44,7 +53,9 @@ struct CubePose {
   double confidence = 0;  // 0..1
   double rms_px = 0;      // reprojection RMS of the sticker centres
   double runner_up_rms_px = 0;
-  int points = 0;  // sticker centres used
+  double position_sigma_m = 0;  // standard deviation of the cube centre (largest axis)
+  double angle_sigma_rad = 0;   // and of the rotation
+  int points = 0;               // sticker centres used
   std::vector<SeenFace> faces;
 };
 
