@@ -5,12 +5,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/cubie_placement_search.hpp"
-#include "vision/facelet_tables.hpp"
+#include "vision/facelet_faces.hpp"
 
 namespace bimanip::vision {
 namespace {
 
 using detail::kFacelets;
+namespace tables = cube::facelet_tables;
 using Vec = cv::Vec3d;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -26,6 +27,8 @@ std::array<Vec, kFacelets> to_weighted_lab(const CubeColours& rgb, double lightn
   }
   return lab;
 }
+
+std::size_t face(cube::Face f) { return static_cast<std::size_t>(f); }
 
 double sq(const Vec& a, const Vec& b) {
   const Vec d = a - b;
@@ -53,7 +56,8 @@ class Solver {
         for (int o = 0; o < 3; ++o) {
           double c = 0;
           for (int n = 0; n < 3; ++n)
-            c += cost(detail::kCornerFacelet[s][(n + o) % 3], means[detail::kCornerColour[j][n]]);
+            c += cost(tables::kCornerFacelet[s][(n + o) % 3],
+                      means[face(tables::kCornerColour[j][n])]);
           cc[s][j][o] = c;
         }
     EdgeSearch::Costs ec{};
@@ -62,7 +66,7 @@ class Solver {
         for (int o = 0; o < 2; ++o) {
           double c = 0;
           for (int n = 0; n < 2; ++n)
-            c += cost(detail::kEdgeFacelet[s][(n + o) % 2], means[detail::kEdgeColour[j][n]]);
+            c += cost(tables::kEdgeFacelet[s][(n + o) % 2], means[face(tables::kEdgeColour[j][n])]);
           ec[s][j][o] = c;
         }
     double centres = 0;

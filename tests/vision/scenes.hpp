@@ -6,7 +6,7 @@
 
 #include "bimanip/cube/random_cube.hpp"
 #include "bimanip/vision/cube_renderer.hpp"
-#include "vision/facelet_tables.hpp"
+#include "vision/facelet_faces.hpp"
 
 namespace bimanip::vision::test {
 

@@ -13,7 +13,7 @@
 #include "bimanip/vision/colour_resolver.hpp"
 #include "bimanip/vision/srgb.hpp"
 #include "bimanip/vision/sticker_colour_file.hpp"
-#include "vision/facelet_tables.hpp"
+#include "vision/facelet_faces.hpp"
 
 namespace bimanip::vision {
 namespace {
@@ -187,7 +187,7 @@ TEST(StickerColourFile, ErrorsNameTheProblem) {
 }
 
 TEST(FaceletTables, AgreeWithTheCubeLayer) {
-  // The resolver's cubie-to-facelet tables must place stickers exactly as cube::to_facelets does.
+  // The public cubie-to-facelet tables place stickers exactly as cube::to_facelets does.
   std::mt19937_64 rng(4);
   for (int trial = 0; trial < 100; ++trial) {
     const cube::CubieCube c = cube::random_cube(rng);
@@ -195,12 +195,12 @@ TEST(FaceletTables, AgreeWithTheCubeLayer) {
     for (int i = 0; i < detail::kFacelets; ++i) expected[i] = "URFDLB"[i / 9];
     for (int s = 0; s < cube::kCorners; ++s)
       for (int n = 0; n < 3; ++n)
-        expected[detail::kCornerFacelet[s][(n + c.co[s]) % 3]] =
-            "URFDLB"[detail::kCornerColour[c.cp[s]][n]];
+        expected[cube::facelet_tables::kCornerFacelet[s][(n + c.co[s]) % 3]] =
+            cube::face_letter(cube::facelet_tables::kCornerColour[c.cp[s]][n]);
     for (int s = 0; s < cube::kEdges; ++s)
       for (int n = 0; n < 2; ++n)
-        expected[detail::kEdgeFacelet[s][(n + c.eo[s]) % 2]] =
-            "URFDLB"[detail::kEdgeColour[c.ep[s]][n]];
+        expected[cube::facelet_tables::kEdgeFacelet[s][(n + c.eo[s]) % 2]] =
+            cube::face_letter(cube::facelet_tables::kEdgeColour[c.ep[s]][n]);
     ASSERT_EQ(expected, cube::to_facelets(c));
   }
 }
