@@ -8,18 +8,19 @@
 #include "bimanip/vision/colour_resolver.hpp"
 #include "bimanip/vision/cube_localizer.hpp"
 #include "bimanip/vision/sticker_colour_file.hpp"
+#include "bimanip/vision/sticker_sampler.hpp"
 #include "vision/scenes.hpp"
 
 namespace {
 
 using namespace bimanip::vision;
 
-const char* const kColourFiles[] = {"3x3x3-solved-01.txt", "3x3x3-checkerboard.txt", "3x3x3-random-01.txt",
-                                    "3x3x3-random-02.txt"};
+const char* const kColourFiles[] = {"3x3x3-solved-01.txt", "3x3x3-checkerboard.txt",
+                                    "3x3x3-random-01.txt", "3x3x3-random-02.txt"};
 
 void BM_ResolveColours(benchmark::State& state) {
-  const CubeColours colours = load_sticker_colours(std::string(BIMANIP_SHARED_DATA_DIR) + "/cube-colours/" +
-                                                   kColourFiles[state.range(0)]);
+  const CubeColours colours = load_sticker_colours(std::string(BIMANIP_SHARED_DATA_DIR) +
+                                                   "/cube-colours/" + kColourFiles[state.range(0)]);
   state.SetLabel(kColourFiles[state.range(0)]);
   for (auto _ : state) benchmark::DoNotOptimize(resolve_colours(colours));
 }
@@ -28,12 +29,15 @@ BENCHMARK(BM_ResolveColours)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 struct Scenes {
   std::vector<cv::Mat> images;
   std::vector<bimanip::effector::CameraInfo> cameras;
+  std::vector<Eigen::Isometry3d> cubes;  // T_world_cube
   Scenes() {
     std::mt19937_64 rng(99);
     for (int i = 0; i < 20; ++i) {
       const auto s = test::random_localize_scene(rng);
-      images.push_back(render_cube(s.scene, RenderOptions::random(500 + static_cast<std::uint64_t>(i))));
+      images.push_back(
+          render_cube(s.scene, RenderOptions::random(500 + static_cast<std::uint64_t>(i))));
       cameras.push_back(s.camera);
+      cubes.push_back(s.T_world_cube);
     }
   }
 };
@@ -61,6 +65,16 @@ void BM_DetectGrids640x480(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DetectGrids640x480)->Unit(benchmark::kMillisecond);
+
+void BM_SampleStickers640x480(benchmark::State& state) {
+  const Scenes& s = scenes();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sample_stickers(s.images[i], s.cameras[i], s.cubes[i]));
+    i = (i + 1) % s.images.size();
+  }
+}
+BENCHMARK(BM_SampleStickers640x480)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

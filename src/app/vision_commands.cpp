@@ -16,6 +16,7 @@
 #include "bimanip/vision/cube_renderer.hpp"
 #include "bimanip/vision/face_reader.hpp"
 #include "bimanip/vision/sticker_colour_file.hpp"
+#include "bimanip/vision/sticker_sampler.hpp"
 
 namespace bimanip::app {
 namespace {
@@ -130,8 +131,8 @@ std::pair<double, double> time_ms(int n, F run) {
 
 // A solved cube seen obliquely by a 640x480 camera, and its sticker colours.
 void add_bench(CLI::App& app) {
-  auto* sub = bench_command(app)->add_subcommand("vision",
-                                                 "Time colour resolution and Localize (one core)");
+  auto* sub = bench_command(app)->add_subcommand(
+      "vision", "Time colour resolution, Localize and the sticker sampler (one core)");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print JSON");
   on_run(sub, [json] {
@@ -157,18 +158,25 @@ void add_bench(CLI::App& app) {
     const auto resolve = time_ms(200, [&] { (void)vision::resolve_colours(colours); });
     const auto localize = time_ms(50, [&] { (void)vision::localize_cube(image, camera); });
     const bool found = vision::localize_cube(image, camera).found;
+    // The camera frame is the world frame here, so the scene's pose is T_world_cube.
+    const auto sample =
+        time_ms(200, [&] { (void)vision::sample_stickers(image, camera, scene.T_camera_cube); });
     if (*json) {
       nlohmann::json j{{"resolve_colours_cpu_ms", resolve.first},
                        {"resolve_colours_wall_ms", resolve.second},
                        {"localize_640x480_cpu_ms", localize.first},
                        {"localize_640x480_wall_ms", localize.second},
-                       {"localize_found", found}};
+                       {"localize_found", found},
+                       {"sample_stickers_640x480_cpu_ms", sample.first},
+                       {"sample_stickers_640x480_wall_ms", sample.second}};
       std::cout << j.dump(2) << '\n';
     } else {
       std::cout << "resolve_colours: " << resolve.first << " ms CPU (" << resolve.second
                 << " ms wall)\n"
                 << "localize 640x480: " << localize.first << " ms CPU (" << localize.second
-                << " ms wall)" << (found ? "" : " [cube not found]") << '\n';
+                << " ms wall)" << (found ? "" : " [cube not found]") << '\n'
+                << "sample_stickers 640x480: " << sample.first << " ms CPU (" << sample.second
+                << " ms wall)\n";
     }
     return 0;
   });
