@@ -31,6 +31,26 @@ struct Projector {
   }
 };
 
+// Whether the segment from the camera centre to p (both in the world) passes through the box.
+bool hides(const OccluderBox& box, const Vec3& camera, const Vec3& p) {
+  const Eigen::Isometry3d inv = box.T_world_box.inverse();
+  const Vec3 a = inv * camera, d = inv * p - a;
+  double t0 = 0.0, t1 = 1.0;  // slab method on the segment a + t d
+  for (int k = 0; k < 3; ++k) {
+    const double h = box.half_extents[k];
+    if (std::abs(d[k]) < 1e-12) {
+      if (std::abs(a[k]) > h) return false;
+      continue;
+    }
+    double lo = (-h - a[k]) / d[k], hi = (h - a[k]) / d[k];
+    if (lo > hi) std::swap(lo, hi);
+    t0 = std::max(t0, lo);
+    t1 = std::min(t1, hi);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 cv::Vec3b pixel_at(const cv::Mat& bgr, const cv::Point2d& q) {
   return bgr.at<cv::Vec3b>(cvRound(q.y), cvRound(q.x));
 }
@@ -128,7 +148,20 @@ std::optional<double> gap_brightness(const cv::Mat& bgr, const Projector& projec
   return brightest;
 }
 
-StickerSample sample_one(const cv::Mat& bgr, const Projector& project, int index,
+// Whether a known occluder hides any of the points (cube frame) from the camera.
+bool hidden_by_occluders(const std::array<Vec3, 4>& corners, const Vec3& centre,
+                         const Eigen::Isometry3d& T_world_cube, const Vec3& camera,
+                         const SamplerOptions& o) {
+  for (const OccluderBox& box : o.occluders) {
+    if (hides(box, camera, T_world_cube * centre)) return true;
+    for (const Vec3& c : corners)
+      if (hides(box, camera, T_world_cube * c)) return true;
+  }
+  return false;
+}
+
+StickerSample sample_one(const cv::Mat& bgr, const Projector& project,
+                         const Eigen::Isometry3d& T_world_cube, const Vec3& camera, int index,
                          const SamplerOptions& o) {
   StickerSample s;
   const int face = index / 9, row = (index % 9) / 3, col = index % 3;
@@ -155,6 +188,10 @@ StickerSample sample_one(const cv::Mat& bgr, const Projector& project, int index
                         0.5 * (cv::norm(q[3] - q[0]) + cv::norm(q[2] - q[1])));
   if (s.cos_view < o.min_cos_view || s.patch_px < o.min_patch_px) {
     s.visibility = StickerVisibility::kOblique;
+    return s;
+  }
+  if (hidden_by_occluders(corners, c, T_world_cube, camera, o)) {
+    s.visibility = StickerVisibility::kOccluded;
     return s;
   }
   const int n = std::clamp(static_cast<int>(std::ceil(s.patch_px)), 3, 24);
@@ -208,7 +245,8 @@ StickerSamples sample_stickers(const cv::Mat& bgr, const effector::CameraInfo& c
   const Projector project{k, camera.T_world_camera.inverse() * T_world_cube};
   StickerSamples out;
   for (int i = 0; i < cube::kFacelets; ++i)
-    out[static_cast<std::size_t>(i)] = sample_one(bgr, project, i, o);
+    out[static_cast<std::size_t>(i)] =
+        sample_one(bgr, project, T_world_cube, camera.T_world_camera.translation(), i, o);
   return out;
 }
 

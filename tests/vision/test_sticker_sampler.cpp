@@ -151,6 +151,27 @@ TEST(StickerSampler, AJawOrPadCoveringStickersNearby_MakesThemOccluded) {
             27 - 4);
 }
 
+// A jaw the image check cannot see at 1.05 m (a whole sticker row covered, gaps and all), given
+// as a known box between the camera and the cube: its stickers are occluded, the others not.
+TEST(StickerSampler, AKnownJawBoxHidesTheStickersBehindIt) {
+  const test::SimView& v = four_views().sim[0];
+  const int U = 0;
+  const FaceFrame& f = face_frame(U);
+  SamplerOptions o;
+  OccluderBox jaw;  // 6 mm thick, lying 2 mm over U's back row (B at the top), 70 mm long
+  jaw.half_extents = Vector3d(0.035, 0.008, 0.003);
+  jaw.T_world_box = v.truth.T_world_cube;
+  jaw.T_world_box.translation() =
+      v.truth.T_world_cube * Vector3d(0.0335 * f.normal - 0.019 * f.down);
+  o.occluders.push_back(jaw);
+  const StickerSamples s = sample_stickers(v.image, v.camera, v.truth.T_world_cube, o);
+  for (int i : {0, 1, 2})
+    EXPECT_EQ(s[static_cast<std::size_t>(i)].visibility, StickerVisibility::kOccluded)
+        << cube::facelet_name(i);
+  EXPECT_EQ(std::count_if(s.begin(), s.end(), [](const StickerSample& x) { return x.seen(); }),
+            27 - 3);
+}
+
 TEST(StickerSampler, MissingCentresAndStickersAreNamed) {
   const Views& v = four_views();
   const std::vector<StickerSamples> front(v.samples.begin(), v.samples.begin() + 1);

@@ -47,8 +47,18 @@ struct StickerSample {
 // Facelet order URFDLB, each face row-major as in the net (cube_geometry.hpp).
 using StickerSamples = std::array<StickerSample, 54>;
 
+// A box known to stand in the scene (a gripper jaw from the arm's kinematics), in the world frame.
+struct OccluderBox {
+  Eigen::Isometry3d T_world_box = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // m, along the box's own axes
+};
+
 struct SamplerOptions {
   CubeGeometry geometry;
+  // Stickers whose patch a known box hides from the camera (a ray from the camera to its centre
+  // or a corner passes through the box) are kOccluded whatever the image shows: the reliable
+  // check for a jaw covering whole stickers of a far-away cube.
+  std::vector<OccluderBox> occluders;
   double patch_fraction = 0.5;    // inner patch side / sticker side
   double min_cos_view = 0.3;      // steeper than ~73° from the normal: oblique
   double min_patch_px = 2.5;      // a patch narrower than this in the image: oblique
