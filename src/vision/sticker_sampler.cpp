@@ -242,6 +242,9 @@ StickerSamples sample_stickers(const cv::Mat& bgr, const effector::CameraInfo& c
                                 std::to_string(bgr.rows) + " (type " + std::to_string(bgr.type()) +
                                 ") but camera '" + camera.name + "' is " + std::to_string(k.width) +
                                 "x" + std::to_string(k.height) + " 8-bit BGR");
+  if (!T_world_cube.matrix().allFinite() || !camera.T_world_camera.matrix().allFinite())
+    throw std::invalid_argument("sample_stickers: the cube or camera '" + camera.name +
+                                "' pose has a non-finite entry");
   const Projector project{k, camera.T_world_camera.inverse() * T_world_cube};
   StickerSamples out;
   for (int i = 0; i < cube::kFacelets; ++i)

@@ -195,10 +195,13 @@ TEST(StickerSampler, MissingCentresAndStickersAreNamed) {
   EXPECT_EQ(merge_and_resolve(samples, lenient).reading.facelets, v.sim[0].truth.shown_facelets);
 }
 
-TEST(StickerSampler, AnImageOfTheWrongSizeIsAnError) {
+TEST(StickerSampler, AnImageOfTheWrongSizeOrANonFinitePoseIsAnError) {
   const test::SimView& v = four_views().sim[0];
   const cv::Mat small(240, 320, CV_8UC3, cv::Scalar(0, 0, 0));
   EXPECT_THROW(sample_stickers(small, v.camera, v.truth.T_world_cube), std::invalid_argument);
+  Eigen::Isometry3d bad = v.truth.T_world_cube;
+  bad.translation().x() = std::nan("");
+  EXPECT_THROW(sample_stickers(v.image, v.camera, bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ struct SamplerOptions {
 };
 
 // Samples every sticker the camera can see. `bgr` is the camera's image (CV_8UC3, the size of its
-// intrinsics; throws std::invalid_argument otherwise).
+// intrinsics; throws std::invalid_argument otherwise, or for a non-finite pose).
 StickerSamples sample_stickers(const cv::Mat& bgr, const effector::CameraInfo& camera,
                                const Eigen::Isometry3d& T_world_cube,
                                const SamplerOptions& options = {});
