@@ -9,6 +9,8 @@ bimanip_layer(cube
     symmetry.cpp
     move_tables.cpp
     sym_classes.cpp
+    flip_slice_classes.cpp
+    phase1_table.cpp
     pruning_tables.cpp
     solver_tables.cpp
     table_cache.cpp

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bimanip/cube/coordinates.hpp"
+#include "bimanip/cube/phase1_table.hpp"
 #include "bimanip/cube/search_budget.hpp"
 #include "bimanip/cube/solver_tables.hpp"
 #include "bimanip/cube/symmetry.hpp"
@@ -17,6 +18,7 @@ constexpr int kMaxDepth = 31;
 
 struct State {
   std::array<std::uint16_t, kAxes> twist, flip, slice;  // of the cube rotated to each axis
+  std::array<std::uint8_t, kAxes> phase1;               // exact phase-1 distance along each axis
   std::uint16_t corner_perm;
 };
 
@@ -30,13 +32,15 @@ class Ida {
     }
   }
 
-  static State state_of(const CubieCube& cube) {
+  [[nodiscard]] State state_of(const CubieCube& cube) const {
     State s{};
     for (int k = 0; k < kAxes; ++k) {
       const CubieCube r = rotate_axis(cube, k);
       s.twist[k] = static_cast<std::uint16_t>(twist(r));
       s.flip[k] = static_cast<std::uint16_t>(flip(r));
       s.slice[k] = static_cast<std::uint16_t>(slice(r));
+      s.phase1[k] =
+          static_cast<std::uint8_t>(phase1_distance(t_, s.twist[k], s.flip[k], s.slice[k]));
     }
     s.corner_perm = static_cast<std::uint16_t>(corner_perm(cube));
     return s;
@@ -44,15 +48,8 @@ class Ida {
 
   [[nodiscard]] int bound(const State& s) const {
     const std::uint32_t cc = t_.corner_perm_classes.raw_to_class[s.corner_perm];
-    int h = t_.corners[(cc >> 4) * kTwists + t_.twist_conj[s.twist[0] * kSyms + (cc & 15U)]];
-    for (int k = 0; k < kAxes; ++k) {
-      const std::uint32_t tc = t_.twist_classes.raw_to_class[s.twist[k]];
-      h = std::max(h, int{t_.slice_twist[(tc >> 4) * kSlices +
-                                         t_.slice_conj[s.slice[k] * kSyms + (tc & 15U)]]});
-      h = std::max(h, int{t_.flip_slice[s.flip[k] * kSlices + s.slice[k]]});
-      h = std::max(h, int{t_.twist_flip[s.twist[k] * kFlips + s.flip[k]]});
-    }
-    return h;
+    const int h = t_.corners[(cc >> 4) * kTwists + t_.twist_conj[s.twist[0] * kSyms + (cc & 15U)]];
+    return std::max({h, int{s.phase1[0]}, int{s.phase1[1]}, int{s.phase1[2]}});
   }
 
   // Depth-first search for a solution of exactly `togo` more moves.
@@ -68,6 +65,8 @@ class Ida {
         n.twist[k] = t_.twist_move[s.twist[k] * kMoves + mk];
         n.flip[k] = t_.flip_move[s.flip[k] * kMoves + mk];
         n.slice[k] = t_.slice_move[s.slice[k] * kMoves + mk];
+        n.phase1[k] = static_cast<std::uint8_t>(
+            next_distance(s.phase1[k], phase1_residue(t_, n.twist[k], n.flip[k], n.slice[k])));
       }
       n.corner_perm = t_.corner_perm_move[s.corner_perm * kMoves + m];
       if (bound(n) >= togo) continue;
@@ -106,7 +105,8 @@ OptimalSolver::OptimalSolver(const SolverTables& tables) : t_(tables) {}
 
 int OptimalSolver::lower_bound(const CubieCube& cube) const {
   SearchBudget unused(1);
-  return Ida(t_, cube, unused).bound(Ida::state_of(cube));
+  const Ida ida(t_, cube, unused);
+  return ida.bound(ida.state_of(cube));
 }
 
 Solution OptimalSolver::solve(const CubieCube& cube, const SolveOptions& options) {
@@ -114,7 +114,7 @@ Solution OptimalSolver::solve(const CubieCube& cube, const SolveOptions& options
     throw SolveError("max length out of range");
   SearchBudget budget(options.time_limit_ms);
   Ida ida(t_, cube, budget);
-  const State start = Ida::state_of(cube);
+  const State start = ida.state_of(cube);
   for (int depth = ida.bound(start); depth <= options.max_length; ++depth) {
     if (ida.search(start, 0, depth, -1)) {
       Solution s;

@@ -47,19 +47,6 @@ PruneTable breadth_first(std::size_t size, Neighbors neighbors) {
 
 }  // namespace
 
-PruneTable build_raw_prune_table(int size1, const CoordMoves& first, int size2,
-                                 const CoordMoves& second) {
-  const int moves = static_cast<int>(first.columns.size());
-  return breadth_first(
-      static_cast<std::size_t>(size1) * size2, [&](std::size_t index, auto&& emit) {
-        const int a = static_cast<int>(index / size2);
-        const int b = static_cast<int>(index % size2);
-        for (int i = 0; i < moves; ++i) {
-          if (emit(static_cast<std::size_t>(first.next(a, i)) * size2 + second.next(b, i))) return;
-        }
-      });
-}
-
 PruneTable build_sym_prune_table(const SymClasses& classes, const CoordMoves& first, int size2,
                                  const CoordMoves& second, const MoveTable& conj2) {
   const int moves = static_cast<int>(first.columns.size());

@@ -3,6 +3,8 @@
 #include <numeric>
 
 #include "bimanip/cube/coordinates.hpp"
+#include "bimanip/cube/flip_slice_classes.hpp"
+#include "bimanip/cube/phase1_table.hpp"
 #include "bimanip/cube/symmetry.hpp"
 
 namespace bimanip::cube {
@@ -35,13 +37,11 @@ SolverTables SolverTables::build() {
   t.ud_edge_comb_move = build_ud_edge_comb_move_table();
   t.corner_comb_conj = build_corner_comb_conj_table();
   t.ud_edge_comb_conj = build_ud_edge_comb_conj_table();
-  t.twist_classes = reduce_by_symmetry(t.twist_conj, kTwists);
+  t.flip_slice_classes = build_flip_slice_classes(t.slice_conj);
   t.corner_perm_classes = reduce_by_symmetry(build_corner_perm_conj_table(), kCornerPerms);
   t.ud_edge_perm_classes = reduce_by_symmetry(build_ud_edge_perm_conj_table(), kUdEdgePerms);
 
   const CoordMoves twist{&t.twist_move, kMoves, identity_columns(kMoves)};
-  const CoordMoves flip{&t.flip_move, kMoves, identity_columns(kMoves)};
-  const CoordMoves slice{&t.slice_move, kMoves, identity_columns(kMoves)};
   const CoordMoves corners_all{&t.corner_perm_move, kMoves, identity_columns(kMoves)};
   const CoordMoves corners_p2{&t.corner_perm_move, kMoves, phase2_columns_in_full_table()};
   const CoordMoves edges_p2{&t.ud_edge_perm_move, kPhase2Moves, identity_columns(kPhase2Moves)};
@@ -59,9 +59,7 @@ SolverTables SolverTables::build() {
   const CoordMoves corner_comb_slice{&corner_comb_slice_move, kPhase2Moves,
                                      identity_columns(kPhase2Moves)};
 
-  t.slice_twist = build_sym_prune_table(t.twist_classes, twist, kSlices, slice, t.slice_conj);
-  t.flip_slice = build_raw_prune_table(kFlips, flip, kSlices, slice);
-  t.twist_flip = build_raw_prune_table(kTwists, twist, kFlips, flip);
+  t.phase1 = build_phase1_table(t);
   t.corner_edge_comb =
       build_sym_prune_table(t.corner_perm_classes, corners_p2, kCombs * kSlicePerms,
                             edge_comb_slice, edge_comb_slice_conj);
@@ -82,7 +80,7 @@ bool SolverTables::consistent() const {
   auto classes_ok = [](const SymClasses& c, std::size_t raw) {
     return c.raw_to_class.size() == raw && !c.rep.empty() && c.stabilizer.size() == c.rep.size();
   };
-  const std::size_t tw = twist_classes.rep.size();
+  const std::size_t fs = flip_slice_classes.rep.size();
   const std::size_t cp = corner_perm_classes.rep.size();
   const std::size_t ep = ud_edge_perm_classes.rep.size();
   return twist_move.size() == std::size_t{kTwists} * kMoves &&
@@ -98,10 +96,10 @@ bool SolverTables::consistent() const {
          ud_edge_comb_move.size() == std::size_t{kCombs} * kPhase2Moves &&
          corner_comb_conj.size() == std::size_t{kCombs} * kSyms &&
          ud_edge_comb_conj.size() == std::size_t{kCombs} * kSyms &&
-         classes_ok(twist_classes, kTwists) && classes_ok(corner_perm_classes, kCornerPerms) &&
-         classes_ok(ud_edge_perm_classes, kUdEdgePerms) && slice_twist.size() == tw * kSlices &&
-         flip_slice.size() == std::size_t{kFlips} * kSlices &&
-         twist_flip.size() == std::size_t{kTwists} * kFlips &&
+         classes_ok(flip_slice_classes, kFlipSlices) &&
+         classes_ok(corner_perm_classes, kCornerPerms) &&
+         classes_ok(ud_edge_perm_classes, kUdEdgePerms) &&
+         phase1.words.size() == (fs * kTwists + 31) / 32 &&
          corner_edge_comb.size() == cp * kCombs * kSlicePerms &&
          edge_corner_comb.size() == ep * kCombs * kSlicePerms && corners.size() == cp * kTwists;
 }

@@ -16,7 +16,9 @@ namespace {
 
 constexpr char kMagic[8] = {'B', 'I', 'M', 'A', 'N', 'I', 'P', 'T'};
 // Bump whenever a table's definition, order or encoding changes: old files are then rebuilt.
-constexpr std::uint32_t kFormatVersion = 1;
+// The version is also in the file name, so builds of different versions sharing a cache
+// directory do not overwrite each other's file.
+constexpr std::uint32_t kFormatVersion = 2;
 
 struct Header {
   char magic[8];
@@ -111,7 +113,9 @@ std::filesystem::path table_cache_dir() {
   return std::filesystem::temp_directory_path() / "bimanip-cache";
 }
 
-std::filesystem::path table_cache_file() { return table_cache_dir() / "solver-tables.bin"; }
+std::filesystem::path table_cache_file() {
+  return table_cache_dir() / ("solver-tables-v" + std::to_string(kFormatVersion) + ".bin");
+}
 
 std::optional<SolverTables> read_table_file(const std::filesystem::path& file,
                                             std::string* problem) {

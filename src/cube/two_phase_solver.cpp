@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <set>
 #include <string>
 
 #include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
+#include "bimanip/cube/phase1_table.hpp"
 #include "bimanip/cube/search_budget.hpp"
 #include "bimanip/cube/solver_tables.hpp"
 #include "bimanip/cube/symmetry.hpp"
@@ -38,10 +38,11 @@ class TwoPhaseSolver::Search {
   // Runs the search; solutions go to found_ (all within the window in `collect` mode, else
   // each one shorter than the last). Returns true if the search space was exhausted.
   bool run(const CubieCube& cube, int max_length, int target_length, int collect_extra,
-           SearchBudget& budget) {
+           int collect_count, SearchBudget& budget) {
     budget_ = &budget;
     found_.clear();
     collect_extra_ = collect_extra;
+    collect_count_ = collect_count;
     limit_ = max_length;
     target_ = target_length;
     stop_ = false;
@@ -49,11 +50,11 @@ class TwoPhaseSolver::Search {
     for (int length1 = 0; length1 <= limit_ && !stop_; ++length1) {
       for (int o = 0; o < kStarts && !stop_; ++o) {
         const Start& s = starts_[o];
-        if (s.duplicate || phase1_bound(s.twist, s.flip, s.slice) > length1) continue;
+        if (s.duplicate || s.distance > length1) continue;
         start_ = o;
         cubes_[0] = s.cube;
         valid_ = 0;
-        phase1(s.twist, s.flip, s.slice, 0, length1, -1);
+        phase1(s.twist, s.flip, s.slice, s.distance, 0, length1, -1);
       }
     }
     return !budget.exhausted() && !stop_;
@@ -64,10 +65,29 @@ class TwoPhaseSolver::Search {
   };
   std::vector<Found> found_;
 
+  // Collecting: keeps the `collect_count_` shortest distinct solutions (ties in the order found);
+  // with that many in hand only strictly shorter ones can still enter.
+  void keep_best() {
+    std::stable_sort(found_.begin(), found_.end(), [](const Found& a, const Found& b) {
+      return a.turns.size() < b.turns.size();
+    });
+    std::vector<Found> kept;
+    for (Found& f : found_) {
+      if (kept.size() == static_cast<std::size_t>(collect_count_)) break;
+      const bool seen =
+          std::any_of(kept.begin(), kept.end(), [&](const Found& k) { return k.turns == f.turns; });
+      if (!seen) kept.push_back(std::move(f));
+    }
+    found_ = std::move(kept);
+    if (found_.size() == static_cast<std::size_t>(collect_count_))
+      limit_ = std::min(limit_, static_cast<int>(found_.back().turns.size()) - 1);
+  }
+
  private:
   struct Start {
     CubieCube cube;
     int twist = 0, flip = 0, slice = 0;
+    int distance = 0;  // exact phase-1 distance
     bool inverse = false, duplicate = false;
     int axis = 0;
   };
@@ -82,17 +102,10 @@ class TwoPhaseSolver::Search {
       s.twist = twist(s.cube);
       s.flip = flip(s.cube);
       s.slice = slice(s.cube);
+      s.distance = phase1_distance(t_, s.twist, s.flip, s.slice);
       s.duplicate = false;
       for (int p = 0; p < o; ++p) s.duplicate = s.duplicate || starts_[p].cube == s.cube;
     }
-  }
-
-  [[nodiscard]] int phase1_bound(int tw, int fl, int sl) const {
-    const std::uint32_t tc = t_.twist_classes.raw_to_class[tw];
-    const int a = t_.slice_twist[(tc >> 4) * kSlices + t_.slice_conj[sl * kSyms + (tc & 15U)]];
-    const int b = t_.flip_slice[fl * kSlices + sl];
-    const int c = t_.twist_flip[tw * kFlips + fl];
-    return std::max({a, b, c});
   }
 
   // Phase-2 state: corner and UD-edge permutations, slice permutation, and the two combinations.
@@ -116,8 +129,9 @@ class TwoPhaseSolver::Search {
   }
 
   // Every phase-1 sequence of exactly `togo` more moves that ends in the subgroup with a move
-  // outside it (otherwise a shorter phase 1 would do), then phase 2 on each.
-  void phase1(int tw, int fl, int sl, int depth, int togo, int last_face) {
+  // outside it (otherwise a shorter phase 1 would do), then phase 2 on each. `dist` is the exact
+  // distance of (tw, fl, sl) to the subgroup.
+  void phase1(int tw, int fl, int sl, int dist, int depth, int togo, int last_face) {
     if (togo == 0) {
       phase2_start(depth);
       return;
@@ -129,10 +143,11 @@ class TwoPhaseSolver::Search {
       const int tw2 = t_.twist_move[tw * kMoves + m];
       const int fl2 = t_.flip_move[fl * kMoves + m];
       const int sl2 = t_.slice_move[sl * kMoves + m];
-      if (phase1_bound(tw2, fl2, sl2) >= togo) continue;
+      const int dist2 = next_distance(dist, phase1_residue(t_, tw2, fl2, sl2));
+      if (dist2 >= togo) continue;
       path1_[depth] = static_cast<std::uint8_t>(m);
       valid_ = std::min(valid_, depth);
-      phase1(tw2, fl2, sl2, depth + 1, togo - 1, face);
+      phase1(tw2, fl2, sl2, dist2, depth + 1, togo - 1, face);
       if (stop_) return;
     }
   }
@@ -146,16 +161,20 @@ class TwoPhaseSolver::Search {
     const P2 p2{corner_perm(c), ud_edge_perm(c), slice_perm(c), corner_comb(c), ud_edge_comb(c)};
     const int bound = phase2_bound(p2);
     const int last_face = length1 > 0 ? move_face(path1_[length1 - 1]) : -1;
-    for (int length2 = bound; length2 <= max2 && !stop_; ++length2) {
-      if (phase2(p2, 0, length2, last_face)) {
-        record(length1, length2);
-        return;
-      }
+    length1_ = length1;
+    // The bound on length2 tightens as solutions are found (limit_ shrinks).
+    for (int length2 = bound; length1 + length2 <= limit_ && !stop_; ++length2) {
+      if (phase2(p2, 0, length2, last_face)) return;
     }
   }
 
+  // Phase-2 sequences of exactly `togo` more moves to solved. Collecting, it records each one
+  // and goes on; otherwise it records the first and returns true.
   bool phase2(const P2& s, int depth, int togo, int last_face) {
-    if (togo == 0) return true;  // a bound of 0 from both tables means solved
+    if (togo == 0) {  // a bound of 0 from both tables means solved
+      record(length1_, depth);
+      return collect_extra_ < 0;
+    }
     for (int i = 0; i < kPhase2Moves; ++i) {
       const int m = kPhase2MoveList[i];
       const int face = move_face(m);
@@ -193,6 +212,7 @@ class TwoPhaseSolver::Search {
       if (n <= target_) stop_ = true;
     } else {
       limit_ = std::min(limit_, n + collect_extra_);
+      if (found_.size() >= 2 * static_cast<std::size_t>(collect_count_)) keep_best();
     }
   }
 
@@ -207,7 +227,9 @@ class TwoPhaseSolver::Search {
   int start_ = 0;
   int limit_ = 0;  // longest total length still wanted
   int target_ = 0;
-  int collect_extra_ = -1;
+  int collect_extra_ = -1;  // collecting: solutions up to this many moves over the shortest
+  int collect_count_ = 1;   // collecting: how many solutions are wanted
+  int length1_ = 0;         // length of the phase-1 sequence phase 2 is completing
   bool stop_ = false;
 };
 
@@ -251,7 +273,8 @@ Solution TwoPhaseSolver::solve(const CubieCube& cube, const SolveOptions& option
   check_request(options.max_length, options.time_limit_ms);
   if (options.optimal) return OptimalSolver(tables_).solve(cube, options);
   SearchBudget budget(options.time_limit_ms);
-  const bool exhausted = search_->run(cube, options.max_length, options.target_length, -1, budget);
+  const bool exhausted =
+      search_->run(cube, options.max_length, options.target_length, -1, 1, budget);
   if (search_->found_.empty()) no_solution(options.max_length, budget);
   return verified(cube, std::move(search_->found_.back().turns), budget, exhausted);
 }
@@ -263,19 +286,14 @@ std::vector<Solution> TwoPhaseSolver::alternatives(const CubieCube& cube, int co
   if (count < 1 || max_extra_moves < 0)
     throw SolveError("alternatives: count must be >= 1 and extra moves >= 0");
   SearchBudget budget(time_limit_ms);
-  const bool exhausted = search_->run(cube, max_length, 0, max_extra_moves, budget);
+  const bool exhausted = search_->run(cube, max_length, 0, max_extra_moves, count, budget);
   auto& found = search_->found_;
   if (found.empty()) no_solution(max_length, budget);
-  std::stable_sort(found.begin(), found.end(),
-                   [](const auto& a, const auto& b) { return a.turns.size() < b.turns.size(); });
+  search_->keep_best();
   const std::size_t window = found.front().turns.size() + static_cast<std::size_t>(max_extra_moves);
   std::vector<Solution> out;
-  std::set<std::vector<int>> seen;
   for (auto& f : found) {
-    if (f.turns.size() > window || static_cast<int>(out.size()) == count) break;
-    std::vector<int> key;
-    for (FaceTurn t : f.turns) key.push_back(move_index(t));
-    if (!seen.insert(key).second) continue;
+    if (f.turns.size() > window) break;
     out.push_back(verified(cube, std::move(f.turns), budget, exhausted && out.empty()));
   }
   return out;

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "bimanip/cube/coordinates.hpp"
+#include "bimanip/cube/flip_slice_classes.hpp"
 #include "bimanip/cube/random_cube.hpp"
 #include "bimanip/cube/solver_tables.hpp"
 #include "bimanip/cube/symmetry.hpp"
@@ -62,6 +63,7 @@ TEST(Symmetry, ClassTablesMapEachCoordinateToItsRepresentative) {
   const SolverTables& t = solver_tables();
   EXPECT_EQ(t.corner_perm_classes.count(), 2768);  // Kociemba's count of corner-permutation classes
   EXPECT_EQ(t.ud_edge_perm_classes.count(), 2768);
+  EXPECT_EQ(t.flip_slice_classes.count(), kFlipSliceClasses);  // Kociemba's count: 64430
   std::mt19937_64 rng(11);
   for (int i = 0; i < 200; ++i) {
     CubieCube c = random_cube(rng);
@@ -69,11 +71,20 @@ TEST(Symmetry, ClassTablesMapEachCoordinateToItsRepresentative) {
     const int s = t.corner_perm_classes.sym_of(cp);
     EXPECT_EQ(corner_perm(conjugate(c, s)),
               t.corner_perm_classes.rep[t.corner_perm_classes.class_of(cp)]);
-    const int tw = twist(c);
-    const int ts = t.twist_classes.sym_of(tw);
-    EXPECT_EQ(twist(conjugate(c, ts)), t.twist_classes.rep[t.twist_classes.class_of(tw)]);
-    EXPECT_EQ(t.twist_conj[tw * kSyms + ts], twist(conjugate(c, ts)));
-    EXPECT_EQ(t.slice_conj[slice(c) * kSyms + ts], slice(conjugate(c, ts)));
+    // The flip-slice pair reaches its representative by the class's symmetry, computed without
+    // cubies in the table build and checked here on cubies.
+    const int fs = flip_slice(flip(c), slice(c));
+    const int fss = t.flip_slice_classes.sym_of(fs);
+    const CubieCube conj = conjugate(c, fss);
+    EXPECT_EQ(flip_slice(flip(conj), slice(conj)),
+              static_cast<int>(t.flip_slice_classes.rep[t.flip_slice_classes.class_of(fs)]));
+    for (int s2 = 0; s2 < kSyms; ++s2) {
+      const CubieCube c2 = conjugate(c, s2);
+      EXPECT_EQ(t.twist_conj[twist(c) * kSyms + s2], twist(c2));
+      EXPECT_EQ(t.slice_conj[slice(c) * kSyms + s2], slice(c2));
+      EXPECT_EQ(t.flip_slice_classes.class_of(flip_slice(flip(c2), slice(c2))),
+                t.flip_slice_classes.class_of(fs));
+    }
   }
 }
 

@@ -36,7 +36,8 @@ TEST_F(TableCache, RoundTripsThroughTheFile) {
   const auto loaded = read_table_file(file_, &problem);
   ASSERT_TRUE(loaded.has_value()) << problem;
   EXPECT_EQ(loaded->corners, solver_tables().corners);
-  EXPECT_EQ(loaded->twist_classes.rep, solver_tables().twist_classes.rep);
+  EXPECT_EQ(loaded->flip_slice_classes.rep, solver_tables().flip_slice_classes.rep);
+  EXPECT_EQ(loaded->phase1.words, solver_tables().phase1.words);
 }
 
 TEST_F(TableCache, MissingFileIsBuiltAndWritten) {

@@ -1,7 +1,7 @@
 #pragma once
 // Optimal solver (fewest moves, half-turn metric): IDA* with an admissible heuristic made of
-// the tables the two-phase solver already has: the phase-1 bound seen along each of the three
-// axes (the distance to each axis' subgroup bounds the distance to solved) and the exact
+// the tables the two-phase solver already has: the exact phase-1 distance seen along each of the
+// three axes (the distance to each axis' subgroup bounds the distance to solved) and the exact
 // distance of the corners alone (corner-permutation class x twist, 6 MB).
 
 #include "bimanip/cube/two_phase_solver.hpp"

@@ -22,10 +22,6 @@ struct CoordMoves {
   [[nodiscard]] int next(int raw, int i) const { return (*table)[raw * width + columns[i]]; }
 };
 
-// Distances over first * size2 + second (both raw).
-PruneTable build_raw_prune_table(int size1, const CoordMoves& first, int size2,
-                                 const CoordMoves& second);
-
 // Distances over class(first) * size2 + conj(second, sym(first)); `conj2` is the second
 // coordinate's conjugation table.
 PruneTable build_sym_prune_table(const SymClasses& classes, const CoordMoves& first, int size2,

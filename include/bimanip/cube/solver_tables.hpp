@@ -1,12 +1,13 @@
 #pragma once
 // Every table the two-phase and optimal solvers use, built together and shared read-only by all
-// solver objects. Built in about a second; `solver_tables()` loads them from the cache file
+// solver objects. Built in a few seconds; `solver_tables()` loads them from the cache file
 // (table_cache.hpp) or builds and caches them, once per process, thread-safely.
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "bimanip/cube/mod3_table.hpp"
 #include "bimanip/cube/move_tables.hpp"
 #include "bimanip/cube/pruning_tables.hpp"
 #include "bimanip/cube/sym_classes.hpp"
@@ -20,12 +21,11 @@ struct SolverTables {
   MoveTable corner_comb_move, ud_edge_comb_move;
   // Conjugation tables by the 16 symmetries.
   MoveTable twist_conj, slice_conj, slice_perm_conj, corner_comb_conj, ud_edge_comb_conj;
-  // Symmetry classes: twist (phase 1), corner and UD-edge permutations (phase 2, optimal).
-  SymClasses twist_classes, corner_perm_classes, ud_edge_perm_classes;
-  // Phase 1: distance to <U,D,R2,L2,F2,B2> bounded below by three projections.
-  PruneTable slice_twist;  // twist class x slice
-  PruneTable flip_slice;   // flip x slice (raw: a class map would be 4x the table)
-  PruneTable twist_flip;   // twist x flip (raw)
+  // Symmetry classes: flip-slice (phase 1), corner and UD-edge permutations (phase 2, optimal).
+  SymClasses flip_slice_classes, corner_perm_classes, ud_edge_perm_classes;
+  // Phase 1: the exact distance to <U,D,R2,L2,F2,B2> (phase1_table.hpp), flip-slice class x
+  // twist, 2 bits an entry.
+  Mod3Table phase1;
   // Phase 2: distance to solved within the subgroup, each table tying corners to edges.
   PruneTable corner_edge_comb;  // corner-perm class x UD-edge combination x slice permutation
   PruneTable edge_corner_comb;  // UD-edge-perm class x corner combination x slice permutation
@@ -50,14 +50,12 @@ struct SolverTables {
     f("slice_perm_conj", t.slice_perm_conj);
     f("corner_comb_conj", t.corner_comb_conj);
     f("ud_edge_comb_conj", t.ud_edge_comb_conj);
-    for (auto* c : {&t.twist_classes, &t.corner_perm_classes, &t.ud_edge_perm_classes}) {
+    for (auto* c : {&t.flip_slice_classes, &t.corner_perm_classes, &t.ud_edge_perm_classes}) {
       f("classes.raw_to_class", c->raw_to_class);
       f("classes.rep", c->rep);
       f("classes.stabilizer", c->stabilizer);
     }
-    f("slice_twist", t.slice_twist);
-    f("flip_slice", t.flip_slice);
-    f("twist_flip", t.twist_flip);
+    f("phase1", t.phase1.words);
     f("corner_edge_comb", t.corner_edge_comb);
     f("edge_corner_comb", t.edge_corner_comb);
     f("corners", t.corners);

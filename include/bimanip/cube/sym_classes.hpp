@@ -4,6 +4,7 @@
 // smaller than raw ones at the same strength.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "bimanip/cube/move_tables.hpp"
@@ -12,7 +13,7 @@ namespace bimanip::cube {
 
 struct SymClasses {
   std::vector<std::uint32_t> raw_to_class;  // class << 4 | s, with conj_s(raw) == rep[class]
-  std::vector<std::uint16_t> rep;           // class -> its smallest raw value
+  std::vector<std::uint32_t> rep;           // class -> its smallest raw value
   std::vector<std::uint16_t> stabilizer;    // class -> mask of s with conj_s(rep) == rep
 
   [[nodiscard]] int count() const { return static_cast<int>(rep.size()); }
@@ -22,5 +23,7 @@ struct SymClasses {
 
 // `conj` is a conjugation table [raw * 16 + s] of a coordinate with `size` values.
 SymClasses reduce_by_symmetry(const MoveTable& conj, int size);
+// The same for a coordinate too large for a table of 16 conjugates per value: `conj(raw, s)`.
+SymClasses reduce_by_symmetry(int size, const std::function<int(int, int)>& conj);
 
 }  // namespace bimanip::cube
