@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -28,20 +29,44 @@ struct Header {
   std::uint64_t checksum;
 };
 
-// FNV-1a over 64-bit words (and the tail bytes): cheap, and any flipped bit changes it.
-std::uint64_t checksum(std::string_view data) {
-  constexpr std::uint64_t kPrime = 0x100000001b3ULL;
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  std::size_t i = 0;
-  for (; i + 8 <= data.size(); i += 8) {
-    std::uint64_t w = 0;
-    std::memcpy(&w, data.data() + i, 8);
-    h = (h ^ w) * kPrime;
-    h ^= h >> 29;
+// FNV-1a over 64-bit words (and the tail bytes): cheap, and any flipped bit changes it. Fed in
+// pieces, so the file can be read straight into the tables.
+class Checksum {
+ public:
+  void add(const char* data, std::size_t n) {
+    for (; n > 0 && pending_ > 0; --n) push(*data++);  // complete a word split between pieces
+    for (; n >= 8; n -= 8, data += 8) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, data, 8);
+      word(w);
+    }
+    for (; n > 0; --n) push(*data++);
   }
-  for (; i < data.size(); ++i) h = (h ^ static_cast<unsigned char>(data[i])) * kPrime;
-  return h;
-}
+  [[nodiscard]] std::uint64_t value() const {
+    std::uint64_t h = h_;
+    for (std::size_t i = 0; i < pending_; ++i)
+      h = (h ^ static_cast<unsigned char>(tail_[i])) * kPrime;
+    return h;
+  }
+
+ private:
+  static constexpr std::uint64_t kPrime = 0x100000001b3ULL;
+  void word(std::uint64_t w) {
+    h_ = (h_ ^ w) * kPrime;
+    h_ ^= h_ >> 29;
+  }
+  void push(char c) {
+    tail_[pending_++] = c;
+    if (pending_ < 8) return;
+    std::uint64_t w = 0;
+    std::memcpy(&w, tail_, 8);
+    word(w);
+    pending_ = 0;
+  }
+  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+  char tail_[8] = {};
+  std::size_t pending_ = 0;
+};
 
 std::uint32_t table_count() {
   std::uint32_t n = 0;
@@ -64,38 +89,39 @@ double ms_since(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-std::optional<SolverTables> parse(const std::vector<char>& file, std::string* problem) {
-  Header h{};
-  if (file.size() < sizeof h) return *problem = "truncated header", std::nullopt;
-  std::memcpy(&h, file.data(), sizeof h);
-  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0)
-    return *problem = "not a table file", std::nullopt;
-  if (h.version != kFormatVersion || h.tables != table_count()) {
-    *problem = "stale (format version " + std::to_string(h.version) + ", " +
-               std::to_string(h.tables) + " tables)";
-    return std::nullopt;
-  }
-  const std::string_view payload(file.data() + sizeof h, file.size() - sizeof h);
-  if (payload.size() != h.payload_bytes) return *problem = "truncated payload", std::nullopt;
-  if (checksum(payload) != h.checksum) return *problem = "checksum mismatch", std::nullopt;
-
+// Reads the payload straight into the tables (one pass, no second copy of 58 MB), hashing it
+// on the way. A record that does not fit is reported as corruption if the checksum of the whole
+// payload disagrees, else as a file from another build.
+std::optional<SolverTables> read_payload(std::istream& in, const Header& h, std::string* problem) {
   SolverTables t;
-  std::size_t at = 0;
+  Checksum sum;
+  std::uint64_t left = h.payload_bytes;
+  auto read = [&](char* to, std::uint64_t n) {
+    in.read(to, static_cast<std::streamsize>(n));
+    sum.add(to, n);
+    left -= n;
+    return static_cast<bool>(in);
+  };
   bool ok = true;
   SolverTables::for_each_table(t, [&](std::string_view, auto& v) {
+    char record[12];
+    if (!ok || left < sizeof record || !read(record, sizeof record)) return void(ok = false);
     std::uint64_t count = 0;
     std::uint32_t element = 0;
-    if (!ok || at + 12 > payload.size()) return void(ok = false);
-    std::memcpy(&count, payload.data() + at, 8);
-    std::memcpy(&element, payload.data() + at + 8, 4);
-    at += 12;
-    if (element != sizeof(v[0]) || count > (payload.size() - at) / element) return void(ok = false);
+    std::memcpy(&count, record, 8);
+    std::memcpy(&element, record + 8, 4);
+    if (element != sizeof(v[0]) || count > left / element) return void(ok = false);
     v.resize(count);
-    std::memcpy(v.data(), payload.data() + at, count * element);
-    at += count * element;
+    ok = read(reinterpret_cast<char*>(v.data()), count * element);
   });
-  if (!ok || at != payload.size() || !t.consistent())
-    return *problem = "inconsistent table sizes", std::nullopt;
+  std::vector<char> rest(1 << 16);
+  while (left > 0 && in) {
+    const std::uint64_t n = std::min<std::uint64_t>(left, rest.size());
+    read(rest.data(), n);
+    ok = false;
+  }
+  if (sum.value() != h.checksum) return *problem = "checksum mismatch", std::nullopt;
+  if (!ok || !t.consistent()) return *problem = "inconsistent table sizes", std::nullopt;
   return t;
 }
 
@@ -123,11 +149,20 @@ std::optional<SolverTables> read_table_file(const std::filesystem::path& file,
   if (problem == nullptr) problem = &ignored;
   std::ifstream in(file, std::ios::binary);
   if (!in) return *problem = "missing", std::nullopt;
-  in.seekg(0, std::ios::end);
-  std::vector<char> bytes(static_cast<std::size_t>(in.tellg()));
-  in.seekg(0);
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  return parse(bytes, problem);
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(file, error);
+  Header h{};
+  if (error || size < sizeof h || !in.read(reinterpret_cast<char*>(&h), sizeof h))
+    return *problem = "truncated header", std::nullopt;
+  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0)
+    return *problem = "not a table file", std::nullopt;
+  if (h.version != kFormatVersion || h.tables != table_count()) {
+    *problem = "stale (format version " + std::to_string(h.version) + ", " +
+               std::to_string(h.tables) + " tables)";
+    return std::nullopt;
+  }
+  if (size - sizeof h != h.payload_bytes) return *problem = "truncated payload", std::nullopt;
+  return read_payload(in, h, problem);
 }
 
 void write_table_file(const std::filesystem::path& file, const SolverTables& tables) {
@@ -148,7 +183,9 @@ void write_table_file(const std::filesystem::path& file, const SolverTables& tab
   h.version = kFormatVersion;
   h.tables = table_count();
   h.payload_bytes = payload.size();
-  h.checksum = checksum(std::string_view(payload.data(), payload.size()));
+  Checksum sum;
+  sum.add(payload.data(), payload.size());
+  h.checksum = sum.value();
 
   std::filesystem::create_directories(file.parent_path());
   const std::filesystem::path tmp = file.string() + ".tmp" + std::to_string(::getpid());

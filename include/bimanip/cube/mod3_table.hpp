@@ -7,15 +7,18 @@
 #include <cstdint>
 #include <vector>
 
+#include "bimanip/cube/huge_page_allocator.hpp"
+
 namespace bimanip::cube {
 
 inline constexpr int kUnknownResidue = 3;
 
 struct Mod3Table {
-  std::vector<std::uint64_t> words;
+  using Words = std::vector<std::uint64_t, HugePageAllocator<std::uint64_t>>;
+  Words words;
 
   static Mod3Table unknown(std::size_t size) {
-    return Mod3Table{std::vector<std::uint64_t>((size + 31) / 32, ~std::uint64_t{0})};
+    return Mod3Table{Words((size + 31) / 32, ~std::uint64_t{0})};
   }
   [[nodiscard]] int get(std::size_t i) const {
     return static_cast<int>(words[i >> 5] >> ((i & 31U) * 2) & 3U);

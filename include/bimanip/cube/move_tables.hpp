@@ -6,9 +6,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "bimanip/cube/huge_page_allocator.hpp"
+
 namespace bimanip::cube {
 
-using MoveTable = std::vector<std::uint16_t>;  // [raw * width + move]
+using MoveTable =
+    std::vector<std::uint16_t, HugePageAllocator<std::uint16_t>>;  // [raw * width + move]
 
 // Full-turn tables are 18 wide (move index); phase-2 tables are 10 wide (phase-2 move index,
 // position in kPhase2MoveList).

@@ -11,7 +11,8 @@
 
 namespace bimanip::cube {
 
-using PruneTable = std::vector<std::uint8_t>;  // distance per index
+using PruneTable =
+    std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>>;  // distance per index
 
 // One coordinate as the search sees it: its move table, the table's width, and for each move
 // of the set being searched, the column of that move in the table.

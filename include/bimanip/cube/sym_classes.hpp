@@ -7,14 +7,16 @@
 #include <functional>
 #include <vector>
 
+#include "bimanip/cube/huge_page_allocator.hpp"
 #include "bimanip/cube/move_tables.hpp"
 
 namespace bimanip::cube {
 
 struct SymClasses {
-  std::vector<std::uint32_t> raw_to_class;  // class << 4 | s, with conj_s(raw) == rep[class]
-  std::vector<std::uint32_t> rep;           // class -> its smallest raw value
-  std::vector<std::uint16_t> stabilizer;    // class -> mask of s with conj_s(rep) == rep
+  // class << 4 | s, with conj_s(raw) == rep[class]
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> raw_to_class;
+  std::vector<std::uint32_t> rep;         // class -> its smallest raw value
+  std::vector<std::uint16_t> stabilizer;  // class -> mask of s with conj_s(rep) == rep
 
   [[nodiscard]] int count() const { return static_cast<int>(rep.size()); }
   [[nodiscard]] int class_of(int raw) const { return static_cast<int>(raw_to_class[raw] >> 4); }
