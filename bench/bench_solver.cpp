@@ -1,6 +1,6 @@
 // bench_solver: the solver figures of issue 2 as a stand-alone program (the same measurement
 // as `bimanip bench solver --json`; see bimanip/cube/solver_benchmark.hpp).
-// Usage: bench_solver [STATES [BUDGETS_MS,...]]
+// Usage: bench_solver [STATES [BUDGETS_MS,... [wall|cpu]]]  (cpu: budgets in thread CPU time)
 
 #include <cstdlib>
 #include <iostream>
@@ -17,6 +17,15 @@ int main(int argc, char** argv) {
     std::stringstream in(argv[2]);
     for (std::string item; std::getline(in, item, ',');)
       config.budgets_ms.push_back(std::stod(item));
+  }
+  if (argc > 3) {
+    const std::string clock = argv[3];
+    if (clock != "wall" && clock != "cpu") {
+      std::cerr << "bench_solver: the budget clock must be 'wall' or 'cpu', got '" << clock
+                << "'\n";
+      return 2;
+    }
+    config.cpu_budget = clock == "cpu";
   }
   if (config.states < 1) {
     std::cerr << "bench_solver: STATES must be a positive integer\n";

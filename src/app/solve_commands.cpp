@@ -137,7 +137,7 @@ std::vector<double> parse_budgets(const std::string& text) {
 void add_bench_solver(CLI::App& app) {
   auto* sub = bench_command(app)->add_subcommand("solver", "Two-phase and optimal solver figures");
   auto config = std::make_shared<cube::SolverBenchmarkConfig>();
-  auto budgets = std::make_shared<std::string>("1,2,5,10,20,50,100");
+  auto budgets = std::make_shared<std::string>("1,2,5,10,20,50,100,200,500,1000");
   auto json = std::make_shared<bool>(false);
   auto no_build = std::make_shared<bool>(false);
   sub->add_option("--states", config->states, "Random states (default 1000)")
@@ -151,6 +151,12 @@ void add_bench_solver(CLI::App& app) {
                   "Optimal-mode states are random scrambles of this length (0: uniform random)");
   sub->add_option("--optimal-time-limit", config->optimal_time_limit_ms,
                   "Optimal-mode budget per state (ms)");
+  sub->add_option("--long-budget-states", config->long_budget_states,
+                  "States for budgets over 100 ms (default 100)")
+      ->check(CLI::Range(1, 10000000));
+  sub->add_flag(
+      "--cpu-budget", config->cpu_budget,
+      "Budgets count the solving thread's CPU time, not wall-clock time (shared machine)");
   sub->add_flag("--no-build", *no_build, "Skip timing a fresh table build");
   sub->add_flag("--json", *json, "Print one JSON object");
   on_run(sub, [config, budgets, json, no_build] {

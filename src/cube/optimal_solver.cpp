@@ -112,7 +112,7 @@ int OptimalSolver::lower_bound(const CubieCube& cube) const {
 Solution OptimalSolver::solve(const CubieCube& cube, const SolveOptions& options) {
   if (options.max_length < 0 || options.max_length > kMaxDepth)
     throw SolveError("max length out of range");
-  SearchBudget budget(options.time_limit_ms);
+  SearchBudget budget(options.time_limit_ms, options.budget_clock);
   Ida ida(t_, cube, budget);
   const State start = ida.state_of(cube);
   for (int depth = ida.bound(start); depth <= options.max_length; ++depth) {

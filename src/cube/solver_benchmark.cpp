@@ -120,17 +120,23 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
     p.budget_ms = budget;
     std::vector<double> ls, ts;
     double cpu = 0;
-    for (const CubieCube& c : states) {
+    const std::size_t n =
+        budget > 100 ? std::min(states.size(), static_cast<std::size_t>(config.long_budget_states))
+                     : states.size();
+    for (std::size_t i = 0; i < n; ++i) {
       SolveOptions o;
       o.time_limit_ms = budget;
+      o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
       ++p.states;
       const double cpu0 = thread_cpu_ms();
       try {
-        const Solution s = solver.solve(c, o);
+        const Solution s = solver.solve(states[i], o);
+        const double used_cpu = thread_cpu_ms() - cpu0;
         ++r.verified;
         ls.push_back(static_cast<double>(s.turns.size()));
         ts.push_back(s.elapsed_ms);
         p.max_overrun_ms = std::max(p.max_overrun_ms, s.elapsed_ms - budget);
+        p.max_cpu_overrun_ms = std::max(p.max_cpu_overrun_ms, used_cpu - budget);
       } catch (const SolveError&) {
         ++p.unsolved;
       }
@@ -180,11 +186,14 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
                      {"mean_length", p.mean_length},
                      {"mean_ms", p.mean_ms},
                      {"mean_cpu_ms", p.mean_cpu_ms},
-                     {"max_overrun_ms", p.max_overrun_ms}});
+                     {"max_overrun_ms", p.max_overrun_ms},
+                     {"max_cpu_overrun_ms", p.max_cpu_overrun_ms}});
   }
   nlohmann::json j{
       {"states", config.states},
       {"seed", config.seed},
+      {"budget_clock", config.cpu_budget ? "thread_cpu" : "wall"},
+      {"long_budget_states", config.long_budget_states},
       {"load_average", r.load_average},
       {"tables",
        {{"bytes", r.table_bytes},
@@ -227,10 +236,13 @@ std::string to_text(const SolverBenchmarkConfig& config, const SolverBenchmarkRe
       "{:.3f} ms, p99 {:.3f} ms), mean length {:.3f}\n",
       config.first_max_length, r.first_median_ms, r.first_p99_ms, r.first_mean_ms,
       r.first_cpu_median_ms, r.first_cpu_p99_ms, r.first_mean_length);
-  s += "budget_ms  mean_length  mean_ms  mean_cpu_ms  max_overrun_ms  unsolved\n";
+  s += fmt::format("budgets in {} time\n", config.cpu_budget ? "thread CPU" : "wall-clock");
+  s += "budget_ms  states  mean_length  mean_ms  mean_cpu_ms  max_overrun_ms  max_cpu_overrun_ms  "
+       "unsolved\n";
   for (const BudgetPoint& p : r.curve) {
-    s += fmt::format("{:9g}  {:11.3f}  {:7.3f}  {:11.3f}  {:14.3f}  {:8}\n", p.budget_ms,
-                     p.mean_length, p.mean_ms, p.mean_cpu_ms, p.max_overrun_ms, p.unsolved);
+    s += fmt::format("{:9g}  {:6}  {:11.3f}  {:7.3f}  {:11.3f}  {:14.3f}  {:18.3f}  {:8}\n",
+                     p.budget_ms, p.states, p.mean_length, p.mean_ms, p.mean_cpu_ms,
+                     p.max_overrun_ms, p.max_cpu_overrun_ms, p.unsolved);
   }
   if (config.optimal_states > 0) {
     s += fmt::format(

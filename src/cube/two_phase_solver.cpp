@@ -108,6 +108,11 @@ class TwoPhaseSolver::Search {
     }
   }
 
+  struct Child {
+    int move, tw, fl, sl;
+    std::size_t index;  // in the phase-1 table
+  };
+
   // Phase-2 state: corner and UD-edge permutations, slice permutation, and the two combinations.
   struct P2 {
     int cp, ep, mp, cc, ec;
@@ -136,18 +141,45 @@ class TwoPhaseSolver::Search {
       phase2_start(depth);
       return;
     }
+    if (togo == 1) return phase1_last(tw, fl, sl, depth, last_face);
+    // First every child's table entry (prefetched: they are random reads in 35 MB), then the
+    // children in order, so the memory latencies overlap.
+    std::array<Child, kMoves> children;
+    int n = 0;
     for (int m = 0; m < kMoves; ++m) {
-      const int face = move_face(m);
-      if (!allowed_after(face, last_face) || (togo == 1 && is_phase2_move(m))) continue;
+      if (!allowed_after(move_face(m), last_face)) continue;
+      Child& c = children[n++];
+      c.move = m;
+      c.tw = t_.twist_move[tw * kMoves + m];
+      c.fl = t_.flip_move[fl * kMoves + m];
+      c.sl = t_.slice_move[sl * kMoves + m];
+      c.index = phase1_index(t_, c.tw, c.fl, c.sl);
+      __builtin_prefetch(&t_.phase1.words[c.index >> 5]);
+    }
+    for (int i = 0; i < n; ++i) {
+      const Child& c = children[i];
       if (budget_->tick()) return void(stop_ = true);
-      const int tw2 = t_.twist_move[tw * kMoves + m];
-      const int fl2 = t_.flip_move[fl * kMoves + m];
-      const int sl2 = t_.slice_move[sl * kMoves + m];
-      const int dist2 = next_distance(dist, phase1_residue(t_, tw2, fl2, sl2));
+      const int dist2 = next_distance(dist, t_.phase1.get(c.index));
       if (dist2 >= togo) continue;
+      path1_[depth] = static_cast<std::uint8_t>(c.move);
+      valid_ = std::min(valid_, depth);
+      phase1(c.tw, c.fl, c.sl, dist2, depth + 1, togo - 1, move_face(c.move));
+      if (stop_) return;
+    }
+  }
+
+  // The last phase-1 move must reach the subgroup (all three coordinates 0: no table needed)
+  // with a move outside it.
+  void phase1_last(int tw, int fl, int sl, int depth, int last_face) {
+    for (int m = 0; m < kMoves; ++m) {
+      if (!allowed_after(move_face(m), last_face) || is_phase2_move(m)) continue;
+      if (budget_->tick()) return void(stop_ = true);
+      if (t_.twist_move[tw * kMoves + m] != 0 || t_.flip_move[fl * kMoves + m] != 0 ||
+          t_.slice_move[sl * kMoves + m] != 0)
+        continue;
       path1_[depth] = static_cast<std::uint8_t>(m);
       valid_ = std::min(valid_, depth);
-      phase1(tw2, fl2, sl2, dist2, depth + 1, togo - 1, face);
+      phase2_start(depth + 1);
       if (stop_) return;
     }
   }
@@ -272,7 +304,7 @@ Solution verified(const CubieCube& cube, std::vector<FaceTurn> turns, const Sear
 Solution TwoPhaseSolver::solve(const CubieCube& cube, const SolveOptions& options) {
   check_request(options.max_length, options.time_limit_ms);
   if (options.optimal) return OptimalSolver(tables_).solve(cube, options);
-  SearchBudget budget(options.time_limit_ms);
+  SearchBudget budget(options.time_limit_ms, options.budget_clock);
   const bool exhausted =
       search_->run(cube, options.max_length, options.target_length, -1, 1, budget);
   if (search_->found_.empty()) no_solution(options.max_length, budget);

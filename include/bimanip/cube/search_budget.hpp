@@ -1,35 +1,53 @@
 #pragma once
 // The time budget of a search, checked cheaply: the clock is read once every 1024 nodes
 // (a few tens of microseconds of search), so stopping costs nothing measurable and the budget
-// is overrun by at most one such interval.
+// is overrun by at most one such interval. The budget is wall-clock time (steady clock) or,
+// for measurements on a shared machine, the CPU time of the searching thread.
+
+#include <time.h>
 
 #include <chrono>
 
 namespace bimanip::cube {
 
+enum class BudgetClock { kWall, kThreadCpu };
+
 class SearchBudget {
  public:
   using Clock = std::chrono::steady_clock;
 
-  explicit SearchBudget(double time_limit_ms)
-      : start_(Clock::now()),
-        deadline_(start_ + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double, std::milli>(time_limit_ms))) {}
+  explicit SearchBudget(double time_limit_ms, BudgetClock clock = BudgetClock::kWall)
+      : clock_(clock),
+        start_(Clock::now()),
+        budget_start_(now_ms()),
+        deadline_ms_(budget_start_ + time_limit_ms) {}
 
   // Counts one node; true once the budget is spent (and from then on).
   bool tick() {
-    if ((++nodes_ & 1023) == 0 && !exhausted_) exhausted_ = Clock::now() >= deadline_;
+    if ((++nodes_ & 1023) == 0 && !exhausted_) exhausted_ = now_ms() >= deadline_ms_;
     return exhausted_;
   }
   [[nodiscard]] bool exhausted() const { return exhausted_; }
   [[nodiscard]] long long nodes() const { return nodes_; }
+  // Wall-clock time since the start, whatever clock the budget runs on.
   [[nodiscard]] double elapsed_ms() const {
     return std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
   }
 
  private:
+  [[nodiscard]] double now_ms() const {
+    if (clock_ == BudgetClock::kWall) {
+      return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
+    }
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+  }
+
+  BudgetClock clock_;
   Clock::time_point start_;
-  Clock::time_point deadline_;
+  double budget_start_;
+  double deadline_ms_;
   long long nodes_ = 0;
   bool exhausted_ = false;
 };

@@ -4,6 +4,7 @@
 // against time budget, budget overruns, table size/build/load times, optimal-mode times.
 // Shared by `bimanip bench solver` and bench/bench_solver.
 
+#include <cstddef>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -14,7 +15,10 @@ namespace bimanip::cube {
 struct SolverBenchmarkConfig {
   int states = 1000;  // random states for the first-solution and budget runs
   std::uint64_t seed = 1;
-  std::vector<double> budgets_ms{1, 2, 5, 10, 20, 50, 100};
+  std::vector<double> budgets_ms{1, 2, 5, 10, 20, 50, 100, 200, 500, 1000};
+  int long_budget_states = 100;  // budgets over 100 ms run on the first this many states only
+  // Budgets in the solving thread's CPU time instead of wall-clock time (shared machine).
+  bool cpu_budget = false;
   int first_max_length = 21;        // "first solution of at most N moves"
   int optimal_states = 0;           // random states solved in optimal mode (slow)
   int optimal_scramble_length = 0;  // >0: optimal states are random scrambles of this length
@@ -30,7 +34,8 @@ struct BudgetPoint {
   double mean_ms = 0;
   double mean_cpu_ms =
       0;  // CPU time of the solving thread (below mean_ms when the machine is shared)
-  double max_overrun_ms = 0;  // largest elapsed - budget
+  double max_overrun_ms = 0;      // largest elapsed - budget (wall clock)
+  double max_cpu_overrun_ms = 0;  // largest thread CPU time - budget
 };
 
 struct SolverBenchmarkResult {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bimanip/cube/cubie_cube.hpp"
+#include "bimanip/cube/search_budget.hpp"
 
 namespace bimanip::cube {
 
@@ -19,6 +20,9 @@ struct SolveOptions {
   double time_limit_ms = 10;  // wall-clock budget of the whole call
   int target_length = 0;      // stop as soon as a solution this short is found (0: keep going)
   bool optimal = false;       // fewest moves (OptimalSolver); time_limit_ms still bounds it
+  // What time_limit_ms counts: wall-clock time, or the solving thread's CPU time (for
+  // benchmarks on a shared machine: what the wall budget would buy on an idle core).
+  BudgetClock budget_clock = BudgetClock::kWall;
 };
 
 struct Solution {
