@@ -46,32 +46,41 @@ class Ida {
     return s;
   }
 
-  [[nodiscard]] int bound(const State& s) const {
+  [[nodiscard]] int corner_bound(const State& s) const {
     const std::uint32_t cc = t_.corner_perm_classes.raw_to_class[s.corner_perm];
-    const int h = t_.corners[(cc >> 4) * kTwists + t_.twist_conj[s.twist[0] * kSyms + (cc & 15U)]];
-    return std::max({h, int{s.phase1[0]}, int{s.phase1[1]}, int{s.phase1[2]}});
+    return t_.corners[(cc >> 4) * kTwists + t_.twist_conj[s.twist[0] * kSyms + (cc & 15U)]];
+  }
+  [[nodiscard]] int bound(const State& s) const {
+    return std::max({corner_bound(s), int{s.phase1[0]}, int{s.phase1[1]}, int{s.phase1[2]}});
   }
 
   // Depth-first search for a solution of exactly `togo` more moves.
   bool search(const State& s, int depth, int togo, int last_face) {
     if (togo == 0) return solved_by_path(depth);
+    // All children's phase-1 entries (random reads in 35 MB, three per child) are prefetched
+    // before any is used, so the memory latencies overlap.
+    std::array<Child, kMoves> children;
+    int n = 0;
     for (int m = 0; m < kMoves; ++m) {
-      const int face = move_face(m);
-      if (!allowed_after(face, last_face)) continue;
-      if (budget_.tick()) return false;
-      State n;
+      if (!allowed_after(move_face(m), last_face)) continue;
+      Child& c = children[n++];
+      c.move = m;
       for (int k = 0; k < kAxes; ++k) {
         const int mk = axis_move_[k][m];
-        n.twist[k] = t_.twist_move[s.twist[k] * kMoves + mk];
-        n.flip[k] = t_.flip_move[s.flip[k] * kMoves + mk];
-        n.slice[k] = t_.slice_move[s.slice[k] * kMoves + mk];
-        n.phase1[k] = static_cast<std::uint8_t>(
-            next_distance(s.phase1[k], phase1_residue(t_, n.twist[k], n.flip[k], n.slice[k])));
+        c.state.twist[k] = t_.twist_move[s.twist[k] * kMoves + mk];
+        c.state.flip[k] = t_.flip_move[s.flip[k] * kMoves + mk];
+        c.state.slice[k] = t_.slice_move[s.slice[k] * kMoves + mk];
+        c.index[k] = phase1_index(t_, c.state.twist[k], c.state.flip[k], c.state.slice[k]);
+        __builtin_prefetch(&t_.phase1.words[c.index[k] >> 5]);
       }
-      n.corner_perm = t_.corner_perm_move[s.corner_perm * kMoves + m];
-      if (bound(n) >= togo) continue;
-      path_[depth] = static_cast<std::uint8_t>(m);
-      if (search(n, depth + 1, togo - 1, face)) return true;
+      c.state.corner_perm = t_.corner_perm_move[s.corner_perm * kMoves + m];
+    }
+    for (int i = 0; i < n; ++i) {
+      if (budget_.tick()) return false;
+      Child& c = children[i];
+      if (corner_bound(c.state) >= togo || !phase1_below(s, c, togo)) continue;
+      path_[depth] = static_cast<std::uint8_t>(c.move);
+      if (search(c.state, depth + 1, togo - 1, move_face(c.move))) return true;
       if (budget_.exhausted()) return false;
     }
     return false;
@@ -84,6 +93,23 @@ class Ida {
   }
 
  private:
+  struct Child {
+    State state;
+    std::array<std::size_t, kAxes> index;  // in the phase-1 table, per axis
+    int move;
+  };
+
+  // Sets the child's exact phase-1 distances from its parent's; false as soon as one axis
+  // needs `togo` moves or more.
+  bool phase1_below(const State& parent, Child& c, int togo) const {
+    for (int k = 0; k < kAxes; ++k) {
+      const int d = next_distance(parent.phase1[k], t_.phase1.get(c.index[k]));
+      if (d >= togo) return false;
+      c.state.phase1[k] = static_cast<std::uint8_t>(d);
+    }
+    return true;
+  }
+
   // The heuristic at 0 leaves edges permuted inside their slices possible: check the cubies.
   bool solved_by_path(int length) const {
     CubieCube c = cube_;

@@ -154,24 +154,29 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
             ? scrambled_states(config.optimal_states, config.optimal_scramble_length, config.seed)
             : random_states(config.optimal_states, config.seed + 1);
     OptimalSolver optimal(tables);
-    std::vector<double> ls, ts;
+    std::vector<double> ls, ts, cpus;
     for (const CubieCube& c : hard) {
       SolveOptions o;
       o.optimal = true;
       o.max_length = 20;
       o.time_limit_ms = config.optimal_time_limit_ms;
+      o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
+      const double cpu0 = thread_cpu_ms();
       try {
         const Solution s = optimal.solve(c, o);
         ++r.verified;
         ++r.optimal_solved;
         ls.push_back(static_cast<double>(s.turns.size()));
         ts.push_back(s.elapsed_ms);
+        cpus.push_back(thread_cpu_ms() - cpu0);
       } catch (const SolveError&) {
         ++r.optimal_timed_out;
       }
     }
     r.optimal_mean_length = mean(ls);
     r.optimal_mean_ms = mean(ts);
+    r.optimal_mean_cpu_ms = mean(cpus);
+    r.optimal_max_cpu_ms = cpus.empty() ? 0 : *std::max_element(cpus.begin(), cpus.end());
     r.optimal_max_ms = ts.empty() ? 0 : *std::max_element(ts.begin(), ts.end());
   }
   return r;
@@ -220,7 +225,9 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
                     {"timed_out", r.optimal_timed_out},
                     {"mean_length", r.optimal_mean_length},
                     {"mean_ms", r.optimal_mean_ms},
-                    {"max_ms", r.optimal_max_ms}};
+                    {"max_ms", r.optimal_max_ms},
+                    {"mean_cpu_ms", r.optimal_mean_cpu_ms},
+                    {"max_cpu_ms", r.optimal_max_cpu_ms}};
   }
   return j;
 }
@@ -247,9 +254,9 @@ std::string to_text(const SolverBenchmarkConfig& config, const SolverBenchmarkRe
   if (config.optimal_states > 0) {
     s += fmt::format(
         "optimal: {} solved, {} timed out (limit {:g} ms), mean length {:.3f}, mean {:.1f} ms, max "
-        "{:.1f} ms\n",
+        "{:.1f} ms (thread CPU: mean {:.1f} ms, max {:.1f} ms)\n",
         r.optimal_solved, r.optimal_timed_out, config.optimal_time_limit_ms, r.optimal_mean_length,
-        r.optimal_mean_ms, r.optimal_max_ms);
+        r.optimal_mean_ms, r.optimal_max_ms, r.optimal_mean_cpu_ms, r.optimal_max_cpu_ms);
   }
   s += fmt::format("verified solutions: {}\n", r.verified);
   return s;

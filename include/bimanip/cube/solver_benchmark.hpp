@@ -48,6 +48,7 @@ struct SolverBenchmarkResult {
   std::vector<BudgetPoint> curve;
   int optimal_solved = 0, optimal_timed_out = 0;
   double optimal_mean_length = 0, optimal_mean_ms = 0, optimal_max_ms = 0;
+  double optimal_mean_cpu_ms = 0, optimal_max_cpu_ms = 0;
   int verified = 0;          // solutions checked by applying them
   std::string load_average;  // /proc/loadavg at the start: the machine was shared or not
 };
