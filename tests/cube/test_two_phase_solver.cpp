@@ -88,6 +88,21 @@ TEST(TwoPhaseSolver, StopsOnTheBudgetWhenNoTargetIsGiven) {
   }
 }
 
+TEST(TwoPhaseSolver, AThreadCpuBudgetAlsoEndsTheSearch) {
+  TwoPhaseSolver solver;
+  const CubieCube c = random_cube(std::uint64_t{23});
+  SolveOptions o;
+  o.time_limit_ms = 30;
+  o.budget_clock = BudgetClock::kThreadCpu;
+  try {
+    const Solution s = solver.solve(c, o);
+    EXPECT_TRUE(s.stopped_on_budget);
+    EXPECT_TRUE(solves(c, s.turns));
+  } catch (const SolveError& e) {
+    EXPECT_NE(std::string(e.what()).find("time limit"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TwoPhaseSolver, TargetLengthEndsTheSearchEarly) {
   TwoPhaseSolver solver;
   const CubieCube c = random_cube(std::uint64_t{29});
