@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bimanip/cube/coordinates.hpp"
+#include "bimanip/cube/phase1_table.hpp"
 #include "bimanip/cube/search_budget.hpp"
 #include "bimanip/cube/solver_tables.hpp"
 #include "bimanip/cube/symmetry.hpp"
@@ -17,6 +18,7 @@ constexpr int kMaxDepth = 31;
 
 struct State {
   std::array<std::uint16_t, kAxes> twist, flip, slice;  // of the cube rotated to each axis
+  std::array<std::uint8_t, kAxes> phase1;               // exact phase-1 distance along each axis
   std::uint16_t corner_perm;
 };
 
@@ -30,49 +32,55 @@ class Ida {
     }
   }
 
-  static State state_of(const CubieCube& cube) {
+  [[nodiscard]] State state_of(const CubieCube& cube) const {
     State s{};
     for (int k = 0; k < kAxes; ++k) {
       const CubieCube r = rotate_axis(cube, k);
       s.twist[k] = static_cast<std::uint16_t>(twist(r));
       s.flip[k] = static_cast<std::uint16_t>(flip(r));
       s.slice[k] = static_cast<std::uint16_t>(slice(r));
+      s.phase1[k] =
+          static_cast<std::uint8_t>(phase1_distance(t_, s.twist[k], s.flip[k], s.slice[k]));
     }
     s.corner_perm = static_cast<std::uint16_t>(corner_perm(cube));
     return s;
   }
 
-  [[nodiscard]] int bound(const State& s) const {
+  [[nodiscard]] int corner_bound(const State& s) const {
     const std::uint32_t cc = t_.corner_perm_classes.raw_to_class[s.corner_perm];
-    int h = t_.corners[(cc >> 4) * kTwists + t_.twist_conj[s.twist[0] * kSyms + (cc & 15U)]];
-    for (int k = 0; k < kAxes; ++k) {
-      const std::uint32_t tc = t_.twist_classes.raw_to_class[s.twist[k]];
-      h = std::max(h, int{t_.slice_twist[(tc >> 4) * kSlices +
-                                         t_.slice_conj[s.slice[k] * kSyms + (tc & 15U)]]});
-      h = std::max(h, int{t_.flip_slice[s.flip[k] * kSlices + s.slice[k]]});
-      h = std::max(h, int{t_.twist_flip[s.twist[k] * kFlips + s.flip[k]]});
-    }
-    return h;
+    return t_.corners[(cc >> 4) * kTwists + t_.twist_conj[s.twist[0] * kSyms + (cc & 15U)]];
+  }
+  [[nodiscard]] int bound(const State& s) const {
+    return std::max({corner_bound(s), int{s.phase1[0]}, int{s.phase1[1]}, int{s.phase1[2]}});
   }
 
   // Depth-first search for a solution of exactly `togo` more moves.
   bool search(const State& s, int depth, int togo, int last_face) {
     if (togo == 0) return solved_by_path(depth);
+    // All children's phase-1 entries (random reads in 35 MB, three per child) are prefetched
+    // before any is used, so the memory latencies overlap.
+    std::array<Child, kMoves> children;
+    int n = 0;
     for (int m = 0; m < kMoves; ++m) {
-      const int face = move_face(m);
-      if (!allowed_after(face, last_face)) continue;
-      if (budget_.tick()) return false;
-      State n;
+      if (!allowed_after(move_face(m), last_face)) continue;
+      Child& c = children[n++];
+      c.move = m;
       for (int k = 0; k < kAxes; ++k) {
         const int mk = axis_move_[k][m];
-        n.twist[k] = t_.twist_move[s.twist[k] * kMoves + mk];
-        n.flip[k] = t_.flip_move[s.flip[k] * kMoves + mk];
-        n.slice[k] = t_.slice_move[s.slice[k] * kMoves + mk];
+        c.state.twist[k] = t_.twist_move[s.twist[k] * kMoves + mk];
+        c.state.flip[k] = t_.flip_move[s.flip[k] * kMoves + mk];
+        c.state.slice[k] = t_.slice_move[s.slice[k] * kMoves + mk];
+        c.index[k] = phase1_index(t_, c.state.twist[k], c.state.flip[k], c.state.slice[k]);
+        __builtin_prefetch(&t_.phase1.words[c.index[k] >> 5]);
       }
-      n.corner_perm = t_.corner_perm_move[s.corner_perm * kMoves + m];
-      if (bound(n) >= togo) continue;
-      path_[depth] = static_cast<std::uint8_t>(m);
-      if (search(n, depth + 1, togo - 1, face)) return true;
+      c.state.corner_perm = t_.corner_perm_move[s.corner_perm * kMoves + m];
+    }
+    for (int i = 0; i < n; ++i) {
+      if (budget_.tick()) return false;
+      Child& c = children[i];
+      if (corner_bound(c.state) >= togo || !phase1_below(s, c, togo)) continue;
+      path_[depth] = static_cast<std::uint8_t>(c.move);
+      if (search(c.state, depth + 1, togo - 1, move_face(c.move))) return true;
       if (budget_.exhausted()) return false;
     }
     return false;
@@ -85,6 +93,23 @@ class Ida {
   }
 
  private:
+  struct Child {
+    State state;
+    std::array<std::size_t, kAxes> index;  // in the phase-1 table, per axis
+    int move;
+  };
+
+  // Sets the child's exact phase-1 distances from its parent's; false as soon as one axis
+  // needs `togo` moves or more.
+  bool phase1_below(const State& parent, Child& c, int togo) const {
+    for (int k = 0; k < kAxes; ++k) {
+      const int d = next_distance(parent.phase1[k], t_.phase1.get(c.index[k]));
+      if (d >= togo) return false;
+      c.state.phase1[k] = static_cast<std::uint8_t>(d);
+    }
+    return true;
+  }
+
   // The heuristic at 0 leaves edges permuted inside their slices possible: check the cubies.
   bool solved_by_path(int length) const {
     CubieCube c = cube_;
@@ -106,15 +131,16 @@ OptimalSolver::OptimalSolver(const SolverTables& tables) : t_(tables) {}
 
 int OptimalSolver::lower_bound(const CubieCube& cube) const {
   SearchBudget unused(1);
-  return Ida(t_, cube, unused).bound(Ida::state_of(cube));
+  const Ida ida(t_, cube, unused);
+  return ida.bound(ida.state_of(cube));
 }
 
 Solution OptimalSolver::solve(const CubieCube& cube, const SolveOptions& options) {
   if (options.max_length < 0 || options.max_length > kMaxDepth)
     throw SolveError("max length out of range");
-  SearchBudget budget(options.time_limit_ms);
+  SearchBudget budget(options.time_limit_ms, options.budget_clock);
   Ida ida(t_, cube, budget);
-  const State start = Ida::state_of(cube);
+  const State start = ida.state_of(cube);
   for (int depth = ida.bound(start); depth <= options.max_length; ++depth) {
     if (ida.search(start, 0, depth, -1)) {
       Solution s;

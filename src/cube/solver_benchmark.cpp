@@ -120,17 +120,23 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
     p.budget_ms = budget;
     std::vector<double> ls, ts;
     double cpu = 0;
-    for (const CubieCube& c : states) {
+    const std::size_t n =
+        budget > 100 ? std::min(states.size(), static_cast<std::size_t>(config.long_budget_states))
+                     : states.size();
+    for (std::size_t i = 0; i < n; ++i) {
       SolveOptions o;
       o.time_limit_ms = budget;
+      o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
       ++p.states;
       const double cpu0 = thread_cpu_ms();
       try {
-        const Solution s = solver.solve(c, o);
+        const Solution s = solver.solve(states[i], o);
+        const double used_cpu = thread_cpu_ms() - cpu0;
         ++r.verified;
         ls.push_back(static_cast<double>(s.turns.size()));
         ts.push_back(s.elapsed_ms);
         p.max_overrun_ms = std::max(p.max_overrun_ms, s.elapsed_ms - budget);
+        p.max_cpu_overrun_ms = std::max(p.max_cpu_overrun_ms, used_cpu - budget);
       } catch (const SolveError&) {
         ++p.unsolved;
       }
@@ -148,24 +154,29 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
             ? scrambled_states(config.optimal_states, config.optimal_scramble_length, config.seed)
             : random_states(config.optimal_states, config.seed + 1);
     OptimalSolver optimal(tables);
-    std::vector<double> ls, ts;
+    std::vector<double> ls, ts, cpus;
     for (const CubieCube& c : hard) {
       SolveOptions o;
       o.optimal = true;
       o.max_length = 20;
       o.time_limit_ms = config.optimal_time_limit_ms;
+      o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
+      const double cpu0 = thread_cpu_ms();
       try {
         const Solution s = optimal.solve(c, o);
         ++r.verified;
         ++r.optimal_solved;
         ls.push_back(static_cast<double>(s.turns.size()));
         ts.push_back(s.elapsed_ms);
+        cpus.push_back(thread_cpu_ms() - cpu0);
       } catch (const SolveError&) {
         ++r.optimal_timed_out;
       }
     }
     r.optimal_mean_length = mean(ls);
     r.optimal_mean_ms = mean(ts);
+    r.optimal_mean_cpu_ms = mean(cpus);
+    r.optimal_max_cpu_ms = cpus.empty() ? 0 : *std::max_element(cpus.begin(), cpus.end());
     r.optimal_max_ms = ts.empty() ? 0 : *std::max_element(ts.begin(), ts.end());
   }
   return r;
@@ -180,11 +191,14 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
                      {"mean_length", p.mean_length},
                      {"mean_ms", p.mean_ms},
                      {"mean_cpu_ms", p.mean_cpu_ms},
-                     {"max_overrun_ms", p.max_overrun_ms}});
+                     {"max_overrun_ms", p.max_overrun_ms},
+                     {"max_cpu_overrun_ms", p.max_cpu_overrun_ms}});
   }
   nlohmann::json j{
       {"states", config.states},
       {"seed", config.seed},
+      {"budget_clock", config.cpu_budget ? "thread_cpu" : "wall"},
+      {"long_budget_states", config.long_budget_states},
       {"load_average", r.load_average},
       {"tables",
        {{"bytes", r.table_bytes},
@@ -211,7 +225,9 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
                     {"timed_out", r.optimal_timed_out},
                     {"mean_length", r.optimal_mean_length},
                     {"mean_ms", r.optimal_mean_ms},
-                    {"max_ms", r.optimal_max_ms}};
+                    {"max_ms", r.optimal_max_ms},
+                    {"mean_cpu_ms", r.optimal_mean_cpu_ms},
+                    {"max_cpu_ms", r.optimal_max_cpu_ms}};
   }
   return j;
 }
@@ -227,17 +243,20 @@ std::string to_text(const SolverBenchmarkConfig& config, const SolverBenchmarkRe
       "{:.3f} ms, p99 {:.3f} ms), mean length {:.3f}\n",
       config.first_max_length, r.first_median_ms, r.first_p99_ms, r.first_mean_ms,
       r.first_cpu_median_ms, r.first_cpu_p99_ms, r.first_mean_length);
-  s += "budget_ms  mean_length  mean_ms  mean_cpu_ms  max_overrun_ms  unsolved\n";
+  s += fmt::format("budgets in {} time\n", config.cpu_budget ? "thread CPU" : "wall-clock");
+  s += "budget_ms  states  mean_length  mean_ms  mean_cpu_ms  max_overrun_ms  max_cpu_overrun_ms  "
+       "unsolved\n";
   for (const BudgetPoint& p : r.curve) {
-    s += fmt::format("{:9g}  {:11.3f}  {:7.3f}  {:11.3f}  {:14.3f}  {:8}\n", p.budget_ms,
-                     p.mean_length, p.mean_ms, p.mean_cpu_ms, p.max_overrun_ms, p.unsolved);
+    s += fmt::format("{:9g}  {:6}  {:11.3f}  {:7.3f}  {:11.3f}  {:14.3f}  {:18.3f}  {:8}\n",
+                     p.budget_ms, p.states, p.mean_length, p.mean_ms, p.mean_cpu_ms,
+                     p.max_overrun_ms, p.max_cpu_overrun_ms, p.unsolved);
   }
   if (config.optimal_states > 0) {
     s += fmt::format(
         "optimal: {} solved, {} timed out (limit {:g} ms), mean length {:.3f}, mean {:.1f} ms, max "
-        "{:.1f} ms\n",
+        "{:.1f} ms (thread CPU: mean {:.1f} ms, max {:.1f} ms)\n",
         r.optimal_solved, r.optimal_timed_out, config.optimal_time_limit_ms, r.optimal_mean_length,
-        r.optimal_mean_ms, r.optimal_max_ms);
+        r.optimal_mean_ms, r.optimal_max_ms, r.optimal_mean_cpu_ms, r.optimal_max_cpu_ms);
   }
   s += fmt::format("verified solutions: {}\n", r.verified);
   return s;

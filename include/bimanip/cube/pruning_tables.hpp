@@ -11,7 +11,8 @@
 
 namespace bimanip::cube {
 
-using PruneTable = std::vector<std::uint8_t>;  // distance per index
+using PruneTable =
+    std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>>;  // distance per index
 
 // One coordinate as the search sees it: its move table, the table's width, and for each move
 // of the set being searched, the column of that move in the table.
@@ -21,10 +22,6 @@ struct CoordMoves {
   std::vector<int> columns;
   [[nodiscard]] int next(int raw, int i) const { return (*table)[raw * width + columns[i]]; }
 };
-
-// Distances over first * size2 + second (both raw).
-PruneTable build_raw_prune_table(int size1, const CoordMoves& first, int size2,
-                                 const CoordMoves& second);
 
 // Distances over class(first) * size2 + conj(second, sym(first)); `conj2` is the second
 // coordinate's conjugation table.
