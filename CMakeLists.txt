@@ -44,6 +44,7 @@ add_subdirectory(src/plant)
 add_subdirectory(src/skill)
 add_subdirectory(bench/kinematics)  # KDL baseline, linked into `bimanip bench kinematics`
 add_subdirectory(src/task)
+add_subdirectory(src/agents)
 add_subdirectory(src/sim)
 add_subdirectory(src/vision)
 add_subdirectory(src/app)

@@ -9,6 +9,7 @@ bimanip_layer(skill_library
     grasp.cpp
     turn.cpp
     release.cpp
+    joint_motion.cpp
     skill_library.cpp
   PUBLIC_DEPS bimanip::skill bimanip::control
   PRIVATE_DEPS fmt::fmt

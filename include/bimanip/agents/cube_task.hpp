@@ -1,0 +1,87 @@
+#pragma once
+// The MP's task of `bimanip run`: localize the cube with the global camera, identify its state,
+// solve it, plan the two-arm skills, execute the plan (PlanExecution), and look at it again.
+// Stages are recorded with their sim times and whether they ran physically, so a report says
+// exactly which parts of the chain used the cell's sensors.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bimanip/agents/plan_execution.hpp"
+#include "bimanip/cube/two_phase_solver.hpp"
+#include "bimanip/task/planner_setup.hpp"
+
+namespace bimanip::agents {
+
+struct CubeTaskConfig {
+  VisionJob localize;  // global camera image -> pose and the visible facelets (54, '?' unseen)
+  // The state the solver gets, and where it comes from ("sensed", "the applied scramble").
+  std::function<cube::CubieCube()> identify;
+  std::string identify_source;
+  bool identify_sensed = false;
+  double home_tolerance_m = 0.01;  // the localized cube must be this near the handling pose
+  double home_tolerance_rad = 0.1;
+  PlanExecutionOptions execution;
+  std::function<void(const std::string&)> print;  // one line per stage and per turn
+};
+
+struct StageRecord {
+  std::string name;
+  double t_start_s = 0.0, t_end_s = 0.0;
+  bool physical = false;  // ran on the cell with its sensors
+  std::string detail;
+};
+
+struct CubeTaskReport {
+  std::vector<StageRecord> stages;
+  std::optional<Eigen::Isometry3d> localized;
+  int orientation = -1;  // of the 24, nearest to the localized one
+  double localize_error_m = 0.0, localize_error_rad = 0.0;
+  std::string identified;  // facelets the solver got
+  int visible_checked = 0, visible_agreed = 0;
+  std::vector<cube::FaceTurn> solution;
+  double solve_ms = 0.0;
+  int plan_steps = 0;
+  double plan_estimated_s = 0.0;
+  std::string final_look;  // what the global camera saw after the last release
+  int final_faces_uniform = 0, final_faces_seen = 0;
+};
+
+class CubeTask final : public Task {
+ public:
+  // The planner is set up once the cube is localized: its start orientation is the one seen.
+  CubeTask(skills::CellIo& io, task::PlannerConfig planner, cube::TwoPhaseSolver& solver,
+           CubeTaskConfig config);
+  ~CubeTask() override;
+
+  std::optional<Phase> next(const PhaseOutcome* last) override;
+  void sample(const effector::CellHardware& hw) {
+    if (execution_) execution_->sample(hw);
+  }
+
+  [[nodiscard]] const CubeTaskReport& report() const { return report_; }
+  [[nodiscard]] const PlanExecution* execution() const { return execution_.get(); }
+
+ private:
+  enum class Step { Start, Localizing, Executing, Looking, Done };
+  Phase look_phase(const std::string& stage, const std::string& job);
+  void after_localize(const PhaseOutcome& last);
+  void identify_and_plan(double t_s, const std::string& seen);
+  void after_look(const PhaseOutcome& last);
+  void stage(StageRecord r);
+
+  skills::CellIo* io_;
+  task::PlannerConfig planner_;
+  cube::TwoPhaseSolver* solver_;
+  CubeTaskConfig config_;
+  Step step_ = Step::Start;
+  std::unique_ptr<task::PlannerSetup> setup_;
+  std::unique_ptr<PlanExecution> execution_;
+  double t_execute_start_ = 0.0;
+  CubeTaskReport report_;
+};
+
+}  // namespace bimanip::agents

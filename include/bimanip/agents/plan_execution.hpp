@@ -1,0 +1,77 @@
+#pragma once
+// The MP's task for a manipulation plan (task::SkillStep list, docs/plan-schema.md): each step
+// becomes a phase of joint motions and jaw actions on its arm. Reach opens the jaws and goes to a
+// pre-grasp pose backed off along the approach; Grasp approaches to q_target and closes; Release
+// opens and retracts along the approach; Transfer carries the cube to its placement; Turn moves
+// the turner's joints to q_target while the other arm holds. After each Turn the turn is
+// confirmed from sensors only: the turner's measured joint 6 moved by the planned angle, and its
+// wrist torque about the approach rose past the layer's resistance (a gripper that slipped or a
+// layer that did not move shows neither).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bimanip/agents/task.hpp"
+#include "bimanip/skill/library/cell_io.hpp"
+#include "bimanip/task/skill_plan.hpp"
+
+namespace bimanip::agents {
+
+struct PlanExecutionOptions {
+  double pre_grasp_offset_m = 0.06;  // Reach stops this far back along the approach
+  double grip_force_n = 40.0;
+  double open_width_m = 0.09;
+  double motion_timeout_s = 20.0;
+  double turn_angle_tolerance_rad = 0.05;  // measured joint 6 against the plan's angle
+  double turn_min_torque_nm = 0.3;         // the turner must have felt the layer resist
+};
+
+// What the sensors showed for one face turn.
+struct TurnRecord {
+  int index = 0;  // 1-based
+  std::string move;
+  int turner = 0;  // 0: arm1, 1: arm2
+  double planned_rad = 0.0;
+  double measured_rad = 0.0;    // joint 6, end minus start
+  double peak_torque_nm = 0.0;  // largest |wrist torque z| in F_s during the turn
+  double t_start_s = 0.0, t_end_s = 0.0;
+  bool confirmed = false;
+};
+
+class PlanExecution final : public Task {
+ public:
+  PlanExecution(skills::CellIo& io, std::vector<task::SkillStep> steps,
+                PlanExecutionOptions options = {});
+
+  std::optional<Phase> next(const PhaseOutcome* last) override;
+  // Feed every servo step (Edp::set_sampler): the turner's torque profile.
+  void sample(const effector::CellHardware& hw);
+
+  [[nodiscard]] const std::vector<TurnRecord>& turns() const { return turns_; }
+  [[nodiscard]] int turns_planned() const { return turns_planned_; }
+  [[nodiscard]] int steps_started() const { return static_cast<int>(next_step_); }
+  [[nodiscard]] int steps_planned() const { return static_cast<int>(steps_.size()); }
+  // Called with one line per confirmed turn (for the run's console output).
+  void on_turn(std::function<void(const TurnRecord&)> f) { on_turn_ = std::move(f); }
+
+ private:
+  Phase phase_for(const task::SkillStep& step);
+  void check_turn(double t_s);
+  [[nodiscard]] std::string stage_of(const task::SkillStep& step) const;
+  effector::JointVector backed_off(const task::SkillStep& step, const std::string& stage) const;
+  ArmSkill motion(Arm arm, const effector::JointVector& q, const std::string& what);
+
+  skills::CellIo* io_;
+  std::vector<task::SkillStep> steps_;
+  PlanExecutionOptions options_;
+  std::size_t next_step_ = 0;
+  int turns_planned_ = 0;
+  int turns_begun_ = 0;
+  std::vector<TurnRecord> turns_;
+  bool in_turn_ = false;
+  double q6_start_ = 0.0;
+  std::function<void(const TurnRecord&)> on_turn_;
+};
+
+}  // namespace bimanip::agents

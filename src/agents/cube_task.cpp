@@ -1,0 +1,178 @@
+#include "bimanip/agents/cube_task.hpp"
+
+#include <fmt/format.h>
+
+#include "bimanip/cube/facelet_cube.hpp"
+#include "bimanip/cube/move.hpp"
+#include "bimanip/task/cube_orientation.hpp"
+#include "bimanip/task/plan_request.hpp"
+
+namespace bimanip::agents {
+namespace {
+
+constexpr char kFaces[] = "URFDLB";
+
+// The nine stickers of each face that `seen` shows ('?' not seen) all equal its centre.
+std::pair<int, int> uniform_faces(const std::string& seen) {
+  int faces = 0, uniform = 0;
+  for (int f = 0; f < 6 && seen.size() == 54; ++f) {
+    const std::string face = seen.substr(static_cast<std::size_t>(9 * f), 9);
+    if (face.find_first_not_of('?') == std::string::npos) continue;
+    ++faces;
+    bool same = true;
+    for (char c : face) same = same && (c == '?' || c == face[4]);
+    uniform += same ? 1 : 0;
+  }
+  return {faces, uniform};
+}
+
+}  // namespace
+
+CubeTask::CubeTask(skills::CellIo& io, task::PlannerConfig planner, cube::TwoPhaseSolver& solver,
+                   CubeTaskConfig config)
+    : io_(&io), planner_(std::move(planner)), solver_(&solver), config_(std::move(config)) {}
+
+CubeTask::~CubeTask() = default;
+
+void CubeTask::stage(StageRecord r) {
+  if (config_.print)
+    config_.print(fmt::format("[{:8.3f} s] {:<10} {}{}", r.t_end_s, r.name, r.detail,
+                              r.physical ? "" : "  (not physical)"));
+  report_.stages.push_back(std::move(r));
+}
+
+Phase CubeTask::look_phase(const std::string& stage, const std::string& job) {
+  return Phase{stage, "global camera", {}, {SenseCommand{0, "global", job, config_.localize}}};
+}
+
+void CubeTask::after_localize(const PhaseOutcome& last) {
+  const VisionResult& v = last.senses.at(0).result;
+  if (!v.ok || !v.T_world_cube)
+    throw TaskFailure("localize", "cube_found", "global camera: " + v.detail);
+  report_.localized = *v.T_world_cube;
+  const Eigen::Matrix3d R = v.T_world_cube->linear();
+  report_.localize_error_rad = 1e9;
+  for (int o = 0; o < task::kOrientations; ++o) {
+    const double a = Eigen::AngleAxisd(task::orientation_matrix(o).transpose() * R).angle();
+    if (a < report_.localize_error_rad) {
+      report_.localize_error_rad = a;
+      report_.orientation = o;
+    }
+  }
+  planner_.start_orientation = report_.orientation;
+  setup_ = std::make_unique<task::PlannerSetup>(io_->cell(), planner_);
+  const Eigen::Isometry3d home = setup_->start_T_world_cube();
+  report_.localize_error_m = (v.T_world_cube->translation() - home.translation()).norm();
+  const Eigen::Vector3d p = v.T_world_cube->translation();
+  stage({"localize", last.t_start_s, last.t_end_s, true,
+         fmt::format("cube at ({:.4f} {:.4f} {:.4f}) m, orientation {}, {:.1f} mm / {:.2f} deg "
+                     "from the handling pose, {}",
+                     p.x(), p.y(), p.z(), report_.orientation, 1000 * report_.localize_error_m,
+                     report_.localize_error_rad * 180 / M_PI, v.detail)});
+  if (report_.localize_error_m > config_.home_tolerance_m ||
+      report_.localize_error_rad > config_.home_tolerance_rad)
+    throw TaskFailure(
+        "localize", "at_handling_pose",
+        fmt::format("the cube is {:.1f} mm / {:.2f} deg from the handling pose; "
+                    "picking it up from elsewhere is not built",
+                    1000 * report_.localize_error_m, report_.localize_error_rad * 180 / M_PI));
+  identify_and_plan(last.t_end_s, v.facelets);
+}
+
+void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
+  const cube::CubieCube state = config_.identify();
+  report_.identified = cube::to_facelets(state);
+  // The stickers the camera saw must agree with the state the solver gets.
+  for (std::size_t i = 0; i < seen.size() && i < 54; ++i) {
+    if (seen[i] == '?') continue;
+    ++report_.visible_checked;
+    report_.visible_agreed += seen[i] == report_.identified[i] ? 1 : 0;
+  }
+  stage({"identify", t_s, t_s, config_.identify_sensed,
+         fmt::format("{} from {}; {} of {} facelets seen by the global camera agree",
+                     report_.identified, config_.identify_source, report_.visible_agreed,
+                     report_.visible_checked)});
+  if (report_.visible_agreed != report_.visible_checked)
+    throw TaskFailure(
+        "identify", "visible_facelets_agree",
+        fmt::format("{} of {} facelets seen disagree with the identified state",
+                    report_.visible_checked - report_.visible_agreed, report_.visible_checked));
+  // The first solution: deterministic (a wall-clock budget for better ones would not be).
+  cube::SolveOptions so;
+  so.target_length = so.max_length;
+  so.time_limit_ms = 1000;
+  const cube::Solution s = solver_->solve(state, so);
+  report_.solution = s.turns;
+  report_.solve_ms = s.elapsed_ms;
+  stage({"solve", t_s, t_s, false,
+         fmt::format("{} ({} moves, {:.1f} ms)", cube::format_moves(s.turns), s.turns.size(),
+                     s.elapsed_ms)});
+  if (s.turns.empty()) {  // already solved: nothing to plan or execute
+    execution_ =
+        std::make_unique<PlanExecution>(*io_, std::vector<task::SkillStep>{}, config_.execution);
+    t_execute_start_ = t_s;
+    return;
+  }
+  task::PlanRequest request;
+  request.moves = s.turns;
+  const task::PlanResult plan = task::make_plan(*setup_, *solver_, request);
+  if (!plan.plan.feasible)
+    throw TaskFailure("plan", "feasible", "no feasible plan: " + plan.plan.reason);
+  report_.plan_steps = static_cast<int>(plan.steps.size());
+  report_.plan_estimated_s = plan.plan.estimated_time_s;
+  const auto counts = plan.plan.regrasps(setup_->cell());
+  stage({"plan", t_s, t_s, false,
+         fmt::format("{} skills, {} turns, estimated {:.1f} s, {} gripper closures, "
+                     "transfers {}, full re-grasps {}, slides {}",
+                     plan.steps.size(), plan.plan.moves.size(), plan.plan.estimated_time_s,
+                     plan.plan.gripper_closures(), counts.transfer, counts.full, counts.slide)});
+  execution_ = std::make_unique<PlanExecution>(*io_, plan.steps, config_.execution);
+  execution_->on_turn([this](const TurnRecord& r) {
+    if (config_.print)
+      config_.print(fmt::format(
+          "[{:8.3f} s] turn {:>2}   {:<3} arm{} joint6 {:+.1f} deg "
+          "(planned {:+.1f}), peak wrist torque {:.2f} N m{}",
+          r.t_end_s, r.index, r.move, r.turner + 1, r.measured_rad * 180 / M_PI,
+          r.planned_rad * 180 / M_PI, r.peak_torque_nm, r.confirmed ? "" : "  NOT CONFIRMED"));
+  });
+  t_execute_start_ = t_s;
+}
+
+void CubeTask::after_look(const PhaseOutcome& last) {
+  const VisionResult& v = last.senses.at(0).result;
+  auto [faces, uniform] = uniform_faces(v.facelets);
+  report_.final_faces_seen = faces;
+  report_.final_faces_uniform = uniform;
+  report_.final_look = v.ok ? fmt::format("{} of {} visible faces one colour each", uniform, faces)
+                            : "global camera: " + v.detail;
+  stage({"look", last.t_start_s, last.t_end_s, true, report_.final_look});
+}
+
+std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
+  switch (step_) {
+    case Step::Start:
+      step_ = Step::Localizing;
+      return look_phase("localize", "localize");
+    case Step::Localizing:
+      after_localize(*last);
+      step_ = Step::Executing;
+      last = nullptr;
+      [[fallthrough]];
+    case Step::Executing:
+      if (auto p = execution_->next(last)) return p;
+      stage({"execute", t_execute_start_, last ? last->t_end_s : t_execute_start_, true,
+             fmt::format("{} skills, {} turns confirmed from sensors", execution_->steps_planned(),
+                         execution_->turns().size())});
+      step_ = Step::Looking;
+      return look_phase("look", "look");
+    case Step::Looking:
+      after_look(*last);
+      step_ = Step::Done;
+      return std::nullopt;
+    case Step::Done:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+}  // namespace bimanip::agents

@@ -1,0 +1,32 @@
+#include "bimanip/agents/lock_step.hpp"
+
+#include <fmt/format.h>
+
+namespace bimanip::agents {
+
+LockStep::LockStep(skills::CellIo& io, Task& task, LockStepOptions options)
+    : options_(options), edp_(io), vsp_(edp_, log_), mp_(task, log_) {
+  for (Arm arm : effector::kArms)
+    ecps_[index(arm)] = std::make_unique<Ecp>(arm, io, log_, options_.servo_steps_per_macro);
+}
+
+const MpResult& LockStep::run() {
+  const std::array<Ecp*, 2> ecps{ecps_[0].get(), ecps_[1].get()};
+  const double t_end = edp_.time_s() + options_.max_sim_time_s;
+  while (!mp_.finished()) {
+    const double t = edp_.time_s();
+    if (t >= t_end) {
+      mp_.abort(t, fmt::format("sim time budget of {:g} s spent", options_.max_sim_time_s));
+      break;
+    }
+    mp_.tick(t, ecps, vsp_);
+    if (mp_.finished()) break;
+    for (Ecp* e : ecps) e->tick(t, mp_.skill_reports);
+    vsp_.tick(t, mp_.sense_reports);
+    edp_.advance(options_.servo_steps_per_macro);
+    ++macro_steps_;
+  }
+  return mp_.result();
+}
+
+}  // namespace bimanip::agents
