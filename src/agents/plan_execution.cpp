@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "bimanip/cube/move.hpp"
 #include "bimanip/robot/arm_kinematics.hpp"
@@ -15,6 +17,55 @@ PlanExecution::PlanExecution(skills::CellIo& io, std::vector<task::SkillStep> st
     : io_(&io), steps_(std::move(steps)), options_(options) {
   for (const auto& s : steps_)
     if (s.skill == task::SkillKind::Turn) ++turns_planned_;
+  if (options_.pads_on_faces) roll_pads_onto_faces();
+}
+
+void PlanExecution::roll_episode(int arm, const std::vector<std::size_t>& episode) {
+  const robot::JointModel& j6 = io_->cell().arms[static_cast<std::size_t>(arm)].joints[5];
+  // Prefer the roll that closes the jaws horizontally: a pad under the cube would meet the post
+  // it stands on.
+  const Eigen::Matrix3d& R = steps_[episode.front()].T_world_tool.linear();
+  auto badness = [&](double roll) {
+    return std::abs((R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())).col(1).z());
+  };
+  std::array<double, 2> rolls{M_PI / 4, -M_PI / 4};
+  if (badness(rolls[1]) < badness(rolls[0])) std::swap(rolls[0], rolls[1]);
+  for (double roll : rolls) {
+    bool fits = true;
+    for (std::size_t i : episode) {
+      const double q6 = steps_[i].q_target[5] + roll;
+      fits = fits && q6 >= j6.lower_rad && q6 <= j6.upper_rad;
+    }
+    if (!fits) continue;
+    for (std::size_t i : episode) {
+      steps_[i].q_target[5] += roll;
+      steps_[i].T_world_tool =
+          steps_[i].T_world_tool * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
+    }
+    return;
+  }
+  throw std::invalid_argument(fmt::format(
+      "plan step {}: arm{} cannot roll its grasp onto the cube's faces: joint 6 would leave "
+      "[{:.3f}, {:.3f}] rad either way",
+      episode.front() + 1, arm + 1, j6.lower_rad, j6.upper_rad));
+}
+
+// One grasp episode per arm runs from its Reach to its Release; the whole episode takes the
+// same roll, so the turns and transfers in it keep the pads where they closed.
+void PlanExecution::roll_pads_onto_faces() {
+  for (int arm = 0; arm < 2; ++arm) {
+    std::vector<std::size_t> episode;
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      if (steps_[i].arm != arm) continue;
+      if (steps_[i].skill == task::SkillKind::Reach) episode.clear();
+      episode.push_back(i);
+      if (steps_[i].skill == task::SkillKind::Release) {
+        roll_episode(arm, episode);
+        episode.clear();
+      }
+    }
+    if (!episode.empty()) roll_episode(arm, episode);
+  }
 }
 
 std::string PlanExecution::stage_of(const task::SkillStep& step) const {
@@ -26,19 +77,39 @@ std::string PlanExecution::stage_of(const task::SkillStep& step) const {
   return fmt::format("re-grasp before turn {}", turns_begun_ + 1);
 }
 
+effector::JointVector PlanExecution::solve(int arm, const Eigen::Isometry3d& T_world_tool,
+                                           const effector::JointVector& seed,
+                                           const std::string& stage,
+                                           const std::string& what) const {
+  const auto a = static_cast<std::size_t>(arm);
+  const robot::ArmKinematics kin(io_->cell().arms[a]);
+  robot::IkFailure failure{};
+  const auto q =
+      kin.inverse_nearest(io_->cell().T_world_base[a].inverse() * T_world_tool, seed, &failure);
+  if (!q) throw TaskFailure(stage, what, fmt::format("arm{}: {}", arm + 1, failure.message));
+  return *q;
+}
+
 effector::JointVector PlanExecution::backed_off(const task::SkillStep& step,
                                                 const std::string& stage) const {
-  const robot::ArmKinematics kin(io_->cell().arms[static_cast<std::size_t>(step.arm)]);
-  const Eigen::Isometry3d T_base_tool =
-      io_->cell().T_world_base[static_cast<std::size_t>(step.arm)].inverse() * step.T_world_tool *
-      Eigen::Translation3d(0, 0, -options_.pre_grasp_offset_m);
-  robot::IkFailure failure{};
-  const auto q = kin.inverse_nearest(T_base_tool, step.q_target, &failure);
-  if (!q)
-    throw TaskFailure(stage, "pre_grasp_reachable",
-                      fmt::format("arm{} cannot back off {:g} m along its approach: {}",
-                                  step.arm + 1, options_.pre_grasp_offset_m, failure.message));
-  return *q;
+  return solve(step.arm,
+               step.T_world_tool * Eigen::Translation3d(0, 0, -options_.pre_grasp_offset_m),
+               step.q_target, stage, "pre_grasp_reachable");
+}
+
+// Up from where the cube is, across, and down onto the placement: a cube slid across its
+// support would be dragged out of the jaws.
+void PlanExecution::add_transfer(Phase& p, Arm arm, const task::SkillStep& step) {
+  const Eigen::Translation3d up(0, 0, options_.carry_lift_m);
+  const auto& from = last_step_[index(arm)];
+  if (from)
+    p.skills.push_back(motion(
+        arm, solve(step.arm, up * from->T_world_tool, from->q_target, p.stage, "lift_reachable"),
+        "lift"));
+  p.skills.push_back(motion(
+      arm, solve(step.arm, up * step.T_world_tool, step.q_target, p.stage, "carry_reachable"),
+      "carry"));
+  p.skills.push_back(motion(arm, step.q_target, "place"));
 }
 
 ArmSkill PlanExecution::motion(Arm arm, const effector::JointVector& q, const std::string& what) {
@@ -51,8 +122,8 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   const Arm arm = step.arm == 0 ? Arm::A1 : Arm::A2;
   const std::string stage = stage_of(step);
   Phase p{stage,
-          fmt::format("{} {} arm{} ({})", next_step_ + 1, task::skill_name(step.skill),
-                      step.arm + 1, step.purpose),
+          fmt::format("{} {} arm{} ({})", next_step_, task::skill_name(step.skill), step.arm + 1,
+                      step.purpose),
           {},
           {}};
   auto jaws_open = [&] {
@@ -66,18 +137,21 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
     case task::SkillKind::Grasp:
       p.skills.push_back(motion(arm, step.q_target, "approach"));
       p.skills.push_back(
-          {arm, {0, "close", skills::close_jaws(*io_, arm, options_.grip_force_n), 5.0}});
+          {arm,
+           {0, "close",
+            skills::close_jaws(*io_, arm, options_.grip_force_n, options_.min_pad_force_n), 5.0}});
       break;
     case task::SkillKind::Release:
       p.skills.push_back(jaws_open());
       p.skills.push_back(motion(arm, backed_off(step, stage), "retract"));
       break;
     case task::SkillKind::Transfer:
-      p.skills.push_back(motion(arm, step.q_target, "transfer"));
+      add_transfer(p, arm, step);
       break;
     case task::SkillKind::Turn: {
       const effector::ArmSensors& s = io_->hardware().read(arm);
       q6_start_ = s.joints.position[5];
+      width_start_ = s.gripper.width_m;
       TurnRecord r;
       r.index = ++turns_begun_;
       r.move = cube::format_move(cube::to_move(step.move));
@@ -90,6 +164,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
       break;
     }
   }
+  last_step_[index(arm)] = step;
   return p;
 }
 
@@ -104,17 +179,24 @@ void PlanExecution::check_turn(double t_s) {
   in_turn_ = false;
   TurnRecord& r = turns_.back();
   r.t_end_s = t_s;
-  r.measured_rad =
-      io_->hardware().read(r.turner == 0 ? Arm::A1 : Arm::A2).joints.position[5] - q6_start_;
+  const effector::ArmSensors& s = io_->hardware().read(r.turner == 0 ? Arm::A1 : Arm::A2);
+  r.measured_rad = s.joints.position[5] - q6_start_;
+  r.width_change_m = s.gripper.width_m - width_start_;
+  const bool held = std::abs(r.width_change_m) <= options_.turn_max_width_change_m;
   const bool angle_ok =
       std::abs(r.measured_rad - r.planned_rad) <= options_.turn_angle_tolerance_rad;
   const bool felt = r.peak_torque_nm >= options_.turn_min_torque_nm;
-  r.confirmed = angle_ok && felt;
+  r.confirmed = angle_ok && felt && held;
   if (on_turn_) on_turn_(r);
   if (!angle_ok)
     throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "turn_angle",
                       fmt::format("arm{} joint 6 turned {:.3f} rad, planned {:.3f} rad",
                                   r.turner + 1, r.measured_rad, r.planned_rad));
+  if (!held)
+    throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "jaws_held",
+                      fmt::format("arm{} jaw width changed by {:.1f} mm during the turn: the jaws "
+                                  "slid over the cube",
+                                  r.turner + 1, 1000 * r.width_change_m));
   if (!felt)
     throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move),
                       "layer_resisted",

@@ -8,7 +8,9 @@
 // wrist torque about the approach rose past the layer's resistance (a gripper that slipped or a
 // layer that did not move shows neither).
 
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,12 +21,19 @@
 namespace bimanip::agents {
 
 struct PlanExecutionOptions {
+  // The planner's grasps close along a face diagonal (corner-shaped jaws, the paper's Sec. 4.1);
+  // flat pads there cannot carry the turning torque (the cube rolls between them), so each grasp
+  // is rolled by 45 degrees about its approach, putting the pads on two faces of the layer.
+  bool pads_on_faces = true;
   double pre_grasp_offset_m = 0.06;  // Reach stops this far back along the approach
-  double grip_force_n = 40.0;
+  double carry_lift_m = 0.03;    // a Transfer leaves and arrives this much higher (clears supports)
+  double grip_force_n = 40.0;    // the jaws' force limit while closing
+  double min_pad_force_n = 4.0;  // each pad must press this hard before the grasp counts
   double open_width_m = 0.09;
   double motion_timeout_s = 20.0;
   double turn_angle_tolerance_rad = 0.05;  // measured joint 6 against the plan's angle
   double turn_min_torque_nm = 0.3;         // the turner must have felt the layer resist
+  double turn_max_width_change_m = 0.003;  // more: the jaws slid over the cube
 };
 
 // What the sensors showed for one face turn.
@@ -35,6 +44,7 @@ struct TurnRecord {
   double planned_rad = 0.0;
   double measured_rad = 0.0;    // joint 6, end minus start
   double peak_torque_nm = 0.0;  // largest |wrist torque z| in F_s during the turn
+  double width_change_m = 0.0;  // the turner's jaw width, end minus start
   double t_start_s = 0.0, t_end_s = 0.0;
   bool confirmed = false;
 };
@@ -59,8 +69,15 @@ class PlanExecution final : public Task {
   Phase phase_for(const task::SkillStep& step);
   void check_turn(double t_s);
   [[nodiscard]] std::string stage_of(const task::SkillStep& step) const;
+  // IK of `T_world_tool` nearest `seed` for `arm`, or a TaskFailure naming `what`.
+  effector::JointVector solve(int arm, const Eigen::Isometry3d& T_world_tool,
+                              const effector::JointVector& seed, const std::string& stage,
+                              const std::string& what) const;
   effector::JointVector backed_off(const task::SkillStep& step, const std::string& stage) const;
+  void add_transfer(Phase& p, Arm arm, const task::SkillStep& step);
   ArmSkill motion(Arm arm, const effector::JointVector& q, const std::string& what);
+  void roll_pads_onto_faces();
+  void roll_episode(int arm, const std::vector<std::size_t>& episode);
 
   skills::CellIo* io_;
   std::vector<task::SkillStep> steps_;
@@ -70,7 +87,8 @@ class PlanExecution final : public Task {
   int turns_begun_ = 0;
   std::vector<TurnRecord> turns_;
   bool in_turn_ = false;
-  double q6_start_ = 0.0;
+  double q6_start_ = 0.0, width_start_ = 0.0;
+  std::array<std::optional<task::SkillStep>, 2> last_step_;  // per arm, its previous step
   std::function<void(const TurnRecord&)> on_turn_;
 };
 

@@ -34,7 +34,8 @@ std::shared_ptr<Automaton> joint_motion(CellIo& io, Arm arm, const effector::Joi
   return a;
 }
 
-std::shared_ptr<Automaton> close_jaws(CellIo& io, Arm arm, double grip_force_n, double timeout_s) {
+std::shared_ptr<Automaton> close_jaws(CellIo& io, Arm arm, double grip_force_n,
+                                      double min_pad_force_n, double timeout_s) {
   const ArmSignals& s = io.signals(arm);
   const std::string prefix(effector::name(arm));
   auto a = std::make_shared<Automaton>(fmt::format("{}.close", prefix), io.space(),
@@ -50,7 +51,7 @@ std::shared_ptr<Automaton> close_jaws(CellIo& io, Arm arm, double grip_force_n, 
   const double min_width = io.cell().arms[index(arm)].gripper.min_width_m;
   a->edge("close", "holding",
           (Guard::is_true("both_pads", s.both_contacts) &&
-           Guard::above("squeezed", s.normal_force, 0.5 * grip_force_n))
+           Guard::above("squeezed", s.normal_force, min_pad_force_n))
               .named("gripped"));
   a->edge("close", "no_object",
           Guard::below("closed_on_nothing", s.width, min_width + 0.001).named("no_object"));
@@ -64,13 +65,13 @@ std::shared_ptr<Automaton> open_jaws(CellIo& io, Arm arm, double width_m, double
   const std::string prefix(effector::name(arm));
   auto a = std::make_shared<Automaton>(fmt::format("{}.open", prefix), io.space(), "open the jaws");
   a->mode("open", "width reference to the opening")
-      .terminal("open", ModeKind::Success)
+      .terminal("opened", ModeKind::Success)
       .terminal("still_attached", ModeKind::Failure);
   CellIo* iop = &io;
   a->flow("open", {fmt::format("gripper width -> {:g} m", width_m), {}, [=](skill::FlowContext& c) {
                      if (c.entered) iop->controller(arm).gripper().open(width_m);
                    }});
-  a->edge("open", "open",
+  a->edge("open", "opened",
           (Guard::above("opened", s.width, width_m - 0.003) &&
            Guard::is_false("pads_free", s.any_contact))
               .named("let_go"));

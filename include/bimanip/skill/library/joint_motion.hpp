@@ -18,10 +18,11 @@ std::shared_ptr<skill::Automaton> joint_motion(CellIo& io, Arm arm,
                                                double max_force_n = 0.0,
                                                const std::string& name = "move");
 
-// Closes the jaws with `grip_force_n`; succeeds when both pads touch and the smaller pad force
-// passes half the set-point, fails ("no_object") when the jaws close on nothing.
+// Closes the jaws with `grip_force_n` as the force limit; succeeds when both pads touch with at
+// least `min_pad_force_n` each (what the driver's jaw servo gives near the closed width can be
+// well under the limit), fails ("no_object") when the jaws close on nothing.
 std::shared_ptr<skill::Automaton> close_jaws(CellIo& io, Arm arm, double grip_force_n,
-                                             double timeout_s = 2.0);
+                                             double min_pad_force_n, double timeout_s = 2.0);
 
 // Opens the jaws to `width_m`; fails ("still_attached") when a pad still touches at the timeout.
 std::shared_ptr<skill::Automaton> open_jaws(CellIo& io, Arm arm, double width_m,

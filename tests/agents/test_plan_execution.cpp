@@ -1,0 +1,76 @@
+// A plan executed physically on the MuJoCo cell by the processes: "R L'" (first grasps, a turn,
+// slides to swap the holder and the turner at home, a turn, release) on a scrambled cube ends in
+// the expected state (the simulator's ground truth, read only here), every turn confirmed from
+// the turner's joint 6, wrist torque and jaw width. Plans with transfers to other placements do
+// not run yet: a cube carried by one gripper pivots about the pads (see docs/architecture.md).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+#include "bimanip/agents/lock_step.hpp"
+#include "bimanip/agents/plan_execution.hpp"
+#include "bimanip/cube/move.hpp"
+#include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/sim/sim_cell.hpp"
+#include "bimanip/task/plan_request.hpp"
+
+namespace bimanip::agents {
+namespace {
+
+std::vector<cube::FaceTurn> turns(const std::string& moves) {
+  return cube::to_face_turns(cube::parse_moves(moves));
+}
+
+TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
+  const robot::CellModel model = robot::load_cell_model(robot::default_cell_path());
+  task::PlannerConfig planner = task::load_planner_config(task::default_planner_config_path());
+  planner.start_orientation = 0;  // the sim's cube starts unrotated
+  const task::PlannerSetup setup(model, planner);
+  cube::TwoPhaseSolver solver;
+  task::PlanRequest request;
+  request.moves = turns("R L'");
+  const task::PlanResult plan = task::make_plan(setup, solver, request);
+  ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
+
+  sim::SimConfig config;
+  config.servo.gripper_kp = 15000;  // the run's jaw servo: ~30 N on the cube (4000 gives 8 N)
+  sim::SimCell cell(model, config);
+  const auto scramble = turns("L2 D B' U F2 R'");
+  cell.scramble(scramble);
+  skills::CellIo io(cell, model);
+  io.initialize();
+  PlanExecution execution(io, plan.steps);
+  LockStep system(io, execution, {10, 120.0});
+  system.edp().set_sampler([&](const effector::CellHardware& hw) { execution.sample(hw); });
+  const MpResult& r = system.run();
+  if (!r.success) {
+    const auto& lines = system.log().lines();
+    for (std::size_t i = lines.size() > 30 ? lines.size() - 30 : 0; i < lines.size(); ++i)
+      std::cerr << lines[i] << '\n';
+    if (const char* dump = std::getenv("BIMANIP_DUMP_LOG")) {
+      std::ofstream f(dump);
+      for (const auto& l : lines) f << l << '\n';
+    }
+  }
+  ASSERT_TRUE(r.success) << (r.failure ? r.failure->to_string() : "");
+
+  cube::CubieCube expected;
+  for (auto t : scramble) cube::apply(expected, t);
+  for (auto t : request.moves) cube::apply(expected, t);
+  const sim::CubeTruth truth = cell.cube_truth();
+  EXPECT_EQ(truth.state, expected);
+  EXPECT_EQ(truth.completed_quarter_turns, 2);
+  EXPECT_LT((truth.T_world_cube.translation() - model.T_world_cube_home.translation()).norm(),
+            0.005)
+      << "the cube should be back on its post";
+  ASSERT_EQ(execution.turns().size(), 2u);
+  for (const TurnRecord& t : execution.turns()) {
+    EXPECT_TRUE(t.confirmed) << t.move;
+    EXPECT_NEAR(t.measured_rad, t.planned_rad, 0.05) << t.move;
+  }
+}
+
+}  // namespace
+}  // namespace bimanip::agents
