@@ -4,6 +4,7 @@
 
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
+#include "bimanip/skill/library/joint_motion.hpp"
 #include "bimanip/task/cube_orientation.hpp"
 #include "bimanip/task/plan_request.hpp"
 
@@ -41,14 +42,26 @@ void CubeTask::stage(StageRecord r) {
   report_.stages.push_back(std::move(r));
 }
 
+Phase CubeTask::view_phase(const std::string& stage) {
+  const ViewPoint& v = config_.view;
+  return Phase{
+      stage,
+      fmt::format("{} to its viewing pose", effector::name(v.arm)),
+      {{v.arm, {0, "view", skills::joint_motion(*io_, v.arm, *v.q, 20.0, 0.0, "view"), 21.0}}},
+      {}};
+}
+
 Phase CubeTask::look_phase(const std::string& stage, const std::string& job) {
-  return Phase{stage, "global camera", {}, {SenseCommand{0, "global", job, config_.localize}}};
+  return Phase{stage,
+               config_.view.camera + " camera",
+               {},
+               {SenseCommand{0, config_.view.camera, job, config_.localize}}};
 }
 
 void CubeTask::after_localize(const PhaseOutcome& last) {
   const VisionResult& v = last.senses.at(0).result;
   if (!v.ok || !v.T_world_cube)
-    throw TaskFailure("localize", "cube_found", "global camera: " + v.detail);
+    throw TaskFailure("localize", "cube_found", config_.view.camera + " camera: " + v.detail);
   report_.localized = *v.T_world_cube;
   const Eigen::Matrix3d R = v.T_world_cube->linear();
   report_.localize_error_rad = 1e9;
@@ -59,8 +72,7 @@ void CubeTask::after_localize(const PhaseOutcome& last) {
       report_.orientation = o;
     }
   }
-  planner_.start_orientation = report_.orientation;
-  setup_ = std::make_unique<task::PlannerSetup>(io_->cell(), planner_);
+  set_up_planner(report_.orientation);
   const Eigen::Isometry3d home = setup_->start_T_world_cube();
   report_.localize_error_m = (v.T_world_cube->translation() - home.translation()).norm();
   const Eigen::Vector3d p = v.T_world_cube->translation();
@@ -79,6 +91,11 @@ void CubeTask::after_localize(const PhaseOutcome& last) {
   identify_and_plan(last.t_end_s, v.facelets);
 }
 
+void CubeTask::set_up_planner(int orientation) {
+  planner_.start_orientation = orientation;
+  setup_ = std::make_unique<task::PlannerSetup>(io_->cell(), planner_);
+}
+
 void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   const cube::CubieCube state = config_.identify();
   report_.identified = cube::to_facelets(state);
@@ -89,9 +106,8 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
     report_.visible_agreed += seen[i] == report_.identified[i] ? 1 : 0;
   }
   stage({"identify", t_s, t_s, config_.identify_sensed,
-         fmt::format("{} from {}; {} of {} facelets seen by the global camera agree",
-                     report_.identified, config_.identify_source, report_.visible_agreed,
-                     report_.visible_checked)});
+         fmt::format("{} from {}; {} of {} facelets the camera saw agree", report_.identified,
+                     config_.identify_source, report_.visible_agreed, report_.visible_checked)});
   if (report_.visible_agreed != report_.visible_checked)
     throw TaskFailure(
         "identify", "visible_facelets_agree",
@@ -101,12 +117,19 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   cube::SolveOptions so;
   so.target_length = so.max_length;
   so.time_limit_ms = 1000;
-  const cube::Solution s = solver_->solve(state, so);
+  cube::Solution s;
+  if (config_.given_moves.empty()) {
+    s = solver_->solve(state, so);
+  } else {
+    s.turns = config_.given_moves;
+  }
   report_.solution = s.turns;
   report_.solve_ms = s.elapsed_ms;
   stage({"solve", t_s, t_s, false,
-         fmt::format("{} ({} moves, {:.1f} ms)", cube::format_moves(s.turns), s.turns.size(),
-                     s.elapsed_ms)});
+         config_.given_moves.empty()
+             ? fmt::format("{} ({} moves, {:.1f} ms)", cube::format_moves(s.turns), s.turns.size(),
+                           s.elapsed_ms)
+             : fmt::format("{} (given, not solved)", cube::format_moves(s.turns))});
   if (s.turns.empty()) {  // already solved: nothing to plan or execute
     execution_ =
         std::make_unique<PlanExecution>(*io_, std::vector<task::SkillStep>{}, config_.execution);
@@ -115,10 +138,24 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   }
   task::PlanRequest request;
   request.moves = s.turns;
-  const task::PlanResult plan = task::make_plan(*setup_, *solver_, request);
+  task::PlanResult plan = task::make_plan(*setup_, *solver_, request);
+  if (!plan.plan.feasible && config_.given_moves.empty()) {
+    // Other near-shortest solutions may start with a face the arms can reach from the cube's
+    // orientation (the solver's alternatives, within its budget).
+    request.moves.clear();
+    request.cube = state;
+    plan = task::make_plan(*setup_, *solver_, request);
+    if (plan.plan.feasible) report_.solution = plan.plan.moves;
+  }
   if (!plan.plan.feasible)
     throw TaskFailure("plan", "feasible", "no feasible plan: " + plan.plan.reason);
   report_.plan_steps = static_cast<int>(plan.steps.size());
+  if (report_.solution != s.turns)
+    stage({"solve", t_s, t_s, false,
+           fmt::format("the first solution has no feasible plan from this orientation; planned "
+                       "alternative {} of {}: {} ({} moves)",
+                       plan.chosen + 1, plan.candidates, cube::format_moves(report_.solution),
+                       report_.solution.size())});
   report_.plan_estimated_s = plan.plan.estimated_time_s;
   const auto counts = plan.plan.regrasps(setup_->cell());
   stage({"plan", t_s, t_s, false,
@@ -127,6 +164,11 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
                      plan.steps.size(), plan.plan.moves.size(), plan.plan.estimated_time_s,
                      plan.plan.gripper_closures(), counts.transfer, counts.full, counts.slide)});
   execution_ = std::make_unique<PlanExecution>(*io_, plan.steps, config_.execution);
+  if (execution_->unrolled_episodes() > 0 && config_.print)
+    config_.print(
+        fmt::format("{:13}{:<10} {} grasp episodes stay on the face diagonal (no "
+                    "45-degree roll fits joint 6)",
+                    "", "plan", execution_->unrolled_episodes()));
   execution_->on_turn([this](const TurnRecord& r) {
     if (config_.print)
       config_.print(fmt::format(
@@ -144,13 +186,25 @@ void CubeTask::after_look(const PhaseOutcome& last) {
   report_.final_faces_seen = faces;
   report_.final_faces_uniform = uniform;
   report_.final_look = v.ok ? fmt::format("{} of {} visible faces one colour each", uniform, faces)
-                            : "global camera: " + v.detail;
+                            : config_.view.camera + " camera: " + v.detail;
   stage({"look", last.t_start_s, last.t_end_s, true, report_.final_look});
 }
 
 std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
   switch (step_) {
     case Step::Start:
+      if (config_.assume_home) {
+        stage({"localize", 0.0, 0.0, false,
+               "skipped (--no-localize): the cube taken at the handling pose, orientation 0"});
+        set_up_planner(0);
+        identify_and_plan(0.0, "");
+        step_ = Step::Executing;
+        return next(nullptr);
+      }
+      step_ = Step::Viewing;
+      if (config_.view.q) return view_phase("localize");
+      [[fallthrough]];
+    case Step::Viewing:
       step_ = Step::Localizing;
       return look_phase("localize", "localize");
     case Step::Localizing:
@@ -163,6 +217,11 @@ std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
       stage({"execute", t_execute_start_, last ? last->t_end_s : t_execute_start_, true,
              fmt::format("{} skills, {} turns confirmed from sensors", execution_->steps_planned(),
                          execution_->turns().size())});
+      step_ = Step::ToLook;
+      if (config_.assume_home) return std::nullopt;
+      if (config_.view.q) return view_phase("look");
+      [[fallthrough]];
+    case Step::ToLook:
       step_ = Step::Looking;
       return look_phase("look", "look");
     case Step::Looking:

@@ -23,11 +23,18 @@ PlanExecution::PlanExecution(skills::CellIo& io, std::vector<task::SkillStep> st
 void PlanExecution::roll_episode(int arm, const std::vector<std::size_t>& episode) {
   const robot::JointModel& j6 = io_->cell().arms[static_cast<std::size_t>(arm)].joints[5];
   // Prefer the roll that closes the jaws horizontally: a pad under the cube would meet the post
-  // it stands on.
+  // it stands on (f2 pads reach under the middle layer, f1 pads do not).
+  bool vertical = false;
+  for (std::size_t i : episode)
+    if (steps_[i].skill == task::SkillKind::Grasp)
+      vertical = options_.f1_jaws_vertical && steps_[i].grasp_type == task::GraspType::F1;
   const Eigen::Matrix3d& R = steps_[episode.front()].T_world_tool.linear();
   auto badness = [&](double roll) {
-    return std::abs((R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())).col(1).z());
+    const double v = std::abs((R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())).col(1).z());
+    return vertical ? -v : v;
   };
+  // (+-135 degrees would put the pads on the same faces too, but swings the open jaws through
+  // the cube on the way in.)
   std::array<double, 2> rolls{M_PI / 4, -M_PI / 4};
   if (badness(rolls[1]) < badness(rolls[0])) std::swap(rolls[0], rolls[1]);
   for (double roll : rolls) {
@@ -44,10 +51,10 @@ void PlanExecution::roll_episode(int arm, const std::vector<std::size_t>& episod
     }
     return;
   }
-  throw std::invalid_argument(fmt::format(
-      "plan step {}: arm{} cannot roll its grasp onto the cube's faces: joint 6 would leave "
-      "[{:.3f}, {:.3f}] rad either way",
-      episode.front() + 1, arm + 1, j6.lower_rad, j6.upper_rad));
+  // No roll fits the wrist's range: the grasp stays on the diagonal (the turn checks will tell
+  // if the cube then rolls between the pads).
+  ++unrolled_episodes_;
+  (void)episode;
 }
 
 // One grasp episode per arm runs from its Reach to its Release; the whole episode takes the
@@ -132,6 +139,12 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   switch (step.skill) {
     case task::SkillKind::Reach:
       p.skills.push_back(jaws_open());
+      if (options_.reach_far_m > 0)
+        p.skills.push_back(motion(
+            arm,
+            solve(step.arm, step.T_world_tool * Eigen::Translation3d(0, 0, -options_.reach_far_m),
+                  step.q_target, stage, "pre_grasp_reachable"),
+            "reach far"));
       p.skills.push_back(motion(arm, backed_off(step, stage), "reach"));
       break;
     case task::SkillKind::Grasp:

@@ -6,6 +6,7 @@ add_executable(bimanip_cli
   solve_commands.cpp
   plan_commands.cpp
   run_command.cpp
+  sim_run.cpp
   skill_commands.cpp
   robot_commands.cpp
   sim_commands.cpp
@@ -21,5 +22,6 @@ target_link_libraries(bimanip_cli PRIVATE bimanip::skill_library bimanip::plant)
 target_link_libraries(bimanip_cli PRIVATE bimanip::task fmt::fmt)
 target_link_libraries(bimanip_cli PRIVATE bimanip::sim)
 target_link_libraries(bimanip_cli PRIVATE bimanip::vision)
+target_link_libraries(bimanip_cli PRIVATE bimanip::agents)
 bimanip_warnings(bimanip_cli)
 install(TARGETS bimanip_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

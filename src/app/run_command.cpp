@@ -1,5 +1,6 @@
-// `bimanip run`, the provisional main job until the simulated cell exists: scramble a random
-// cube, print it, solve it, print the solution and verify it (exit 0 only if it solves).
+// `bimanip run`, the main job: on the simulated cell, localize the scrambled cube, identify it,
+// solve it, plan the two-arm skills and execute them physically (app/sim_run.cpp).
+// `--symbolic` keeps the first job: scramble a random cube, solve it, verify it symbolically.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -7,36 +8,59 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/sim_run.hpp"
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
 #include "bimanip/cube/random_cube.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
 
 namespace bimanip::app {
+namespace {
+
+int run_symbolic(std::uint64_t seed, double time_limit_ms) {
+  const cube::CubieCube scrambled = cube::random_cube(seed);
+  std::cout << "cube:     " << cube::to_facelets(scrambled) << '\n';
+  cube::SolveOptions options;
+  options.time_limit_ms = time_limit_ms;
+  const cube::Solution s = cube::TwoPhaseSolver().solve(scrambled, options);
+  std::cout << "solution: " << cube::format_moves(s.turns) << "  (" << s.turns.size() << " moves, "
+            << s.elapsed_ms << " ms)\n";
+  // Verified independently of the solver: through the facelet level.
+  cube::FaceletCube check(scrambled);
+  for (cube::FaceTurn t : s.turns) cube::apply(check, cube::to_move(t));
+  const bool solved = check == cube::FaceletCube();
+  std::cout << (solved ? "verified: the solution solves the cube\n"
+                       : "FAILED: the solution does not solve the cube\n");
+  return solved ? 0 : 1;
+}
+
+}  // namespace
 
 void add_run_command(CLI::App& app) {
-  auto* sub =
-      app.add_subcommand("run", "Main job (provisional): scramble a random cube, solve it, verify");
-  auto seed = std::make_shared<std::uint64_t>(2026);
+  auto* sub = app.add_subcommand(
+      "run",
+      "Main job: the simulated cell localizes, identifies, solves and turns a scrambled cube");
+  auto o = std::make_shared<SimRunOptions>();
+  auto symbolic = std::make_shared<bool>(false);
   auto time_limit = std::make_shared<double>(100);
-  sub->add_option("--seed", *seed, "Seed of the random cube (default 2026)");
-  sub->add_option("--time-limit", *time_limit, "Solver budget in ms (default 100)")
+  sub->add_option("--seed", o->seed, "Seed of the random cube and the cell's noise (default 2026)");
+  sub->add_option("--cell", o->cell_path, "Robot model YAML (default config/cell.yaml)");
+  sub->add_option("--config", o->config_path, "Sim config YAML: cube, faults (default nominal)");
+  sub->add_option("--faults", o->faults_path, "Sim config YAML whose faults replace the config's");
+  sub->add_option("--out", o->out_dir, "Output directory (default run-out)");
+  sub->add_option("--max-sim-time", o->max_sim_time_s, "Sim-time budget in s (default 900)")
       ->check(CLI::PositiveNumber);
-  on_run(sub, [seed, time_limit] {
-    const cube::CubieCube scrambled = cube::random_cube(*seed);
-    std::cout << "cube:     " << cube::to_facelets(scrambled) << '\n';
-    cube::SolveOptions options;
-    options.time_limit_ms = *time_limit;
-    const cube::Solution s = cube::TwoPhaseSolver().solve(scrambled, options);
-    std::cout << "solution: " << cube::format_moves(s.turns) << "  (" << s.turns.size()
-              << " moves, " << s.elapsed_ms << " ms)\n";
-    // Verified independently of the solver: through the facelet level.
-    cube::FaceletCube check(scrambled);
-    for (cube::FaceTurn t : s.turns) cube::apply(check, cube::to_move(t));
-    const bool solved = check == cube::FaceletCube();
-    std::cout << (solved ? "verified: the solution solves the cube\n"
-                         : "FAILED: the solution does not solve the cube\n");
-    return solved ? 0 : 1;
+  sub->add_option("--moves", o->moves,
+                  "Execute these face turns instead of solving (the cube starts scrambled by "
+                  "their inverse)");
+  sub->add_flag("--no-localize", o->no_localize,
+                "Development: skip localize, take the cube at the handling pose (not physical)");
+  sub->add_flag("--symbolic", *symbolic,
+                "Symbolic job only: scramble, solve, verify (no simulation)");
+  sub->add_option("--time-limit", *time_limit, "Solver budget in ms, --symbolic (default 100)")
+      ->check(CLI::PositiveNumber);
+  on_run(sub, [o, symbolic, time_limit] {
+    return *symbolic ? run_symbolic(o->seed, *time_limit) : run_simulated(*o, std::cout);
   });
 }
 

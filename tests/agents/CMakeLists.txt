@@ -4,3 +4,9 @@ bimanip_add_test(test_agents
 bimanip_add_test(test_agents_sim
   SOURCES test_plan_execution.cpp
   LIBS bimanip::agents bimanip::sim)
+bimanip_add_test(test_run_cli
+  SOURCES test_run_cli.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli)
+target_include_directories(test_run_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(test_run_cli bimanip_cli)

@@ -83,7 +83,7 @@ TEST(SolveCli, BatchKeepsOrderSkipsCommentsAndFlagsInvalidLines) {
 TEST(SolveCli, NeedsExactlyOneInput) { EXPECT_NE(run_cli("solve").exit_code, 0); }
 
 TEST(RunCli, ScramblesSolvesAndVerifies) {
-  const auto r = run_cli("run --seed 3");
+  const auto r = run_cli("run --symbolic --seed 3");
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("verified"));
 }

@@ -16,8 +16,22 @@
 
 namespace bimanip::agents {
 
+// Where a camera looks from: an eye-in-hand camera after its arm moved to `q` (no motion when
+// `q` is empty, e.g. the global camera).
+struct ViewPoint {
+  std::string camera = "global";
+  Arm arm = Arm::A1;
+  std::optional<effector::JointVector> q;
+};
+
 struct CubeTaskConfig {
-  VisionJob localize;  // global camera image -> pose and the visible facelets (54, '?' unseen)
+  VisionJob localize;  // image -> pose and the visible facelets (54, '?' unseen)
+  ViewPoint view;      // where localize and the final look take their image
+  // Development only: skip localize and the final look, take the cube as standing at the
+  // handling pose unrotated (reported as not physical).
+  bool assume_home = false;
+  // Turns to execute instead of the solver's solution (empty: solve).
+  std::vector<cube::FaceTurn> given_moves;
   // The state the solver gets, and where it comes from ("sensed", "the applied scramble").
   std::function<cube::CubieCube()> identify;
   std::string identify_source;
@@ -66,9 +80,11 @@ class CubeTask final : public Task {
   [[nodiscard]] const PlanExecution* execution() const { return execution_.get(); }
 
  private:
-  enum class Step { Start, Localizing, Executing, Looking, Done };
+  enum class Step { Start, Viewing, Localizing, Executing, ToLook, Looking, Done };
+  Phase view_phase(const std::string& stage);
   Phase look_phase(const std::string& stage, const std::string& job);
   void after_localize(const PhaseOutcome& last);
+  void set_up_planner(int orientation);
   void identify_and_plan(double t_s, const std::string& seen);
   void after_look(const PhaseOutcome& last);
   void stage(StageRecord r);

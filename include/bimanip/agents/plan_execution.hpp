@@ -25,6 +25,10 @@ struct PlanExecutionOptions {
   // flat pads there cannot carry the turning torque (the cube rolls between them), so each grasp
   // is rolled by 45 degrees about its approach, putting the pads on two faces of the layer.
   bool pads_on_faces = true;
+  // One-layer (f1) grasps close the jaws vertically when the joint limits allow: a cube hanging
+  // from horizontal pads pivots about them.
+  bool f1_jaws_vertical = false;
+  double reach_far_m = 0.0;          // > 0: Reach first goes this far back along the approach
   double pre_grasp_offset_m = 0.06;  // Reach stops this far back along the approach
   double carry_lift_m = 0.03;    // a Transfer leaves and arrives this much higher (clears supports)
   double grip_force_n = 40.0;    // the jaws' force limit while closing
@@ -61,6 +65,8 @@ class PlanExecution final : public Task {
   [[nodiscard]] const std::vector<TurnRecord>& turns() const { return turns_; }
   [[nodiscard]] int turns_planned() const { return turns_planned_; }
   [[nodiscard]] int steps_started() const { return static_cast<int>(next_step_); }
+  // Grasp episodes left on the diagonal because no 45-degree roll fits joint 6's range.
+  [[nodiscard]] int unrolled_episodes() const { return unrolled_episodes_; }
   [[nodiscard]] int steps_planned() const { return static_cast<int>(steps_.size()); }
   // Called with one line per confirmed turn (for the run's console output).
   void on_turn(std::function<void(const TurnRecord&)> f) { on_turn_ = std::move(f); }
@@ -85,6 +91,7 @@ class PlanExecution final : public Task {
   std::size_t next_step_ = 0;
   int turns_planned_ = 0;
   int turns_begun_ = 0;
+  int unrolled_episodes_ = 0;
   std::vector<TurnRecord> turns_;
   bool in_turn_ = false;
   double q6_start_ = 0.0, width_start_ = 0.0;

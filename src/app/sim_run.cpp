@@ -1,0 +1,274 @@
+#include "app/sim_run.hpp"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <stdexcept>
+
+#include "bimanip/agents/cube_task.hpp"
+#include "bimanip/agents/lock_step.hpp"
+#include "bimanip/cube/facelet_cube.hpp"
+#include "bimanip/cube/move.hpp"
+#include "bimanip/cube/random_cube.hpp"
+#include "bimanip/robot/arm_kinematics.hpp"
+#include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/sim/sim_cell.hpp"
+#include "bimanip/vision/cube_localizer.hpp"
+#include "bimanip/vision/image_conversion.hpp"
+
+namespace bimanip::app {
+namespace {
+
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+sim::SimConfig load_config(const SimRunOptions& o) {
+  sim::SimConfig c = o.config_path.empty() ? sim::SimConfig{} : sim::load_sim_config(o.config_path);
+  if (!o.faults_path.empty()) {
+    const sim::SimConfig f = sim::load_sim_config(o.faults_path);
+    c.faults = f.faults;
+    c.cube.jam_probability = f.cube.jam_probability;
+  }
+  c.seed = o.seed;
+  // The run's jaw servo: stiff enough to squeeze the cube with ~30 N near the closed width (the
+  // sim's default 4000 N/m gives 8 N there, and a carried cube slips).
+  c.servo.gripper_kp = 15000;
+  return c;
+}
+
+// Global camera -> the cube's pose and the facelets it shows ('?' where not seen whole).
+agents::VisionResult localize(const effector::Image& image, const effector::CameraInfo& camera) {
+  const vision::CubePose p = vision::localize_cube(vision::to_bgr(image), camera);
+  agents::VisionResult r;
+  r.ok = p.found;
+  r.confidence = p.confidence;
+  if (!p.found) {
+    r.detail = p.failure;
+    return r;
+  }
+  r.T_world_cube = p.T_world_cube;
+  r.facelets.assign(54, '?');
+  for (const vision::SeenFace& f : p.faces)
+    for (int i = 0; i < 9; ++i)
+      r.facelets[static_cast<std::size_t>(9 * f.face + i)] =
+          f.facelets[static_cast<std::size_t>(i)];
+  r.detail = fmt::format("{} sticker centres, rms {:.2f} px, confidence {:.2f}", p.points, p.rms_px,
+                         p.confidence);
+  return r;
+}
+
+// The scramble: face turns that take the solved cube to the seed's uniformly random state.
+std::vector<cube::FaceTurn> scramble_for(const cube::CubieCube& target,
+                                         cube::TwoPhaseSolver& solver) {
+  cube::SolveOptions so;
+  so.target_length = so.max_length;
+  so.time_limit_ms = 1000;
+  return cube::inverse(solver.solve(target, so).turns);
+}
+
+// arm1's eye-in-hand camera 0.3 m from the cube, up and to the side, so three faces show: the
+// first of a few such directions the arm reaches.
+agents::ViewPoint eye_view(const robot::CellModel& model) {
+  const robot::ArmModel& arm = model.arms[0];
+  const robot::ArmKinematics kin(arm);
+  const Eigen::Vector3d cube = model.T_world_cube_home.translation();
+  for (const Eigen::Vector3d& dir :
+       {Eigen::Vector3d(-0.6, -0.5, 0.65), Eigen::Vector3d(-0.7, 0.4, 0.6),
+        Eigen::Vector3d(-0.8, -0.3, 0.5)}) {
+    const Eigen::Vector3d z = -dir.normalized();
+    const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+    Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
+    T_world_camera.linear() << x, z.cross(x), z;
+    T_world_camera.translation() = cube + 0.3 * dir.normalized();
+    const Eigen::Isometry3d T_world_tool =
+        T_world_camera * arm.T_flange_camera.inverse() * arm.T_flange_tool;
+    if (auto q = kin.inverse_nearest(model.T_world_base[0].inverse() * T_world_tool,
+                                     effector::JointVector::Zero()))
+      return {"arm1_eye", effector::Arm::A1, *q};
+  }
+  return {};  // the global camera
+}
+
+void write_ppm(const std::filesystem::path& path, const effector::Image& img) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  out << "P6\n" << img.width << ' ' << img.height << "\n255\n";
+  out.write(reinterpret_cast<const char*>(img.rgb.data()),
+            static_cast<std::streamsize>(img.rgb.size()));
+}
+
+nlohmann::json stages_json(const agents::CubeTaskReport& r) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& s : r.stages)
+    a.push_back({{"name", s.name},
+                 {"t_start_s", s.t_start_s},
+                 {"t_end_s", s.t_end_s},
+                 {"physical", s.physical},
+                 {"detail", s.detail}});
+  return a;
+}
+
+nlohmann::json turns_json(const agents::PlanExecution* e) {
+  nlohmann::json a = nlohmann::json::array();
+  if (e == nullptr) return a;
+  for (const auto& t : e->turns())
+    a.push_back({{"index", t.index},
+                 {"move", t.move},
+                 {"turner", t.turner + 1},
+                 {"planned_rad", t.planned_rad},
+                 {"measured_rad", t.measured_rad},
+                 {"peak_torque_nm", t.peak_torque_nm},
+                 {"t_start_s", t.t_start_s},
+                 {"t_end_s", t.t_end_s},
+                 {"confirmed", t.confirmed}});
+  return a;
+}
+
+class WrenchCsv {
+ public:
+  WrenchCsv(const std::filesystem::path& path, int every) : out_(path), every_(every) {
+    if (!out_) throw std::runtime_error("cannot write '" + path.string() + "'");
+    out_ << "t_s";
+    for (const char* arm : {"arm1", "arm2"})
+      for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"}) out_ << ',' << arm << '_' << c;
+    out_ << '\n';
+  }
+  void sample(const effector::CellHardware& hw) {
+    if (n_++ % every_ != 0) return;
+    out_ << fmt::format("{:.3f}", hw.time_s());
+    for (effector::Arm a : effector::kArms) {
+      const effector::Wrench& w = hw.read(a).wrist;
+      out_ << fmt::format(",{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f}", w.force.x(), w.force.y(),
+                          w.force.z(), w.torque.x(), w.torque.y(), w.torque.z());
+    }
+    out_ << '\n';
+  }
+  void flush() { out_.flush(); }
+
+ private:
+  std::ofstream out_;
+  int every_;
+  long long n_ = 0;
+};
+
+}  // namespace
+
+int run_simulated(const SimRunOptions& o, std::ostream& out) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = process_cpu_s();
+  const std::filesystem::path dir(o.out_dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream events(dir / "events.jsonl");
+  if (!events) throw std::runtime_error("cannot write '" + (dir / "events.jsonl").string() + "'");
+  WrenchCsv wrench(dir / "wrench.csv", std::max(1, o.wrench_every));
+
+  const std::string cell_path = o.cell_path.empty() ? robot::default_cell_path() : o.cell_path;
+  const robot::CellModel model = robot::load_cell_model(cell_path);
+  const sim::SimConfig config = load_config(o);
+  cube::TwoPhaseSolver solver;
+  const std::vector<cube::FaceTurn> given = cube::to_face_turns(cube::parse_moves(o.moves));
+  const cube::CubieCube target = given.empty() ? cube::random_cube(o.seed) : cube::CubieCube();
+  const std::vector<cube::FaceTurn> scramble =
+      given.empty() ? scramble_for(target, solver) : cube::inverse(given);
+  cube::CubieCube scrambled;
+  for (const cube::FaceTurn t : scramble) cube::apply(scrambled, t);
+  sim::SimCell cell(model, config);
+  cell.scramble(scramble);
+  out << "world:     seed " << o.seed << ", cube scrambled by " << cube::format_moves(scramble)
+      << '\n';
+
+  skills::CellIo io(cell, model);
+  io.initialize();
+  agents::CubeTaskConfig tc;
+  int views = 0;
+  tc.localize = [&views, dir](const effector::Image& image, const effector::CameraInfo& camera) {
+    write_ppm(dir / fmt::format("view-{}.ppm", ++views), image);  // what the VSP saw
+    return localize(image, camera);
+  };
+  tc.view = eye_view(model);
+  tc.assume_home = o.no_localize;
+  tc.given_moves = given;
+  tc.identify = [scrambled] { return scrambled; };
+  tc.identify_source = "the scramble this run applied (colour reading is not built yet)";
+  tc.identify_sensed = false;
+  tc.print = [&out](const std::string& line) { out << line << '\n' << std::flush; };
+  agents::CubeTask task(io, task::load_planner_config(task::default_planner_config_path()), solver,
+                        tc);
+  agents::LockStepOptions lo;
+  lo.max_sim_time_s = o.max_sim_time_s;
+  agents::LockStep system(io, task, lo);
+  system.log().stream_to(&events);
+  system.edp().set_sampler([&](const effector::CellHardware& hw) {
+    wrench.sample(hw);
+    task.sample(hw);
+  });
+  const double sim0 = cell.time_s();
+  const agents::MpResult& result = system.run();
+  const double sim_s = cell.time_s() - sim0;
+  wrench.flush();
+
+  // The independent final check: the simulator's ground truth, never used by the run itself.
+  const sim::CubeTruth truth = cell.cube_truth();
+  const bool solved = truth.state == cube::CubieCube();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double cpu_s = process_cpu_s() - cpu0;
+  if (result.failure) out << "FAILED:    " << result.failure->to_string() << '\n';
+  out << "check:     ground truth (independent of the run): " << truth.shown_facelets << " — "
+      << (solved ? "solved" : "NOT solved") << ", " << truth.completed_quarter_turns
+      << " quarter turns done\n";
+  out << fmt::format(
+      "time:      sim {:.2f} s, wall {:.2f} s, CPU {:.2f} s, real-time factor "
+      "{:.2f} (wall) / {:.2f} (CPU)\n",
+      sim_s, wall_s, cpu_s, sim_s / wall_s, sim_s / cpu_s);
+
+  const agents::CubeTaskReport& r = task.report();
+  nlohmann::json summary = {{"seed", o.seed},
+                            {"scramble", cube::format_moves(scramble)},
+                            {"stages", stages_json(r)},
+                            {"identified", r.identified},
+                            {"identify_source", tc.identify_source},
+                            {"visible_facelets_checked", r.visible_checked},
+                            {"visible_facelets_agreed", r.visible_agreed},
+                            {"solution", cube::format_moves(r.solution)},
+                            {"plan_steps", r.plan_steps},
+                            {"plan_estimated_s", r.plan_estimated_s},
+                            {"turns", turns_json(task.execution())},
+                            {"turns_done", task.execution() ? task.execution()->turns().size() : 0},
+                            {"final_look", r.final_look},
+                            {"final_state_truth", truth.shown_facelets},
+                            {"quarter_turns_truth", truth.completed_quarter_turns},
+                            {"solved_truth", solved},
+                            {"success", result.success && solved},
+                            {"sim_time_s", sim_s},
+                            {"wall_time_s", wall_s},
+                            {"cpu_time_s", cpu_s},
+                            {"real_time_factor_wall", sim_s / wall_s},
+                            {"real_time_factor_cpu", sim_s / cpu_s},
+                            {"macro_steps", system.macro_steps()}};
+  if (r.localized) {
+    const Eigen::Vector3d p = r.localized->translation();
+    summary["localized_position_m"] = {p.x(), p.y(), p.z()};
+    summary["localize_error_m"] = r.localize_error_m;
+    summary["localize_error_rad"] = r.localize_error_rad;
+  }
+  if (result.failure) {
+    const auto& f = *result.failure;
+    summary["failure"] = {{"t_s", f.t_s},         {"stage", f.stage}, {"phase", f.phase},
+                          {"process", f.process}, {"skill", f.skill}, {"guard", f.guard},
+                          {"cause", f.cause}};
+  }
+  std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
+  return result.success && solved ? 0 : 3;
+}
+
+}  // namespace bimanip::app

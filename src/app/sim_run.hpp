@@ -1,0 +1,27 @@
+#pragma once
+// `bimanip run` on the simulated cell: the MuJoCo world with a seeded scrambled cube, the
+// processes (agents/) in lock-step running the cube task, and the run's outputs in a directory
+// (events.jsonl, wrench.csv, summary.json).
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+namespace bimanip::app {
+
+struct SimRunOptions {
+  std::uint64_t seed = 2026;
+  std::string cell_path;    // robot model (config/cell.yaml when empty)
+  std::string config_path;  // sim config YAML (nominal when empty)
+  std::string faults_path;  // sim config YAML whose `faults` replace the config's
+  std::string out_dir = "run-out";
+  double max_sim_time_s = 900.0;
+  int wrench_every = 5;      // servo steps between wrench.csv rows
+  std::string moves;         // given: the cube is scrambled by their inverse and they are executed
+  bool no_localize = false;  // development: skip localize (reported as not physical)
+};
+
+// Returns the exit code: 0 only if the cube ends solved (by the independent final check).
+int run_simulated(const SimRunOptions& options, std::ostream& out);
+
+}  // namespace bimanip::app

@@ -1,0 +1,88 @@
+// `bimanip run` end to end on the simulated cell: given turns executed physically end in a
+// solved cube (ground-truth check) with all three outputs written; the default run names the
+// stage that fails and keeps its partial outputs.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/cli_runner.hpp"
+
+namespace bimanip::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("bimanip-run-test-" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+int count_lines(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
+TEST(RunCli, GivenTurnsEndSolvedWithAllOutputs) {
+  const auto dir = fresh_dir("given");
+  const auto r = run_cli("run --no-localize --moves \"R L'\" --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("turn  1   R "));
+  EXPECT_THAT(r.out, HasSubstr("turn  2   L'"));
+  EXPECT_THAT(r.out, HasSubstr("— solved"));
+  const nlohmann::json s = read_json(dir / "summary.json");
+  EXPECT_TRUE(s["success"].get<bool>());
+  EXPECT_TRUE(s["solved_truth"].get<bool>());
+  EXPECT_EQ(s["turns_done"], 2);
+  EXPECT_EQ(s["quarter_turns_truth"], 2);
+  for (const auto& t : s["turns"]) EXPECT_TRUE(t["confirmed"].get<bool>()) << t.dump();
+  EXPECT_GT(s["sim_time_s"].get<double>(), 5.0);
+  // Every line of the event log is JSON; skills start and end in it.
+  std::ifstream events(dir / "events.jsonl");
+  std::string line;
+  int starts = 0, ends = 0;
+  while (std::getline(events, line)) {
+    const auto e = nlohmann::json::parse(line);
+    starts += e["event"] == "skill_start" ? 1 : 0;
+    ends += e["event"] == "skill_end" ? 1 : 0;
+  }
+  EXPECT_GT(starts, 20);
+  EXPECT_EQ(starts, ends);
+  // 10 ms rows over the whole run, header first.
+  EXPECT_GT(count_lines(dir / "wrench.csv"), static_cast<int>(s["sim_time_s"].get<double>() * 90));
+}
+
+TEST(RunCli, FailedStageIsNamedAndOutputsKept) {
+  const auto dir = fresh_dir("default");
+  const auto r = run_cli("run --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("FAILED:"));
+  EXPECT_THAT(r.out, HasSubstr("NOT solved"));
+  const nlohmann::json s = read_json(dir / "summary.json");
+  EXPECT_FALSE(s["success"].get<bool>());
+  ASSERT_TRUE(s.contains("failure"));
+  EXPECT_FALSE(s["failure"]["stage"].get<std::string>().empty());
+  EXPECT_FALSE(s["failure"]["guard"].get<std::string>().empty());
+  EXPECT_GT(count_lines(dir / "events.jsonl"), 0);
+}
+
+TEST(RunCli, SymbolicJobStillVerifies) {
+  const auto r = run_cli("run --symbolic --seed 5");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("verified"));
+}
+
+}  // namespace
+}  // namespace bimanip::test
