@@ -55,7 +55,8 @@ Phase CubeTask::look_phase(const std::string& stage, const std::string& job) {
   return Phase{stage,
                config_.view.camera + " camera",
                {},
-               {SenseCommand{0, config_.view.camera, job, config_.localize}}};
+               {SenseCommand{0, config_.view.camera, job,
+                             job == "look" && config_.look ? config_.look : config_.localize}}};
 }
 
 void CubeTask::after_localize(const PhaseOutcome& last) {

@@ -4,9 +4,11 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
@@ -20,6 +22,7 @@
 #include "bimanip/sim/sim_cell.hpp"
 #include "bimanip/vision/cube_localizer.hpp"
 #include "bimanip/vision/image_conversion.hpp"
+#include "bimanip/vision/sticker_sampler.hpp"
 
 namespace bimanip::app {
 namespace {
@@ -63,6 +66,36 @@ agents::VisionResult localize(const effector::Image& image, const effector::Came
           f.facelets[static_cast<std::size_t>(i)];
   r.detail = fmt::format("{} sticker centres, rms {:.2f} px, confidence {:.2f}", p.points, p.rms_px,
                          p.confidence);
+  return r;
+}
+
+// The final look: the stickers sampled where the cube was localized (a solved cube's faces are
+// uniform, so Localize cannot tell its turns apart), each labelled with the face whose centre
+// colour is nearest. A cube the plan turned as a whole still shows its faces there.
+agents::VisionResult look_at(const effector::Image& image, const effector::CameraInfo& camera,
+                             const Eigen::Isometry3d& T_world_cube) {
+  const vision::StickerSamples s = vision::sample_stickers(image, camera, T_world_cube);
+  agents::VisionResult r;
+  r.T_world_cube = T_world_cube;
+  r.facelets.assign(54, '?');
+  int seen = 0;
+  for (std::size_t i = 0; i < 54; ++i) {
+    if (!s[i].seen()) continue;
+    double best = 1e9;
+    for (std::size_t f = 0; f < 6; ++f) {
+      const vision::StickerSample& c = s[9 * f + 4];
+      if (!c.seen()) continue;
+      const double d =
+          std::hypot(s[i].lab[0] - c.lab[0], s[i].lab[1] - c.lab[1], s[i].lab[2] - c.lab[2]);
+      if (d < best) {
+        best = d;
+        r.facelets[i] = "URFDLB"[f];
+      }
+    }
+    seen += r.facelets[i] != '?' ? 1 : 0;
+  }
+  r.ok = seen > 0;
+  r.detail = fmt::format("{} stickers sampled at the pose localized before", seen);
   return r;
 }
 
@@ -190,9 +223,19 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   io.initialize();
   agents::CubeTaskConfig tc;
   int views = 0;
-  tc.localize = [&views, dir](const effector::Image& image, const effector::CameraInfo& camera) {
+  std::optional<Eigen::Isometry3d> localized;
+  tc.localize = [&views, &localized, dir](const effector::Image& image,
+                                          const effector::CameraInfo& camera) {
     write_ppm(dir / fmt::format("view-{}.ppm", ++views), image);  // what the VSP saw
-    return localize(image, camera);
+    agents::VisionResult r = localize(image, camera);
+    if (r.T_world_cube) localized = r.T_world_cube;
+    return r;
+  };
+  tc.look = [&views, &localized, dir](const effector::Image& image,
+                                      const effector::CameraInfo& camera) {
+    write_ppm(dir / fmt::format("view-{}.ppm", ++views), image);
+    if (!localized) return localize(image, camera);
+    return look_at(image, camera, *localized);
   };
   tc.view = eye_view(model);
   tc.assume_home = o.no_localize;

@@ -1,6 +1,6 @@
-// `bimanip run` end to end on the simulated cell: given turns executed physically end in a
-// solved cube (ground-truth check) with all three outputs written; the default run names the
-// stage that fails and keeps its partial outputs.
+// `bimanip run` end to end on the simulated cell: the cube localized from arm1's camera, given
+// turns executed physically, a solved cube at the end (ground-truth check) and all three outputs
+// written; the default run names the stage that fails and keeps its partial outputs.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -37,7 +37,7 @@ int count_lines(const std::filesystem::path& p) {
 
 TEST(RunCli, GivenTurnsEndSolvedWithAllOutputs) {
   const auto dir = fresh_dir("given");
-  const auto r = run_cli("run --no-localize --moves \"R L'\" --out " + dir.string());
+  const auto r = run_cli("run --moves \"R L'\" --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("turn  1   R "));
   EXPECT_THAT(r.out, HasSubstr("turn  2   L'"));
@@ -49,6 +49,11 @@ TEST(RunCli, GivenTurnsEndSolvedWithAllOutputs) {
   EXPECT_EQ(s["quarter_turns_truth"], 2);
   for (const auto& t : s["turns"]) EXPECT_TRUE(t["confirmed"].get<bool>()) << t.dump();
   EXPECT_GT(s["sim_time_s"].get<double>(), 5.0);
+  // Localized from arm1's camera near the handling pose, and what it saw agrees with the state.
+  ASSERT_TRUE(s["stages"][0]["physical"].get<bool>()) << s["stages"][0].dump();
+  EXPECT_LT(s["localize_error_m"].get<double>(), 0.005);
+  EXPECT_GT(s["visible_facelets_checked"].get<int>(), 9);
+  EXPECT_EQ(s["visible_facelets_agreed"], s["visible_facelets_checked"]);
   // Every line of the event log is JSON; skills start and end in it.
   std::ifstream events(dir / "events.jsonl");
   std::string line;

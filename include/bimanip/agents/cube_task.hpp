@@ -26,6 +26,7 @@ struct ViewPoint {
 
 struct CubeTaskConfig {
   VisionJob localize;  // image -> pose and the visible facelets (54, '?' unseen)
+  VisionJob look;      // the final look (localize when empty)
   ViewPoint view;      // where localize and the final look take their image
   // Development only: skip localize and the final look, take the cube as standing at the
   // handling pose unrotated (reported as not physical).
