@@ -99,9 +99,17 @@ effector::JointVector PlanExecution::solve(int arm, const Eigen::Isometry3d& T_w
 
 effector::JointVector PlanExecution::backed_off(const task::SkillStep& step,
                                                 const std::string& stage) const {
-  return solve(step.arm,
-               step.T_world_tool * Eigen::Translation3d(0, 0, -options_.pre_grasp_offset_m),
-               step.q_target, stage, "pre_grasp_reachable");
+  // The full offset first; near the edge of the workspace a shorter one may still fit.
+  for (double f : {1.0, 0.66, 0.33}) {
+    try {
+      return solve(step.arm,
+                   step.T_world_tool * Eigen::Translation3d(0, 0, -f * options_.pre_grasp_offset_m),
+                   step.q_target, stage, "pre_grasp_reachable");
+    } catch (const TaskFailure&) {
+      if (f < 0.5) throw;
+    }
+  }
+  return step.q_target;  // not reached: the last attempt rethrows
 }
 
 // Up from where the cube is, across, and down onto the placement: a cube slid across its
