@@ -23,23 +23,36 @@ std::vector<cube::FaceTurn> turns(const std::string& moves) {
   return cube::to_face_turns(cube::parse_moves(moves));
 }
 
-TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
-  const robot::CellModel model = robot::load_cell_model(robot::default_cell_path());
+const robot::CellModel& model() {
+  static const robot::CellModel m = robot::load_cell_model(robot::default_cell_path());
+  return m;
+}
+
+// The plan of `moves` for the sim's cube, which starts unrotated at home.
+task::PlanResult plan_for(const std::string& moves) {
   task::PlannerConfig planner = task::load_planner_config(task::default_planner_config_path());
-  planner.start_orientation = 0;  // the sim's cube starts unrotated
-  const task::PlannerSetup setup(model, planner);
+  planner.start_orientation = 0;
+  const task::PlannerSetup setup(model(), planner);
   cube::TwoPhaseSolver solver;
   task::PlanRequest request;
-  request.moves = turns("R L'");
-  const task::PlanResult plan = task::make_plan(setup, solver, request);
-  ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
+  request.moves = turns(moves);
+  return task::make_plan(setup, solver, request);
+}
 
+// The run's jaw servo: ~30 N on the cube (the sim's default 4000 N/m gives 8 N).
+sim::SimConfig run_config() {
   sim::SimConfig config;
-  config.servo.gripper_kp = 15000;  // the run's jaw servo: ~30 N on the cube (4000 gives 8 N)
-  sim::SimCell cell(model, config);
+  config.servo.gripper_kp = 15000;
+  return config;
+}
+
+TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
+  const task::PlanResult plan = plan_for("R L'");
+  ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
+  sim::SimCell cell(model(), run_config());
   const auto scramble = turns("L2 D B' U F2 R'");
   cell.scramble(scramble);
-  skills::CellIo io(cell, model);
+  skills::CellIo io(cell, model());
   io.initialize();
   PlanExecution execution(io, plan.steps);
   LockStep system(io, execution, {10, 120.0});
@@ -58,11 +71,11 @@ TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
 
   cube::CubieCube expected;
   for (auto t : scramble) cube::apply(expected, t);
-  for (auto t : request.moves) cube::apply(expected, t);
+  for (auto t : turns("R L'")) cube::apply(expected, t);
   const sim::CubeTruth truth = cell.cube_truth();
   EXPECT_EQ(truth.state, expected);
   EXPECT_EQ(truth.completed_quarter_turns, 2);
-  EXPECT_LT((truth.T_world_cube.translation() - model.T_world_cube_home.translation()).norm(),
+  EXPECT_LT((truth.T_world_cube.translation() - model().T_world_cube_home.translation()).norm(),
             0.005)
       << "the cube should be back on its post";
   ASSERT_EQ(execution.turns().size(), 2u);
@@ -70,6 +83,29 @@ TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
     EXPECT_TRUE(t.confirmed) << t.move;
     EXPECT_NEAR(t.measured_rad, t.planned_rad, 0.05) << t.move;
   }
+}
+
+// On the planner's face-diagonal grasps the flat pads let the cube roll between them: the turn
+// check must see it from the sensors (the jaw width collapses) and stop the run, and the sim's
+// ground truth confirms no layer turned.
+TEST(PlanExecution, SlippingTurnIsCaughtBySensors) {
+  const task::PlanResult plan = plan_for("R");
+  ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
+  sim::SimCell cell(model(), run_config());
+  skills::CellIo io(cell, model());
+  io.initialize();
+  PlanExecutionOptions options;
+  options.pads_on_faces = false;
+  PlanExecution execution(io, plan.steps, options);
+  LockStep system(io, execution, {10, 60.0});
+  system.edp().set_sampler([&](const effector::CellHardware& hw) { execution.sample(hw); });
+  const MpResult& r = system.run();
+  ASSERT_TRUE(r.failure.has_value());
+  EXPECT_EQ(r.failure->guard, "jaws_held") << r.failure->to_string();
+  EXPECT_EQ(r.failure->stage, "turn 1/1 R");
+  ASSERT_EQ(execution.turns().size(), 1u);
+  EXPECT_FALSE(execution.turns()[0].confirmed);
+  EXPECT_EQ(cell.cube_truth().completed_quarter_turns, 0);
 }
 
 }  // namespace
