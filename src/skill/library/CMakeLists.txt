@@ -9,6 +9,7 @@ bimanip_layer(skill_library
     grasp.cpp
     turn.cpp
     release.cpp
+    joint_motion.cpp
     skill_library.cpp
     grasp_type.cpp
     face_turn.cpp

@@ -1,0 +1,235 @@
+#include "bimanip/agents/plan_execution.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "bimanip/cube/move.hpp"
+#include "bimanip/robot/arm_kinematics.hpp"
+#include "bimanip/skill/library/joint_motion.hpp"
+
+namespace bimanip::agents {
+
+PlanExecution::PlanExecution(skills::CellIo& io, std::vector<task::SkillStep> steps,
+                             PlanExecutionOptions options)
+    : io_(&io), steps_(std::move(steps)), options_(options) {
+  for (const auto& s : steps_)
+    if (s.skill == task::SkillKind::Turn) ++turns_planned_;
+  if (options_.pads_on_faces) roll_pads_onto_faces();
+}
+
+void PlanExecution::roll_episode(int arm, const std::vector<std::size_t>& episode) {
+  const robot::JointModel& j6 = io_->cell().arms[static_cast<std::size_t>(arm)].joints[5];
+  // Prefer the roll that closes the jaws horizontally: a pad under the cube would meet the post
+  // it stands on (f2 pads reach under the middle layer, f1 pads do not).
+  bool vertical = false;
+  for (std::size_t i : episode)
+    if (steps_[i].skill == task::SkillKind::Grasp)
+      vertical = options_.f1_jaws_vertical && steps_[i].grasp_type == task::GraspType::F1;
+  const Eigen::Matrix3d& R = steps_[episode.front()].T_world_tool.linear();
+  auto badness = [&](double roll) {
+    const double v = std::abs((R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())).col(1).z());
+    return vertical ? -v : v;
+  };
+  // (+-135 degrees would put the pads on the same faces too, but swings the open jaws through
+  // the cube on the way in.)
+  std::array<double, 2> rolls{M_PI / 4, -M_PI / 4};
+  if (badness(rolls[1]) < badness(rolls[0])) std::swap(rolls[0], rolls[1]);
+  for (double roll : rolls) {
+    bool fits = true;
+    for (std::size_t i : episode) {
+      const double q6 = steps_[i].q_target[5] + roll;
+      fits = fits && q6 >= j6.lower_rad && q6 <= j6.upper_rad;
+    }
+    if (!fits) continue;
+    for (std::size_t i : episode) {
+      steps_[i].q_target[5] += roll;
+      steps_[i].T_world_tool =
+          steps_[i].T_world_tool * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
+    }
+    return;
+  }
+  // No roll fits the wrist's range: the grasp stays on the diagonal (the turn checks will tell
+  // if the cube then rolls between the pads).
+  ++unrolled_episodes_;
+  (void)episode;
+}
+
+// One grasp episode per arm runs from its Reach to its Release; the whole episode takes the
+// same roll, so the turns and transfers in it keep the pads where they closed.
+void PlanExecution::roll_pads_onto_faces() {
+  for (int arm = 0; arm < 2; ++arm) {
+    std::vector<std::size_t> episode;
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      if (steps_[i].arm != arm) continue;
+      if (steps_[i].skill == task::SkillKind::Reach) episode.clear();
+      episode.push_back(i);
+      if (steps_[i].skill == task::SkillKind::Release) {
+        roll_episode(arm, episode);
+        episode.clear();
+      }
+    }
+    if (!episode.empty()) roll_episode(arm, episode);
+  }
+}
+
+std::string PlanExecution::stage_of(const task::SkillStep& step) const {
+  if (step.skill == task::SkillKind::Turn)
+    return fmt::format("turn {}/{} {}", turns_begun_ + 1, turns_planned_,
+                       cube::format_move(cube::to_move(step.move)));
+  if (turns_begun_ == 0) return "first grasp";
+  if (turns_begun_ == turns_planned_) return "final release";
+  return fmt::format("re-grasp before turn {}", turns_begun_ + 1);
+}
+
+effector::JointVector PlanExecution::solve(int arm, const Eigen::Isometry3d& T_world_tool,
+                                           const effector::JointVector& seed,
+                                           const std::string& stage,
+                                           const std::string& what) const {
+  const auto a = static_cast<std::size_t>(arm);
+  const robot::ArmKinematics kin(io_->cell().arms[a]);
+  robot::IkFailure failure{};
+  const auto q =
+      kin.inverse_nearest(io_->cell().T_world_base[a].inverse() * T_world_tool, seed, &failure);
+  if (!q) throw TaskFailure(stage, what, fmt::format("arm{}: {}", arm + 1, failure.message));
+  return *q;
+}
+
+effector::JointVector PlanExecution::backed_off(const task::SkillStep& step,
+                                                const std::string& stage) const {
+  // The full offset first; near the edge of the workspace a shorter one may still fit.
+  for (double f : {1.0, 0.66, 0.33}) {
+    try {
+      return solve(step.arm,
+                   step.T_world_tool * Eigen::Translation3d(0, 0, -f * options_.pre_grasp_offset_m),
+                   step.q_target, stage, "pre_grasp_reachable");
+    } catch (const TaskFailure&) {
+      if (f < 0.5) throw;
+    }
+  }
+  return step.q_target;  // not reached: the last attempt rethrows
+}
+
+// Up from where the cube is, across, and down onto the placement: a cube slid across its
+// support would be dragged out of the jaws.
+void PlanExecution::add_transfer(Phase& p, Arm arm, const task::SkillStep& step) {
+  const Eigen::Translation3d up(0, 0, options_.carry_lift_m);
+  const auto& from = last_step_[index(arm)];
+  if (from)
+    p.skills.push_back(motion(
+        arm, solve(step.arm, up * from->T_world_tool, from->q_target, p.stage, "lift_reachable"),
+        "lift"));
+  p.skills.push_back(motion(
+      arm, solve(step.arm, up * step.T_world_tool, step.q_target, p.stage, "carry_reachable"),
+      "carry"));
+  p.skills.push_back(motion(arm, step.q_target, "place"));
+}
+
+ArmSkill PlanExecution::motion(Arm arm, const effector::JointVector& q, const std::string& what) {
+  return {arm,
+          {0, what, skills::joint_motion(*io_, arm, q, options_.motion_timeout_s, 0.0, what),
+           options_.motion_timeout_s + 1.0}};
+}
+
+Phase PlanExecution::phase_for(const task::SkillStep& step) {
+  const Arm arm = step.arm == 0 ? Arm::A1 : Arm::A2;
+  const std::string stage = stage_of(step);
+  Phase p{stage,
+          fmt::format("{} {} arm{} ({})", next_step_, task::skill_name(step.skill), step.arm + 1,
+                      step.purpose),
+          {},
+          {}};
+  auto jaws_open = [&] {
+    return ArmSkill{arm, {0, "open", skills::open_jaws(*io_, arm, options_.open_width_m), 5.0}};
+  };
+  switch (step.skill) {
+    case task::SkillKind::Reach:
+      p.skills.push_back(jaws_open());
+      if (options_.reach_far_m > 0)
+        p.skills.push_back(motion(
+            arm,
+            solve(step.arm, step.T_world_tool * Eigen::Translation3d(0, 0, -options_.reach_far_m),
+                  step.q_target, stage, "pre_grasp_reachable"),
+            "reach far"));
+      p.skills.push_back(motion(arm, backed_off(step, stage), "reach"));
+      break;
+    case task::SkillKind::Grasp:
+      p.skills.push_back(motion(arm, step.q_target, "approach"));
+      p.skills.push_back(
+          {arm,
+           {0, "close",
+            skills::close_jaws(*io_, arm, options_.grip_force_n, options_.min_pad_force_n), 5.0}});
+      break;
+    case task::SkillKind::Release:
+      p.skills.push_back(jaws_open());
+      p.skills.push_back(motion(arm, backed_off(step, stage), "retract"));
+      break;
+    case task::SkillKind::Transfer:
+      add_transfer(p, arm, step);
+      break;
+    case task::SkillKind::Turn: {
+      const effector::ArmSensors& s = io_->hardware().read(arm);
+      q6_start_ = s.joints.position[5];
+      width_start_ = s.gripper.width_m;
+      TurnRecord r;
+      r.index = ++turns_begun_;
+      r.move = cube::format_move(cube::to_move(step.move));
+      r.turner = step.arm;
+      r.planned_rad = step.angle_rad;
+      r.t_start_s = io_->hardware().time_s();
+      turns_.push_back(r);
+      in_turn_ = true;
+      p.skills.push_back(motion(arm, step.q_target, "turn " + r.move));
+      break;
+    }
+  }
+  last_step_[index(arm)] = step;
+  return p;
+}
+
+void PlanExecution::sample(const effector::CellHardware& hw) {
+  if (!in_turn_) return;
+  TurnRecord& r = turns_.back();
+  const double tz = std::abs(hw.read(r.turner == 0 ? Arm::A1 : Arm::A2).wrist.torque.z());
+  r.peak_torque_nm = std::max(r.peak_torque_nm, tz);
+}
+
+void PlanExecution::check_turn(double t_s) {
+  in_turn_ = false;
+  TurnRecord& r = turns_.back();
+  r.t_end_s = t_s;
+  const effector::ArmSensors& s = io_->hardware().read(r.turner == 0 ? Arm::A1 : Arm::A2);
+  r.measured_rad = s.joints.position[5] - q6_start_;
+  r.width_change_m = s.gripper.width_m - width_start_;
+  const bool held = std::abs(r.width_change_m) <= options_.turn_max_width_change_m;
+  const bool angle_ok =
+      std::abs(r.measured_rad - r.planned_rad) <= options_.turn_angle_tolerance_rad;
+  const bool felt = r.peak_torque_nm >= options_.turn_min_torque_nm;
+  r.confirmed = angle_ok && felt && held;
+  if (on_turn_) on_turn_(r);
+  if (!angle_ok)
+    throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "turn_angle",
+                      fmt::format("arm{} joint 6 turned {:.3f} rad, planned {:.3f} rad",
+                                  r.turner + 1, r.measured_rad, r.planned_rad));
+  if (!held)
+    throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "jaws_held",
+                      fmt::format("arm{} jaw width changed by {:.1f} mm during the turn: the jaws "
+                                  "slid over the cube",
+                                  r.turner + 1, 1000 * r.width_change_m));
+  if (!felt)
+    throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move),
+                      "layer_resisted",
+                      fmt::format("arm{} wrist torque peaked at {:.3f} N m (< {:g}): no layer "
+                                  "was turned",
+                                  r.turner + 1, r.peak_torque_nm, options_.turn_min_torque_nm));
+}
+
+std::optional<Phase> PlanExecution::next(const PhaseOutcome* last) {
+  if (last != nullptr && in_turn_) check_turn(last->t_end_s);
+  if (next_step_ >= steps_.size()) return std::nullopt;
+  return phase_for(steps_[next_step_++]);
+}
+
+}  // namespace bimanip::agents
