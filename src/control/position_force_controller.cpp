@@ -64,15 +64,23 @@ void PositionForceController::set_reference(const Eigen::Isometry3d& T_base_ref,
 Eigen::Isometry3d PositionForceController::T_base_target() const {
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
   offset.translation() = e_.head<3>();
-  const double angle = e_.tail<3>().norm();
-  if (angle > 1e-12)
-    offset.linear() = Eigen::AngleAxisd(angle, e_.tail<3>() / angle).toRotationMatrix();
+  offset.linear() = R_reference_tool();
   return T_ref_ * offset;  // the offset is expressed in the reference (task) frame
 }
 
+Eigen::Matrix3d PositionForceController::R_reference_tool() const {
+  const double angle = e_.tail<3>().norm();
+  if (!(angle > 1e-12)) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, e_.tail<3>() / angle).toRotationMatrix();
+}
+
 void PositionForceController::update(const Wrench& applied_tool, double dt) {
+  // The offsets live in the reference (task) frame, the reading in the tool frame, which the
+  // rotational offset turns away from it (a quarter turn about z under a torque set-point):
+  // regulate the wrench along the task axes, or the x/y admittance is fed the other axis' force.
+  const Eigen::Matrix3d R = R_reference_tool();
   Vector6d f;
-  f << applied_tool.force, applied_tool.torque;
+  f << R * applied_tool.force, R * applied_tool.torque;
   for (int i = 0; i < 6; ++i) {
     const AxisSetting& a = axes_[i];
     if (a.mode == AxisMode::Force) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "bimanip/control/arm_controller.hpp"
 #include "control_test_support.hpp"
 
@@ -90,6 +92,28 @@ TEST(PositionForce, AdmittanceConvergesToTheForceSetPointAgainstASpring) {
   const Eigen::Vector3d d = kin.T_base_tool(s.joints.position).translation() - T0.translation();
   EXPECT_LT((d - d.dot(n) * n).norm(), 1e-4);
   EXPECT_NEAR(d.dot(n), 0.005 + 10.0 / k, 2e-4);
+}
+
+// The offsets are in the reference (task) frame; the reading comes in the tool frame, which a
+// quarter turn under the torque set-point has turned by 90 deg about z. A force along the task's
+// x must move the task's x offset, not y (the turner's compliance in the wrong frame).
+TEST(PositionForce, RegulatesForceAlongTheTaskAxesAfterTheToolHasTurned) {
+  PositionForceController pf(arm1());
+  pf.reset(q_front());
+  AxisSettings axes = all_position();
+  axes[0] = axes[1] = {AxisMode::Force, 0.0, 1000.0, 400.0, 2.0};  // springs: e = -f / K
+  axes[5] = {AxisMode::Force, 10 * M_PI / 2, 10.0, 4.0, 0.02};     // turns to 90 deg and stays
+  pf.set_axes(axes);
+  const Eigen::Vector3d f_task(5.0, 0.0, 0.0);
+  for (int i = 0; i < 5000; ++i) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(pf.offset()[5], Eigen::Vector3d::UnitZ()).matrix();
+    Wrench applied;
+    applied.force = R.transpose() * f_task;  // the same task-frame force, seen by the tool
+    pf.update(applied, 0.002);
+  }
+  EXPECT_NEAR(pf.offset()[5], M_PI / 2, 1e-3);
+  EXPECT_NEAR(pf.offset()[0], -0.005, 1e-4);
+  EXPECT_NEAR(pf.offset()[1], 0.0, 1e-4);
 }
 
 TEST(PositionForce, RejectsBadAxisSettingsNamingTheAxis) {

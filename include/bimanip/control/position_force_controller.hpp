@@ -64,6 +64,8 @@ class PositionForceController {
   [[nodiscard]] const AxisSettings& axes() const { return axes_; }
 
  private:
+  [[nodiscard]] Eigen::Matrix3d R_reference_tool() const;  // the offset's rotation
+
   const robot::ArmKinematics* kin_;
   PositionForceConfig config_;
   AxisSettings axes_ = all_position();

@@ -122,19 +122,25 @@ SkillDefinition turn_skill() {
                        {},
                        torque_mode(-sign * wiggle)});
     a->flow("unload", {"admittance: Fx = Fy = Fz = 0 N, Tz = 0 N m", {}, torque_mode(0.0)});
-    a->flow("settle", {fmt::format("Cartesian move to start * Rz({:g}), compliant in x y z", angle),
-                       {},
-                       [=](skill::FlowContext& c) {
-                         if (!c.entered) return;
-                         const control::AxisSettings axes =
-                             rigid ? control::all_position() : control::compliant_translation();
-                         const Eigen::Isometry3d from =
-                             rigid && follow_plan ? planned : c.x.get(start_pose);
-                         const Eigen::Isometry3d goal =
-                             from * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ());
-                         iop->controller(arm).hold();
-                         iop->move_tool_world(arm, goal, {0.05, 0.1, 0.5, 1.0}, axes);
-                       }});
+    a->flow("settle",
+            {rigid ? fmt::format("Cartesian move to start * Rz({:g}), all axes position", angle)
+                   : fmt::format("Cartesian move to the orientation start * Rz({:g}) where the "
+                                 "hand is, compliant in x y z",
+                                 angle),
+             {},
+             [=](skill::FlowContext& c) {
+               if (!c.entered) return;
+               const control::AxisSettings axes =
+                   rigid ? control::all_position() : control::compliant_translation();
+               const Eigen::Isometry3d from = rigid && follow_plan ? planned : c.x.get(start_pose);
+               Eigen::Isometry3d goal = from * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ());
+               // Compliant: the grip point has orbited the layer's axis if it is not on the
+               // tool's z; dragging it back to where it started would load the chain through
+               // the damping (13 N at 0.5 deg of pitch), so only the angle is settled.
+               if (!rigid) goal.translation() = c.x.get(s.tool_pose).translation();
+               iop->controller(arm).hold();
+               iop->move_tool_world(arm, goal, {0.05, 0.1, 0.5, 1.0}, axes);
+             }});
     a->edge("begin", "rotate", Guard::always("start"),
             skill::Reset{"start_roll := roll, start_pose := tool pose, retries := 0",
                          {start_roll, start_pose, retries},
