@@ -54,7 +54,7 @@ void write_csv_header(std::ofstream& out, const std::string& path, const char* h
   out << header << '\n';
 }
 
-std::string sweep_plot(const robot::CellModel& model, const sim::SimConfig& config,
+std::string sweep_plot(const robot::CellModel& model, const sim::SimConfig& config, BaseAxis axis,
                        const std::filesystem::path& dir, std::vector<std::string>& files) {
   PlotSeries pos{"position", {200, 40, 40}, {}, {}, true};
   PlotSeries pf{"position-force", {30, 90, 200}, {}, {}, true};
@@ -65,21 +65,21 @@ std::string sweep_plot(const robot::CellModel& model, const sim::SimConfig& conf
                    "position_force_peak_force_n,position_force_completed");
   for (int i = 0; i <= 10; ++i) {
     const double mm = 0.5 * i, deg = 0.25 * mm;
-    const ClosedChainRun p =
-        run_closed_chain(model, config, mm, deg, skills::TurnControl::Position);
-    const ClosedChainRun f =
-        run_closed_chain(model, config, mm, deg, skills::TurnControl::PositionForce);
+    const ChainError e{-mm, deg, axis};
+    const ClosedChainRun p = run_closed_chain(model, config, e, skills::TurnControl::Position);
+    const ClosedChainRun f = run_closed_chain(model, config, e, skills::TurnControl::PositionForce);
     pos.x.push_back(mm);
     pos.y.push_back(p.closed.peak_force_n);
     pf.x.push_back(mm);
     pf.y.push_back(f.closed.peak_force_n);
-    out << mm << ',' << deg << ',' << p.closed.peak_force_n << ',' << p.completed << ','
+    out << -mm << ',' << deg << ',' << p.closed.peak_force_n << ',' << p.completed << ','
         << f.closed.peak_force_n << ',' << f.completed << '\n';
   }
   files.push_back(csv);
   LinePlot plot;
   plot.title = "R turn, both hands closed: peak internal wrist force vs arm2 base error";
-  plot.x_label = "base error, mm (and 0.25 deg yaw per mm)";
+  plot.x_label =
+      "base error, mm along -x (and 0.25 deg " + std::string(to_string(axis)) + " per mm)";
   plot.y_label = "peak |F|, N";
   plot.series = {pos, pf};
   plot.level = 20.0;
@@ -115,11 +115,13 @@ std::vector<PlotBand> phase_bands(const std::vector<skills::FaceTurnSample>& sam
   return bands;
 }
 
-std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config,
+std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config, BaseAxis angle_axis,
                         const std::filesystem::path& dir, std::vector<std::string>& files) {
   config.cube.jammed_turns = 1;  // the turn's first start jams (Fig. 6)
+  ChainError error;
+  error.angle_axis = angle_axis;
   const ClosedChainRun run =
-      run_closed_chain(model, config, 2.0, 0.5, skills::TurnControl::PositionForce);
+      run_closed_chain(model, config, error, skills::TurnControl::PositionForce);
   const auto& samples = run.result.samples;
   const std::string csv = (dir / "turn_wrench.csv").string();
   std::ofstream out(csv);
@@ -127,9 +129,9 @@ std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config,
   const char* axis[3] = {"x", "y", "z"};
   const Rgb colours[3] = {{200, 40, 40}, {40, 150, 40}, {30, 90, 200}};
   LinePlot force, torque;
-  force.title =
-      std::string("arm2 wrist force: R turn, jammed start, 2 mm / 0.5 deg; layer turned: ") +
-      (run.completed ? "yes" : "no");
+  force.title = "arm2 wrist force: R turn, jammed start, -2 mm / 0.5 deg " +
+                std::string(to_string(angle_axis)) +
+                "; layer turned: " + (run.completed ? "yes" : "no");
   force.y_label = "F, N (tool frame)";
   torque.title = "arm2 (turner) wrist torque";
   torque.y_label = "T, N m (tool frame)";
@@ -161,10 +163,12 @@ std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config,
 }  // namespace
 
 ClosedChainRun run_closed_chain(const robot::CellModel& model, sim::SimConfig config,
-                                double error_mm, double error_deg, skills::TurnControl control) {
+                                const ChainError& error, skills::TurnControl control) {
   config.faults.base_error.arm = Arm::A2;
-  config.faults.base_error.position_m = Eigen::Vector3d(error_mm / 1000, 0, 0);
-  config.faults.base_error.rpy_rad = Eigen::Vector3d(0, 0, error_deg * std::numbers::pi / 180);
+  config.faults.base_error.position_m = Eigen::Vector3d(error.position_mm / 1000, 0, 0);
+  config.faults.base_error.rpy_rad = Eigen::Vector3d::Zero();
+  config.faults.base_error.rpy_rad[static_cast<int>(error.angle_axis)] =
+      error.angle_deg * std::numbers::pi / 180;
   sim::SimCell cell(model, config);
   skills::CellIoConfig io_config;
   // The gripper hangs below the sensor with its centre of mass about 12 cm down the tool axis.
@@ -188,16 +192,51 @@ ClosedChainRun run_closed_chain(const robot::CellModel& model, sim::SimConfig co
   return run;
 }
 
+std::string_view to_string(BaseAxis axis) {
+  switch (axis) {
+    case BaseAxis::Roll:
+      return "roll";
+    case BaseAxis::Pitch:
+      return "pitch";
+    case BaseAxis::Yaw:
+      return "yaw";
+  }
+  return "?";
+}
+
+BaseAxis parse_base_axis(const std::string& name) {
+  for (BaseAxis a : {BaseAxis::Roll, BaseAxis::Pitch, BaseAxis::Yaw}) {
+    if (name == to_string(a)) return a;
+  }
+  throw std::invalid_argument("base error axis '" + name + "': expected roll, pitch or yaw");
+}
+
+std::string_view chain_effect(BaseAxis axis) {
+  switch (axis) {
+    case BaseAxis::Roll:
+      return "roll moves the cube 21 mm/deg along the jaws' closing axis (the force-limited jaws "
+             "float along it) and turns the turner about the turning axis: little chain load";
+    case BaseAxis::Pitch:
+      return "pitch moves the cube 18 mm/deg vertically, across the jaws in the pads' plane, and "
+             "21 mm/deg along the turner's approach: only the pads' friction can carry it, so a "
+             "rigid chain loads up";
+    case BaseAxis::Yaw:
+      return "yaw moves the cube 18 mm/deg along the jaws' closing axis, which the "
+             "force-limited jaws absorb by floating: little chain load";
+  }
+  return "?";
+}
+
 std::vector<std::string> write_closed_chain_plots(const robot::CellModel& model,
-                                                  const sim::SimConfig& config,
+                                                  const sim::SimConfig& config, BaseAxis angle_axis,
                                                   const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec)
     throw std::runtime_error("cannot create the plot directory '" + dir + "': " + ec.message());
   std::vector<std::string> files;
-  files.push_back(sweep_plot(model, config, dir, files));
-  files.push_back(wrench_plot(model, config, dir, files));
+  files.push_back(sweep_plot(model, config, angle_axis, dir, files));
+  files.push_back(wrench_plot(model, config, angle_axis, dir, files));
   return files;
 }
 

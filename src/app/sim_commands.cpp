@@ -133,7 +133,7 @@ void add_bench_sim(CLI::App& app) {
     // The whole cell: both arms, cube, sensors, the control programs and the skills of a face
     // turn (reach, grasp, turn, release), no rendering.
     const ClosedChainRun cell =
-        run_closed_chain(model, sim::SimConfig{}, 0.0, 0.0, skills::TurnControl::PositionForce);
+        run_closed_chain(model, sim::SimConfig{}, {0.0, 0.0}, skills::TurnControl::PositionForce);
     const double cell_x = cell.cpu_s > 0 ? cell.sim_s / cell.cpu_s : 0.0;
     if (*json) {
       nlohmann::json j = nlohmann::json::parse(sim::to_json(f));
@@ -167,21 +167,36 @@ nlohmann::json to_json(const ClosedChainRun& r) {
           {"failure", r.result.failure}};
 }
 
+// What the calibration error is and why it loads the closed chain (or not).
+nlohmann::json to_json(const ChainError& e) {
+  return {{"arm", "arm2"},
+          {"position_mm", e.position_mm},
+          {"position_axis", "base x (along the turner's approach)"},
+          {"angle_deg", e.angle_deg},
+          {"angle_axis", to_string(e.angle_axis)},
+          {"effect", std::string(chain_effect(e.angle_axis))}};
+}
+
 void add_bench_closed_chain(CLI::App& app) {
   auto* sub = bench_command(app)->add_subcommand(
       "closed-chain",
       "Internal wrist forces of the two-hand R turn with a base calibration error: pure position "
       "control against position-force control (the skill library on the simulated cell)");
   auto o = std::make_shared<CellOptions>();
-  auto error_mm = std::make_shared<double>(2.0);
-  auto error_deg = std::make_shared<double>(0.5);
+  auto error = std::make_shared<ChainError>();
+  auto axis = std::make_shared<std::string>(to_string(error->angle_axis));
   auto json = std::make_shared<bool>(false);
   auto plots = std::make_shared<std::string>();
   add_cell_options(sub, *o);
-  sub->add_option("--error-mm", *error_mm, "arm2 base error along x, mm (default 2)")
-      ->check(CLI::Range(0.0, 20.0));
-  sub->add_option("--error-deg", *error_deg, "arm2 base error in yaw, degrees (default 0.5)")
-      ->check(CLI::Range(0.0, 5.0));
+  sub->add_option("--error-mm", error->position_mm,
+                  "arm2 base error along its x, mm (default -2: away from the cube)")
+      ->check(CLI::Range(-20.0, 20.0));
+  sub->add_option("--error-deg", error->angle_deg, "arm2 base angle error, degrees (default 0.5)")
+      ->check(CLI::Range(-5.0, 5.0));
+  sub->add_option("--error-axis", *axis,
+                  "base axis of the angle error: pitch (default; loads the chain), roll or yaw "
+                  "(the jaws absorb the offset they make)")
+      ->check(CLI::IsMember({"roll", "pitch", "yaw"}));
   sub->add_flag("--json", *json, "print one JSON object");
   sub->add_option("--plots", *plots,
                   "also write the calibration sweep and the turner's wrench plots (PNG + CSV) "
@@ -189,20 +204,19 @@ void add_bench_closed_chain(CLI::App& app) {
   on_run(sub, [=] {
     const robot::CellModel model = robot::load_cell_model(o->cell_path);
     const sim::SimConfig config = load_config(*o);
-    const ClosedChainRun p =
-        run_closed_chain(model, config, *error_mm, *error_deg, skills::TurnControl::Position);
+    error->angle_axis = parse_base_axis(*axis);
+    const ClosedChainRun p = run_closed_chain(model, config, *error, skills::TurnControl::Position);
     const ClosedChainRun f =
-        run_closed_chain(model, config, *error_mm, *error_deg, skills::TurnControl::PositionForce);
+        run_closed_chain(model, config, *error, skills::TurnControl::PositionForce);
     std::vector<std::string> files;
-    if (!plots->empty()) files = write_closed_chain_plots(model, config, *plots);
+    if (!plots->empty()) files = write_closed_chain_plots(model, config, error->angle_axis, *plots);
     const double ratio =
         f.closed.peak_force_n > 0 ? p.closed.peak_force_n / f.closed.peak_force_n : 0.0;
     if (*json) {
-      nlohmann::json j = {
-          {"base_error", {{"arm", "arm2"}, {"position_mm", *error_mm}, {"yaw_deg", *error_deg}}},
-          {"position", to_json(p)},
-          {"position_force", to_json(f)},
-          {"peak_force_ratio", ratio}};
+      nlohmann::json j = {{"error", to_json(*error)},
+                          {"position", to_json(p)},
+                          {"position_force", to_json(f)},
+                          {"peak_force_ratio", ratio}};
       if (!files.empty()) j["files"] = files;
       std::cout << j.dump(2) << '\n';
     } else {

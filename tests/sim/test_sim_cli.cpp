@@ -91,30 +91,40 @@ TEST(SimCli, ClosedChainBenchAndPlots) {
     for (const char* k : {"peak_force_n", "rms_force_n", "peak_torque_nm", "completed"})
       EXPECT_TRUE(j[c].contains(k)) << c << "." << k;
   }
+  // The default error: -2 mm along arm2's base x and 0.5 deg of pitch (the axis that loads the
+  // chain), named in the JSON with its effect.
+  EXPECT_EQ(j["error"]["angle_axis"], "pitch");
+  EXPECT_DOUBLE_EQ(j["error"]["position_mm"].get<double>(), -2.0);
+  EXPECT_DOUBLE_EQ(j["error"]["angle_deg"].get<double>(), 0.5);
   const double pf = j["position_force"]["peak_force_n"], p = j["position"]["peak_force_n"];
   EXPECT_TRUE(j["position_force"]["completed"].get<bool>());
+  EXPECT_TRUE(j["position"]["completed"].get<bool>());
   EXPECT_LT(pf, 20.0);
-  EXPECT_GT(p, pf);  // the rigid chain carries more of the calibration error
+  EXPECT_GE(p, 5.0 * pf);  // the rigid chain carries the calibration error: the paper's claim
 
   EXPECT_EQ(png_size(dir + "/calibration_sweep.png"), std::make_pair(900, 360));
   EXPECT_EQ(png_size(dir + "/turn_wrench.png"), std::make_pair(900, 720));
   auto sweep = read_csv(dir + "/calibration_sweep.csv");
   ASSERT_EQ(sweep.size(), 11u);
-  EXPECT_EQ(std::stod(sweep.back()["error_mm"]), 5.0);
-  // Up to 3.5 mm both turns complete, the rigid chain's force grows with the error and the
-  // compliant one stays under 20 N and below it.
-  for (int i = 0; i <= 7; ++i) {
+  EXPECT_EQ(std::stod(sweep.back()["error_mm"]), -5.0);
+  // Up to 2 mm / 0.5 deg both turns complete, the rigid chain's force grows with the error and
+  // the compliant one stays under 20 N; from 1 mm / 0.25 deg on the rigid one carries 2x more.
+  // Beyond, pitch puts the turner's jaws over 8.5 mm too deep (onto the middle layer) and the
+  // turns fail under either controller.
+  for (int i = 0; i <= 4; ++i) {
     auto& row = sweep[i];
     EXPECT_EQ(row["position_force_completed"], "1") << row["error_mm"];
+    EXPECT_EQ(row["position_completed"], "1") << row["error_mm"];
     EXPECT_LT(std::stod(row["position_force_peak_force_n"]), 20.0) << row["error_mm"];
     if (i >= 2) {
       EXPECT_GT(std::stod(row["position_peak_force_n"]),
-                std::stod(row["position_force_peak_force_n"]))
+                2.0 * std::stod(row["position_force_peak_force_n"]))
+          << row["error_mm"];
+      EXPECT_GT(std::stod(row["position_peak_force_n"]),
+                std::stod(sweep[i - 1]["position_peak_force_n"]))
           << row["error_mm"];
     }
   }
-  EXPECT_GT(std::stod(sweep[7]["position_peak_force_n"]),
-            std::stod(sweep[0]["position_peak_force_n"]) + 10.0);
 
   auto wrench = read_csv(dir + "/turn_wrench.csv");
   std::map<std::string, int> phase_samples;
