@@ -72,8 +72,8 @@ std::string sweep_plot(const robot::CellModel& model, const sim::SimConfig& conf
     pos.y.push_back(p.closed.peak_force_n);
     pf.x.push_back(mm);
     pf.y.push_back(f.closed.peak_force_n);
-    out << -mm << ',' << deg << ',' << p.closed.peak_force_n << ',' << p.completed << ','
-        << f.closed.peak_force_n << ',' << f.completed << '\n';
+    out << (mm > 0 ? -mm : 0.0) << ',' << deg << ',' << p.closed.peak_force_n << ',' << p.completed
+        << ',' << f.closed.peak_force_n << ',' << f.completed << '\n';
   }
   files.push_back(csv);
   LinePlot plot;
