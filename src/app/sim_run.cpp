@@ -18,6 +18,7 @@
 #include "bimanip/cube/move.hpp"
 #include "bimanip/cube/random_cube.hpp"
 #include "bimanip/robot/arm_kinematics.hpp"
+#include "bimanip/robot/camera_view.hpp"
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/sim/sim_cell.hpp"
 #include "bimanip/vision/cube_localizer.hpp"
@@ -108,26 +109,9 @@ std::vector<cube::FaceTurn> scramble_for(const cube::CubieCube& target,
   return cube::inverse(solver.solve(target, so).turns);
 }
 
-// arm1's eye-in-hand camera 0.3 m from the cube, up and to the side, so three faces show: the
-// first of a few such directions the arm reaches.
+// arm1's eye-in-hand camera 0.3 m from the cube, up and to the side, so three faces show.
 agents::ViewPoint eye_view(const robot::CellModel& model) {
-  const robot::ArmModel& arm = model.arms[0];
-  const robot::ArmKinematics kin(arm);
-  const Eigen::Vector3d cube = model.T_world_cube_home.translation();
-  for (const Eigen::Vector3d& dir :
-       {Eigen::Vector3d(-0.6, -0.5, 0.65), Eigen::Vector3d(-0.7, 0.4, 0.6),
-        Eigen::Vector3d(-0.8, -0.3, 0.5)}) {
-    const Eigen::Vector3d z = -dir.normalized();
-    const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-    Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
-    T_world_camera.linear() << x, z.cross(x), z;
-    T_world_camera.translation() = cube + 0.3 * dir.normalized();
-    const Eigen::Isometry3d T_world_tool =
-        T_world_camera * arm.T_flange_camera.inverse() * arm.T_flange_tool;
-    if (auto q = kin.inverse_nearest(model.T_world_base[0].inverse() * T_world_tool,
-                                     effector::JointVector::Zero()))
-      return {"arm1_eye", effector::Arm::A1, *q};
-  }
+  if (auto q = robot::default_cube_view_joints(model)) return {"arm1_eye", effector::Arm::A1, *q};
   return {};  // the global camera
 }
 

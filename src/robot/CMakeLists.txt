@@ -2,6 +2,7 @@ find_package(tinyxml2 REQUIRED)
 bimanip_layer(robot
   SOURCES
     arm_kinematics.cpp
+    camera_view.cpp
     capsule.cpp
     cell_kinematics.cpp
     cell_loader.cpp

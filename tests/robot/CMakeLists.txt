@@ -1,6 +1,7 @@
 bimanip_add_test(test_robot
   SOURCES
     test_arm_kinematics.cpp
+    test_camera_view.cpp
     test_capsule.cpp
     test_cell_loader.cpp
     test_cube_frames.cpp

@@ -26,24 +26,27 @@ inline Eigen::Matrix3d random_rotation(std::mt19937_64& rng) {
   return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
 }
 
-// Any orientation, within ±8 cm (x), ±5 cm (y, depth), ±5 cm (z) of the home pose; light scaled
-// 0.5-1.3, pixel noise 0-8 levels.
-inline SimView random_sim_view(std::uint64_t seed) {
+// Any orientation, within ±8 cm (x), ±5 cm (y, depth), ±5 cm (z) of the home pose (±3 cm each
+// for the eye-in-hand view, whose field is 0.3 m across); light scaled 0.5-1.3, pixel noise 0-8.
+inline SimView random_sim_view(std::uint64_t seed, bool eye_in_hand = false) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Eigen::Matrix3d R = random_rotation(rng);
-  const Eigen::Vector3d offset(0.08 * u(rng), 0.05 * u(rng), 0.05 * u(rng));
+  const Eigen::Vector3d reach =
+      eye_in_hand ? Eigen::Vector3d(0.03, 0.03, 0.03) : Eigen::Vector3d(0.08, 0.05, 0.05);
+  const Eigen::Vector3d offset(reach.x() * u(rng), reach.y() * u(rng), reach.z() * u(rng));
   sim::CameraFault fault;
   fault.light_scale = 0.9 + 0.4 * u(rng);
   fault.noise_std = 4.0 + 4.0 * u(rng);
   if (const char* n = getenv("BIMANIP_SIM_NOISE")) fault.noise_std = std::atof(n);
-  return render_sim_view(cube_at_home(R, offset), random_turns(rng), fault, seed);
+  return render_sim_view(cube_at_home(R, offset), random_turns(rng), fault, seed, eye_in_hand);
 }
 
-inline SimLocalizeTally run_sim_localize_trials(int trials, std::uint64_t seed, bool verbose) {
+inline SimLocalizeTally run_sim_localize_trials(int trials, std::uint64_t seed, bool verbose,
+                                                bool eye_in_hand = false) {
   SimLocalizeTally t;
   for (int i = 0; i < trials; ++i) {
-    const SimView v = random_sim_view(seed * 100000 + static_cast<std::uint64_t>(i));
+    const SimView v = random_sim_view(seed * 100000 + static_cast<std::uint64_t>(i), eye_in_hand);
     const cv::Mat bgr = to_bgr(v.image);
     const CubePose p = localize_cube(bgr, v.camera);
     if (getenv("BIMANIP_VISION_DEBUG"))

@@ -1,12 +1,15 @@
 #pragma once
 // MuJoCo renders of the simulated cell for the vision tests: the cube placed at a given pose
-// (no physics step, so it stays there), scrambled, seen by the global camera.
+// (no physics step, so it stays there), scrambled, seen by the global camera or by arm1's
+// eye-in-hand camera from the run's viewing pose (0.3 m from the handling pose).
 
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
+#include "bimanip/robot/camera_view.hpp"
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/sim/sim_cell.hpp"
 
@@ -42,7 +45,8 @@ inline Eigen::Isometry3d cube_at_home(const Eigen::Matrix3d& R,
 
 inline SimView render_sim_view(const Eigen::Isometry3d& T_world_cube,
                                const std::vector<cube::FaceTurn>& scramble,
-                               const sim::CameraFault& fault = {}, std::uint64_t seed = 1) {
+                               const sim::CameraFault& fault = {}, std::uint64_t seed = 1,
+                               bool eye_in_hand = false) {
   sim::SimConfig config;
   // Knobs for exploring camera set-ups by hand (the tests run the cell's defaults).
   if (const char* w = getenv("BIMANIP_SIM_WIDTH")) {
@@ -57,7 +61,12 @@ inline SimView render_sim_view(const Eigen::Isometry3d& T_world_cube,
   sim::SimCell cell(cell_model(), config);
   cell.scramble(scramble);
   SimView v;
-  v.image = cell.capture("global", &v.camera);
+  if (eye_in_hand) {
+    const auto q = robot::default_cube_view_joints(cell_model());
+    if (!q) throw std::runtime_error("arm1 cannot reach the cube viewing pose");
+    cell.set_joint_positions(effector::Arm::A1, *q);
+  }
+  v.image = cell.capture(eye_in_hand ? "arm1_eye" : "global", &v.camera);
   v.truth = cell.cube_truth();
   return v;
 }

@@ -1,0 +1,27 @@
+#pragma once
+// Where an arm's eye-in-hand camera looks from: the joints that put the camera `distance_m`
+// from a target point along one of a few candidate directions, optical axis on the target.
+// Used to take a close view of the cube (the global camera sees it too small to localize).
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <span>
+
+#include "bimanip/robot/arm_kinematics.hpp"
+
+namespace bimanip::robot {
+
+// The camera pose at `distance_m` from `target` along `direction` (from the target towards the
+// camera), optical axis (z) on the target, image x horizontal.
+Eigen::Isometry3d camera_looking_at(const Eigen::Vector3d& target, const Eigen::Vector3d& direction,
+                                    double distance_m);
+
+// The first direction whose camera pose the arm reaches, as joints; nullopt if none.
+std::optional<JointVector> camera_view_joints(const CellModel& cell, int arm,
+                                              const Eigen::Vector3d& target, double distance_m,
+                                              std::span<const Eigen::Vector3d> directions);
+
+// arm1's view of the handling pose that the run uses: 0.3 m up and to the side, three faces.
+std::optional<JointVector> default_cube_view_joints(const CellModel& cell);
+
+}  // namespace bimanip::robot

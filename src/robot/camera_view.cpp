@@ -1,0 +1,42 @@
+#include "bimanip/robot/camera_view.hpp"
+
+#include <array>
+
+#include "bimanip/robot/arm_kinematics.hpp"
+
+namespace bimanip::robot {
+
+Eigen::Isometry3d camera_looking_at(const Eigen::Vector3d& target, const Eigen::Vector3d& direction,
+                                    double distance_m) {
+  const Eigen::Vector3d z = -direction.normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
+  T_world_camera.linear() << x, z.cross(x), z;
+  T_world_camera.translation() = target + distance_m * direction.normalized();
+  return T_world_camera;
+}
+
+std::optional<JointVector> camera_view_joints(const CellModel& cell, int arm,
+                                              const Eigen::Vector3d& target, double distance_m,
+                                              std::span<const Eigen::Vector3d> directions) {
+  const auto a = static_cast<std::size_t>(arm);
+  const ArmModel& model = cell.arms.at(a);
+  const ArmKinematics kin(model);
+  for (const Eigen::Vector3d& dir : directions) {
+    const Eigen::Isometry3d T_world_tool = camera_looking_at(target, dir, distance_m) *
+                                           model.T_flange_camera.inverse() * model.T_flange_tool;
+    if (auto q =
+            kin.inverse_nearest(cell.T_world_base[a].inverse() * T_world_tool, JointVector::Zero()))
+      return q;
+  }
+  return std::nullopt;
+}
+
+std::optional<JointVector> default_cube_view_joints(const CellModel& cell) {
+  const std::array<Eigen::Vector3d, 3> directions{Eigen::Vector3d(-0.6, -0.5, 0.65),
+                                                  Eigen::Vector3d(-0.7, 0.4, 0.6),
+                                                  Eigen::Vector3d(-0.8, -0.3, 0.5)};
+  return camera_view_joints(cell, 0, cell.T_world_cube_home.translation(), 0.3, directions);
+}
+
+}  // namespace bimanip::robot
