@@ -18,6 +18,7 @@ bimanip_layer(task
     planner_setup.cpp
     plan_request.cpp
     plan_benchmark.cpp
+    time_split.cpp
   PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt
 )

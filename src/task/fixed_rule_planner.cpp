@@ -21,15 +21,16 @@ std::optional<Transition> full_handover(const PlanningCell& cell, const CellConf
   return std::nullopt;
 }
 
-// The turn of the fixed rule: the f1 arm, positive half turns first; the f2 arm only if the f1
-// wrist cannot.
+// The turn of the fixed rule: one wrist, the f1 arm's, positive half turns first; the f2 arm only
+// if the f1 wrist cannot. Never split (both wrists at once turn the cube out of its orientation).
 std::optional<TurnOption> fixed_turn(const PlanningCell& cell, const CellConfig& c,
                                      cube::FaceTurn move, std::vector<TurnOption>& scratch) {
   enumerate_turns(cell, c, move, scratch);
   const int f1 = f1_arm(cell, c);
   for (const auto& opt : scratch)
-    if (opt.turner == f1) return opt;
-  if (!scratch.empty()) return scratch.front();
+    if (opt.turner == f1 && !opt.split()) return opt;
+  for (const auto& opt : scratch)
+    if (!opt.split()) return opt;
   return std::nullopt;
 }
 

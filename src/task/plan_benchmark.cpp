@@ -11,6 +11,7 @@
 #include "bimanip/task/fixed_rule_planner.hpp"
 #include "bimanip/task/plan_request.hpp"
 #include "bimanip/task/plan_verifier.hpp"
+#include "bimanip/task/time_split.hpp"
 #include "bimanip/task/turn_graph.hpp"
 
 namespace bimanip::task {
@@ -61,6 +62,26 @@ double time_floor(const PlanningCell& cell, const std::vector<cube::FaceTurn>& m
   return floor;
 }
 
+// Mean seconds per plan of each part of the robot time (time_split), summed over the plans.
+struct SplitSum {
+  TimeSplit sum;
+  int plans = 0;
+  void add(const TimeSplit& s) {
+    sum.gripper_s += s.gripper_s;
+    sum.arm_motion_s += s.arm_motion_s;
+    sum.turn_motion_s += s.turn_motion_s;
+    sum.turn_overhead_s += s.turn_overhead_s;
+    ++plans;
+  }
+  [[nodiscard]] nlohmann::json json() const {
+    const double n = std::max(1, plans);
+    return {{"gripper_s", sum.gripper_s / n},
+            {"arm_motion_s", sum.arm_motion_s / n},
+            {"turn_motion_s", sum.turn_motion_s / n},
+            {"turn_overhead_s", sum.turn_overhead_s / n}};
+  }
+};
+
 }  // namespace
 
 Eigen::Isometry3d plan_start_pose(const PlanningCell& cell, const ManipulationPlan& plan) {
@@ -80,6 +101,7 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
   std::vector<double> ratio, gain_s, gain_pct, planning_ms, optimal_s, fixed_s, turns, closures;
   int feasible = 0, fixed_feasible = 0, solved = 0;
   RegraspCounts kinds;
+  SplitSum split_optimal, split_fixed;
   for (int i = 0; i < options.states; ++i) {
     const cube::CubieCube start = cube::random_cube(options.seed + static_cast<std::uint64_t>(i));
     PlanRequest request;
@@ -106,6 +128,8 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
     fixed_s.push_back(fixed.estimated_time_s);
     turns.push_back(static_cast<double>(r.plan.moves.size()));
     closures.push_back(r.plan.gripper_closures());
+    split_optimal.add(time_split(setup.cell(), r.plan));
+    split_fixed.add(time_split(setup.cell(), fixed));
     const RegraspCounts k = r.plan.regrasps(setup.cell());
     kinds.full += k.full, kinds.slide += k.slide, kinds.transfer += k.transfer,
         kinds.handover += k.handover;
@@ -123,6 +147,7 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
           {"time_vs_floor", distribution(optimal_vs_floor)},
           {"estimated_time_s", distribution(optimal_s)},
           {"fixed_time_s", distribution(fixed_s)},
+          {"time_split_s", {{"optimal", split_optimal.json()}, {"fixed", split_fixed.json()}}},
           {"co_optimization_gain_s", distribution(gain_s)},
           {"co_optimization_gain_pct", distribution(gain_pct)},
           {"precompute_ms", precompute_ms},

@@ -33,7 +33,8 @@ std::string details(const SkillStep& s) {
     case SkillKind::Turn:
       return fmt::format("{}: {:+.0f} deg about ({:+.2f} {:+.2f} {:+.2f})", turn_text(s.move),
                          s.angle_rad * 180.0 / M_PI, s.axis_world.x(), s.axis_world.y(),
-                         s.axis_world.z());
+                         s.axis_world.z()) +
+             (s.with_previous ? ", with the other wrist" : "");
     case SkillKind::Transfer:
       return fmt::format("cube to ({:+.3f} {:+.3f} {:+.3f})", s.T_world_cube.translation().x(),
                          s.T_world_cube.translation().y(), s.T_world_cube.translation().z());
@@ -84,7 +85,8 @@ nlohmann::json plan_to_json(const PlanningCell& cell, const ManipulationPlan& pl
     if (s.skill == SkillKind::Turn)
       step["turn"] = {{"move", turn_text(s.move)},
                       {"axis_world", vec(s.axis_world)},
-                      {"angle_rad", s.angle_rad}};
+                      {"angle_rad", s.angle_rad},
+                      {"with_previous", s.with_previous}};
     if (s.skill == SkillKind::Transfer) step["T_world_cube"] = pose(s.T_world_cube);
     list.push_back(step);
   }
@@ -105,9 +107,11 @@ std::string plan_table(const PlanningCell& cell, const ManipulationPlan& plan,
   out += fmt::format("{:>4} {:>8} {:>4} {:<9} {:<22} {}\n", "#", "t [s]", "arm", "skill", "purpose",
                      "parameters");
   double t = 0.0;
+  double start = 0.0;  // of the previous step: a split turn's second wrist starts with it
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const SkillStep& s = steps[i];
-    out += fmt::format("{:>4} {:>8.2f} {:>4} {:<9} {:<22} {}\n", i + 1, t, s.arm + 1,
+    if (!s.with_previous) start = t;
+    out += fmt::format("{:>4} {:>8.2f} {:>4} {:<9} {:<22} {}\n", i + 1, start, s.arm + 1,
                        skill_name(s.skill), s.purpose, details(s));
     t += s.duration_s;
   }

@@ -133,7 +133,17 @@ class Replay {
     f1_hand.grasp = turned(f1_hand.grasp, clockwise);
     me.q = s.q_target;
     cube::apply_face_turn(result_.final_cube, face, clockwise);
-    result_.turns_made.push_back({face, static_cast<std::uint8_t>(clockwise)});
+    if (!s.with_previous) {
+      result_.turns_made.push_back({face, static_cast<std::uint8_t>(clockwise)});
+      last_turn_ = {step_, s.arm};
+      return;
+    }
+    // The second wrist of a split turn: the same face turn goes on.
+    if (last_turn_.step + 1 != step_ || last_turn_.arm == s.arm || result_.turns_made.empty() ||
+        result_.turns_made.back().face != face)
+      return fail("a Turn with_previous does not follow the other arm's Turn of the same face");
+    auto& made = result_.turns_made.back();
+    made.quarter_turns = static_cast<std::uint8_t>((made.quarter_turns + clockwise) % 4);
   }
 
   bool arms_clear(int arm, const JointVector& q, const JointVector& other_q) const {
@@ -147,6 +157,10 @@ class Replay {
   std::array<Hand, 2> hands_{};
   bool released_both_ = false;
   std::size_t step_ = 0;
+  struct LastTurn {
+    std::size_t step = static_cast<std::size_t>(-1);
+    int arm = -1;
+  } last_turn_;
   Verification result_;
 };
 

@@ -31,17 +31,13 @@ class SkillWriter {
     out_.push_back(s);
   }
   void turn(const PlannedTurn& t) {
-    SkillStep s;
-    s.skill = SkillKind::Turn;
-    s.arm = t.option.turner;
-    s.duration_s = t.option.cost_s;
-    s.purpose = "turn";
-    s.q_target = t.option.q_to;
-    s.T_world_tool = cell_.oracle().forward(s.arm, t.option.q_to);
-    s.move = t.move;
-    s.axis_world = cell_.oracle().forward(s.arm, t.option.q_from).linear().col(2);
-    s.angle_rad = t.option.signed_quarters * M_PI / 2.0;
-    out_.push_back(s);
+    const TurnOption& o = t.option;
+    out_.push_back(wrist_turn(t.move, o.turner, o.q_from, o.q_to, o.signed_quarters, o.cost_s));
+    if (!o.split()) return;
+    SkillStep partner =
+        wrist_turn(t.move, 1 - o.turner, o.partner_from, o.partner_to, o.partner_quarters, 0.0);
+    partner.with_previous = true;
+    out_.push_back(partner);
   }
 
   void operation(const Operation& op, const std::string& context) {
@@ -90,6 +86,21 @@ class SkillWriter {
   }
 
  private:
+  SkillStep wrist_turn(cube::FaceTurn move, int arm, const JointVector& q_from,
+                       const JointVector& q_to, int signed_quarters, double duration) const {
+    SkillStep s;
+    s.skill = SkillKind::Turn;
+    s.arm = arm;
+    s.duration_s = duration;
+    s.purpose = "turn";
+    s.q_target = q_to;
+    s.T_world_tool = cell_.oracle().forward(arm, q_to);
+    s.move = move;
+    s.axis_world = cell_.oracle().forward(arm, q_from).linear().col(2);
+    s.angle_rad = signed_quarters * M_PI / 2.0;
+    return s;
+  }
+
   SkillStep base(SkillKind kind, int arm, int state, double duration,
                  const std::string& purpose) const {
     SkillStep s;

@@ -1,5 +1,6 @@
 #include "bimanip/task/turn_option.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bimanip/task/cube_orientation.hpp"
@@ -29,44 +30,74 @@ std::optional<JointVector> follow_wrist_turn(const GraspOracle& oracle, int arm,
   return q;
 }
 
+namespace {
+
+// The configuration after the f1 arm's wrist turned by a1 and the f2 arm's by a2 quarters
+// (either may be 0), or nothing if the table lacks an end state or the arms would touch.
+std::optional<CellConfig> after_turn(const PlanningCell& cell, const CellConfig& before, int f1,
+                                     int quarter_turns, const std::optional<JointVector>& q1_end,
+                                     const std::optional<JointVector>& q2_end, int a2) {
+  const int f2 = 1 - f1;
+  const ArmState& s1 = cell.state(before.state[static_cast<std::size_t>(f1)]);
+  const ArmState& s2 = cell.state(before.state[static_cast<std::size_t>(f2)]);
+  // The f2 side's turn turns the whole cube about the f1 face's normal.
+  const Placement p = Placement::from_index(before.placement);
+  const int placement =
+      Placement{p.position, rotated_orientation(p.orientation, s1.grasp.side, a2)}.index();
+  const int id1 =
+      cell.find_state(f1, placement, turned(s1.grasp, quarter_turns), q1_end ? *q1_end : s1.q);
+  const int id2 = cell.find_state(f2, placement, s2.grasp, q2_end ? *q2_end : s2.q);
+  if (id1 < 0 || id2 < 0) return std::nullopt;  // an end pose the table does not know: skip it
+  if (!cell.compatible(id1, id2)) return std::nullopt;  // the arms would touch at the end
+  CellConfig c{placement, {}};
+  c.state[static_cast<std::size_t>(f1)] = id1;
+  c.state[static_cast<std::size_t>(f2)] = id2;
+  return c;
+}
+
+}  // namespace
+
 void enumerate_turns(const PlanningCell& cell, const CellConfig& before, cube::FaceTurn turn,
                      std::vector<TurnOption>& out) {
   out.clear();
   const int f1 = f1_arm(cell, before);
   const int f2 = 1 - f1;
-  const ArmState& s1 = cell.state(before.state[static_cast<std::size_t>(f1)]);
-  const ArmState& s2 = cell.state(before.state[static_cast<std::size_t>(f2)]);
-  const Grasp g1_after = turned(s1.grasp, turn.quarter_turns);
+  const int id1 = before.state[static_cast<std::size_t>(f1)];
+  const int id2 = before.state[static_cast<std::size_t>(f2)];
   const int q = turn.quarter_turns;
+  const auto& motion = cell.motion();
   for (int signed_q : {1, -1, 2, -2}) {
     if ((signed_q % 4 + 4) % 4 != q) continue;
     for (int turner : {f1, f2}) {
-      const ArmState& s = turner == f1 ? s1 : s2;
-      const auto& q_end =
-          cell.wrist_turn_end(before.state[static_cast<std::size_t>(turner)], signed_q);
+      const int id = turner == f1 ? id1 : id2;
+      const auto& q_end = cell.wrist_turn_end(id, signed_q);
       if (!q_end) continue;
-      TurnOption opt{turner, signed_q, s.q, *q_end, {}, cell.motion().turn_s(turner, s.q, *q_end)};
-      int placement = before.placement;
-      int id1 = -1;
-      int id2 = -1;
-      if (turner == f1) {
-        id1 = cell.find_state(f1, placement, g1_after, *q_end);
-        id2 = before.state[static_cast<std::size_t>(f2)];
-      } else {
-        const Placement p = Placement::from_index(before.placement);
-        placement =
-            Placement{p.position, rotated_orientation(p.orientation, s1.grasp.side, signed_q)}
-                .index();
-        id1 = cell.find_state(f1, placement, g1_after, s1.q);
-        id2 = cell.find_state(f2, placement, s2.grasp, *q_end);
-      }
-      if (id1 < 0 || id2 < 0) continue;          // the end pose is not one the table knows: skip it
-      if (!cell.compatible(id1, id2)) continue;  // the arms would touch at the end of the turn
-      opt.after.placement = placement;
-      opt.after.state[static_cast<std::size_t>(f1)] = id1;
-      opt.after.state[static_cast<std::size_t>(f2)] = id2;
+      const auto after = turner == f1 ? after_turn(cell, before, f1, q, q_end, {}, 0)
+                                      : after_turn(cell, before, f1, q, {}, q_end, signed_q);
+      if (!after) continue;
+      const JointVector& q0 = cell.state(id).q;
+      TurnOption opt{turner, signed_q, q0, *q_end, *after, motion.turn_s(turner, q0, *q_end)};
       out.push_back(opt);
     }
+  }
+  // A half turn split into two opposite quarter turns of both wrists at once.
+  if (q != 2) return;
+  for (int half : {1, -1}) {
+    const auto& q1_end = cell.wrist_turn_end(id1, half);
+    const auto& q2_end = cell.wrist_turn_end(id2, half);
+    if (!q1_end || !q2_end) continue;
+    // Made one wrist after the other (an executor may), the arms pass the f1 arm's quarter turn.
+    if (!after_turn(cell, before, f1, (half + 4) % 4, q1_end, {}, 0)) continue;
+    const auto after = after_turn(cell, before, f1, q, q1_end, q2_end, half);
+    if (!after) continue;
+    const JointVector& q1 = cell.state(id1).q;
+    const JointVector& q2 = cell.state(id2).q;
+    TurnOption opt{f1, half, q1, *q1_end, *after, 0.0};
+    opt.partner_quarters = half;
+    opt.partner_from = q2;
+    opt.partner_to = *q2_end;
+    opt.cost_s = std::max(motion.turn_s(f1, q1, *q1_end), motion.turn_s(f2, q2, *q2_end));
+    out.push_back(opt);
   }
 }
 

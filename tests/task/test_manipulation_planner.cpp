@@ -4,6 +4,7 @@
 
 #include "bimanip/task/manipulation_planner.hpp"
 #include "bimanip/task/planner_setup.hpp"
+#include "bimanip/task/time_split.hpp"
 #include "planner_fixture.hpp"
 
 namespace bimanip::task {
@@ -96,6 +97,30 @@ TEST(ManipulationPlanner, MatchesExhaustiveSearchWithTransfersBetweenTwoSites) {
   }
 }
 
+TEST(ManipulationPlanner, MatchesExhaustiveSearchWithSplitHalfTurns) {
+  // With a 120-degree wrist no single wrist makes a half turn: only both wrists at once, a
+  // quarter each the opposite way (a split turn), can. The brute force enumerates them too.
+  const auto oracle = ToyArmOracle::facing(2.1, 120.0);
+  const auto cell = test::toy_cell(oracle);
+  int splits = 0;
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    auto moves = random_turns(2, seed);
+    moves[0].quarter_turns = 2;
+    const ManipulationPlan plan = plan_optimal(cell, moves);
+    ASSERT_TRUE(plan.feasible) << plan.reason;
+    Exhaustive search(cell, moves);
+    EXPECT_NEAR(plan.estimated_time_s, search.best(), 1e-9) << "seed " << seed;
+    for (const auto& t : plan.turns) {
+      if (t.move.quarter_turns != 2) continue;
+      ASSERT_TRUE(t.option.split()) << "seed " << seed;
+      EXPECT_EQ(t.option.signed_quarters, t.option.partner_quarters);
+      EXPECT_NE(t.option.after.placement, t.before.placement);  // the cube turned a quarter too
+      ++splits;
+    }
+  }
+  EXPECT_EQ(splits, 3);
+}
+
 TEST(ManipulationPlanner, PlanTimeIsTheSumOfItsParts) {
   // On the real cell (the toy one is too permissive for a quick long plan).
   const auto setup = PlannerSetup::load();
@@ -109,6 +134,13 @@ TEST(ManipulationPlanner, PlanTimeIsTheSumOfItsParts) {
   for (const auto& t : plan.turns) sum += t.option.cost_s;
   for (const auto& t : plan.between) sum += t.cost_s;
   EXPECT_NEAR(plan.estimated_time_s, sum, 1e-9);
+  // The split of the time into gripper, arm, wrist and overhead parts loses nothing.
+  const TimeSplit split = time_split(cell, plan);
+  EXPECT_NEAR(split.total_s(), plan.estimated_time_s, 1e-9);
+  EXPECT_NEAR(split.turn_overhead_s, cell.motion().times().turn_overhead_s * 12, 1e-9);
+  EXPECT_GT(split.gripper_s, 0.0);
+  EXPECT_GT(split.arm_motion_s, 0.0);
+  EXPECT_GT(split.turn_motion_s, 0.0);
   // Consecutive parts connect: each transition starts where the turn before it ended and
   // ends where the next turn starts.
   for (std::size_t k = 0; k + 1 < plan.turns.size(); ++k) {

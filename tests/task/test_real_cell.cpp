@@ -82,6 +82,50 @@ TEST(RealCell, WristStaysInsideItsRangeEvenForRepeatedTurnsOneWay) {
   EXPECT_TRUE(replay(plan).ok) << replay(plan).error;
 }
 
+TEST(RealCell, HalfTurnsSplitOverBothWristsReplayAsOneTurn) {
+  // Half turns are cheapest split: both wrists a quarter at once. The plan shows it as two Turn
+  // steps, the second `with_previous`; the replay counts them as one face turn.
+  const std::vector<cube::FaceTurn> moves{
+      {cube::Face::R, 2}, {cube::Face::U, 2}, {cube::Face::F, 1}};
+  const ManipulationPlan plan = plan_optimal(setup().cell(), moves);
+  ASSERT_TRUE(plan.feasible) << plan.reason;
+  auto steps = to_skills(setup().cell(), plan);
+  int split = 0;
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    if (!steps[i].with_previous) continue;
+    ++split;
+    ASSERT_EQ(steps[i - 1].skill, SkillKind::Turn);
+    EXPECT_NE(steps[i - 1].arm, steps[i].arm);
+    EXPECT_EQ(steps[i - 1].move, steps[i].move);
+    EXPECT_NEAR(std::abs(steps[i].angle_rad), M_PI / 2, 1e-12);
+    EXPECT_EQ(steps[i].duration_s, 0.0);  // concurrent with the previous step
+  }
+  EXPECT_EQ(split, 2);
+  const Verification v = replay(plan);
+  EXPECT_TRUE(v.ok) << v.error;
+  EXPECT_EQ(v.turns_made, moves);
+  // A second wrist that does not follow the other arm's turn is caught.
+  for (auto& s : steps)
+    if (s.with_previous) {
+      s.with_previous = false;
+      break;
+    }
+  const Verification broken =
+      verify_plan(setup().oracle(), setup().cell().layout().geometry,
+                  plan_start_pose(setup().cell(), plan), scrambled_for(plan.moves), steps);
+  EXPECT_NE(broken.turns_made, moves);  // R R instead of R2: not the plan's turns
+  for (std::size_t i = 1; i < steps.size(); ++i)
+    if (steps[i].skill == SkillKind::Turn && steps[i - 1].skill != SkillKind::Turn) {
+      steps[i].with_previous = true;
+      break;
+    }
+  const Verification orphan =
+      verify_plan(setup().oracle(), setup().cell().layout().geometry,
+                  plan_start_pose(setup().cell(), plan), scrambled_for(plan.moves), steps);
+  EXPECT_FALSE(orphan.ok);
+  EXPECT_NE(orphan.error.find("with_previous"), std::string::npos) << orphan.error;
+}
+
 TEST(RealCell, FixedRuleIsFeasibleAndNeverCheaperThanTheOptimum) {
   for (std::uint32_t seed = 10; seed < 15; ++seed) {
     const auto moves = test::random_turns(10, seed);
@@ -89,7 +133,8 @@ TEST(RealCell, FixedRuleIsFeasibleAndNeverCheaperThanTheOptimum) {
     const auto fixed = plan_fixed(setup().cell(), moves);
     ASSERT_TRUE(optimal.feasible && fixed.feasible) << optimal.reason << fixed.reason;
     EXPECT_LE(optimal.estimated_time_s, fixed.estimated_time_s + 1e-9) << "seed " << seed;
-    EXPECT_EQ(fixed.regrasps(setup().cell()).slide, 0);  // the rule never slides
+    EXPECT_EQ(fixed.regrasps(setup().cell()).slide, 0);                // the rule never slides
+    for (const auto& t : fixed.turns) EXPECT_FALSE(t.option.split());  // one wrist turns
   }
 }
 

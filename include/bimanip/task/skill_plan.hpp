@@ -31,6 +31,9 @@ struct SkillStep {
   cube::FaceTurn move;
   Eigen::Vector3d axis_world = Eigen::Vector3d::Zero();
   double angle_rad = 0.0;
+  // The second wrist of a split turn: this arm turns at the same time as the previous Turn step
+  // (the other arm), the face turning by the sum; made after it instead, the result is the same.
+  bool with_previous = false;
   // Transfer: where the holder puts the cube.
   Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
 };

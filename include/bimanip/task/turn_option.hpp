@@ -1,8 +1,10 @@
 #pragma once
 // The ways to make one face turn from a configuration ready for it: the f1 arm turns the layer,
 // or the f2 arm turns the rest of the cube (which turns the cube as a whole in the world), and a
-// half turn may go either way. The turning wrist must stay inside its joint range all the way
-// (followed in small steps with the oracle), which is what keeps the winding in check.
+// half turn may go either way -- or be split: both wrists turn a quarter at once in opposite
+// senses (the layer turns relative to the rest by the sum), in the time of one quarter turn. The
+// turning wrist must stay inside its joint range all the way (followed in small steps with the
+// oracle), which is what keeps the winding in check.
 
 #include <optional>
 #include <vector>
@@ -18,6 +20,12 @@ struct TurnOption {
   JointVector q_to = JointVector::Zero();
   CellConfig after;
   double cost_s = 0.0;
+  // A split turn: the other arm (the f2 side; the turner is then the f1 arm) turns its tool by
+  // partner_quarters at the same time; the face turns by signed_quarters + partner_quarters.
+  int partner_quarters = 0;  // 0: the other arm holds still
+  JointVector partner_from = JointVector::Zero();
+  JointVector partner_to = JointVector::Zero();
+  [[nodiscard]] bool split() const { return partner_quarters != 0; }
 };
 
 // The arm holding the f1 grasp in a turn-ready configuration.
