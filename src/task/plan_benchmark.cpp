@@ -1,6 +1,7 @@
 #include "bimanip/task/plan_benchmark.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <limits>
 #include <numeric>
@@ -37,30 +38,80 @@ bool verified(const PlannerSetup& setup, const cube::CubieCube& start, const Man
   return v.ok && v.final_cube.is_solved() && v.turns_made == plan.moves;
 }
 
-// A floor under the robot time of any plan of `moves` in this cell's model, joint motions
-// aside: every turn at least the cheapest way the graph knows to make it; between turns both
-// grippers must change grasp (on another axis each a release, retract, approach and grasp; on
-// the same axis at least an open, a slide and a close); first grasps and the final release.
-// Shows how close to the model's limit a plan is, whatever the baseline.
-double time_floor(const PlanningCell& cell, const std::vector<cube::FaceTurn>& moves) {
-  const auto& t = cell.motion().times();
-  const double regrasp = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
-  const double slide =
-      t.gripper_open_s + std::min(t.slide_s, t.retract_s + t.approach_s) + t.gripper_close_s;
-  double floor = 2 * (t.approach_s + t.gripper_close_s) + 2 * (t.gripper_open_s + t.retract_s);
-  for (std::size_t k = 0; k < moves.size(); ++k) {
-    double turn = std::numeric_limits<double>::infinity();
-    const auto& nodes = cell.graph().nodes(moves[k].face);
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-      for (const auto& e :
-           cell.graph().turns(moves[k].face, static_cast<int>(i), moves[k].quarter_turns))
-        turn = std::min(turn, e.option.cost_s);
-    floor += turn;
-    if (k == 0 || moves[k].face == moves[k - 1].face) continue;
-    floor += 2 * (moves[k].face == opposite(moves[k - 1].face) ? slide : regrasp);
+// Lower bounds under the robot time of any plan in this cell's model, from per-turn minima
+// computed once: the cheapest way the graph knows to make each turn, to take the first grasps
+// into a node of each face, and to get from any node of one face to any of another.
+class Floors {
+ public:
+  explicit Floors(const PlanningCell& cell) : cell_(cell) {
+    const TurnGraph& g = cell.graph();
+    for (int f = 0; f < cube::kFaces; ++f) {
+      const auto face = static_cast<cube::Face>(f);
+      const auto& nodes = g.nodes(face);
+      for (int q = 1; q <= 3; ++q)
+        for (std::size_t i = 0; i < nodes.size(); ++i)
+          for (const auto& e : g.turns(face, static_cast<int>(i), q))
+            turn_[static_cast<std::size_t>(f * 3 + q - 1)] =
+                std::min(turn_[static_cast<std::size_t>(f * 3 + q - 1)], e.option.cost_s);
+      if (nodes.empty()) continue;
+      const auto& first = g.initial(face);
+      initial_[static_cast<std::size_t>(f)] = *std::min_element(first.begin(), first.end());
+      for (int h = 0; h < cube::kFaces; ++h) {
+        const auto& m = g.transitions(face, static_cast<cube::Face>(h));
+        if (!m.empty())
+          transition_[static_cast<std::size_t>(f * 6 + h)] = *std::min_element(m.begin(), m.end());
+      }
+    }
   }
-  return floor;
-}
+
+  // Joint motions aside: every turn at its cheapest; between turns both grippers must change
+  // grasp (on another axis each a release, retract, approach and grasp; on the same axis at
+  // least an open, a slide and a close); first grasps and the final release.
+  [[nodiscard]] double gripper_floor(const std::vector<cube::FaceTurn>& moves) const {
+    const auto& t = cell_.motion().times();
+    const double regrasp = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
+    const double slide =
+        t.gripper_open_s + std::min(t.slide_s, t.retract_s + t.approach_s) + t.gripper_close_s;
+    double floor = 2 * (t.approach_s + t.gripper_close_s) + 2 * (t.gripper_open_s + t.retract_s);
+    for (std::size_t k = 0; k < moves.size(); ++k) {
+      floor += turn(moves[k]);
+      if (k == 0 || moves[k].face == moves[k - 1].face) continue;
+      floor += 2 * (moves[k].face == opposite(moves[k - 1].face) ? slide : regrasp);
+    }
+    return floor;
+  }
+
+  // Joint motions included: every turn and every transition at the cheapest the model has for
+  // its faces, as if each could start from the best node (the plan must chain them).
+  [[nodiscard]] double transition_floor(const std::vector<cube::FaceTurn>& moves) const {
+    if (moves.empty()) return 0.0;
+    double floor = initial_[static_cast<std::size_t>(moves[0].face)];
+    const auto& t = cell_.motion().times();
+    floor += 2 * (t.gripper_open_s + t.retract_s);
+    for (std::size_t k = 0; k < moves.size(); ++k) {
+      floor += turn(moves[k]);
+      if (k > 0)
+        floor += transition_[static_cast<std::size_t>(moves[k - 1].face) * 6 +
+                             static_cast<std::size_t>(moves[k].face)];
+    }
+    return floor;
+  }
+
+ private:
+  [[nodiscard]] double turn(cube::FaceTurn m) const {
+    return turn_[static_cast<std::size_t>(m.face) * 3 + m.quarter_turns - 1];
+  }
+  const PlanningCell& cell_;
+  std::array<double, 18> turn_ = filled<18>();
+  std::array<double, 6> initial_ = filled<6>();
+  std::array<double, 36> transition_ = filled<36>();
+  template <std::size_t N>
+  static std::array<double, N> filled() {
+    std::array<double, N> a{};
+    a.fill(kNoPath);
+    return a;
+  }
+};
 
 // Mean seconds per plan of each part of the robot time (time_split), summed over the plans.
 struct SplitSum {
@@ -96,8 +147,9 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
   setup.cell().graph().precompute();
   const double precompute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const Floors floors(setup.cell());
   cube::TwoPhaseSolver solver;
-  std::vector<double> candidates, solver_ms, floor_ratio, optimal_vs_floor;
+  std::vector<double> candidates, solver_ms, floor_ratio, optimal_vs_floor, transition_floor_ratio;
   std::vector<double> ratio, gain_s, gain_pct, planning_ms, optimal_s, fixed_s, turns, closures;
   int feasible = 0, fixed_feasible = 0, solved = 0;
   RegraspCounts kinds;
@@ -119,8 +171,10 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
     candidates.push_back(r.candidates);
     if (!ok || !fixed_ok) continue;
     ratio.push_back(r.plan.estimated_time_s / fixed.estimated_time_s);
-    const double floor = time_floor(setup.cell(), r.plan.moves);
+    const double floor = floors.gripper_floor(r.plan.moves);
     floor_ratio.push_back(floor / fixed.estimated_time_s);
+    transition_floor_ratio.push_back(floors.transition_floor(r.plan.moves) /
+                                     fixed.estimated_time_s);
     optimal_vs_floor.push_back(r.plan.estimated_time_s / floor);
     gain_s.push_back(r.shortest_time_s - r.plan.estimated_time_s);
     gain_pct.push_back(100.0 * (r.shortest_time_s - r.plan.estimated_time_s) / r.shortest_time_s);
@@ -145,6 +199,7 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
           {"time_ratio_vs_fixed", distribution(ratio)},
           {"floor_ratio_vs_fixed", distribution(floor_ratio)},
           {"time_vs_floor", distribution(optimal_vs_floor)},
+          {"transition_floor_ratio_vs_fixed", distribution(transition_floor_ratio)},
           {"estimated_time_s", distribution(optimal_s)},
           {"fixed_time_s", distribution(fixed_s)},
           {"time_split_s", {{"optimal", split_optimal.json()}, {"fixed", split_fixed.json()}}},

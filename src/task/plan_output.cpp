@@ -74,6 +74,7 @@ nlohmann::json plan_to_json(const PlanningCell& cell, const ManipulationPlan& pl
                         {"skill", skill_name(s.skill)},
                         {"arm", s.arm + 1},
                         {"purpose", s.purpose},
+                        {"start_s", s.start_s},
                         {"duration_s", s.duration_s},
                         {"q_target", vec(s.q_target)},
                         {"T_world_tool", pose(s.T_world_tool)}};
@@ -106,14 +107,10 @@ std::string plan_table(const PlanningCell& cell, const ManipulationPlan& plan,
       plan.estimated_time_s, plan.gripper_closures(), r.full, r.slide, r.transfer, r.handover);
   out += fmt::format("{:>4} {:>8} {:>4} {:<9} {:<22} {}\n", "#", "t [s]", "arm", "skill", "purpose",
                      "parameters");
-  double t = 0.0;
-  double start = 0.0;  // of the previous step: a split turn's second wrist starts with it
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const SkillStep& s = steps[i];
-    if (!s.with_previous) start = t;
-    out += fmt::format("{:>4} {:>8.2f} {:>4} {:<9} {:<22} {}\n", i + 1, start, s.arm + 1,
+    out += fmt::format("{:>4} {:>8.2f} {:>4} {:<9} {:<22} {}\n", i + 1, s.start_s, s.arm + 1,
                        skill_name(s.skill), s.purpose, details(s));
-    t += s.duration_s;
   }
   return out;
 }

@@ -5,13 +5,16 @@
 namespace bimanip::task {
 namespace {
 
+// Writes the steps with their place in the two-arm schedule: a step starts when the one before
+// it ends (the list order is always a valid order), except a step `concurrent` with the previous
+// one, which starts with it; the next step waits for both.
 class SkillWriter {
  public:
   SkillWriter(const PlanningCell& cell, std::vector<SkillStep>& out) : cell_(cell), out_(out) {}
 
-  void reach(int arm, int state, double duration, const std::string& purpose) {
-    SkillStep s = base(SkillKind::Reach, arm, state, duration, purpose);
-    out_.push_back(s);
+  void reach(int arm, int state, double duration, const std::string& purpose,
+             bool concurrent = false) {
+    emit(base(SkillKind::Reach, arm, state, duration, purpose), concurrent);
   }
   void grasp(int arm, int state, double duration, const std::string& purpose) {
     SkillStep s = base(SkillKind::Grasp, arm, state, duration, purpose);
@@ -20,63 +23,76 @@ class SkillWriter {
     s.cube_face = a.grasp.side;
     s.roll = a.grasp.roll;
     s.approach_world = s.T_world_tool.linear().col(2);
-    out_.push_back(s);
+    emit(s);
   }
-  void release(int arm, int state, double duration, const std::string& purpose) {
-    out_.push_back(base(SkillKind::Release, arm, state, duration, purpose));
+  void release(int arm, int state, double duration, const std::string& purpose,
+               bool concurrent = false) {
+    emit(base(SkillKind::Release, arm, state, duration, purpose), concurrent);
   }
   void transfer(int arm, int state, double duration, const std::string& purpose) {
     SkillStep s = base(SkillKind::Transfer, arm, state, duration, purpose);
     s.T_world_cube = cell_.T_world_cube(cell_.state(state).placement);
-    out_.push_back(s);
+    emit(s);
   }
   void turn(const PlannedTurn& t) {
     const TurnOption& o = t.option;
-    out_.push_back(wrist_turn(t.move, o.turner, o.q_from, o.q_to, o.signed_quarters, o.cost_s));
+    const auto& motion = cell_.motion();
+    emit(wrist_turn(t.move, o.turner, o.q_from, o.q_to, o.signed_quarters,
+                    motion.turn_s(o.turner, o.q_from, o.q_to)));
     if (!o.split()) return;
     SkillStep partner =
-        wrist_turn(t.move, 1 - o.turner, o.partner_from, o.partner_to, o.partner_quarters, 0.0);
+        wrist_turn(t.move, 1 - o.turner, o.partner_from, o.partner_to, o.partner_quarters,
+                   motion.turn_s(1 - o.turner, o.partner_from, o.partner_to));
     partner.with_previous = true;
-    out_.push_back(partner);
+    emit(partner, true);
   }
 
   void operation(const Operation& op, const std::string& context) {
     const auto& t = cell_.motion().times();
+    const double release_s = t.gripper_open_s + t.retract_s;
+    const double grasp_s = t.approach_s + t.gripper_close_s;
     switch (op.kind) {
-      case OpKind::Grasp: {
-        const double close = t.approach_s + t.gripper_close_s;
-        reach(op.arm, op.to_state, std::max(0.0, op.cost_s - close), context);
-        grasp(op.arm, op.to_state, close, context);
+      case OpKind::Grasp: {  // from the home pose; the reach may overlap the other arm's work
+        const double reach_s = cell_.motion().joint_motion_s(
+            op.arm, cell_.layout().home_q[static_cast<std::size_t>(op.arm)],
+            cell_.state(op.to_state).q);
+        if (op.with_previous) {
+          reach_at(op.arm, op.to_state, reach_s, context, op_start_);
+        } else {
+          op_start_ = clock_;
+          reach(op.arm, op.to_state, reach_s, context);
+        }
+        grasp(op.arm, op.to_state, grasp_s, context);
         break;
       }
       case OpKind::Slide:
+        op_start_ = clock_;
         release(op.arm, op.from_state, t.gripper_open_s, "slide");
         reach(op.arm, op.to_state, op.cost_s - t.gripper_open_s - t.gripper_close_s, "slide");
         grasp(op.arm, op.to_state, t.gripper_close_s, "slide");
         break;
-      case OpKind::FullRegrasp: {
-        const double release_s = t.gripper_open_s + t.retract_s;
-        const double grasp_s = t.approach_s + t.gripper_close_s;
+      case OpKind::FullRegrasp:
+        op_start_ = clock_;
         release(op.arm, op.from_state, release_s, "full re-grasp");
         reach(op.arm, op.to_state, op.cost_s - release_s - grasp_s, "full re-grasp");
         grasp(op.arm, op.to_state, grasp_s, "full re-grasp");
         break;
-      }
       case OpKind::Transfer: {
+        op_start_ = clock_;
         if (op.other_from < 0) {  // first grasps: the other arm is still free and reaches meanwhile
           transfer(op.arm, op.to_state, op.cost_s, "transfer");
           break;
         }
-        const double release_s = t.gripper_open_s + t.retract_s;
-        const double grasp_s = t.approach_s + t.gripper_close_s;
         release(1 - op.arm, op.other_from, release_s, "transfer");
-        transfer(op.arm, op.to_state, op.cost_s - release_s - grasp_s, "transfer");
-        reach(1 - op.arm, op.other_to, 0.0, "transfer (during the carry)");
+        transfer(op.arm, op.to_state, cell_.motion_s(op.from_state, op.to_state), "transfer");
+        reach(1 - op.arm, op.other_to, cell_.motion_s(op.other_from, op.other_to),
+              "transfer (during the carry)", true);
         grasp(1 - op.arm, op.other_to, grasp_s, "transfer");
         break;
       }
       case OpKind::Release:
-        release(op.arm, op.from_state, op.cost_s, "release");
+        if (!op.with_previous) op_start_ = clock_;
+        release(op.arm, op.from_state, release_s, "release", op.with_previous);
         break;
     }
   }
@@ -86,6 +102,24 @@ class SkillWriter {
   }
 
  private:
+  // Appends the step at its start in the schedule.
+  void emit(SkillStep s, bool concurrent = false) {
+    emit_at(std::move(s), concurrent ? last_start_ : clock_);
+  }
+  void emit_at(SkillStep s, double start) {
+    s.start_s = start;
+    last_start_ = start;
+    clock_ = std::max(clock_, start + s.duration_s);
+    out_.push_back(std::move(s));
+  }
+  void reach_at(int arm, int state, double duration, const std::string& purpose, double start) {
+    emit_at(base(SkillKind::Reach, arm, state, duration, purpose), start);
+  }
+
+  double clock_ = 0.0;       // when every step so far has ended
+  double last_start_ = 0.0;  // the last step's start
+  double op_start_ = 0.0;    // the current operation's first step's start
+
   SkillStep wrist_turn(cube::FaceTurn move, int arm, const JointVector& q_from,
                        const JointVector& q_to, int signed_quarters, double duration) const {
     SkillStep s;

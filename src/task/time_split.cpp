@@ -1,5 +1,7 @@
 #include "bimanip/task/time_split.hpp"
 
+#include <algorithm>
+
 namespace bimanip::task {
 namespace {
 
@@ -24,7 +26,8 @@ double fixed_part(const MotionTimes& t, const Operation& op) {
 void add(const MotionTimes& t, const Transition& tr, TimeSplit& split) {
   for (int i = 0; i < tr.count; ++i) {
     const Operation& op = tr.ops[static_cast<std::size_t>(i)];
-    const double fixed = fixed_part(t, op);
+    // An operation overlapping the previous one adds at most its cost.
+    const double fixed = std::min(fixed_part(t, op), op.cost_s);
     split.gripper_s += fixed;
     split.arm_motion_s += op.cost_s - fixed;
   }

@@ -120,7 +120,6 @@ void with_transfer(const PlanningCell& cell, const CellConfig& from, const CellC
   }
 }
 
-// From the home pose to `state`; `overlap_s` of the reach happens while the other arm carries.
 // Hand-over through a station: the holder h carries the cube (keeping its grasp) to a placement
 // where the other arm o takes it with the grasp o needs in the end; o carries it to the final
 // placement while h grasps its final state. Changes the axis both arms hold when the arms can
@@ -152,17 +151,21 @@ void through_stations(const PlanningCell& cell, const CellConfig& from, const Ce
   }
 }
 
+// From the home pose to `state`; the first `overlap_s` of the reach happen while the previous
+// operation (the other arm's) goes on.
 Operation first_grasp(const PlanningCell& cell, int arm, int state, double overlap_s = 0.0) {
   const auto& t = cell.motion().times();
   const double reach = cell.motion().joint_motion_s(
       arm, cell.layout().home_q[static_cast<std::size_t>(arm)], cell.state(state).q);
-  return {OpKind::Grasp,
-          arm,
-          -1,
-          state,
-          -1,
-          -1,
-          std::max(0.0, reach - overlap_s) + t.approach_s + t.gripper_close_s};
+  Operation op{OpKind::Grasp,
+               arm,
+               -1,
+               state,
+               -1,
+               -1,
+               std::max(0.0, reach - overlap_s) + t.approach_s + t.gripper_close_s};
+  op.with_previous = overlap_s > 0.0;
+  return op;
 }
 
 }  // namespace
@@ -232,10 +235,13 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
                        std::vector<Transition>& out) {
   out.clear();
   if (cell.is_start(to.placement)) {
-    Transition t;
-    t.add(first_grasp(cell, 0, to.state[0]));
-    t.add(first_grasp(cell, 1, to.state[1]));
-    out.push_back(t);
+    // Either arm first; the other reaches meanwhile and grasps once the first holds.
+    for (int first = 0; first < 2; ++first) {
+      Transition t;
+      t.add(first_grasp(cell, first, to.state[static_cast<std::size_t>(first)]));
+      t.add(first_grasp(cell, 1 - first, to.state[static_cast<std::size_t>(1 - first)], t.cost_s));
+      out.push_back(t);
+    }
     return;
   }
   // One arm takes the cube at a start placement with its final grasp and carries it over.
@@ -259,9 +265,17 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
 Transition final_release(const PlanningCell& cell, const CellConfig& last) {
   const auto& t = cell.motion().times();
   Transition tr;
-  for (int arm = 0; arm < 2; ++arm)
-    tr.add({OpKind::Release, arm, last.state[static_cast<std::size_t>(arm)], -1, -1, -1,
-            t.gripper_open_s + t.retract_s});
+  for (int arm = 0; arm < 2; ++arm) {
+    Operation op{OpKind::Release,
+                 arm,
+                 last.state[static_cast<std::size_t>(arm)],
+                 -1,
+                 -1,
+                 -1,
+                 arm == 0 ? t.gripper_open_s + t.retract_s : 0.0};
+    op.with_previous = arm == 1;
+    tr.add(op);
+  }
   return tr;
 }
 

@@ -4,6 +4,7 @@
 
 #include "bimanip/task/manipulation_planner.hpp"
 #include "bimanip/task/planner_setup.hpp"
+#include "bimanip/task/skill_plan.hpp"
 #include "bimanip/task/time_split.hpp"
 #include "planner_fixture.hpp"
 
@@ -134,6 +135,18 @@ TEST(ManipulationPlanner, PlanTimeIsTheSumOfItsParts) {
   for (const auto& t : plan.turns) sum += t.option.cost_s;
   for (const auto& t : plan.between) sum += t.cost_s;
   EXPECT_NEAR(plan.estimated_time_s, sum, 1e-9);
+  // The skills' schedule ends at the plan's time, and no arm does two things at once.
+  const auto steps = to_skills(cell, plan);
+  double end = 0.0;
+  std::array<double, 2> arm_free{0.0, 0.0};
+  for (const auto& s : steps) {
+    end = std::max(end, s.start_s + s.duration_s);
+    EXPECT_GE(s.start_s + 1e-9, arm_free[static_cast<std::size_t>(s.arm)]);
+    arm_free[static_cast<std::size_t>(s.arm)] = s.start_s + s.duration_s;
+  }
+  EXPECT_NEAR(end, plan.estimated_time_s, 1e-9);
+  EXPECT_EQ(steps.front().start_s, 0.0);
+  EXPECT_EQ(steps[2].start_s, 0.0);  // both arms reach for the first grasps at once
   // The split of the time into gripper, arm, wrist and overhead parts loses nothing.
   const TimeSplit split = time_split(cell, plan);
   EXPECT_NEAR(split.total_s(), plan.estimated_time_s, 1e-9);

@@ -98,7 +98,8 @@ TEST(RealCell, HalfTurnsSplitOverBothWristsReplayAsOneTurn) {
     EXPECT_NE(steps[i - 1].arm, steps[i].arm);
     EXPECT_EQ(steps[i - 1].move, steps[i].move);
     EXPECT_NEAR(std::abs(steps[i].angle_rad), M_PI / 2, 1e-12);
-    EXPECT_EQ(steps[i].duration_s, 0.0);  // concurrent with the previous step
+    EXPECT_EQ(steps[i].start_s, steps[i - 1].start_s);  // both wrists at once
+    EXPECT_NEAR(steps[i].duration_s, steps[i - 1].duration_s, 0.3);
   }
   EXPECT_EQ(split, 2);
   const Verification v = replay(plan);

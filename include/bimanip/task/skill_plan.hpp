@@ -19,6 +19,11 @@ struct SkillStep {
   SkillKind skill = SkillKind::Reach;
   int arm = 0;              // 0 or 1 (arm1, arm2)
   double duration_s = 0.0;  // estimated by the motion-time model
+  // When the step may start in the two-arm schedule (from the first step): steps of the two arms
+  // overlap where they can (both arms reach at the start, the free arm moves while the other
+  // carries, a split turn's two wrists, both release at the end). The list order is a valid
+  // order too; the plan's estimated_time_s is the latest start_s + duration_s.
+  double start_s = 0.0;
   std::string purpose;  // "first grasp", "slide", "full re-grasp", "transfer", "turn", "release"
   JointVector q_target = JointVector::Zero();  // joint goal (Release: where it opens)
   Eigen::Isometry3d T_world_tool = Eigen::Isometry3d::Identity();  // tool pose at q_target
@@ -32,7 +37,8 @@ struct SkillStep {
   Eigen::Vector3d axis_world = Eigen::Vector3d::Zero();
   double angle_rad = 0.0;
   // The second wrist of a split turn: this arm turns at the same time as the previous Turn step
-  // (the other arm), the face turning by the sum; made after it instead, the result is the same.
+  // (the other arm, same start_s), the face turning by the sum; made after it instead, the
+  // result is the same.
   bool with_previous = false;
   // Transfer: where the holder puts the cube.
   Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();

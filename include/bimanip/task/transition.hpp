@@ -25,7 +25,10 @@ struct Operation {
   int to_state = -1;
   int other_from = -1;  // Transfer: the other arm lets go of other_from ...
   int other_to = -1;    // ... and grasps other_to at the new placement
-  double cost_s = 0.0;
+  double cost_s = 0.0;  // what the operation adds to the plan's time
+  // The arm's free motion (Grasp: the reach; Release: opening and retracting) starts together
+  // with the previous operation's, by the other arm: cost_s is only what it adds beyond it.
+  bool with_previous = false;
 };
 
 struct Transition {
@@ -46,10 +49,11 @@ void enumerate_transitions(const PlanningCell& cell, const CellConfig& from, con
 // inner loop. Must agree with the minimum over enumerate_transitions (tested).
 double cheapest_transition_cost(const PlanningCell& cell, const CellConfig& from,
                                 const CellConfig& to);
-// The first grasps: from the home poses (cube at the start placement) to `to`.
+// The first grasps: from the home poses (cube at the start placement) to `to`; both arms reach
+// at once, the second grasps once the first holds.
 void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
                        std::vector<Transition>& out);
-// Both arms let go and retract after the last turn.
+// Both arms let go and retract at once after the last turn.
 Transition final_release(const PlanningCell& cell, const CellConfig& last);
 
 // Gripper closures an operation makes.
