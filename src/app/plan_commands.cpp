@@ -118,8 +118,11 @@ void add_plan_commands(CLI::App& app) {
           r["mean"].get<double>(), r["median"].get<double>(), r["p10"].get<double>(),
           r["p90"].get<double>());
     if (const auto& f = figures["floor_ratio_vs_fixed"]; !f.is_null())
-      std::cout << fmt::format("model floor / fixed rule (no plan can beat it): mean {:.3f}\n",
-                               f["mean"].get<double>());
+      std::cout << fmt::format(
+          "model floors / fixed rule (no plan can beat them): gripper times only {:.3f}, every "
+          "transition at its cheapest {:.3f}\n",
+          f["mean"].get<double>(),
+          figures["transition_floor_ratio_vs_fixed"]["mean"].get<double>());
     std::cout << fmt::format("co-optimization gain: mean {:.2f} s ({:.2f}%)\n",
                              figures["co_optimization_gain_s"]["mean"].get<double>(),
                              figures["co_optimization_gain_pct"]["mean"].get<double>());

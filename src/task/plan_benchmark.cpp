@@ -72,7 +72,7 @@ class Floors {
     const double regrasp = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
     const double slide =
         t.gripper_open_s + std::min(t.slide_s, t.retract_s + t.approach_s) + t.gripper_close_s;
-    double floor = 2 * (t.approach_s + t.gripper_close_s) + 2 * (t.gripper_open_s + t.retract_s);
+    double floor = 2 * (t.approach_s + t.gripper_close_s) + release_s();
     for (std::size_t k = 0; k < moves.size(); ++k) {
       floor += turn(moves[k]);
       if (k == 0 || moves[k].face == moves[k - 1].face) continue;
@@ -85,9 +85,7 @@ class Floors {
   // its faces, as if each could start from the best node (the plan must chain them).
   [[nodiscard]] double transition_floor(const std::vector<cube::FaceTurn>& moves) const {
     if (moves.empty()) return 0.0;
-    double floor = initial_[static_cast<std::size_t>(moves[0].face)];
-    const auto& t = cell_.motion().times();
-    floor += 2 * (t.gripper_open_s + t.retract_s);
+    double floor = initial_[static_cast<std::size_t>(moves[0].face)] + release_s();
     for (std::size_t k = 0; k < moves.size(); ++k) {
       floor += turn(moves[k]);
       if (k > 0)
@@ -98,6 +96,11 @@ class Floors {
   }
 
  private:
+  // Both arms open and retract at once at the end.
+  [[nodiscard]] double release_s() const {
+    const auto& t = cell_.motion().times();
+    return t.gripper_open_s + t.retract_s;
+  }
   [[nodiscard]] double turn(cube::FaceTurn m) const {
     return turn_[static_cast<std::size_t>(m.face) * 3 + m.quarter_turns - 1];
   }
@@ -149,7 +152,8 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const Floors floors(setup.cell());
   cube::TwoPhaseSolver solver;
-  std::vector<double> candidates, solver_ms, floor_ratio, optimal_vs_floor, transition_floor_ratio;
+  std::vector<double> candidates, solver_ms, floor_ratio, optimal_vs_floor, transition_floor_ratio,
+      optimal_vs_transition_floor;
   std::vector<double> ratio, gain_s, gain_pct, planning_ms, optimal_s, fixed_s, turns, closures;
   int feasible = 0, fixed_feasible = 0, solved = 0;
   RegraspCounts kinds;
@@ -173,8 +177,9 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
     ratio.push_back(r.plan.estimated_time_s / fixed.estimated_time_s);
     const double floor = floors.gripper_floor(r.plan.moves);
     floor_ratio.push_back(floor / fixed.estimated_time_s);
-    transition_floor_ratio.push_back(floors.transition_floor(r.plan.moves) /
-                                     fixed.estimated_time_s);
+    const double transition_floor = floors.transition_floor(r.plan.moves);
+    transition_floor_ratio.push_back(transition_floor / fixed.estimated_time_s);
+    optimal_vs_transition_floor.push_back(r.plan.estimated_time_s / transition_floor);
     optimal_vs_floor.push_back(r.plan.estimated_time_s / floor);
     gain_s.push_back(r.shortest_time_s - r.plan.estimated_time_s);
     gain_pct.push_back(100.0 * (r.shortest_time_s - r.plan.estimated_time_s) / r.shortest_time_s);
@@ -200,6 +205,7 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
           {"floor_ratio_vs_fixed", distribution(floor_ratio)},
           {"time_vs_floor", distribution(optimal_vs_floor)},
           {"transition_floor_ratio_vs_fixed", distribution(transition_floor_ratio)},
+          {"time_vs_transition_floor", distribution(optimal_vs_transition_floor)},
           {"estimated_time_s", distribution(optimal_s)},
           {"fixed_time_s", distribution(fixed_s)},
           {"time_split_s", {{"optimal", split_optimal.json()}, {"fixed", split_fixed.json()}}},

@@ -127,6 +127,23 @@ TEST(RealCell, HalfTurnsSplitOverBothWristsReplayAsOneTurn) {
   EXPECT_NE(orphan.error.find("with_previous"), std::string::npos) << orphan.error;
 }
 
+TEST(RealCell, BenchmarkFloorsAreBelowTheOptimalPlansAndTheSplitAddsUp) {
+  PlanBenchOptions options;
+  options.states = 3;
+  options.alternatives = 2;
+  const auto figures = run_plan_benchmark(setup(), options);
+  EXPECT_EQ(figures["feasible_pct"], 100.0);
+  EXPECT_GE(figures["time_vs_floor"]["min"].get<double>(), 1.0);
+  EXPECT_GE(figures["time_vs_transition_floor"]["min"].get<double>(), 1.0 - 1e-12);
+  EXPECT_GT(figures["transition_floor_ratio_vs_fixed"]["mean"].get<double>(),
+            figures["floor_ratio_vs_fixed"]["mean"].get<double>());  // the motions count
+  const auto& split = figures["time_split_s"]["optimal"];
+  const double total = split["gripper_s"].get<double>() + split["arm_motion_s"].get<double>() +
+                       split["turn_motion_s"].get<double>() +
+                       split["turn_overhead_s"].get<double>();
+  EXPECT_NEAR(total, figures["estimated_time_s"]["mean"].get<double>(), 1e-6);
+}
+
 TEST(RealCell, FixedRuleIsFeasibleAndNeverCheaperThanTheOptimum) {
   for (std::uint32_t seed = 10; seed < 15; ++seed) {
     const auto moves = test::random_turns(10, seed);
