@@ -219,8 +219,10 @@ struct SimCell::Impl {
     const double fovy = m->cam_fovy[cam] * M_PI / 180.0;
     info.intrinsics.fy = 0.5 * config.image_height / std::tan(fovy / 2);
     info.intrinsics.fx = info.intrinsics.fy;
-    info.intrinsics.cx = 0.5 * config.image_width;
-    info.intrinsics.cy = 0.5 * config.image_height;
+    // OpenGL's principal point is the viewport's middle; in pixel coordinates whose integers are
+    // pixel centres (OpenCV's, the contract's) that is half a pixel less.
+    info.intrinsics.cx = 0.5 * config.image_width - 0.5;
+    info.intrinsics.cy = 0.5 * config.image_height - 0.5;
     Eigen::Isometry3d T = pose_of(d->cam_xpos + 3 * cam, d->cam_xmat + 9 * cam);
     T.linear() = T.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
     info.T_world_camera = T;

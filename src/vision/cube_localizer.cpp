@@ -17,6 +17,7 @@ struct IdentifiedGrid {
   FaceGrid grid;  // as detected
   int face = 0;
   std::array<int, 9> labels{};
+  std::array<bool, 9> certain{};  // the colour is clearly that label's (else not read)
 };
 
 struct Hypothesis {
@@ -152,18 +153,25 @@ std::vector<IdentifiedGrid> identify(const std::vector<FaceGrid>& grids,
                                      const ColourScheme& scheme) {
   std::vector<StickerRgb> rgb;
   std::vector<double> weights;
-  for (const FaceGrid& g : grids)
+  std::vector<int> groups;
+  for (std::size_t g = 0; g < grids.size(); ++g)
     for (int i = 0; i < 9; ++i) {
-      rgb.push_back(g.colours[i]);
-      weights.push_back(g.detected[i] ? 1.0 : 0.1);
+      rgb.push_back(grids[g].colours[i]);
+      weights.push_back(grids[g].detected[i] ? 1.0 : 0.1);
+      groups.push_back(static_cast<int>(g));
     }
-  const std::vector<int> labels = classify_stickers(rgb, weights, scheme);
+  const std::vector<StickerLabel> labels = classify_stickers(rgb, weights, groups, scheme);
   std::vector<IdentifiedGrid> out;
   for (std::size_t g = 0; g < grids.size(); ++g) {
-    IdentifiedGrid ig{grids[g], 0, {}};
-    for (int i = 0; i < 9; ++i) ig.labels[i] = labels[g * 9 + static_cast<std::size_t>(i)];
+    IdentifiedGrid ig{grids[g], 0, {}, {}};
+    for (int i = 0; i < 9; ++i) {
+      const StickerLabel& l = labels[g * 9 + static_cast<std::size_t>(i)];
+      ig.labels[i] = l.face;
+      ig.certain[i] = l.certain;
+    }
     ig.face = ig.labels[4];
-    if (!grids[g].detected[4]) continue;  // a hidden centre cannot name the face
+    // A hidden centre, or one whose colour is not clearly one face's, cannot name the face.
+    if (!grids[g].detected[4] || !ig.certain[4]) continue;
     bool duplicate = false;
     for (auto& other : out)
       if (other.face == ig.face) {
@@ -242,8 +250,10 @@ CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
     pose.points += t.detected_count();
     SeenFace f{grids[g].face, std::string(9, '?'), t.detected};
     const std::array<int, 9> labels = rotate_cells(grids[g].labels, best.turns[g]);
-    // A sticker not seen whole (a finger over it, glare) is not read: '?'.
-    for (int i = 0; i < 9; ++i) f.facelets[i] = t.detected[i] ? "URFDLB"[labels[i]] : '?';
+    const std::array<bool, 9> certain = rotate_cells(grids[g].certain, best.turns[g]);
+    // A sticker not seen whole (a finger over it, glare) or of an uncertain colour is not read.
+    for (int i = 0; i < 9; ++i)
+      f.facelets[i] = t.detected[i] && certain[i] ? "URFDLB"[labels[i]] : '?';
     pose.faces.push_back(f);
   }
   // Confidence: how well the grid fits (a fraction of a pixel is normal), how many stickers

@@ -13,12 +13,14 @@ TEST(SimLocalizeSlow, TwoHundredRandomPoses) {
   test::expect_right_or_reported(test::run_sim_localize_trials(200, 2026, false), 200);
 }
 
-// The same from arm1's eye-in-hand camera at the run's viewing pose, 0.3 m from the cube.
-// Disabled because it fails today (issue 7): on seed 2026, 71 of 200 found and 129 reported
-// (124 ambiguous), but 3 found poses are wrong (two with misread facelets, one 2.15 mm off).
-// Run it with --gtest_also_run_disabled_tests; enable it when it passes.
-TEST(SimLocalizeSlow, DISABLED_TwoHundredRandomPosesEyeInHand) {
-  test::expect_right_or_reported(test::run_sim_localize_trials(200, 2026, false, true), 200);
+// The same from arm1's eye-in-hand camera at the run's viewing pose, 0.3 m from the cube. On seed
+// 2026: 140 of 200 found (max 1.04 mm, 0.40 deg), 60 reported (56 ambiguous, nearly all views where
+// only one face is seen well enough to detect: its four turns fit alike). The floor leaves a few trials'
+// room for renderers that rasterize differently.
+TEST(SimLocalizeSlow, TwoHundredRandomPosesEyeInHand) {
+  const auto t = test::run_sim_localize_trials(200, 2026, false, true);
+  test::expect_right_or_reported(t, 200);
+  EXPECT_GE(t.found, 135);
 }
 
 }  // namespace

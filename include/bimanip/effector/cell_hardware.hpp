@@ -63,7 +63,8 @@ struct ArmCommand {
   double gripper_max_force_n = 40.0;
 };
 
-// Pinhole camera, no distortion; pixel (u, v) from the top-left corner.
+// Pinhole camera, no distortion; pixel (u, v) from the top-left corner, integer (u, v) the centre
+// of column u, row v (OpenCV's convention: the image spans -0.5 .. width - 0.5).
 struct CameraIntrinsics {
   int width = 640;
   int height = 480;

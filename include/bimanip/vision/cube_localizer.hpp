@@ -41,7 +41,8 @@ struct LocalizeOptions {
 
 struct SeenFace {
   int face = 0;          // URFDLB
-  std::string facelets;  // its 9 stickers' colours as face letters, net order; '?' not seen whole
+  std::string facelets;  // its 9 stickers' colours as face letters, net order; '?' not read
+                         // (not seen whole, or its colour not clearly one face's)
   std::array<bool, 9> detected{};
 };
 
