@@ -12,6 +12,7 @@ bimanip_layer(vision
     face_reader.cpp
     grid_detector.cpp
     image_conversion.cpp
+    posed_views_reader.cpp
     sticker_sampler.cpp
   PUBLIC_DEPS bimanip::cube Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp

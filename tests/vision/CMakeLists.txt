@@ -7,6 +7,8 @@ bimanip_add_test(test_vision_grids SOURCES test_grid_detector.cpp single_thread.
 bimanip_add_test(test_vision_localize SOURCES test_cube_localizer.cpp single_thread.cpp LIBS bimanip::vision)
 bimanip_add_test(test_vision_localize_slow SOURCES test_cube_localizer_slow.cpp single_thread.cpp
   LIBS bimanip::vision LABELS slow)
+bimanip_add_test(test_vision_posed_views SOURCES test_posed_views_reader.cpp single_thread.cpp
+  LIBS bimanip::vision bimanip::sim)
 bimanip_add_test(test_vision_sampler SOURCES test_sticker_sampler.cpp single_thread.cpp
   LIBS bimanip::vision bimanip::sim)
 bimanip_add_test(test_vision_sim_localize SOURCES test_sim_localize.cpp single_thread.cpp
