@@ -1,5 +1,6 @@
 // Vision timings on one core: colour resolution of the real measurements, and Localize and grid
-// detection on rendered 640x480 scenes. Prints figures; asserts nothing.
+// detection on rendered 640x480 scenes (the test renderer's and the MuJoCo cell's, eye-in-hand and
+// global camera). Prints figures; asserts nothing.
 
 #include <benchmark/benchmark.h>
 
@@ -10,6 +11,7 @@
 #include "bimanip/vision/sticker_colour_file.hpp"
 #include "bimanip/vision/sticker_sampler.hpp"
 #include "vision/scenes.hpp"
+#include "vision/sim_localize_trials.hpp"
 
 namespace {
 
@@ -55,6 +57,34 @@ void BM_Localize640x480(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Localize640x480)->Unit(benchmark::kMillisecond);
+
+// 20 seeded MuJoCo renders of the acceptance run's poses; range 1: eye-in-hand, 0: global camera.
+struct SimScenes {
+  std::vector<cv::Mat> images;
+  std::vector<bimanip::effector::CameraInfo> cameras;
+  explicit SimScenes(bool eye_in_hand) {
+    for (std::uint64_t i = 0; i < 20; ++i) {
+      const test::SimView v = test::random_sim_view(2026 * 100000 + i, eye_in_hand);
+      images.push_back(to_bgr(v.image));
+      cameras.push_back(v.camera);
+    }
+  }
+};
+
+void BM_LocalizeMuJoCo640x480(benchmark::State& state) {
+  static const SimScenes global(false), eye(true);
+  const SimScenes& s = state.range(0) == 1 ? eye : global;
+  state.SetLabel(state.range(0) == 1 ? "eye-in-hand" : "global");
+  std::size_t i = 0;
+  int found = 0, runs = 0;
+  for (auto _ : state) {
+    found += localize_cube(s.images[i], s.cameras[i]).found ? 1 : 0;
+    ++runs;
+    i = (i + 1) % s.images.size();
+  }
+  state.counters["found_fraction"] = static_cast<double>(found) / std::max(runs, 1);
+}
+BENCHMARK(BM_LocalizeMuJoCo640x480)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
 void BM_DetectGrids640x480(benchmark::State& state) {
   const Scenes& s = scenes();
