@@ -271,12 +271,12 @@ class Writer {
     }
     for (int i = 0; i < kStickers; ++i) {
       const StickerPlace p = sticker_place(i);
-      // A thin sticker whose outer face lies on the cube's nominal face (cube_size_m across),
-      // as on a real cube: a thick one standing out of it biases a camera's pose fit.
+      // A thin sticker (0.04 mm) whose outer face lies on the cube's nominal face (cube_size_m
+      // across): one standing out of it, or whose sides show, biases a camera's pose fit.
       Eigen::Vector3d half = Eigen::Vector3d::Constant(0.42 * t);
-      half[axis_of(p.normal)] = 0.0001;
+      half[axis_of(p.normal)] = 0.00002;
       const Eigen::Vector3d pos =
-          p.cubie.cast<double>() * t + p.normal.cast<double>() * (t / 2 - 0.0001);
+          p.cubie.cast<double>() * t + p.normal.cast<double>() * (t / 2 - 0.00002);
       os_ << "<geom name=\"" << names::sticker(i) << "\" type=\"box\" size=\"" << vec(half)
           << "\" pos=\"" << vec(pos) << "\" rgba=\"" << rgba_of(static_cast<cube::Face>(i / 9))
           << "\"/>\n";

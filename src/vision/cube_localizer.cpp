@@ -236,7 +236,8 @@ CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
   }
   std::tie(pose.position_sigma_m, pose.angle_sigma_rad) = pose_sigma(best, K, o.min_noise_px);
   if (o.sigmas * pose.position_sigma_m > o.max_position_error_m ||
-      o.sigmas * pose.angle_sigma_rad > o.max_angle_error_rad) {
+      (grids.size() == 2 ? o.two_face_angle_sigmas : o.sigmas) * pose.angle_sigma_rad >
+          o.max_angle_error_rad) {
     pose.failure = "pose too uncertain: " + std::to_string(1e3 * pose.position_sigma_m) + " mm, " +
                    std::to_string(pose.angle_sigma_rad * 180 / M_PI) +
                    " deg standard deviation (cube too small in the image or too few stickers)";

@@ -14,9 +14,9 @@ TEST(SimLocalizeSlow, TwoHundredRandomPoses) {
 }
 
 // The same from arm1's eye-in-hand camera at the run's viewing pose, 0.3 m from the cube. On seed
-// 2026: 140 of 200 found (max 1.04 mm, 0.40 deg), 60 reported (56 ambiguous, nearly all views where
-// only one face is seen well enough to detect: its four turns fit alike). The floor leaves a few trials'
-// room for renderers that rasterize differently.
+// 2026: 144 of 200 found (max 0.63 mm, 0.45 deg), 56 reported (44 ambiguous, nearly all views where
+// only one face is seen well enough to detect: its four turns fit alike; 8 too uncertain). The
+// floor leaves a few trials' room for renderers that rasterize differently.
 TEST(SimLocalizeSlow, TwoHundredRandomPosesEyeInHand) {
   const auto t = test::run_sim_localize_trials(200, 2026, false, true);
   test::expect_right_or_reported(t, 200);

@@ -34,6 +34,10 @@ struct LocalizeOptions {
   // A pose whose predicted error (this many standard deviations, from the fit's Jacobian and
   // residuals) exceeds these is reported as too uncertain rather than returned.
   double sigmas = 2.5;
+  // With two faces seen, the rotation's errors have a heavier tail than the estimate (made for
+  // independent centre errors; a steep face's are correlated): on 200 MuJoCo eye-in-hand views
+  // they reached 5.0 sigmas, against 2.7 with three faces. Their angle is held to this many.
+  double two_face_angle_sigmas = 5.0;
   double max_position_error_m = 0.002;
   double max_angle_error_rad = 1.0 * M_PI / 180.0;
   double min_noise_px = 0.1;  // floor of the centre noise (a near-perfect fit is not exact)
