@@ -30,11 +30,13 @@ struct SolveArgs {
   int max_length = 21;
   std::optional<double> time_limit_ms;
   bool optimal = false;
+  std::string optimal_table = "auto";
 
   [[nodiscard]] cube::SolveOptions options() const {
     cube::SolveOptions o;
     o.max_length = max_length;
     o.optimal = optimal;
+    o.optimal_table = cube::parse_optimal_table_use(optimal_table);
     o.time_limit_ms =
         time_limit_ms.value_or(optimal ? kDefaultOptimalTimeLimitMs : kDefaultTimeLimitMs);
     return o;
@@ -104,6 +106,10 @@ void add_solve(CLI::App& app) {
                   "Time budget per cube in ms (default 100, or 60000 with --optimal)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--optimal", args->optimal, "Fewest moves (IDA*; may take seconds or more)");
+  sub->add_option("--optimal-table", args->optimal_table,
+                  "Optimal mode's 2.5 GB table: auto (use it if cached), build (build it once, "
+                  "minutes, and cache it), off")
+      ->check(CLI::IsMember({"auto", "build", "off"}));
   on_run(sub, [args] {
     if (args->batch.empty() == args->facelets.empty()) {
       throw std::runtime_error("give either FACELETS or --batch FILE");
@@ -151,6 +157,9 @@ void add_bench_solver(CLI::App& app) {
                   "Optimal-mode states are random scrambles of this length (0: uniform random)");
   sub->add_option("--optimal-time-limit", config->optimal_time_limit_ms,
                   "Optimal-mode budget per state (ms)");
+  sub->add_option("--optimal-table", config->optimal_table,
+                  "Optimal mode's large table: auto (if cached), build (if missing), off")
+      ->check(CLI::IsMember({"auto", "build", "off"}));
   sub->add_option("--long-budget-states", config->long_budget_states,
                   "States for budgets over 100 ms (default 100)")
       ->check(CLI::Range(1, 10000000));

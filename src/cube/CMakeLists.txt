@@ -15,6 +15,7 @@ bimanip_layer(cube
     solver_tables.cpp
     table_cache.cpp
     two_phase_solver.cpp
+    optimal_table.cpp
     optimal_solver.cpp
     solver_benchmark.cpp
   PRIVATE_DEPS

@@ -62,6 +62,9 @@ MoveTable build_slice_perm_move_table() {
 MoveTable build_corner_comb_move_table() {
   return phase2_table(kCombs, corner_comb, set_corner_comb);
 }
+MoveTable build_corner_comb_full_move_table() {
+  return full_turn_table(kCombs, corner_comb, set_corner_comb);
+}
 MoveTable build_ud_edge_comb_move_table() {
   return phase2_table(kCombs, ud_edge_comb, set_ud_edge_comb);
 }

@@ -11,6 +11,7 @@
 
 #include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
+#include "bimanip/cube/optimal_table.hpp"
 #include "bimanip/cube/random_cube.hpp"
 #include "bimanip/cube/solver_tables.hpp"
 #include "bimanip/cube/table_cache.hpp"
@@ -73,6 +74,13 @@ std::string read_load_average() {
 }
 
 }  // namespace
+
+OptimalTableUse parse_optimal_table_use(const std::string& text) {
+  if (text == "auto") return OptimalTableUse::kIfCached;
+  if (text == "build") return OptimalTableUse::kBuild;
+  if (text == "off") return OptimalTableUse::kOff;
+  throw std::invalid_argument("optimal table: '" + text + "' is not one of auto, build, off");
+}
 
 SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) {
   SolverBenchmarkResult r;
@@ -153,8 +161,15 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
         config.optimal_scramble_length > 0
             ? scrambled_states(config.optimal_states, config.optimal_scramble_length, config.seed)
             : random_states(config.optimal_states, config.seed + 1);
-    OptimalSolver optimal(tables);
-    std::vector<double> ls, ts, cpus;
+    TableLoadReport report;
+    const OptimalTable* large =
+        optimal_table(parse_optimal_table_use(config.optimal_table), &report);
+    r.optimal_large_table = large != nullptr;
+    r.optimal_table_bytes = report.bytes;
+    r.optimal_table_load_ms = report.load_ms;
+    r.optimal_table_build_ms = report.build_ms;
+    OptimalSolver optimal(tables, large);
+    std::vector<double> ls, ts, cpus, nodes;
     for (const CubieCube& c : hard) {
       SolveOptions o;
       o.optimal = true;
@@ -162,22 +177,36 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       o.time_limit_ms = config.optimal_time_limit_ms;
       o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
       const double cpu0 = thread_cpu_ms();
+      SolverBenchmarkResult::OptimalRun run;
       try {
         const Solution s = optimal.solve(c, o);
         ++r.verified;
         ++r.optimal_solved;
+        run.length = static_cast<int>(s.turns.size());
+        run.ms = s.elapsed_ms;
+        run.nodes = s.nodes;
         ls.push_back(static_cast<double>(s.turns.size()));
         ts.push_back(s.elapsed_ms);
-        cpus.push_back(thread_cpu_ms() - cpu0);
+        nodes.push_back(static_cast<double>(s.nodes));
       } catch (const SolveError&) {
         ++r.optimal_timed_out;
       }
+      run.cpu_ms = thread_cpu_ms() - cpu0;
+      if (run.length >= 0) cpus.push_back(run.cpu_ms);
+      r.optimal_runs.push_back(run);
+      // Progress on stderr: a random state can take minutes.
+      fmt::print(stderr, "optimal state {}/{}: length {}, {:.0f} ms, CPU {:.0f} ms, {} nodes\n",
+                 r.optimal_runs.size(), hard.size(), run.length, run.ms, run.cpu_ms, run.nodes);
     }
     r.optimal_mean_length = mean(ls);
     r.optimal_mean_ms = mean(ts);
     r.optimal_mean_cpu_ms = mean(cpus);
     r.optimal_max_cpu_ms = cpus.empty() ? 0 : *std::max_element(cpus.begin(), cpus.end());
     r.optimal_max_ms = ts.empty() ? 0 : *std::max_element(ts.begin(), ts.end());
+    r.optimal_mean_nodes = mean(nodes);
+    const double cpu_total = std::accumulate(cpus.begin(), cpus.end(), 0.0);
+    r.optimal_nodes_per_s =
+        cpu_total > 0 ? std::accumulate(nodes.begin(), nodes.end(), 0.0) / cpu_total * 1e3 : 0;
   }
   return r;
 }
@@ -227,7 +256,19 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
                     {"mean_ms", r.optimal_mean_ms},
                     {"max_ms", r.optimal_max_ms},
                     {"mean_cpu_ms", r.optimal_mean_cpu_ms},
-                    {"max_cpu_ms", r.optimal_max_cpu_ms}};
+                    {"max_cpu_ms", r.optimal_max_cpu_ms},
+                    {"mean_nodes", r.optimal_mean_nodes},
+                    {"nodes_per_cpu_s", r.optimal_nodes_per_s},
+                    {"large_table", r.optimal_large_table},
+                    {"table_bytes", r.optimal_table_bytes},
+                    {"table_load_ms", r.optimal_table_load_ms},
+                    {"table_build_ms", r.optimal_table_build_ms}};
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& run : r.optimal_runs) {
+      runs.push_back(
+          {{"length", run.length}, {"ms", run.ms}, {"cpu_ms", run.cpu_ms}, {"nodes", run.nodes}});
+    }
+    j["optimal"]["runs"] = runs;
   }
   return j;
 }
@@ -257,6 +298,17 @@ std::string to_text(const SolverBenchmarkConfig& config, const SolverBenchmarkRe
         "{:.1f} ms (thread CPU: mean {:.1f} ms, max {:.1f} ms)\n",
         r.optimal_solved, r.optimal_timed_out, config.optimal_time_limit_ms, r.optimal_mean_length,
         r.optimal_mean_ms, r.optimal_max_ms, r.optimal_mean_cpu_ms, r.optimal_max_cpu_ms);
+    s += fmt::format(
+        "optimal table: {} ({:.1f} MB, load {:.0f} ms, build {:.0f} ms); mean {:.3g} nodes, {:.3g} "
+        "nodes per CPU second\n",
+        r.optimal_large_table ? "large" : "phase-1 only",
+        static_cast<double>(r.optimal_table_bytes) / 1e6, r.optimal_table_load_ms,
+        r.optimal_table_build_ms, r.optimal_mean_nodes, r.optimal_nodes_per_s);
+    s += "  length        ms    cpu_ms        nodes\n";
+    for (const auto& run : r.optimal_runs) {
+      s += fmt::format("  {:6}  {:8.1f}  {:8.1f}  {:11}\n", run.length, run.ms, run.cpu_ms,
+                       run.nodes);
+    }
   }
   s += fmt::format("verified solutions: {}\n", r.verified);
   return s;

@@ -20,6 +20,8 @@ constexpr char kMagic[8] = {'B', 'I', 'M', 'A', 'N', 'I', 'P', 'T'};
 // The version is also in the file name, so builds of different versions sharing a cache
 // directory do not overwrite each other's file.
 constexpr std::uint32_t kFormatVersion = 2;
+// The single-table files (write_words_file) have a version of their own.
+constexpr std::uint32_t kWordsFormatVersion = 0x10001;
 
 struct Header {
   char magic[8];
@@ -143,11 +145,12 @@ std::filesystem::path table_cache_file() {
   return table_cache_dir() / ("solver-tables-v" + std::to_string(kFormatVersion) + ".bin");
 }
 
-std::optional<SolverTables> read_table_file(const std::filesystem::path& file,
-                                            std::string* problem) {
-  std::string ignored;
-  if (problem == nullptr) problem = &ignored;
-  std::ifstream in(file, std::ios::binary);
+namespace {
+
+// Opens `file` and reads and checks its header against the version and table count expected.
+std::optional<Header> read_header(std::ifstream& in, const std::filesystem::path& file,
+                                  std::uint32_t version, std::uint32_t tables,
+                                  std::string* problem) {
   if (!in) return *problem = "missing", std::nullopt;
   std::error_code error;
   const std::uintmax_t size = std::filesystem::file_size(file, error);
@@ -156,13 +159,50 @@ std::optional<SolverTables> read_table_file(const std::filesystem::path& file,
     return *problem = "truncated header", std::nullopt;
   if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0)
     return *problem = "not a table file", std::nullopt;
-  if (h.version != kFormatVersion || h.tables != table_count()) {
+  if (h.version != version || h.tables != tables) {
     *problem = "stale (format version " + std::to_string(h.version) + ", " +
                std::to_string(h.tables) + " tables)";
     return std::nullopt;
   }
   if (size - sizeof h != h.payload_bytes) return *problem = "truncated payload", std::nullopt;
-  return read_payload(in, h, problem);
+  return h;
+}
+
+Header make_header(std::uint32_t version, std::uint32_t tables, std::uint64_t payload_bytes,
+                   std::uint64_t checksum) {
+  Header h{};
+  std::memcpy(h.magic, kMagic, sizeof kMagic);
+  h.version = version;
+  h.tables = tables;
+  h.payload_bytes = payload_bytes;
+  h.checksum = checksum;
+  return h;
+}
+
+// Writes the header and the payload to a temporary file, then renames it into place.
+void write_atomically(const std::filesystem::path& file, const Header& h, const char* payload,
+                      std::size_t bytes) {
+  std::filesystem::create_directories(file.parent_path());
+  const std::filesystem::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(&h), sizeof h);
+    out.write(payload, static_cast<std::streamsize>(bytes));
+    if (!out) throw std::runtime_error("cannot write table cache " + tmp.string());
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace
+
+std::optional<SolverTables> read_table_file(const std::filesystem::path& file,
+                                            std::string* problem) {
+  std::string ignored;
+  if (problem == nullptr) problem = &ignored;
+  std::ifstream in(file, std::ios::binary);
+  const std::optional<Header> h = read_header(in, file, kFormatVersion, table_count(), problem);
+  if (!h) return std::nullopt;
+  return read_payload(in, *h, problem);
 }
 
 void write_table_file(const std::filesystem::path& file, const SolverTables& tables) {
@@ -178,52 +218,101 @@ void write_table_file(const std::filesystem::path& file, const SolverTables& tab
     payload.insert(payload.end(), e, e + 4);
     payload.insert(payload.end(), d, d + count * element);
   });
-  Header h{};
-  std::memcpy(h.magic, kMagic, sizeof kMagic);
-  h.version = kFormatVersion;
-  h.tables = table_count();
-  h.payload_bytes = payload.size();
   Checksum sum;
   sum.add(payload.data(), payload.size());
-  h.checksum = sum.value();
-
-  std::filesystem::create_directories(file.parent_path());
-  const std::filesystem::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(&h), sizeof h);
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    if (!out) throw std::runtime_error("cannot write table cache " + tmp.string());
-  }
-  std::filesystem::rename(tmp, file);
+  write_atomically(file, make_header(kFormatVersion, table_count(), payload.size(), sum.value()),
+                   payload.data(), payload.size());
 }
 
-SolverTables load_or_build_tables(const std::filesystem::path& file,
-                                  const std::function<SolverTables()>& build,
-                                  TableLoadReport* report) {
+void write_words_file(const std::filesystem::path& file, const Mod3Table::Words& words) {
+  const char* data = reinterpret_cast<const char*>(words.data());
+  const std::size_t bytes = words.size() * sizeof(std::uint64_t);
+  Checksum sum;
+  sum.add(data, bytes);
+  write_atomically(file, make_header(kWordsFormatVersion, 1, bytes, sum.value()), data, bytes);
+}
+
+std::optional<Mod3Table::Words> read_words_file(const std::filesystem::path& file,
+                                                std::size_t expected_words, std::string* problem) {
+  std::string ignored;
+  if (problem == nullptr) problem = &ignored;
+  std::ifstream in(file, std::ios::binary);
+  const std::optional<Header> h = read_header(in, file, kWordsFormatVersion, 1, problem);
+  if (!h) return std::nullopt;
+  if (h->payload_bytes != expected_words * sizeof(std::uint64_t))
+    return *problem = "wrong table size", std::nullopt;
+  Mod3Table::Words words(expected_words);
+  char* data = reinterpret_cast<char*>(words.data());
+  Checksum sum;
+  constexpr std::size_t kChunk = std::size_t{64} << 20;  // hashed while still in the cache
+  for (std::size_t done = 0; done < h->payload_bytes;) {
+    const std::size_t n = std::min<std::size_t>(kChunk, h->payload_bytes - done);
+    if (!in.read(data + done, static_cast<std::streamsize>(n)))
+      return *problem = "truncated payload", std::nullopt;
+    sum.add(data + done, n);
+    done += n;
+  }
+  if (sum.value() != h->checksum) return *problem = "checksum mismatch", std::nullopt;
+  return words;
+}
+
+namespace {
+
+// Loads with `read`, or (if `build` is set) builds, logs and caches with `write`.
+template <class T>
+std::optional<T> load_or_build(const std::filesystem::path& file, const char* what,
+                               const std::function<std::optional<T>(std::string*)>& read,
+                               const std::function<T()>& build,
+                               const std::function<void(const T&)>& write,
+                               TableLoadReport* report) {
   TableLoadReport r;
   r.file = file.string();
   auto start = std::chrono::steady_clock::now();
-  std::optional<SolverTables> tables = read_table_file(file, &r.problem);
+  std::optional<T> tables = read(&r.problem);
   r.load_ms = ms_since(start);
   if (tables) {
     r.from_cache = true;
-  } else {
-    log().info("solver tables: cache file {} not usable ({}); building them", r.file, r.problem);
+  } else if (build) {
+    log().info("{}: cache file {} not usable ({}); building", what, r.file, r.problem);
     start = std::chrono::steady_clock::now();
     tables = build();
     r.build_ms = ms_since(start);
     try {
-      write_table_file(file, *tables);
-      log().info("solver tables: built in {:.0f} ms, cached in {}", r.build_ms, r.file);
+      write(*tables);
+      log().info("{}: built in {:.0f} ms, cached in {}", what, r.build_ms, r.file);
     } catch (const std::exception& e) {
-      log().warn("solver tables: could not cache them ({})", e.what());
+      log().warn("{}: could not cache ({})", what, e.what());
     }
   }
-  r.bytes = tables->total_bytes();
   if (report != nullptr) *report = r;
+  return tables;
+}
+
+}  // namespace
+
+SolverTables load_or_build_tables(const std::filesystem::path& file,
+                                  const std::function<SolverTables()>& build,
+                                  TableLoadReport* report) {
+  std::optional<SolverTables> tables = load_or_build<SolverTables>(
+      file, "solver tables", [&](std::string* problem) { return read_table_file(file, problem); },
+      build, [&](const SolverTables& t) { write_table_file(file, t); }, report);
+  if (report != nullptr) report->bytes = tables->total_bytes();
   return std::move(*tables);
 }
+
+std::optional<Mod3Table::Words> load_or_build_words(const std::filesystem::path& file,
+                                                    std::size_t expected_words,
+                                                    const std::function<Mod3Table::Words()>& build,
+                                                    TableLoadReport* report) {
+  std::optional<Mod3Table::Words> words = load_or_build<Mod3Table::Words>(
+      file, "table",
+      [&](std::string* problem) { return read_words_file(file, expected_words, problem); }, build,
+      [&](const Mod3Table::Words& w) { write_words_file(file, w); }, report);
+  if (report != nullptr && words) report->bytes = words->size() * sizeof(std::uint64_t);
+  return words;
+}
+
+void log_table_progress(const std::string& line) { log().info("{}", line); }
 
 namespace {
 struct ProcessTables {

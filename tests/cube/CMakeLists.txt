@@ -12,5 +12,6 @@ bimanip_add_test(test_cube
     test_table_cache.cpp
     test_two_phase_solver.cpp
     test_optimal_solver.cpp
+    test_optimal_table.cpp
   LIBS bimanip::cube)
-bimanip_add_test(test_cube_slow SOURCES test_solvers_slow.cpp LIBS bimanip::cube LABELS slow)
+bimanip_add_test(test_cube_slow SOURCES test_solvers_slow.cpp test_optimal_table_slow.cpp LIBS bimanip::cube LABELS slow)

@@ -23,6 +23,8 @@ MoveTable build_ud_edge_perm_move_table();
 MoveTable build_slice_perm_move_table();
 MoveTable build_corner_comb_move_table();
 MoveTable build_ud_edge_comb_move_table();
+// The corner combination under all 18 moves (the optimal solver's table; any cube has one).
+MoveTable build_corner_comb_full_move_table();
 
 // [raw * 16 + s]: the coordinate of S_s * c * S_s^-1 (well defined under D4h for these).
 MoveTable build_twist_conj_table();

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "bimanip/cube/two_phase_solver.hpp"
+
 namespace bimanip::cube {
 
 struct SolverBenchmarkConfig {
@@ -23,7 +25,9 @@ struct SolverBenchmarkConfig {
   int optimal_states = 0;           // random states solved in optimal mode (slow)
   int optimal_scramble_length = 0;  // >0: optimal states are random scrambles of this length
   double optimal_time_limit_ms = 60000;
-  bool measure_build = true;  // time a fresh table build (about 5 s)
+  // The optimal solver's large table: used if cached (default), built if missing, or not used.
+  std::string optimal_table = "auto";  // auto | build | off
+  bool measure_build = true;           // time a fresh table build (about 5 s)
 };
 
 struct BudgetPoint {
@@ -49,11 +53,25 @@ struct SolverBenchmarkResult {
   int optimal_solved = 0, optimal_timed_out = 0;
   double optimal_mean_length = 0, optimal_mean_ms = 0, optimal_max_ms = 0;
   double optimal_mean_cpu_ms = 0, optimal_max_cpu_ms = 0;
+  double optimal_mean_nodes = 0, optimal_nodes_per_s = 0;
+  // The large table, if used: size, and how it was obtained (load or build time).
+  bool optimal_large_table = false;
+  std::size_t optimal_table_bytes = 0;
+  double optimal_table_load_ms = 0, optimal_table_build_ms = 0;
+  // Every state: length, time, nodes (-1 length: timed out).
+  struct OptimalRun {
+    int length = -1;
+    double ms = 0, cpu_ms = 0;
+    long long nodes = 0;
+  };
+  std::vector<OptimalRun> optimal_runs;
   int verified = 0;          // solutions checked by applying them
   std::string load_average;  // /proc/loadavg at the start: the machine was shared or not
 };
 
 SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config);
+// "auto" | "build" | "off" as the option; throws std::invalid_argument on anything else.
+OptimalTableUse parse_optimal_table_use(const std::string& text);
 nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmarkResult& result);
 std::string to_text(const SolverBenchmarkConfig& config, const SolverBenchmarkResult& result);
 

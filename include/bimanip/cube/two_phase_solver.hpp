@@ -4,6 +4,7 @@
 // the three axes and on the inverse (six searches interleaved by phase-1 length on one thread)
 // and keeps searching for shorter solutions until the length target or the time budget is met.
 
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -15,11 +16,16 @@ namespace bimanip::cube {
 
 struct SolverTables;
 
+// How optimal mode gets its large table (optimal_table.hpp): use the cache file if there is
+// one, build (minutes) and cache it if missing, or never use it (the small heuristic only).
+enum class OptimalTableUse : std::uint8_t { kIfCached, kBuild, kOff };
+
 struct SolveOptions {
   int max_length = 21;        // no solution longer than this (half-turn metric)
   double time_limit_ms = 10;  // wall-clock budget of the whole call
   int target_length = 0;      // stop as soon as a solution this short is found (0: keep going)
   bool optimal = false;       // fewest moves (OptimalSolver); time_limit_ms still bounds it
+  OptimalTableUse optimal_table = OptimalTableUse::kOff;  // the command uses kIfCached
   // What time_limit_ms counts: wall-clock time, or the solving thread's CPU time (for
   // benchmarks on a shared machine: what the wall budget would buy on an idle core).
   BudgetClock budget_clock = BudgetClock::kWall;

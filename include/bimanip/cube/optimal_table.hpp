@@ -1,0 +1,40 @@
+#pragma once
+// The optimal solver's large pruning table: the exact distance to solved-orientation-and-slice
+// (phase 1) refined by a small extra coordinate, here the places of the four D-layer corners
+// (C(8,4) = 70). Indexed by flip-slice class (64,430) x twist from the class representative
+// (2,187) x the extra coordinate conjugated the same way: 9.86e9 entries, 2 bits each (distance
+// mod 3), 2.47 GB. Each entry is at least the phase-1 distance of its state, often more, so the
+// search expands far fewer nodes. Built once (minutes, opt-in) and cached in its own file.
+//
+// Built by phase1_table.hpp's build_refined_phase1_table (the refinement is the corner
+// combination's; with none, the same builder makes the phase-1 table).
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "bimanip/cube/phase1_table.hpp"
+#include "bimanip/cube/table_cache.hpp"
+#include "bimanip/cube/two_phase_solver.hpp"
+
+namespace bimanip::cube {
+
+Refinement corner_comb_refinement(const SolverTables& t);
+
+struct OptimalTable {
+  Refinement refinement;
+  Mod3Table table;
+
+  [[nodiscard]] std::size_t entries() const {
+    return std::size_t{kFlipSliceClasses} * kTwists * static_cast<std::size_t>(refinement.size);
+  }
+};
+
+std::filesystem::path optimal_table_file();  // next to the solver tables' cache file
+
+// The process-wide table (loaded or built on first call that needs it, thread-safe), or null
+// when `use` does not allow it or the file is missing and building not asked for.
+const OptimalTable* optimal_table(OptimalTableUse use, TableLoadReport* report = nullptr);
+
+}  // namespace bimanip::cube

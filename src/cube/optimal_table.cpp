@@ -1,0 +1,61 @@
+#include "bimanip/cube/optimal_table.hpp"
+
+#include <functional>
+#include <mutex>
+
+#include "bimanip/cube/coordinates.hpp"
+#include "bimanip/cube/table_cache.hpp"
+
+namespace bimanip::cube {
+
+Refinement corner_comb_refinement(const SolverTables& t) {
+  Refinement r;
+  r.size = kCombs;
+  r.coordinate = corner_comb;
+  r.move = build_corner_comb_full_move_table();
+  r.conj = t.corner_comb_conj;
+  r.solved = corner_comb(CubieCube{});
+  return r;
+}
+
+std::filesystem::path optimal_table_file() { return table_cache_dir() / "optimal-table-v1.bin"; }
+
+namespace {
+
+struct ProcessOptimalTable {
+  std::mutex mutex;
+  bool tried = false;  // the file was looked for
+  std::optional<OptimalTable> table;
+  TableLoadReport report;
+};
+
+ProcessOptimalTable& process_optimal_table() {
+  static ProcessOptimalTable p;
+  return p;
+}
+
+}  // namespace
+
+const OptimalTable* optimal_table(OptimalTableUse use, TableLoadReport* report) {
+  if (use == OptimalTableUse::kOff) return nullptr;
+  ProcessOptimalTable& p = process_optimal_table();
+  const std::lock_guard<std::mutex> lock(p.mutex);
+  const bool build = use == OptimalTableUse::kBuild;
+  if (!p.table && (!p.tried || build)) {
+    p.tried = true;
+    const SolverTables& t = solver_tables();
+    OptimalTable o{corner_comb_refinement(t), {}};
+    std::function<Mod3Table::Words()> builder;
+    if (build) builder = [&] { return build_refined_phase1_table(t, o.refinement).words; };
+    std::optional<Mod3Table::Words> words =
+        load_or_build_words(optimal_table_file(), (o.entries() + 31) / 32, builder, &p.report);
+    if (words) {
+      o.table.words = std::move(*words);
+      p.table = std::move(o);
+    }
+  }
+  if (report != nullptr) *report = p.report;
+  return p.table ? &*p.table : nullptr;
+}
+
+}  // namespace bimanip::cube
