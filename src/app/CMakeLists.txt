@@ -26,4 +26,10 @@ target_link_libraries(bimanip_cli PRIVATE bimanip::sim)
 target_link_libraries(bimanip_cli PRIVATE bimanip::vision)
 target_link_libraries(bimanip_cli PRIVATE bimanip::agents)
 bimanip_warnings(bimanip_cli)
+# Under the sanitizers the CLI's sources (CLI11-heavy) take 2.5x longer to compile at -O1 than at
+# -O0 (49 s against 20 s for plan_commands.cpp), and the CLI tests spend their time in the layers,
+# which keep the preset's -O1.
+if(BIMANIP_SANITIZE)
+  target_compile_options(bimanip_cli PRIVATE -O0)
+endif()
 install(TARGETS bimanip_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
