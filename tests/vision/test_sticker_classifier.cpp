@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "bimanip/vision/sticker_classifier.hpp"
 
 namespace bimanip::vision {
@@ -19,6 +22,15 @@ std::vector<StickerLabel> classify(const std::vector<Sticker>& s) {
   return classify_stickers(rgb, std::vector<double>(s.size(), 1.0), groups, ColourScheme{});
 }
 
+// Every sticker read as the face `faces` names at its index, and sure of it.
+void expect_certain_faces(const std::vector<StickerLabel>& l, const std::string& faces) {
+  ASSERT_EQ(l.size(), faces.size());
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    EXPECT_EQ("URFDLB"[l[i].face], faces[i]) << "sticker " << i;
+    EXPECT_TRUE(l[i].certain) << "sticker " << i;
+  }
+}
+
 // A face lit so brightly that red saturates: its orange stickers (red clipped, green at 160) look
 // yellow if judged by hue alone, while its yellow is saturated in red and green. Values from a
 // MuJoCo render at 1.3x light (eye-in-hand camera).
@@ -33,11 +45,7 @@ TEST(StickerClassifier, OverexposedOrangeIsNotYellow) {
                            {{178, 81, 0}, 1},
                            {{151, 10, 9}, 1},
                            {{170, 150, 8}, 1}});
-  const std::string faces = "DULFRLULRD";
-  for (std::size_t i = 0; i < l.size(); ++i) {
-    EXPECT_EQ("URFDLB"[l[i].face], faces[i]) << "sticker " << i;
-    EXPECT_TRUE(l[i].certain) << "sticker " << i;
-  }
+  expect_certain_faces(l, "DULFRLULRD");
 }
 
 // A dim face next to a bright one: the white balance is fitted on signal, not on the near-black
@@ -50,11 +58,7 @@ TEST(StickerClassifier, DimWhiteNextToABrightFaceStaysWhite) {
                            {{4, 26, 115}, 1},
                            {{134, 61, 0}, 1},
                            {{127, 114, 7}, 1}});
-  const std::string faces = "FLRUBLD";
-  for (std::size_t i = 0; i < l.size(); ++i) {
-    EXPECT_EQ("URFDLB"[l[i].face], faces[i]) << "sticker " << i;
-    EXPECT_TRUE(l[i].certain) << "sticker " << i;
-  }
+  expect_certain_faces(l, "FLRUBLD");
 }
 
 // A colour half-way between red and orange is not forced onto either.
