@@ -14,7 +14,10 @@ add_executable(bimanip_cli
   line_plot.cpp
   vision_commands.cpp
 )
-set_target_properties(bimanip_cli PROPERTIES OUTPUT_NAME bimanip)
+# CLI11 2.1 is header-only with no precompiled mode: every source that includes it compiles all of
+# its parser again (6 s at -O0, 11.6 s at -O3 for a one-option program). One unity source for the
+# command's files compiles it once.
+set_target_properties(bimanip_cli PROPERTIES OUTPUT_NAME bimanip UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_include_directories(bimanip_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bimanip_cli PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 target_link_libraries(bimanip_cli PRIVATE bimanip::cube)
