@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "bimanip/sim/sticker_cube.hpp"
 #include "sim/cube_geometry.hpp"
@@ -107,6 +109,7 @@ class Writer {
     for (Arm a : effector::kArms) arm(a);
     cube();
     os_ << "</worldbody>\n";
+    exclusions();
     equalities();
     actuators();
     sensors();
@@ -263,6 +266,10 @@ class Writer {
           << slab_size(axis) << "\" group=\"3\" rgba=\"0 0 0 0\" friction=\"" << kCubeFriction
           << " 0.005 0.0001\" " << (axis == 2 ? collide : idle) << "/>\n";
     }
+    // The visual geoms (81) in a body of their own that collides with nothing (see exclusions()):
+    // MuJoCo 2.2 has no body-level collision masks, so in the core's body every one of them was
+    // filtered against every jaw and static geom at every step.
+    os_ << "<body name=\"" << names::kCubeSkin << "\">\n";
     const auto& grid = cubie_grid();
     for (std::size_t i = 0; i < grid.size(); ++i) {
       os_ << "<geom name=\"" << names::cubie(static_cast<int>(i)) << "\" type=\"box\" size=\""
@@ -281,6 +288,7 @@ class Writer {
           << "\" pos=\"" << vec(pos) << "\" rgba=\"" << rgba_of(static_cast<cube::Face>(i / 9))
           << "\"/>\n";
     }
+    os_ << "</body>\n";
     for (int f = 0; f < cube::kFaces; ++f) {
       const auto face = static_cast<cube::Face>(f);
       const Eigen::Vector3i n = face_normal(face);
@@ -298,6 +306,25 @@ class Writer {
           << "</body>\n";
     }
     os_ << "</body>\n";
+  }
+
+  // The skin against every other body: body pairs excluded here are skipped before any geom pair.
+  void exclusions() {
+    std::vector<std::string> bodies = {"world", names::kCube};
+    for (int f = 0; f < cube::kFaces; ++f)
+      bodies.push_back(names::rotor(static_cast<cube::Face>(f)));
+    for (Arm a : effector::kArms) {
+      bodies.push_back(names::base(a));
+      for (int j = 0; j < effector::kArmDof; ++j) bodies.push_back(names::link(a, j));
+      bodies.push_back(names::gripper(a));
+      bodies.push_back(names::gripper(a) + "_tool");
+      for (int k = 0; k < 2; ++k) bodies.push_back(names::jaw(a, k));
+    }
+    os_ << "<contact>\n";
+    for (const std::string& b : bodies) {
+      os_ << "<exclude body1=\"" << names::kCubeSkin << "\" body2=\"" << b << "\"/>\n";
+    }
+    os_ << "</contact>\n";
   }
 
   void equalities() {

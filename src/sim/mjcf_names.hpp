@@ -38,6 +38,7 @@ inline std::string eye_camera(effector::Arm a) { return arm(a) + "_eye"; }
 inline const char* kGlobalCamera = "global";
 
 inline const char* kCube = "cube";
+inline const char* kCubeSkin = "cube_skin";  // the cubies and stickers: seen, never touched
 inline std::string rotor(cube::Face f) { return std::string("cube_") + cube::face_letter(f); }
 inline std::string rotor_hinge(cube::Face f) { return rotor(f) + "_hinge"; }
 inline std::string rotor_lock(cube::Face f) { return rotor(f) + "_lock"; }
