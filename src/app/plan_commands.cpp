@@ -127,9 +127,11 @@ void add_plan_commands(CLI::App& app) {
                              figures["co_optimization_gain_s"]["mean"].get<double>(),
                              figures["co_optimization_gain_pct"]["mean"].get<double>());
     std::cout << fmt::format(
-        "planning time: median {:.1f} ms, p90 {:.1f} ms (solver included); tables built once in "
-        "{:.0f} ms\n",
-        p["median"].get<double>(), p["p90"].get<double>(), figures["precompute_ms"].get<double>());
+        "planning time: median {:.1f} ms, p90 {:.1f} ms wall; CPU median {:.1f} ms (solver "
+        "included); tables built once in {:.0f} ms\n",
+        p["median"].get<double>(), p["p90"].get<double>(),
+        figures["planning_cpu_time_ms"]["median"].get<double>(),
+        figures["precompute_ms"].get<double>());
     return 0;
   });
 }

@@ -1,7 +1,6 @@
 #include "bimanip/cube/solver_benchmark.hpp"
 
 #include <fmt/format.h>
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +12,7 @@
 #include "bimanip/cube/optimal_solver.hpp"
 #include "bimanip/cube/optimal_table.hpp"
 #include "bimanip/cube/random_cube.hpp"
+#include "bimanip/cube/search_budget.hpp"
 #include "bimanip/cube/solver_tables.hpp"
 #include "bimanip/cube/table_cache.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
@@ -22,12 +22,6 @@ namespace {
 
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
 double percentile(std::vector<double> v, double p) {

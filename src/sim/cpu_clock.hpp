@@ -2,14 +2,10 @@
 // CPU time of the calling thread: throughput figures that do not depend on what else the
 // machine runs (wall-clock time would count other processes' turns on the cores).
 
-#include <ctime>
+#include "bimanip/cube/search_budget.hpp"
 
 namespace bimanip::sim {
 
-inline double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+inline double thread_cpu_seconds() { return 1e-3 * cube::thread_cpu_ms(); }
 
 }  // namespace bimanip::sim

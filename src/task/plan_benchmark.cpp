@@ -154,7 +154,8 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
   cube::TwoPhaseSolver solver;
   std::vector<double> candidates, solver_ms, floor_ratio, optimal_vs_floor, transition_floor_ratio,
       optimal_vs_transition_floor;
-  std::vector<double> ratio, gain_s, gain_pct, planning_ms, optimal_s, fixed_s, turns, closures;
+  std::vector<double> ratio, gain_s, gain_pct, planning_ms, planning_cpu_ms, optimal_s, fixed_s,
+      turns, closures;
   int feasible = 0, fixed_feasible = 0, solved = 0;
   RegraspCounts kinds;
   SplitSum split_optimal, split_fixed;
@@ -171,6 +172,7 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
     fixed_feasible += fixed_ok ? 1 : 0;
     solved += ok && cube::solves(start, r.plan.moves) ? 1 : 0;
     planning_ms.push_back(r.planning_ms);
+    planning_cpu_ms.push_back(r.planning_cpu_ms);
     solver_ms.push_back(r.solver_ms);
     candidates.push_back(r.candidates);
     if (!ok || !fixed_ok) continue;
@@ -213,6 +215,7 @@ nlohmann::json run_plan_benchmark(const PlannerSetup& setup, const PlanBenchOpti
           {"co_optimization_gain_pct", distribution(gain_pct)},
           {"precompute_ms", precompute_ms},
           {"planning_time_ms", distribution(planning_ms)},
+          {"planning_cpu_time_ms", distribution(planning_cpu_ms)},
           {"solver_time_ms", distribution(solver_ms)},
           {"candidates_planned", distribution(candidates)},
           {"turns", distribution(turns)},

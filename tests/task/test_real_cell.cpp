@@ -142,6 +142,11 @@ TEST(RealCell, BenchmarkFloorsAreBelowTheOptimalPlansAndTheSplitAddsUp) {
                        split["turn_motion_s"].get<double>() +
                        split["turn_overhead_s"].get<double>();
   EXPECT_NEAR(total, figures["estimated_time_s"]["mean"].get<double>(), 1e-6);
+  // One thread plans: its CPU time is positive and cannot exceed the wall time, but for the two
+  // clocks' accounting (here the thread clock ran up to 3 us ahead over a 40 ms plan).
+  const auto& cpu = figures["planning_cpu_time_ms"];
+  EXPECT_GT(cpu["min"].get<double>(), 0.0);
+  EXPECT_LE(cpu["max"].get<double>(), 1.01 * figures["planning_time_ms"]["max"].get<double>());
 }
 
 TEST(RealCell, FixedRuleIsFeasibleAndNeverCheaperThanTheOptimum) {

@@ -12,6 +12,13 @@ namespace bimanip::cube {
 
 enum class BudgetClock { kWall, kThreadCpu };
 
+// CPU time of the calling thread, in ms: the fair measure of a computation on a shared machine.
+inline double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
 class SearchBudget {
  public:
   using Clock = std::chrono::steady_clock;
@@ -39,9 +46,7 @@ class SearchBudget {
     if (clock_ == BudgetClock::kWall) {
       return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
     }
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+    return thread_cpu_ms();
   }
 
   BudgetClock clock_;

@@ -30,7 +30,8 @@ struct PlanResult {
   std::vector<cube::FaceTurn> shortest;
   double shortest_time_s = 0.0;  // robot time of the shortest solution's optimal plan
   double solver_ms = 0.0;
-  double planning_ms = 0.0;  // solver included
+  double planning_ms = 0.0;      // wall clock, solver included
+  double planning_cpu_ms = 0.0;  // the planning thread's CPU time, solver included
 };
 
 // Throws std::invalid_argument for an unknown strategy or an empty request.
