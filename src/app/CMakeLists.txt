@@ -29,9 +29,9 @@ target_link_libraries(bimanip_cli PRIVATE bimanip::sim)
 target_link_libraries(bimanip_cli PRIVATE bimanip::vision)
 target_link_libraries(bimanip_cli PRIVATE bimanip::agents)
 bimanip_warnings(bimanip_cli)
-# Under the sanitizers the CLI's sources (CLI11-heavy) take 2.5x longer to compile at -O1 than at
-# -O0 (49 s against 20 s for plan_commands.cpp), and the CLI tests spend their time in the layers,
-# which keep the preset's -O1.
+# Under the sanitizers the CLI's sources (CLI11-heavy) compile 2.5x slower at -O1 than at -O0
+# (g++: 49 s against 20 s for plan_commands.cpp), and the CLI tests spend their time in the
+# layers, which keep the preset's -O1.
 if(BIMANIP_SANITIZE)
   target_compile_options(bimanip_cli PRIVATE -O0)
 endif()
