@@ -48,9 +48,10 @@ arms:
       camera: {xyz: [0.07, 0, 0.10], rpy: [0, 0, 0]}    # eye-in-hand F_c, optical axis along z
     gripper: &irp6_gripper
       min_width: 0.053
-      max_width: 0.091
+      max_width: 0.11           # opens 15 mm wider than the cube's face diagonal (80.6 mm)
       max_force: 60.0
       jaw_depth: 0.03
+      groove_face: 0.014        # each jaw a 90-degree V-groove taking a cube edge; face width from the apex
   - name: arm2
     base: {xyz: [1.05, 0.0, 0.0], rpy: [0, 0, 180]}
     joints: *irp6_joints

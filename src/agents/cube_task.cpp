@@ -44,10 +44,13 @@ void CubeTask::stage(StageRecord r) {
 
 Phase CubeTask::view_phase(const std::string& stage) {
   const ViewPoint& v = config_.view;
+  // The jaws narrowed first: wide open they sweep the cube off its post on the way.
+  const double narrow = io_->cell().arms[index(v.arm)].gripper.min_width_m + 0.003;
   return Phase{
       stage,
       fmt::format("{} to its viewing pose", effector::name(v.arm)),
-      {{v.arm, {0, "view", skills::joint_motion(*io_, v.arm, *v.q, 20.0, 0.0, "view"), 21.0}}},
+      {{v.arm, {0, "narrow", skills::open_jaws(*io_, v.arm, narrow), 5.0}},
+       {v.arm, {0, "view", skills::joint_motion(*io_, v.arm, *v.q, 20.0, 0.0, "view"), 21.0}}},
       {}};
 }
 
@@ -165,11 +168,6 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
                      plan.steps.size(), plan.plan.moves.size(), plan.plan.estimated_time_s,
                      plan.plan.gripper_closures(), counts.transfer, counts.full, counts.slide)});
   execution_ = std::make_unique<PlanExecution>(*io_, plan.steps, config_.execution);
-  if (execution_->unrolled_episodes() > 0 && config_.print)
-    config_.print(
-        fmt::format("{:13}{:<10} {} grasp episodes stay on the face diagonal (no "
-                    "45-degree roll fits joint 6)",
-                    "", "plan", execution_->unrolled_episodes()));
   execution_->on_turn([this](const TurnRecord& r) {
     if (config_.print)
       config_.print(fmt::format(

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,62 +16,6 @@ PlanExecution::PlanExecution(skills::CellIo& io, std::vector<task::SkillStep> st
     : io_(&io), steps_(std::move(steps)), options_(options) {
   for (const auto& s : steps_)
     if (s.skill == task::SkillKind::Turn) ++turns_planned_;
-  if (options_.pads_on_faces) roll_pads_onto_faces();
-}
-
-void PlanExecution::roll_episode(int arm, const std::vector<std::size_t>& episode) {
-  const robot::JointModel& j6 = io_->cell().arms[static_cast<std::size_t>(arm)].joints[5];
-  // Prefer the roll that closes the jaws horizontally: a pad under the cube would meet the post
-  // it stands on (f2 pads reach under the middle layer, f1 pads do not).
-  bool vertical = false;
-  for (std::size_t i : episode)
-    if (steps_[i].skill == task::SkillKind::Grasp)
-      vertical = options_.f1_jaws_vertical && steps_[i].grasp_type == task::GraspType::F1;
-  const Eigen::Matrix3d& R = steps_[episode.front()].T_world_tool.linear();
-  auto badness = [&](double roll) {
-    const double v = std::abs((R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())).col(1).z());
-    return vertical ? -v : v;
-  };
-  // (+-135 degrees would put the pads on the same faces too, but swings the open jaws through
-  // the cube on the way in.)
-  std::array<double, 2> rolls{M_PI / 4, -M_PI / 4};
-  if (badness(rolls[1]) < badness(rolls[0])) std::swap(rolls[0], rolls[1]);
-  for (double roll : rolls) {
-    bool fits = true;
-    for (std::size_t i : episode) {
-      const double q6 = steps_[i].q_target[5] + roll;
-      fits = fits && q6 >= j6.lower_rad && q6 <= j6.upper_rad;
-    }
-    if (!fits) continue;
-    for (std::size_t i : episode) {
-      steps_[i].q_target[5] += roll;
-      steps_[i].T_world_tool =
-          steps_[i].T_world_tool * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
-    }
-    return;
-  }
-  // No roll fits the wrist's range: the grasp stays on the diagonal (the turn checks will tell
-  // if the cube then rolls between the pads).
-  ++unrolled_episodes_;
-  (void)episode;
-}
-
-// One grasp episode per arm runs from its Reach to its Release; the whole episode takes the
-// same roll, so the turns and transfers in it keep the pads where they closed.
-void PlanExecution::roll_pads_onto_faces() {
-  for (int arm = 0; arm < 2; ++arm) {
-    std::vector<std::size_t> episode;
-    for (std::size_t i = 0; i < steps_.size(); ++i) {
-      if (steps_[i].arm != arm) continue;
-      if (steps_[i].skill == task::SkillKind::Reach) episode.clear();
-      episode.push_back(i);
-      if (steps_[i].skill == task::SkillKind::Release) {
-        roll_episode(arm, episode);
-        episode.clear();
-      }
-    }
-    if (!episode.empty()) roll_episode(arm, episode);
-  }
 }
 
 std::string PlanExecution::stage_of(const task::SkillStep& step) const {

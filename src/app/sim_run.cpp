@@ -43,9 +43,6 @@ sim::SimConfig load_config(const SimRunOptions& o) {
     c.cube.jam_probability = f.cube.jam_probability;
   }
   c.seed = o.seed;
-  // The run's jaw servo: stiff enough to squeeze the cube with ~30 N near the closed width (the
-  // sim's default 4000 N/m gives 8 N there, and a carried cube slips).
-  c.servo.gripper_kp = 15000;
   return c;
 }
 

@@ -121,6 +121,7 @@ void gripper(const At& at, GripperModel& g) {
   if (g.max_width_m <= g.min_width_m) at["max_width"].fail("must be greater than min_width");
   g.max_force_n = at["max_force"].positive();
   g.jaw_depth_m = at["jaw_depth"].positive();
+  if (at.has("groove_face")) g.groove_face_m = at["groove_face"].positive();
 }
 
 // `urdf: {file, base_link, tip_link}` instead of `joints`: the chain comes from the URDF
@@ -181,8 +182,12 @@ CellModel cell(const At& root, const std::string& directory) {
     c.T_world_base[i] = pose(arms[i]["base"], u);
   }
   if (c.arms[0].name == c.arms[1].name) arms[1]["name"].fail("duplicate arm name");
-  if (c.cube_size_m > c.arms[0].gripper.max_width_m)
-    cube["size"].fail("the cube is wider than the gripper opens");
+  // The jaws hold the cube by two opposite edges, across a face diagonal.
+  const GripperModel& g = c.arms[0].gripper;
+  const double diagonal = c.cube_size_m * std::sqrt(2.0);
+  if (diagonal > g.max_width_m || diagonal < g.min_width_m)
+    cube["size"].fail("the cube's face diagonal (" + std::to_string(diagonal) +
+                      " m) is outside the jaws' opening range");
   return c;
 }
 

@@ -13,6 +13,10 @@ constexpr double kQuarter = M_PI / 2;
 constexpr double kLockTolerance = 0.035;   // rad: a free layer this close to a quarter locks
 constexpr double kJamClearFraction = 0.3;  // a jam clears when the twist falls below this share
 constexpr int kSettleSteps = 10;  // steps after a lock before the layer may break away again
+// A free layer resting near a quarter position this long locks there: what broke it away was
+// not a turn (a grip's squeeze, the click of the previous lock), or the turn has ended.
+constexpr int kIdleSteps = 100;
+constexpr double kIdleSpeed = 0.05;  // rad/s
 
 int id_of(const mjModel* m, mjtObj type, const std::string& name) {
   const int id = mj_name2id(m, type, name.c_str());
@@ -68,6 +72,33 @@ double CubeMechanism::lock_torque(const mjData* d, int face) const {
   return 0.0;
 }
 
+std::array<bool, 6> CubeMechanism::clamped_to_middle(const mjData* d) const {
+  // Per body touching the cube (a jaw), which of the active axis's boxes it touches; two jaws
+  // of one gripper share a parent body.
+  constexpr int kMiddle = 6;
+  std::vector<std::pair<int, int>> touches;  // (gripper body, box: face or kMiddle)
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    for (const auto& [cube_geom, other] :
+         {std::pair{con.geom1, con.geom2}, {con.geom2, con.geom1}}) {
+      if (!is_cube_geom(cube_geom) || is_cube_geom(other)) continue;
+      const int holder = m_->body_parentid[m_->geom_bodyid[other]];
+      if (holder == 0) continue;  // the post
+      if (cube_geom == middle_[axis_]) touches.emplace_back(holder, kMiddle);
+      for (int f = 0; f < cube::kFaces; ++f)
+        if (cube_geom == box_[f]) touches.emplace_back(holder, f);
+    }
+  }
+  std::array<bool, 6> clamped{};
+  for (const auto& [body, box] : touches) {
+    if (box == kMiddle) continue;
+    for (const auto& [other_body, other_box] : touches)
+      clamped[static_cast<std::size_t>(box)] =
+          clamped[static_cast<std::size_t>(box)] || (other_body == body && other_box == kMiddle);
+  }
+  return clamped;
+}
+
 void CubeMechanism::after_step(mjData* d, int wanted_axis) {
   if (free_face_ >= 0) {
     const double theta = d->qpos[qpos_[free_face_]];
@@ -80,7 +111,13 @@ void CubeMechanism::after_step(mjData* d, int wanted_axis) {
                             : 0;
     last_theta_ = theta;
     if (std::abs(error) > 3 * kLockTolerance) left_start_ = true;
-    if (crossed != 0 && std::abs(theta - crossed * kQuarter) < kQuarter / 2) {
+    const bool near = std::abs(error) < 3 * kLockTolerance;
+    idle_steps_ = near && std::abs(d->qvel[dof_[free_face_]]) < kIdleSpeed ? idle_steps_ + 1 : 0;
+    // A gripper holding the layer together with the middle one locks it too.
+    if (idle_steps_ >= kIdleSteps ||
+        (near && clamped_to_middle(d)[static_cast<std::size_t>(free_face_)])) {
+      lock(d, free_face_, quarters);
+    } else if (crossed != 0 && std::abs(theta - crossed * kQuarter) < kQuarter / 2) {
       lock(d, free_face_, crossed);
     } else if (std::abs(error) < kLockTolerance && (quarters != 0 || left_start_)) {
       lock(d, free_face_, quarters);
@@ -94,8 +131,10 @@ void CubeMechanism::after_step(mjData* d, int wanted_axis) {
   if (wanted_axis < 0 && twist_face_ >= 0)
     wanted_axis = axis_of(face_normal(static_cast<cube::Face>(twist_face_)));
   if (wanted_axis >= 0 && wanted_axis != axis_) set_axis(wanted_axis);
+  const std::array<bool, 6> clamped = clamped_to_middle(d);
   for (int f = 0; f < cube::kFaces; ++f) {
     if (axis_of(face_normal(static_cast<cube::Face>(f))) != axis_) continue;
+    if (clamped[static_cast<std::size_t>(f)]) continue;
     const double tau = lock_torque(d, f);
     if (jammed_[f]) {
       if (tau < kJamClearFraction * config_.breakaway_torque_nm)
@@ -123,6 +162,7 @@ void CubeMechanism::unlock(int face) {
   jammed_[face] = false;
   free_face_ = face;
   left_start_ = false;
+  idle_steps_ = 0;
   last_theta_ = 0.0;
   m_->eq_active[eq_[face]] = 0;
   assign_layer_visuals(face);

@@ -5,7 +5,8 @@
 // turns against dry friction and a -k sin(4 theta) detent, and locks again at the next quarter
 // position, where the rotor is snapped back by a multiple of 90 degrees, the discrete state
 // advances and the sticker colours are re-assigned. Only one layer is free at a time, so a
-// perpendicular layer cannot turn while another is misaligned. Collision uses one box per
+// perpendicular layer cannot turn while another is misaligned, and a layer one gripper holds
+// together with the middle layer does not break away. Collision uses one box per
 // layer of the active axis plus the core's middle slab; the axis changes only when all layers
 // are locked.
 
@@ -49,6 +50,9 @@ class CubeMechanism {
 
  private:
   double lock_torque(const mjData* d, int face) const;
+  // Layers some gripper holds together with the middle layer (f2): its jaws keep them from
+  // turning, so the load their squeeze puts on the lock between them is no turn.
+  [[nodiscard]] std::array<bool, 6> clamped_to_middle(const mjData* d) const;
   void unlock(int face);
   void lock(mjData* d, int face, int quarters);  // quarters: multiples of +90 deg the layer turned
   void set_axis(int axis);
@@ -67,6 +71,7 @@ class CubeMechanism {
   int geom_lo_ = 0, geom_hi_ = 0;                    // the cube's geoms are one contiguous range
   int free_face_ = -1;
   bool left_start_ = false;  // the free layer has moved away from its start angle
+  int idle_steps_ = 0;       // steps the free layer has rested near a quarter position
   double last_theta_ = 0.0;
   int settle_steps_ = 0;  // a freshly locked layer settles before it may break away again  // the
                           // free layer's angle one step ago

@@ -25,6 +25,8 @@ constexpr double kPedestalHalf = 0.008;
 // MuJoCo combines a contact's friction as the larger of the two geoms': the cube's is low, so
 // the jaw pads' friction (and the slip fault that scales it) decides the grip.
 constexpr double kCubeFriction = 0.01;
+// The jaw groove's plates (how thick they are does not matter to the grasp).
+constexpr double kGrooveThickness = 0.003;
 
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream os;
@@ -207,9 +209,45 @@ class Writer {
     os_ << "</body>\n";
   }
 
+  // One jaw: the V-groove of the gripper model (robot/arm_model.hpp), its apex line on the jaw's
+  // slide axis at half the width, along the approach over the jaw depth; its two faces are the
+  // only gripper geoms that collide (the tactile pads). Jaw `k` sits on side s = +1 / -1 of the
+  // tool's y axis; a face runs from the apex along (+-1, -s)/sqrt(2) in the tool's x-y plane, so
+  // the groove opens towards the other jaw and takes a cube edge parallel to the approach.
+  void jaw(Arm a, int k, const robot::GripperModel& g) {
+    const double s = k == 0 ? 1.0 : -1.0;
+    const double depth = g.jaw_depth_m;
+    const double face = g.groove_face_m;
+    os_ << "<body name=\"" << names::jaw(a, k) << "\">\n"
+        << "<joint name=\"" << names::jaw(a, k) << "\" type=\"slide\" axis=\"0 " << s
+        << " 0\" range=\"" << g.min_width_m / 2 << ' ' << g.max_width_m / 2
+        << "\" damping=\"5\"/>\n"
+        << "<inertial pos=\"0 " << s * 0.005 << " 0\" mass=\"" << config_.jaw_mass_kg
+        << "\" diaginertia=\"2e-5 2e-5 2e-5\"/>\n";
+    for (int side = 0; side < 2; ++side) {
+      const double x = side == 0 ? 1.0 : -1.0;
+      const Eigen::Vector3d along = Eigen::Vector3d(x, -s, 0).normalized();  // apex -> lip
+      const Eigen::Vector3d out = Eigen::Vector3d(x, s, 0).normalized();     // away from the cube
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = Eigen::AngleAxisd(std::atan2(along.y(), along.x()), Eigen::Vector3d::UnitZ())
+                       .toRotationMatrix();
+      T.translation() = along * (face / 2) + out * (kGrooveThickness / 2);
+      os_ << "<geom name=\"" << names::pad(a, k, side) << "\" type=\"box\" size=\"" << face / 2
+          << ' ' << kGrooveThickness / 2 << ' ' << depth / 2 << "\" " << pose_attrs(T)
+          << " rgba=\"0.1 0.1 0.1 1\" contype=\"" << names::kJawBit << "\" conaffinity=\""
+          << names::kCubeBit << "\" friction=\""
+          << config_.pad_friction * config_.faults.gripper.friction_scale << " 0.005 0.0001\"/>\n";
+    }
+    // The finger behind the groove, up to the palm (seen, not colliding).
+    const double back = kGrooveThickness * std::sqrt(2.0);
+    os_ << "<geom type=\"box\" size=\"" << face / std::sqrt(2.0) << ' ' << back / 2 << ' '
+        << 0.75 * depth << "\" pos=\"0 " << s * back / 2 << ' ' << -0.25 * depth
+        << "\" rgba=\"0.6 0.6 0.65 1\"/>\n"
+        << "</body>\n";
+  }
+
   void gripper(Arm a, const robot::ArmModel& am) {
     const Eigen::Isometry3d T_sensor_tool = am.T_flange_sensor.inverse() * am.T_flange_tool;
-    const double pad = std::min(0.015, model_.cube_size_m / 3 - 0.004);  // grips one layer
     const double depth = am.gripper.jaw_depth_m;
     os_ << "<body name=\"" << names::gripper(a) << "\" " << pose_attrs(am.T_flange_sensor) << ">\n"
         << "<site name=\"" << names::ft_site(a) << "\" size=\"0.01\"/>\n"
@@ -219,23 +257,7 @@ class Writer {
         << "<site name=\"" << names::tool_site(a) << "\" size=\"0.005\"/>\n"
         << "<geom type=\"box\" size=\"0.03 " << am.gripper.max_width_m / 2 + 0.012
         << " 0.012\" pos=\"0 0 " << -(depth + 0.012) << "\" rgba=\"0.2 0.2 0.22 1\"/>\n";
-    for (int k = 0; k < 2; ++k) {
-      const double s = k == 0 ? 1.0 : -1.0;  // jaw 0 on +y, jaw 1 on -y of the tool frame
-      os_ << "<body name=\"" << names::jaw(a, k) << "\">\n"
-          << "<joint name=\"" << names::jaw(a, k) << "\" type=\"slide\" axis=\"0 " << s
-          << " 0\" range=\"" << am.gripper.min_width_m / 2 << ' ' << am.gripper.max_width_m / 2
-          << "\" damping=\"5\"/>\n"
-          << "<inertial pos=\"0 " << s * 0.005 << " " << -depth / 2 << "\" mass=\""
-          << config_.jaw_mass_kg << "\" diaginertia=\"2e-5 2e-5 2e-5\"/>\n"
-          << "<geom name=\"" << names::pad(a, k) << "\" type=\"box\" size=\"" << pad / 2
-          << " 0.0025 " << pad / 2 << "\" pos=\"0 " << s * 0.0025
-          << " 0\" rgba=\"0.1 0.1 0.1 1\" contype=\"" << names::kJawBit << "\" conaffinity=\""
-          << names::kCubeBit << "\" friction=\""
-          << config_.pad_friction * config_.faults.gripper.friction_scale << " 0.005 0.0001\"/>\n"
-          << "<geom type=\"box\" size=\"0.01 0.004 " << depth / 2 << "\" pos=\"0 " << s * 0.009
-          << ' ' << -depth / 2 << "\" rgba=\"0.6 0.6 0.65 1\"/>\n"
-          << "</body>\n";
-    }
+    for (int k = 0; k < 2; ++k) jaw(a, k, am.gripper);
     os_ << "</body>\n</body>\n";
   }
 

@@ -32,7 +32,10 @@ inline std::string jaw(effector::Arm a, int k) { return arm(a) + "_jaw" + std::t
 inline std::string jaw_motor(effector::Arm a, int k) {
   return arm(a) + "_jawmotor" + std::to_string(k);
 }
-inline std::string pad(effector::Arm a, int k) { return arm(a) + "_pad" + std::to_string(k); }
+// Jaw k's groove faces (0, 1): its tactile pads.
+inline std::string pad(effector::Arm a, int k, int face) {
+  return arm(a) + "_pad" + std::to_string(k) + "ab"[face];
+}
 inline std::string jaw_coupling(effector::Arm a) { return arm(a) + "_jawcoupling"; }
 inline std::string eye_camera(effector::Arm a) { return arm(a) + "_eye"; }
 inline const char* kGlobalCamera = "global";

@@ -14,10 +14,12 @@ ArmSensorIds find_arm_sensors(const mjModel* m, effector::Arm arm) {
     throw std::logic_error("cell MJCF lacks the wrist sensors of " + names::arm(arm));
   ids.force_adr = m->sensor_adr[force];
   ids.torque_adr = m->sensor_adr[torque];
-  for (int k = 0; k < 2; ++k) {
-    ids.pad_geoms[k] = mj_name2id(m, mjOBJ_GEOM, names::pad(arm, k).c_str());
-    if (ids.pad_geoms[k] < 0) throw std::logic_error("cell MJCF lacks " + names::pad(arm, k));
-  }
+  for (int k = 0; k < 2; ++k)
+    for (int f = 0; f < 2; ++f) {
+      const std::string name = names::pad(arm, k, f);
+      ids.pad_geoms[k][f] = mj_name2id(m, mjOBJ_GEOM, name.c_str());
+      if (ids.pad_geoms[k][f] < 0) throw std::logic_error("cell MJCF lacks " + name);
+    }
   return ids;
 }
 
@@ -39,7 +41,8 @@ void read_tactile(const mjModel* m, const mjData* d, const ArmSensorIds& ids,
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     for (int k = 0; k < 2; ++k) {
-      if (con.geom1 != ids.pad_geoms[k] && con.geom2 != ids.pad_geoms[k]) continue;
+      const auto on = [&](int g) { return g == ids.pad_geoms[k][0] || g == ids.pad_geoms[k][1]; };
+      if (!on(con.geom1) && !on(con.geom2)) continue;
       mjtNum f[6];
       mj_contactForce(m, d, c, f);
       out.jaw_contact[k] = true;

@@ -20,7 +20,7 @@ namespace bimanip::sim {
 struct ArmSensorIds {
   int force_adr = -1;  // sensordata address of the force sensor
   int torque_adr = -1;
-  std::array<int, 2> pad_geoms{-1, -1};
+  std::array<std::array<int, 2>, 2> pad_geoms{};  // per jaw, its two groove faces
 };
 
 ArmSensorIds find_arm_sensors(const mjModel* m, effector::Arm arm);
@@ -28,7 +28,7 @@ ArmSensorIds find_arm_sensors(const mjModel* m, effector::Arm arm);
 // Noise-free wrist wrench in the sensor frame.
 effector::Wrench wrist_wrench(const mjData* d, const ArmSensorIds& ids);
 
-// Contact flag and summed normal force of each jaw pad.
+// Per jaw: contact flag and the summed normal force of its groove faces' contacts.
 void read_tactile(const mjModel* m, const mjData* d, const ArmSensorIds& ids,
                   effector::GripperState& out);
 

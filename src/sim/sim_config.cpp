@@ -105,6 +105,13 @@ void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
   }
 }
 
+void read_servo(const Reader& r, const YAML::Node& n, ServoConfig& c) {
+  r.expect_keys(n, "servo", {"gripper_kp", "gripper_kd"});
+  if (!n) return;
+  r.number(n["gripper_kp"], "servo.gripper_kp", c.gripper_kp, 1, 1e7);
+  r.number(n["gripper_kd"], "servo.gripper_kd", c.gripper_kd, 0, 1e5);
+}
+
 void read_faults(const Reader& r, const YAML::Node& n, Faults& f) {
   r.expect_keys(n, "faults", {"base_error", "ft", "camera", "gripper"});
   if (!n) return;
@@ -158,7 +165,7 @@ SimConfig parse_sim_config(const std::string& yaml_text, const std::string& sour
   if (root.IsNull()) return c;
   r.expect_keys(root, "",
                 {"seed", "servo_period_s", "image_width", "image_height", "camera_fovy_rad",
-                 "gripper_mass_kg", "jaw_mass_kg", "pad_friction", "cube", "faults"});
+                 "gripper_mass_kg", "jaw_mass_kg", "pad_friction", "servo", "cube", "faults"});
   double seed = static_cast<double>(c.seed);
   r.number(root["seed"], "seed", seed, 0, 9.0e15);
   c.seed = static_cast<std::uint64_t>(seed);
@@ -172,6 +179,7 @@ SimConfig parse_sim_config(const std::string& yaml_text, const std::string& sour
   r.number(root["gripper_mass_kg"], "gripper_mass_kg", c.gripper_mass_kg, 0.01, 100);
   r.number(root["jaw_mass_kg"], "jaw_mass_kg", c.jaw_mass_kg, 0.001, 10);
   r.number(root["pad_friction"], "pad_friction", c.pad_friction, 0.01, 10);
+  read_servo(r, root["servo"], c.servo);
   read_cube(r, root["cube"], c.cube);
   read_faults(r, root["faults"], c.faults);
   return c;

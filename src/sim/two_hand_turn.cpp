@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "bimanip/robot/grasp.hpp"
 #include "sim/cpu_clock.hpp"
 
 namespace bimanip::sim {
@@ -11,29 +12,18 @@ namespace {
 
 using effector::Arm;
 
-Eigen::Isometry3d tool_pose(const Eigen::Isometry3d& T_world_cube,
-                            const Eigen::Vector3d& origin_cube,
-                            const Eigen::Vector3d& approach_cube, double closing_sign) {
-  // Jaws close along the cube's +-y (the jaws are symmetric); the tool's x completes the frame.
-  const Eigen::Vector3d y = closing_sign * Eigen::Vector3d::UnitY();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << y.cross(approach_cube), y, approach_cube;
-  T.translation() = origin_cube;
-  return T_world_cube * T;
-}
-
-// The reachable grasp of the two symmetric jaw orientations whose joint 6 has the most room
-// for a quarter turn.
+// The reachable grasp of `type` from `face` (robot/grasp.hpp: jaws across a face diagonal, in
+// the grooves) whose joint 6 has the most room for a quarter turn.
 robot::JointVector solve(const robot::CellModel& model, Arm arm,
-                         const Eigen::Isometry3d& T_world_cube, const Eigen::Vector3d& origin_cube,
-                         const Eigen::Vector3d& approach_cube) {
+                         const Eigen::Isometry3d& T_world_cube, robot::GraspType type,
+                         robot::Face face) {
   const robot::ArmKinematics kin(model.arms[index(arm)]);
   const robot::JointModel& j6 = model.arms[index(arm)].joints[5];
   std::optional<robot::JointVector> best;
   double best_room = -1e9;
   robot::IkFailure failure{};
-  for (double sign : {1.0, -1.0}) {
-    const Eigen::Isometry3d T = tool_pose(T_world_cube, origin_cube, approach_cube, sign);
+  for (const robot::Grasp& g : robot::grasps_from(type, face, robot::GraspGeometry::from(model))) {
+    const Eigen::Isometry3d T = T_world_cube * g.T_cube_feature;
     const auto q = kin.inverse_nearest(model.T_world_base[index(arm)].inverse() * T,
                                        robot::JointVector::Zero(), &failure);
     if (!q) continue;
@@ -93,12 +83,9 @@ class StatsAccumulator {
 
 TwoHandGrasp plan_r_turn_grasp(const robot::CellModel& model,
                                const Eigen::Isometry3d& T_world_cube) {
-  const double third = model.cube_size_m / 3;
   TwoHandGrasp g;
-  g.q_holder =
-      solve(model, Arm::A1, T_world_cube, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
-  g.q_turner =
-      solve(model, Arm::A2, T_world_cube, Eigen::Vector3d(third, 0, 0), -Eigen::Vector3d::UnitX());
+  g.q_holder = solve(model, Arm::A1, T_world_cube, robot::GraspType::F2, robot::Face::L);
+  g.q_turner = solve(model, Arm::A2, T_world_cube, robot::GraspType::F1, robot::Face::R);
   const robot::JointModel& j6 = model.arms[1].joints[5];
   g.turn_direction = g.q_turner[5] + M_PI / 2 <= j6.upper_rad ? 1 : -1;
   if (g.q_turner[5] - M_PI / 2 < j6.lower_rad && g.turn_direction < 0) {

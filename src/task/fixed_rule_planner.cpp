@@ -9,16 +9,20 @@ namespace {
 
 // The transition of the fixed rule: every arm whose grasp changes does a full re-grasp (a
 // transfer first when the placement changes); the first such choice of the model's list.
-std::optional<Transition> full_handover(const PlanningCell& cell, const CellConfig& from,
-                                        const CellConfig& to, std::vector<Transition>& scratch) {
-  enumerate_transitions(cell, from, to, scratch);
-  for (const auto& t : scratch) {
+std::optional<Transition> first_without_slides(const std::vector<Transition>& options) {
+  for (const auto& t : options) {
     bool all_full = true;
     for (int i = 0; i < t.count; ++i)
       all_full = all_full && t.ops[static_cast<std::size_t>(i)].kind != OpKind::Slide;
     if (all_full) return t;
   }
   return std::nullopt;
+}
+
+std::optional<Transition> full_handover(const PlanningCell& cell, const CellConfig& from,
+                                        const CellConfig& to, std::vector<Transition>& scratch) {
+  enumerate_transitions(cell, from, to, scratch);
+  return first_without_slides(scratch);
 }
 
 // The turn of the fixed rule: one wrist, the f1 arm's, positive half turns first; the f2 arm only
@@ -60,7 +64,7 @@ ManipulationPlan plan_fixed(const PlanningCell& cell, const std::vector<cube::Fa
         via = full_handover(cell, *at, *c, transitions);
       } else {
         enumerate_initial(cell, *c, transitions);
-        if (!transitions.empty()) via = transitions.front();
+        via = first_without_slides(transitions);
       }
       if (!via) continue;
       const auto turn = fixed_turn(cell, *c, moves[k], turns);
@@ -80,7 +84,12 @@ ManipulationPlan plan_fixed(const PlanningCell& cell, const std::vector<cube::Fa
       return plan;
     }
   }
-  plan.release = final_release(cell, *at);
+  const auto release = final_release(cell, *at);
+  if (!release) {
+    plan.reason = "the fixed rule cannot put the cube back at home after the last turn";
+    return plan;
+  }
+  plan.release = *release;
   plan.feasible = true;
   total_time(plan);
   return plan;

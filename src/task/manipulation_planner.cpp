@@ -133,10 +133,27 @@ ManipulationPlan plan_optimal(const TurnGraph& graph, const std::vector<cube::Fa
     }
   }
 
-  // The cheapest end (the final release costs the same from every node), then back along the
-  // pointers; the transitions themselves are rebuilt for the chosen pairs only.
+  // The cheapest end with its final release (which puts the cube back at home from the other
+  // sites), then back along the pointers; the transitions themselves are rebuilt for the chosen
+  // pairs only.
   const auto& last = post[n - 1].value;
-  int at = static_cast<int>(std::min_element(last.begin(), last.end()) - last.begin());
+  const auto& ends = graph.nodes(moves[n - 1].face);
+  int at = -1;
+  double best_end = kNoPath;
+  std::optional<Transition> release;
+  for (std::size_t a = 0; a < last.size(); ++a) {
+    if (last[a] == kNoPath) continue;
+    auto r = final_release(cell, ends[a]);
+    if (r && last[a] + r->cost_s < best_end) {
+      best_end = last[a] + r->cost_s;
+      at = static_cast<int>(a);
+      release = r;
+    }
+  }
+  if (at < 0) {
+    plan.reason = "no arm can put the cube back at home after the last turn";
+    return plan;
+  }
   plan.turns.resize(n);
   plan.between.resize(n - 1);
   std::vector<Transition> scratch;
@@ -157,7 +174,7 @@ ManipulationPlan plan_optimal(const TurnGraph& graph, const std::vector<cube::Fa
     }
     at = before;
   }
-  plan.release = final_release(cell, plan.turns.back().option.after);
+  plan.release = *release;
   plan.feasible = true;
   total_time(plan);
   return plan;

@@ -80,7 +80,12 @@ class SkillWriter {
       case OpKind::Transfer: {
         op_start_ = clock_;
         if (op.other_from < 0) {  // first grasps: the other arm is still free and reaches meanwhile
-          transfer(op.arm, op.to_state, op.cost_s, "transfer");
+          const double grasp_s = op.other_to < 0 ? 0.0 : t.approach_s + t.gripper_close_s;
+          transfer(op.arm, op.to_state, op.cost_s - grasp_s, "transfer");
+          if (op.other_to >= 0) {  // ... and takes its grasp at the new placement
+            reach(1 - op.arm, op.other_to, 0.0, "first grasp (during the carry)");
+            grasp(1 - op.arm, op.other_to, grasp_s, "first grasp");
+          }
           break;
         }
         release(1 - op.arm, op.other_from, release_s, "transfer");

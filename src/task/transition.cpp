@@ -244,12 +244,14 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
     }
     return;
   }
-  // One arm takes the cube at a start placement with its final grasp and carries it over.
+  const auto& times = cell.motion().times();
   for (int holder = 0; holder < 2; ++holder) {
     const auto h = static_cast<std::size_t>(holder);
+    const auto o = static_cast<std::size_t>(1 - holder);
     const ArmState& final_state = cell.state(to.state[h]);
     for (int start = 0; start < kOrientations; ++start) {
       if (!cell.is_start(start)) continue;
+      // One arm takes the cube at a start placement with its final grasp and carries it over.
       for (int pick : cell.states(holder, start, final_state.grasp)) {
         Transition t;
         t.add(first_grasp(cell, holder, pick));
@@ -258,25 +260,62 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
         t.add(first_grasp(cell, 1 - holder, to.state[1 - h], carry));
         out.push_back(t);
       }
+      // Or with a grasp the start allows (the arms reach only some faces there): carried over,
+      // the other arm takes its final grasp, then the holder changes to its own.
+      const double reach_other = cell.motion().joint_motion_s(1 - holder, cell.layout().home_q[o],
+                                                              cell.state(to.state[o]).q);
+      for (int g = 0; g < kGrasps; ++g) {
+        const Grasp grasp = grasp_from_index(g);
+        if (grasp == final_state.grasp) continue;
+        for (int pick : cell.states(holder, start, grasp)) {
+          for (int mid : cell.states(holder, to.placement, grasp)) {
+            if (!cell.compatible(mid, to.state[o])) continue;
+            std::array<Operation, 2> change;
+            const int n = arm_options(cell, holder, mid, to.state[h], change);
+            const double carry = std::max(cell.motion_s(pick, mid), reach_other) +
+                                 times.approach_s + times.gripper_close_s;
+            for (int i = 0; i < n; ++i) {
+              Transition t;
+              t.add(first_grasp(cell, holder, pick));
+              t.add({OpKind::Transfer, holder, pick, mid, -1, to.state[o], carry});
+              t.add(change[static_cast<std::size_t>(i)]);
+              out.push_back(t);
+            }
+          }
+        }
+      }
     }
   }
 }
 
-Transition final_release(const PlanningCell& cell, const CellConfig& last) {
+std::optional<Transition> final_release(const PlanningCell& cell, const CellConfig& last) {
   const auto& t = cell.motion().times();
-  Transition tr;
-  for (int arm = 0; arm < 2; ++arm) {
-    Operation op{OpKind::Release,
-                 arm,
-                 last.state[static_cast<std::size_t>(arm)],
-                 -1,
-                 -1,
-                 -1,
-                 arm == 0 ? t.gripper_open_s + t.retract_s : 0.0};
-    op.with_previous = arm == 1;
-    tr.add(op);
+  const auto release = [&](int arm, int state) {
+    return Operation{OpKind::Release, arm, state, -1, -1, -1, t.gripper_open_s + t.retract_s};
+  };
+  if (Placement::from_index(last.placement).position == 0) {
+    // On the post: both let go and retract at once.
+    Transition tr;
+    tr.add(release(0, last.state[0]));
+    Operation second = release(1, last.state[1]);
+    second.cost_s = 0.0;
+    second.with_previous = true;
+    tr.add(second);
+    return tr;
   }
-  return tr;
+  std::optional<Transition> best;
+  for (int holder = 0; holder < 2; ++holder) {
+    const int from = last.state[static_cast<std::size_t>(holder)];
+    for (int home = 0; home < kOrientations; ++home)  // the home site's placements
+      for (int put : cell.states(holder, home, cell.state(from).grasp)) {
+        Transition tr;
+        tr.add(release(1 - holder, last.state[static_cast<std::size_t>(1 - holder)]));
+        tr.add({OpKind::Transfer, holder, from, put, -1, -1, cell.motion_s(from, put)});
+        tr.add(release(holder, put));
+        if (!best || tr.cost_s < best->cost_s) best = tr;
+      }
+  }
+  return best;
 }
 
 int closures(const Operation& op) {

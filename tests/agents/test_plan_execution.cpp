@@ -1,8 +1,9 @@
 // A plan executed physically on the MuJoCo cell by the processes: "R L'" (first grasps, a turn,
 // slides to swap the holder and the turner at home, a turn, release) on a scrambled cube ends in
 // the expected state (the simulator's ground truth, read only here), every turn confirmed from
-// the turner's joint 6, wrist torque and jaw width. Plans with transfers to other placements do
-// not run yet: a cube carried by one gripper pivots about the pads (see docs/architecture.md).
+// the turner's joint 6, wrist torque and jaw width, on the planner's face-diagonal grasps (the
+// jaws' V-grooves take the cube's edges). Plans with transfers do not run yet (see
+// docs/architecture.md).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -39,12 +40,8 @@ task::PlanResult plan_for(const std::string& moves) {
   return task::make_plan(setup, solver, request);
 }
 
-// The run's jaw servo: ~30 N on the cube (the sim's default 4000 N/m gives 8 N).
-sim::SimConfig run_config() {
-  sim::SimConfig config;
-  config.servo.gripper_kp = 15000;
-  return config;
-}
+// The run's cell: the nominal sim config.
+sim::SimConfig run_config() { return sim::SimConfig{}; }
 
 TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
   const task::PlanResult plan = plan_for("R L'");
@@ -85,17 +82,23 @@ TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
   }
 }
 
-// On the planner's face-diagonal grasps the flat pads let the cube roll between them: the turn
-// check must see it from the sensors (the jaw width collapses) and stop the run, and the sim's
-// ground truth confirms no layer turned.
-TEST(PlanExecution, SlippingTurnIsCaughtBySensors) {
+// Slippery jaws (the slip fault) closed with a weak grip: the layer's resistance spreads the
+// grooves and the cube turns in them. The turn check must see it from the sensors (the jaw width
+// changes) and stop the run, and the sim's ground truth confirms no layer turned.
+// Disabled since the V-grooved jaws: even at 2 N grip and 0.02 of the pads' friction the grooves
+// hold the layer's edges and the turn goes through, so this no longer provokes a slip; a new
+// slip scenario is open (the turn check itself is unchanged).
+TEST(PlanExecution, DISABLED_SlippingTurnIsCaughtBySensors) {
   const task::PlanResult plan = plan_for("R");
   ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
-  sim::SimCell cell(model(), run_config());
+  sim::SimConfig config = run_config();
+  config.faults.gripper.friction_scale = 0.02;
+  sim::SimCell cell(model(), config);
   skills::CellIo io(cell, model());
   io.initialize();
   PlanExecutionOptions options;
-  options.pads_on_faces = false;
+  options.grip_force_n = 2.0;
+  options.min_pad_force_n = 1.0;
   PlanExecution execution(io, plan.steps, options);
   LockStep system(io, execution, {10, 60.0});
   system.edp().set_sampler([&](const effector::CellHardware& hw) { execution.sample(hw); });

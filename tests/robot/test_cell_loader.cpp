@@ -42,7 +42,7 @@ TEST(CellLoader, RepoCellHasTwoFacingIrp6Arms) {
   EXPECT_NEAR(c.arms[0].joints[3].T_parent_joint.translation().x(), 0.67, 1e-15);
   EXPECT_NEAR(c.arms[0].T_flange_tool.translation().z(), 0.25, 1e-15);
   EXPECT_DOUBLE_EQ(c.arms[0].gripper.min_width_m, 0.053);
-  EXPECT_DOUBLE_EQ(c.arms[0].gripper.max_width_m, 0.091);
+  EXPECT_DOUBLE_EQ(c.arms[0].gripper.max_width_m, 0.11);
   EXPECT_DOUBLE_EQ(c.cube_size_m, 0.057);
   EXPECT_EQ(c.arms[0].links.size(), 6u);
 }

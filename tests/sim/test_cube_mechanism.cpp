@@ -138,6 +138,11 @@ TEST(CubeMechanism, ScrambleShowsTheScrambledState) {
 namespace bimanip::sim {
 namespace {
 
+// The cube turned about the tool's approach so that the jaws close along a face diagonal.
+Eigen::Matrix3d diagonal_turn() {
+  return Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
 // Arm 1 at q0 squeezes the cube at 30 N for 0.3 s while the core is pinned; returns the command.
 effector::ArmCommand close_on_pinned_cube(SimCell& cell, const test::Joints& q0) {
   cell.set_joint_positions(effector::Arm::A1, q0);
@@ -160,8 +165,13 @@ std::pair<CubeTruth, double> roll_gripped_layer(double friction_scale) {
   config.faults.gripper.friction_scale = friction_scale;
   const test::Joints q0 = test::horizontal_tool_pose();
   Eigen::Isometry3d T_world_cube = model.T_world_base[0] * test::chain_fk(model.arms[0], q0);
-  // Cube axes = tool axes; shifting the cube a third along the approach puts the pads on D.
-  T_world_cube.translation() += T_world_cube.linear().col(2) * (model.cube_size_m / 3);
+  // Cube z = tool z, turned 45 degrees about it so the jaws close along a face diagonal; shifted
+  // along the approach as an f1 grasp of D (robot/grasp.hpp): the jaws hold D alone.
+  const double s = model.cube_size_m;
+  const double depth = model.arms[0].gripper.jaw_depth_m;
+  T_world_cube.translation() +=
+      T_world_cube.linear().col(2) * (s / 2 - (s / 3 - 0.002) + depth / 2);
+  T_world_cube.linear() = T_world_cube.linear() * diagonal_turn();
   config.cube.T_world_cube = T_world_cube;
   SimCell cell(model, config);
   effector::ArmCommand cmd = close_on_pinned_cube(cell, q0);
@@ -191,15 +201,18 @@ TEST(CubeMechanism, AGrippedLayerFollowsTheWristRoll) {
   EXPECT_GT(peak_twist, SimConfig{}.cube.breakaway_torque_nm);  // the wrist felt the break-away
 }
 
-// The slip fault: the cube hangs in a closed gripper by friction alone (no pedestal) and falls
-// out when the pads' friction is scaled down. (Twisting a layer is not a slip test: flat jaws
-// on a square layer also hold it by shape.)
+// The slip fault: the cube hangs in a closed gripper by friction alone (no pedestal, the jaws
+// pointing down so that its weight pulls along the grooves) and falls out when the pads'
+// friction is scaled down. (Across the grooves, and twisting a layer, the grooves hold the
+// cube's edges by shape: no slip test there.)
 double drop_in_grip(double friction_scale) {
   const robot::CellModel model = test::irp6_like_cell();
   SimConfig config = floating_cube();
   config.faults.gripper.friction_scale = friction_scale;
-  const test::Joints q0 = test::horizontal_tool_pose();
+  test::Joints q0 = test::horizontal_tool_pose();
+  q0[4] += M_PI / 2;  // wrist pitch: the approach points down
   config.cube.T_world_cube = model.T_world_base[0] * test::chain_fk(model.arms[0], q0);
+  config.cube.T_world_cube->linear() = config.cube.T_world_cube->linear() * diagonal_turn();
   SimCell cell(model, config);
   close_on_pinned_cube(cell, q0);
   const double z0 = cell.cube_truth().T_world_cube.translation().z();

@@ -36,10 +36,8 @@ skills::FaceTurnRequest r_turn(double angle = std::numbers::pi / 2) {
   const Eigen::Isometry3d T = model().T_world_cube_home;
   skills::FaceTurnRequest r;
   r.turner = Arm::A2;
-  r.holder = skills::flat_grasp(model(), T, GraspType::F2, Eigen::Vector3d::UnitX(),
-                                Eigen::Vector3d::UnitY());
-  r.turner_grasp = skills::flat_grasp(model(), T, GraspType::F1, -Eigen::Vector3d::UnitX(),
-                                      -Eigen::Vector3d::UnitY());
+  r.holder = skills::diagonal_grasp(model(), T, GraspType::F2, cube::Face::L, 1);
+  r.turner_grasp = skills::diagonal_grasp(model(), T, GraspType::F1, cube::Face::R, 1);
   r.axis_world = T.linear() * Eigen::Vector3d::UnitX();  // R's outward normal
   r.angle_rad = -angle;                                  // clockwise seen from outside R
   return r;

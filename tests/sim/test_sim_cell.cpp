@@ -116,17 +116,26 @@ TEST(SimCell, FtBiasAndNoiseAreInjected) {
   EXPECT_NEAR(std::sqrt(sq / n - (diff / n) * (diff / n)), 0.5, 0.1);
 }
 
+// The cube between arm 1's open jaws, turned 45 degrees about the approach so that the jaws
+// close along a face diagonal (robot/grasp.hpp); no post (it would stand on an edge).
 SimConfig cube_in_arm1_gripper(const robot::CellModel& model) {
   SimConfig config;
-  config.cube.T_world_cube =
+  config.cube.on_pedestal = false;
+  Eigen::Isometry3d T =
       model.T_world_base[0] * test::chain_fk(model.arms[0], test::horizontal_tool_pose());
+  T.linear() =
+      T.linear() * Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  config.cube.T_world_cube = T;
   return config;
 }
 
+// The V-grooves take two opposite cube edges: the jaws stop at the face diagonal, and each
+// groove's two faces press sqrt(2) times the jaw force between them.
 TEST(SimCell, GripperClosesOnTheCubeAndThePadsFeelIt) {
   const robot::CellModel model = test::irp6_like_cell();
   SimCell cell(model, cube_in_arm1_gripper(model));
   cell.set_joint_positions(Arm::A1, test::horizontal_tool_pose());
+  cell.debug_twist_layer(cube::Face::U, 0.0, /*hold_core=*/true);  // pins the cube
   run(cell, 0.2);
   EXPECT_FALSE(cell.read(Arm::A1).gripper.jaw_contact[0]);
   EXPECT_NEAR(cell.read(Arm::A1).gripper.width_m, 0.091, 1e-3);
@@ -139,10 +148,10 @@ TEST(SimCell, GripperClosesOnTheCubeAndThePadsFeelIt) {
   const effector::GripperState& g = cell.read(Arm::A1).gripper;
   EXPECT_TRUE(g.jaw_contact[0]);
   EXPECT_TRUE(g.jaw_contact[1]);
-  EXPECT_NEAR(g.width_m, 0.057, 1.5e-3);
+  EXPECT_NEAR(g.width_m, model.cube_size_m * std::sqrt(2.0), 1.5e-3);
   EXPECT_NEAR(g.force_n, 30.0, 0.5);
-  EXPECT_NEAR(g.jaw_normal_force_n[0], 30.0, 3.0);
-  EXPECT_NEAR(g.jaw_normal_force_n[1], 30.0, 3.0);
+  EXPECT_NEAR(g.jaw_normal_force_n[0], 30.0 * std::sqrt(2.0), 3.0);
+  EXPECT_NEAR(g.jaw_normal_force_n[1], 30.0 * std::sqrt(2.0), 3.0);
   EXPECT_FALSE(cell.read(Arm::A2).gripper.jaw_contact[0]);
 }
 

@@ -32,6 +32,13 @@ faults:
   EXPECT_DOUBLE_EQ(c.faults.gripper.friction_scale, 0.3);
 }
 
+TEST(SimConfig, ReadsTheJawServo) {
+  const SimConfig c = parse_sim_config("servo: {gripper_kp: 9000, gripper_kd: 30}");
+  EXPECT_DOUBLE_EQ(c.servo.gripper_kp, 9000);
+  EXPECT_DOUBLE_EQ(c.servo.gripper_kd, 30);
+  EXPECT_DOUBLE_EQ(parse_sim_config("").servo.gripper_kp, ServoConfig{}.gripper_kp);
+}
+
 void expect_error(const std::string& yaml, const std::string& key) {
   try {
     parse_sim_config(yaml);
@@ -48,6 +55,8 @@ TEST(SimConfig, ErrorsNameTheKey) {
   expect_error("faults: {base_error: {position_m: [1, 2]}}", "faults.base_error.position_m");
   expect_error("servo_period_s: fast", "servo_period_s");
   expect_error("seeed: 1", "seeed");
+  expect_error("servo: {gripper_kp: -5}", "servo.gripper_kp");
+  expect_error("servo: {kp: 1}", "servo.kp");
   expect_error("[1, 2", "not valid YAML");
 }
 

@@ -38,7 +38,8 @@ class Exhaustive {
       const double c = cost + opt.cost_s;
       if (k + 1 == moves_.size()) {
         ++paths_;
-        best_ = std::min(best_, c + final_release(cell_, opt.after).cost_s);
+        if (const auto release = final_release(cell_, opt.after))
+          best_ = std::min(best_, c + release->cost_s);
         continue;
       }
       std::vector<Transition> transitions;

@@ -21,19 +21,14 @@
 namespace bimanip::agents {
 
 struct PlanExecutionOptions {
-  // The planner's grasps close along a face diagonal (corner-shaped jaws, the paper's Sec. 4.1);
-  // flat pads there cannot carry the turning torque (the cube rolls between them), so each grasp
-  // is rolled by 45 degrees about its approach, putting the pads on two faces of the layer.
-  bool pads_on_faces = true;
-  // One-layer (f1) grasps close the jaws vertically when the joint limits allow: a cube hanging
-  // from horizontal pads pivots about them.
-  bool f1_jaws_vertical = false;
-  double reach_far_m = 0.0;          // > 0: Reach first goes this far back along the approach
+  // Reach first goes this far back along the approach (> 0): from far poses (home, the viewing
+  // pose) a joint motion straight to the pre-grasp swings the open jaws through the cube.
+  double reach_far_m = 0.15;
   double pre_grasp_offset_m = 0.06;  // Reach stops this far back along the approach
   double carry_lift_m = 0.03;    // a Transfer leaves and arrives this much higher (clears supports)
   double grip_force_n = 40.0;    // the jaws' force limit while closing
   double min_pad_force_n = 4.0;  // each pad must press this hard before the grasp counts
-  double open_width_m = 0.09;
+  double open_width_m = 0.105;   // 12 mm wider than the face diagonal the jaws close on
   double motion_timeout_s = 20.0;
   double turn_angle_tolerance_rad = 0.05;  // measured joint 6 against the plan's angle
   double turn_min_torque_nm = 0.3;         // the turner must have felt the layer resist
@@ -65,8 +60,6 @@ class PlanExecution final : public Task {
   [[nodiscard]] const std::vector<TurnRecord>& turns() const { return turns_; }
   [[nodiscard]] int turns_planned() const { return turns_planned_; }
   [[nodiscard]] int steps_started() const { return static_cast<int>(next_step_); }
-  // Grasp episodes left on the diagonal because no 45-degree roll fits joint 6's range.
-  [[nodiscard]] int unrolled_episodes() const { return unrolled_episodes_; }
   [[nodiscard]] int steps_planned() const { return static_cast<int>(steps_.size()); }
   // Called with one line per confirmed turn (for the run's console output).
   void on_turn(std::function<void(const TurnRecord&)> f) { on_turn_ = std::move(f); }
@@ -82,8 +75,6 @@ class PlanExecution final : public Task {
   effector::JointVector backed_off(const task::SkillStep& step, const std::string& stage) const;
   void add_transfer(Phase& p, Arm arm, const task::SkillStep& step);
   ArmSkill motion(Arm arm, const effector::JointVector& q, const std::string& what);
-  void roll_pads_onto_faces();
-  void roll_episode(int arm, const std::vector<std::size_t>& episode);
 
   skills::CellIo* io_;
   std::vector<task::SkillStep> steps_;
@@ -91,7 +82,6 @@ class PlanExecution final : public Task {
   std::size_t next_step_ = 0;
   int turns_planned_ = 0;
   int turns_begun_ = 0;
-  int unrolled_episodes_ = 0;
   std::vector<TurnRecord> turns_;
   bool in_turn_ = false;
   double q6_start_ = 0.0, width_start_ = 0.0;

@@ -33,12 +33,16 @@ struct LinkInertia {
 };
 
 // Parallel-jaw gripper. Tool frame F_e: origin at the jaw centre, z along the approach
-// direction, y along the jaw-closing direction.
+// direction, y along the jaw-closing direction. Each jaw is a 90-degree V-groove along the
+// approach (the paper's corner-shaped jaws): a cube edge parallel to the approach sits in it, so
+// two jaws closing along a face diagonal hold the cube by two opposite edges. Widths are measured
+// apex to apex (a cube of size s held that way: s * sqrt(2)).
 struct GripperModel {
   double min_width_m = 0.053;
   double max_width_m = 0.091;
   double max_force_n = 60.0;
-  double jaw_depth_m = 0.03;  // how far the jaws reach along the approach direction
+  double jaw_depth_m = 0.03;     // how far the jaws reach along the approach direction
+  double groove_face_m = 0.014;  // width of each of the groove's two faces, from the apex
 };
 
 struct ArmModel {

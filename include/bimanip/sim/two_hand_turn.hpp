@@ -1,9 +1,10 @@
 #pragma once
 // The closed-chain face turn under pure joint position control, as a baseline: arm 1 holds the
-// cube's middle layer, arm 2 pinches the R layer, and arm 2's gripper roll (joint 6) follows a
-// quarter-turn ramp while nothing yields. Grasp poses come from the robot IK on the *model's*
-// bases, so a base calibration error in the sim becomes internal force in the closed chain
-// (the paper's argument for position-force control). Used by `bimanip sim-turn` and the bench.
+// cube's L and middle layers (f2), arm 2 the R layer (f1), both across a face diagonal, and arm 2's
+// gripper roll (joint 6) follows a quarter-turn ramp while nothing yields. Grasp poses come from
+// the robot IK on the *model's* bases, so a base calibration error in the sim becomes internal
+// force in the closed chain (the paper's argument for position-force control). Used by `bimanip
+// sim-turn` and the bench.
 
 #include <array>
 
@@ -13,8 +14,8 @@
 namespace bimanip::sim {
 
 struct TwoHandGrasp {
-  robot::JointVector q_holder;  // arm1: approach along the cube's -x side, pads on the middle layer
-  robot::JointVector q_turner;  // arm2: approach along the cube's +x side, pads on the R layer
+  robot::JointVector q_holder;  // arm1: f2 from L (approach along the cube's +x)
+  robot::JointVector q_turner;  // arm2: f1 on R (approach along the cube's -x)
   int turn_direction =
       1;  // +1: joint 6 turns up (a clockwise R), -1: down (R'), whichever has room
 };

@@ -5,9 +5,11 @@
 //   full       release, retract, move, approach another side or roll, grasp;
 //   transfer   the other arm releases, the holder moves the cube to another placement of the
 //              shared workspace, the other arm grasps again there.
-// Plus the first grasps from the arms' home poses and the final release.
+// Plus the first grasps from the arms' home poses (through a transfer when the first turn
+// cannot happen at the start placement) and the final release (the cube put back at home).
 
 #include <array>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -53,8 +55,11 @@ double cheapest_transition_cost(const PlanningCell& cell, const CellConfig& from
 // at once, the second grasps once the first holds.
 void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
                        std::vector<Transition>& out);
-// Both arms let go and retract at once after the last turn.
-Transition final_release(const PlanningCell& cell, const CellConfig& last);
+// Both arms let go and retract after the last turn: at once on the home site (where the post
+// holds the cube). Away from it one arm first lets go and the other carries the cube back to a
+// home placement (any orientation) and puts it down there; nullopt when neither can with the
+// grasp it holds.
+std::optional<Transition> final_release(const PlanningCell& cell, const CellConfig& last);
 
 // Gripper closures an operation makes.
 int closures(const Operation& op);

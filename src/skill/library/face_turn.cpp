@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "bimanip/robot/grasp.hpp"
 #include "bimanip/skill/compose.hpp"
 #include "bimanip/skill/executor.hpp"
 #include "bimanip/skill/library/skill_definition.hpp"
@@ -67,8 +68,11 @@ AutomatonPtr reach(CellIo& io, Arm arm, const HandGrasp& g, double back) {
 }
 
 AutomatonPtr grasp(CellIo& io, Arm arm, const HandGrasp& g, double force, bool compliant) {
+  // As wide as the jaws open (less a margin): the grooves must take an edge off its planned place.
+  const double preshape = io.cell().arms[index(arm)].gripper.max_width_m - 0.005;
   return find_skill("grasp").build(io, arm,
                                    ParameterSet()
+                                       .set("preshape_width_m", preshape)
                                        .set("grasp_type", std::string(to_string(g.type)))
                                        .set("insert", true)
                                        .set("grip_force_n", force)
@@ -179,6 +183,14 @@ HandGrasp flat_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_wo
   const double insertion = grasp_insertion_m(type, cell.cube_size_m, gm);
   T.translation() = -z * (0.5 * cell.cube_size_m - insertion + 0.5 * gm.jaw_depth_m);
   return {T_world_cube * T, type};
+}
+
+HandGrasp diagonal_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_world_cube,
+                         GraspType type, cube::Face face, int diagonal) {
+  const robot::Grasp g =
+      robot::make_grasp(type == GraspType::F1 ? robot::GraspType::F1 : robot::GraspType::F2, face,
+                        diagonal, 0, robot::GraspGeometry::from(cell));
+  return {T_world_cube * g.T_cube_feature, type};
 }
 
 std::shared_ptr<skill::Automaton> face_turn_task(CellIo& io, const FaceTurnRequest& r) {

@@ -73,6 +73,7 @@ std::shared_ptr<Automaton> open_jaws(CellIo& io, Arm arm, double width_m, double
                    }});
   a->edge("open", "opened",
           (Guard::above("opened", s.width, width_m - 0.003) &&
+           Guard::below("not_wider", s.width, width_m + 0.003) &&
            Guard::is_false("pads_free", s.any_contact))
               .named("let_go"));
   a->edge("open", "still_attached",

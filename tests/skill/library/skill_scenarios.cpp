@@ -202,7 +202,9 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
   s.emplace_back("reach_touches", [] {
     Rig rig;
     Eigen::Isometry3d goal = grasp(Arm::A1);
-    goal.translation().y() += 0.025;  // one jaw tip lands on the cube's face
+    // One jaw tip (at half the open width) lands on the cube's face, a quarter of it in.
+    goal.translation().y() +=
+        0.5 * model().arms[0].gripper.max_width_m - 0.25 * model().cube_size_m;
     return run(rig, rig.skill("reach", Arm::A1, reach_goal(goal).set("contact_expected", true)),
                10.0);
   });

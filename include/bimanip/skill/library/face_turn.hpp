@@ -35,6 +35,11 @@ HandGrasp flat_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_wo
                      GraspType type, const Eigen::Vector3d& approach_cube,
                      const Eigen::Vector3d& closing_cube);
 
+// robot/'s grasp (jaws across a face diagonal, the grooves on two edges): `diagonal` 0 or 1 of
+// `face`, jaw side 0.
+HandGrasp diagonal_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_world_cube,
+                         GraspType type, cube::Face face, int diagonal);
+
 // PositionForce: the turner compliant in Fx, Fy, Fz with a torque set-point about z (MRROC++).
 // Position: the rigid baseline; after the same compliant grasp the turner tracks the planned turn
 // (from its planned grasp pose) with every axis position-controlled.
