@@ -90,12 +90,17 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   switch (step.skill) {
     case task::SkillKind::Reach:
       p.skills.push_back(jaws_open());
-      if (options_.reach_far_m > 0)
-        p.skills.push_back(motion(
-            arm,
-            solve(step.arm, step.T_world_tool * Eigen::Translation3d(0, 0, -options_.reach_far_m),
-                  step.q_target, stage, "pre_grasp_reachable"),
-            "reach far"));
+      if (options_.reach_far_m > 0) {
+        // Where the far point is out of reach (a joint limit), the reach goes straight.
+        try {
+          p.skills.push_back(motion(
+              arm,
+              solve(step.arm, step.T_world_tool * Eigen::Translation3d(0, 0, -options_.reach_far_m),
+                    step.q_target, stage, "far_point_reachable"),
+              "reach far"));
+        } catch (const TaskFailure&) {
+        }
+      }
       p.skills.push_back(motion(arm, backed_off(step, stage), "reach"));
       break;
     case task::SkillKind::Grasp:
