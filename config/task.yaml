@@ -10,11 +10,14 @@ planner:
     turn_overhead_s: 0.5      # compliant start and stop of a face turn
     turn_speed_scale: 0.5     # fraction of the wrist's limits used while turning (closed chain)
   cube_positions:             # where the holder may put the cube (offsets in m from the cell's cube home)
-    - [0.0, 0.0, 0.0]         # home: axis-aligned, the arms reach only the axis between them (R-L here)
+    - [0.0, 0.0, 0.0]         # home: axis-aligned, the arms reach only the axis between them (R-L here);
+                              # on its post (supported): only the f1 arm turns there, a whole-cube turn would drag it
     # The turning site: the cube's body diagonal along the line between the arms (rpy: the
     # rotation that maps the cube's R-B-U corner direction onto world +x, then 30 degrees of roll
-    # about it), 12 cm above home: the roll and height where a scan found every orientation usable. Every face then has a normal at 54.7 degrees
-    # from that line on each arm's side, so both arms reach all three axes in all 24 orientations
-    # and a change of axis needs no transfer (`bimanip plan` prints the grasps; tests check it).
+    # about it), 12 cm above home: the roll and height where a scan (without the pre-grasp check)
+    # found every orientation usable. Every face then has a normal at 54.7 degrees from that line
+    # on each arm's side, so both arms reach all three axes; with the 6 cm pre-grasp poses checked
+    # each face turns there in 8 of the 24 orientations, home in 8 others (tests check it).
     - {offset: [0.0, 0.0, 0.12], rpy_deg: [0.0, 45.0, -35.264390], turns: true}
   start_orientation: -1       # the cube's orientation at home before the first grasp (0..23; -1 any)
+  pre_grasp_offset: 0.06      # m; the run approaches and retracts from this far back: grasps whose pose there is out of reach are not used

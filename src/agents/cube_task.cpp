@@ -6,6 +6,7 @@
 #include "bimanip/cube/move.hpp"
 #include "bimanip/skill/library/joint_motion.hpp"
 #include "bimanip/task/cube_orientation.hpp"
+#include "bimanip/task/plan_output.hpp"
 #include "bimanip/task/plan_request.hpp"
 
 namespace bimanip::agents {
@@ -31,7 +32,10 @@ std::pair<int, int> uniform_faces(const std::string& seen) {
 
 CubeTask::CubeTask(skills::CellIo& io, task::PlannerConfig planner, cube::TwoPhaseSolver& solver,
                    CubeTaskConfig config)
-    : io_(&io), planner_(std::move(planner)), solver_(&solver), config_(std::move(config)) {}
+    : io_(&io), planner_(std::move(planner)), solver_(&solver), config_(std::move(config)) {
+  // The planner kept only grasps whose pre-grasp pose at this distance is reachable.
+  config_.execution.pre_grasp_offset_m = planner_.pre_grasp_offset_m;
+}
 
 CubeTask::~CubeTask() = default;
 
@@ -161,6 +165,7 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
                        plan.chosen + 1, plan.candidates, cube::format_moves(report_.solution),
                        report_.solution.size())});
   report_.plan_estimated_s = plan.plan.estimated_time_s;
+  report_.plan = task::plan_to_json(setup_->cell(), plan.plan, plan.steps);
   const auto counts = plan.plan.regrasps(setup_->cell());
   stage({"plan", t_s, t_s, false,
          fmt::format("{} skills, {} turns, estimated {:.1f} s, {} gripper closures, "

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "bimanip/cube/move.hpp"
 #include "bimanip/robot/arm_kinematics.hpp"
@@ -42,17 +43,39 @@ effector::JointVector PlanExecution::solve(int arm, const Eigen::Isometry3d& T_w
 
 effector::JointVector PlanExecution::backed_off(const task::SkillStep& step,
                                                 const std::string& stage) const {
-  // The full offset first; near the edge of the workspace a shorter one may still fit.
-  for (double f : {1.0, 0.66, 0.33}) {
-    try {
-      return solve(step.arm,
-                   step.T_world_tool * Eigen::Translation3d(0, 0, -f * options_.pre_grasp_offset_m),
-                   step.q_target, stage, "pre_grasp_reachable");
-    } catch (const TaskFailure&) {
-      if (f < 0.5) throw;
-    }
+  // The planner checked this pose for every grasp it uses (task.yaml pre_grasp_offset).
+  return solve(step.arm,
+               step.T_world_tool * Eigen::Translation3d(0, 0, -options_.pre_grasp_offset_m),
+               step.q_target, stage, "pre_grasp_reachable");
+}
+
+// From the far point of the arm's last grasp round to the far point of `step`'s: waypoints at
+// reach_far_m from a centre moving from the old grasp point to the new one, the jaws pointing
+// at it, about every 30 degrees of tool rotation. A single joint motion between two grasps of
+// different sides swings the open jaws through the cube. Nothing where a waypoint is out of
+// reach or on another joint solution (the motion then goes straight).
+void PlanExecution::add_route(Phase& p, Arm arm, const task::SkillStep& step) {
+  const auto& from = last_step_[index(arm)];
+  if (!from || from->skill != task::SkillKind::Release || options_.reach_far_m <= 0) return;
+  const Eigen::Quaterniond r0(from->T_world_tool.linear()), r1(step.T_world_tool.linear());
+  const int n = static_cast<int>(std::ceil(r0.angularDistance(r1) / (M_PI / 6)));
+  std::vector<ArmSkill> route;
+  effector::JointVector q = from->q_target;
+  for (int k = 1; k < n; ++k) {
+    const double t = static_cast<double>(k) / n;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = r0.slerp(t, r1).toRotationMatrix();
+    const Eigen::Vector3d centre =
+        (1 - t) * from->T_world_tool.translation() + t * step.T_world_tool.translation();
+    T.translation() = centre - options_.reach_far_m * T.linear().col(2);
+    const auto a = static_cast<std::size_t>(step.arm);
+    const robot::ArmKinematics kin(io_->cell().arms[a]);
+    const auto next = kin.inverse_nearest(io_->cell().T_world_base[a].inverse() * T, q);
+    if (!next || (*next - q).cwiseAbs().maxCoeff() > 1.0) return;
+    q = *next;
+    route.push_back(motion(arm, q, fmt::format("route {}/{}", k, n - 1)));
   }
-  return step.q_target;  // not reached: the last attempt rethrows
+  p.skills.insert(p.skills.end(), route.begin(), route.end());
 }
 
 // Up from where the cube is, across, and down onto the placement: a cube slid across its
@@ -87,20 +110,27 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   auto jaws_open = [&] {
     return ArmSkill{arm, {0, "open", skills::open_jaws(*io_, arm, options_.open_width_m), 5.0}};
   };
+  // The point reach_far_m back along the approach or, where a joint limit forbids it, halfway
+  // between there and the pre-grasp pose (else none).
+  auto far_point = [&](const char* what) {
+    if (options_.reach_far_m <= options_.pre_grasp_offset_m) return;
+    for (double d :
+         {options_.reach_far_m, (options_.reach_far_m + options_.pre_grasp_offset_m) / 2})
+      try {
+        p.skills.push_back(
+            motion(arm,
+                   solve(step.arm, step.T_world_tool * Eigen::Translation3d(0, 0, -d),
+                         step.q_target, stage, "far_point_reachable"),
+                   what));
+        return;
+      } catch (const TaskFailure&) {
+      }
+  };
   switch (step.skill) {
     case task::SkillKind::Reach:
       p.skills.push_back(jaws_open());
-      if (options_.reach_far_m > 0) {
-        // Where the far point is out of reach (a joint limit), the reach goes straight.
-        try {
-          p.skills.push_back(motion(
-              arm,
-              solve(step.arm, step.T_world_tool * Eigen::Translation3d(0, 0, -options_.reach_far_m),
-                    step.q_target, stage, "far_point_reachable"),
-              "reach far"));
-        } catch (const TaskFailure&) {
-        }
-      }
+      if (step.purpose != "slide") add_route(p, arm, step);
+      far_point("reach far");
       p.skills.push_back(motion(arm, backed_off(step, stage), "reach"));
       break;
     case task::SkillKind::Grasp:
@@ -113,6 +143,9 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
     case task::SkillKind::Release:
       p.skills.push_back(jaws_open());
       p.skills.push_back(motion(arm, backed_off(step, stage), "retract"));
+      // Out of the way: the other arm may carry the cube next, and the open jaws 6 cm off it
+      // would be in the cube's path (a slide comes straight back instead).
+      if (step.purpose != "slide") far_point("retract far");
       break;
     case task::SkillKind::Transfer:
       add_transfer(p, arm, step);

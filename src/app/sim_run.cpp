@@ -174,6 +174,36 @@ class WrenchCsv {
   long long n_ = 0;
 };
 
+// The simulator's ground truth over time, for diagnosis only (the run never reads it): where the
+// cube is, which layer is free and how far each layer stands from its locked position.
+class TruthCsv {
+ public:
+  TruthCsv(const std::filesystem::path& path, const sim::SimCell& cell, int every)
+      : out_(path), cell_(cell), every_(every) {
+    if (!out_) throw std::runtime_error("cannot write '" + path.string() + "'");
+    out_ << "t_s,x_m,y_m,z_m,turning_face,quarter_turns";
+    for (const char f : std::string_view("URFDLB")) out_ << ",angle_" << f << "_deg";
+    out_ << '\n';
+  }
+  void sample() {
+    if (n_++ % every_ != 0) return;
+    const sim::CubeTruth t = cell_.cube_truth();
+    const Eigen::Vector3d p = t.T_world_cube.translation();
+    out_ << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{},{}", cell_.time_s(), p.x(), p.y(), p.z(),
+                        t.turning_face < 0 ? '-' : "URFDLB"[t.turning_face],
+                        t.completed_quarter_turns);
+    for (const double a : t.layer_angle_rad) out_ << fmt::format(",{:.1f}", a * 180 / M_PI);
+    out_ << '\n';
+  }
+  void flush() { out_.flush(); }
+
+ private:
+  std::ofstream out_;
+  const sim::SimCell& cell_;
+  int every_;
+  long long n_ = 0;
+};
+
 }  // namespace
 
 int run_simulated(const SimRunOptions& o, std::ostream& out) {
@@ -200,6 +230,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   out << "world:     seed " << o.seed << ", cube scrambled by " << cube::format_moves(scramble)
       << '\n';
 
+  TruthCsv truth_log(dir / "truth.csv", cell, 10 * std::max(1, o.wrench_every));
   skills::CellIo io(cell, model);
   io.initialize();
   agents::CubeTaskConfig tc;
@@ -233,12 +264,14 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   system.log().stream_to(&events);
   system.edp().set_sampler([&](const effector::CellHardware& hw) {
     wrench.sample(hw);
+    truth_log.sample();
     task.sample(hw);
   });
   const double sim0 = cell.time_s();
   const agents::MpResult& result = system.run();
   const double sim_s = cell.time_s() - sim0;
   wrench.flush();
+  truth_log.flush();
 
   // The independent final check: the simulator's ground truth, never used by the run itself.
   const sim::CubeTruth truth = cell.cube_truth();
@@ -296,6 +329,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
                           {"cause", f.cause}};
   }
   std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
+  if (!r.plan.is_null()) std::ofstream(dir / "plan.json") << r.plan.dump(2) << '\n';
   return result.success && solved ? 0 : 3;
 }
 

@@ -94,7 +94,7 @@ std::array<bool, 6> CubeMechanism::clamped_to_middle(const mjData* d) const {
     if (box == kMiddle) continue;
     for (const auto& [other_body, other_box] : touches)
       clamped[static_cast<std::size_t>(box)] =
-          clamped[static_cast<std::size_t>(box)] || (other_body == body && other_box == kMiddle);
+          clamped[static_cast<std::size_t>(box)] || (other_body == body && other_box != box);
   }
   return clamped;
 }

@@ -50,8 +50,9 @@ class CubeMechanism {
 
  private:
   double lock_torque(const mjData* d, int face) const;
-  // Layers some gripper holds together with the middle layer (f2): its jaws keep them from
-  // turning, so the load their squeeze puts on the lock between them is no turn.
+  // Layers some gripper holds together with another layer of the active axis: the middle one
+  // (f2), or the opposite one across it (jaws on a face diagonal of another axis pinch a corner
+  // of each). Its jaws keep them from turning, so the load on the lock between them is no turn.
   [[nodiscard]] std::array<bool, 6> clamped_to_middle(const mjData* d) const;
   void unlock(int face);
   void lock(mjData* d, int face, int quarters);  // quarters: multiples of +90 deg the layer turned

@@ -30,11 +30,21 @@ Eigen::Vector3d parse_vector(const YAML::Node& node, const std::string& key, con
 }
 
 // One site: [x, y, z] (an axis-aligned hand-over station; turns only at the first), or
-// {offset: [x, y, z], rpy_deg: [r, p, y], turns: bool}.
+// {offset: [x, y, z], rpy_deg: [r, p, y], turns: bool, supported: bool}. The first (home, on
+// its post) is supported unless it says otherwise.
+bool parse_bool(const YAML::Node& node, const std::string& key) {
+  try {
+    return node.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw std::invalid_argument(key + ": expected true or false");
+  }
+}
+
 CubeSite parse_site(const YAML::Node& node, std::size_t i) {
   const std::string key = "planner.cube_positions[" + std::to_string(i) + "]";
   CubeSite site;
   site.turns = i == 0;
+  site.supported = i == 0;
   if (!node.IsMap()) {
     site.position = parse_vector(node, key, "metres");
     return site;
@@ -48,13 +58,12 @@ CubeSite parse_site(const YAML::Node& node, std::size_t i) {
       site.rotation =
           robot::pose_from_xyz_rpy(Eigen::Vector3d::Zero(), rpy * M_PI / 180.0).linear();
     } else if (name == "turns") {
-      try {
-        site.turns = entry.second.as<bool>();
-      } catch (const YAML::Exception&) {
-        throw std::invalid_argument(key + ".turns: expected true or false");
-      }
+      site.turns = parse_bool(entry.second, key + ".turns");
+    } else if (name == "supported") {
+      site.supported = parse_bool(entry.second, key + ".supported");
     } else {
-      throw std::invalid_argument(key + "." + name + ": unknown key (offset, rpy_deg, turns)");
+      throw std::invalid_argument(key + "." + name +
+                                  ": unknown key (offset, rpy_deg, turns, supported)");
     }
   }
   if (i == 0 && !site.rotation.isIdentity(1e-12))
@@ -83,9 +92,10 @@ PlannerConfig parse_planner_config(const std::string& yaml_text, const std::stri
   const YAML::Node planner = root["planner"];
   if (!planner) return config;
   if (!planner.IsMap()) throw std::invalid_argument(source + ": planner: expected a map");
+  std::string key;  // the one being read, for YAML type errors
   try {
     for (const auto& entry : planner) {
-      const auto key = entry.first.as<std::string>();
+      key = entry.first.as<std::string>();
       if (key == "times") {
         config.times = load_motion_times(entry.second);
       } else if (key == "cube_positions") {
@@ -95,12 +105,17 @@ PlannerConfig parse_planner_config(const std::string& yaml_text, const std::stri
         if (o < -1 || o >= 24)
           throw std::invalid_argument("planner.start_orientation: must be 0..23 or -1 (any)");
         config.start_orientation = o;
+      } else if (key == "pre_grasp_offset") {
+        const double d = entry.second.as<double>();
+        if (!(d >= 0.0 && d < 0.5))
+          throw std::invalid_argument("planner.pre_grasp_offset: must be 0..0.5 m");
+        config.pre_grasp_offset_m = d;
       } else {
         throw std::invalid_argument("planner." + key + ": unknown key");
       }
     }
   } catch (const YAML::Exception&) {
-    throw std::invalid_argument(source + ": planner.start_orientation: expected an integer");
+    throw std::invalid_argument(source + ": planner." + key + ": expected a number");
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(source + ": " + e.what());
   }
@@ -131,6 +146,7 @@ PlannerSetup::PlannerSetup(robot::CellModel model, const PlannerConfig& config) 
   CellLayout layout;
   layout.geometry = robot::GraspGeometry::from(model);
   layout.start_orientation = config.start_orientation;
+  layout.pre_grasp_offset_m = config.pre_grasp_offset_m;
   layout.cube_sites = config.cube_sites;
   for (auto& site : layout.cube_sites) site.position += model.T_world_cube_home.translation();
   // The home orientation of the cell's cube frame is folded into orientation 0 = identity: the

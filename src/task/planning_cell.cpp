@@ -9,6 +9,26 @@
 #include "bimanip/task/turn_option.hpp"
 
 namespace bimanip::task {
+namespace {
+
+// A larger joint change between the grasp and its pre-grasp pose means another IK branch (the
+// executor's straight approach would swing the wrist round next to the cube).
+constexpr double kMaxPreGraspJumpRad = 0.5;
+
+// Whether the pre-grasp pose of a grasp at `q` is reachable near q; else why not.
+bool pre_grasp_ok(const GraspOracle& oracle, int arm, const Eigen::Isometry3d& T_world_tool,
+                  const JointVector& q, double offset_m, std::string* why) {
+  if (offset_m <= 0.0) return true;
+  const auto pre = oracle.nearest(arm, T_world_tool * Eigen::Translation3d(0, 0, -offset_m), q);
+  if (pre && (*pre - q).cwiseAbs().maxCoeff() <= kMaxPreGraspJumpRad) return true;
+  if (why != nullptr && why->empty())
+    *why = pre ? "the pre-grasp pose is on another joint solution"
+               : "the pre-grasp pose " + std::to_string(offset_m) +
+                     " m back is outside the joint limits";
+  return false;
+}
+
+}  // namespace
 
 PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, CellLayout layout)
     : oracle_(&oracle), motion_(std::move(motion)), layout_(std::move(layout)) {
@@ -29,10 +49,14 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
       for (int gi = 0; gi < kGrasps; ++gi) {
         const Grasp g = grasp_from_index(gi);
         const std::size_t s = slot(arm, p, g);
-        for (const JointVector& q : oracle.solutions(arm, T_world_tool(p, g), &slot_failure_[s])) {
+        const Eigen::Isometry3d T = T_world_tool(p, g);
+        std::string pre_failure;
+        for (const JointVector& q : oracle.solutions(arm, T, &slot_failure_[s])) {
+          if (!pre_grasp_ok(oracle, arm, T, q, layout_.pre_grasp_offset_m, &pre_failure)) continue;
           by_slot_[s].push_back(static_cast<int>(states_.size()));
           states_.push_back(ArmState{arm, p, g, q});
         }
+        if (by_slot_[s].empty() && slot_failure_[s].empty()) slot_failure_[s] = pre_failure;
       }
     }
   }
@@ -113,6 +137,11 @@ const TurnGraph& PlanningCell::graph() const {
 
 std::size_t PlanningCell::slot(int arm, int placement, const Grasp& g) const {
   return static_cast<std::size_t>((arm * placements() + placement) * kGrasps + grasp_index(g));
+}
+
+bool PlanningCell::supported(int placement) const {
+  return layout_.cube_sites.at(static_cast<std::size_t>(Placement::from_index(placement).position))
+      .supported;
 }
 
 Eigen::Isometry3d PlanningCell::T_world_cube(int placement) const {

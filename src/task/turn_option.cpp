@@ -66,9 +66,11 @@ void enumerate_turns(const PlanningCell& cell, const CellConfig& before, cube::F
   const int id2 = before.state[static_cast<std::size_t>(f2)];
   const int q = turn.quarter_turns;
   const auto& motion = cell.motion();
+  const bool f1_only = cell.supported(before.placement);  // the whole cube cannot turn there
   for (int signed_q : {1, -1, 2, -2}) {
     if ((signed_q % 4 + 4) % 4 != q) continue;
     for (int turner : {f1, f2}) {
+      if (turner == f2 && f1_only) continue;
       const int id = turner == f1 ? id1 : id2;
       const auto& q_end = cell.wrist_turn_end(id, signed_q);
       if (!q_end) continue;
@@ -81,7 +83,7 @@ void enumerate_turns(const PlanningCell& cell, const CellConfig& before, cube::F
     }
   }
   // A half turn split into two opposite quarter turns of both wrists at once.
-  if (q != 2) return;
+  if (q != 2 || f1_only) return;
   for (int half : {1, -1}) {
     const auto& q1_end = cell.wrist_turn_end(id1, half);
     const auto& q2_end = cell.wrist_turn_end(id2, half);

@@ -2,8 +2,8 @@
 // slides to swap the holder and the turner at home, a turn, release) on a scrambled cube ends in
 // the expected state (the simulator's ground truth, read only here), every turn confirmed from
 // the turner's joint 6, wrist torque and jaw width, on the planner's face-diagonal grasps (the
-// jaws' V-grooves take the cube's edges). Plans with transfers do not run yet (see
-// docs/architecture.md).
+// jaws' V-grooves take the cube's edges). Plans with transfers are run end to end by
+// tests/agents/test_run_cli.cpp.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -82,24 +82,20 @@ TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
   }
 }
 
-// Slippery jaws (the slip fault) closed with a weak grip: the layer's resistance spreads the
-// grooves and the cube turns in them. The turn check must see it from the sensors (the jaw width
-// changes) and stop the run, and the sim's ground truth confirms no layer turned.
-// Disabled since the V-grooved jaws: even at 2 N grip and 0.02 of the pads' friction the grooves
-// hold the layer's edges and the turn goes through, so this no longer provokes a slip; a new
-// slip scenario is open (the turn check itself is unchanged).
-TEST(PlanExecution, DISABLED_SlippingTurnIsCaughtBySensors) {
+// A jammed layer (the sim's jam fault, far beyond the wrist's torque): the turner's joint 6 still
+// turns, but its jaws slide over the layer's edges and spread. The turn check must see it from
+// the sensors (the jaw width) and stop the run; the sim's ground truth confirms no layer turned.
+// (A slip from weak, slippery jaws no longer happens since the V-grooves hold the edges.)
+TEST(PlanExecution, JawsSlidingOverAJammedLayerAreCaughtBySensors) {
   const task::PlanResult plan = plan_for("R");
   ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
   sim::SimConfig config = run_config();
-  config.faults.gripper.friction_scale = 0.02;
+  config.cube.jam_probability = 1.0;  // every turn start jams
+  config.cube.jam_breakaway_factor = 1000.0;
   sim::SimCell cell(model(), config);
   skills::CellIo io(cell, model());
   io.initialize();
-  PlanExecutionOptions options;
-  options.grip_force_n = 2.0;
-  options.min_pad_force_n = 1.0;
-  PlanExecution execution(io, plan.steps, options);
+  PlanExecution execution(io, plan.steps);
   LockStep system(io, execution, {10, 60.0});
   system.edp().set_sampler([&](const effector::CellHardware& hw) { execution.sample(hw); });
   const MpResult& r = system.run();

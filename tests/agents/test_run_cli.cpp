@@ -1,6 +1,7 @@
 // `bimanip run` end to end on the simulated cell: the cube localized from arm1's camera, given
-// turns executed physically, a solved cube at the end (ground-truth check) and all three outputs
-// written; the default run names the stage that fails and keeps its partial outputs.
+// turns executed physically (at home, and through the raised turning site with transfers), a
+// solved cube at the end (ground-truth check) and the outputs written; the default run names the
+// stage that fails and keeps its partial outputs.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -67,6 +68,28 @@ TEST(RunCli, GivenTurnsEndSolvedWithAllOutputs) {
   EXPECT_EQ(starts, ends);
   // 10 ms rows over the whole run, header first.
   EXPECT_GT(count_lines(dir / "wrench.csv"), static_cast<int>(s["sim_time_s"].get<double>() * 90));
+}
+
+TEST(RunCli, TransfersThroughTheTurningSiteEndSolvedBackOnThePost) {
+  // "R U": R at home by the f1 arm (a whole-cube turn on the post is not planned), then the cube
+  // carried to the raised site, handed over, carried back and U turned at home.
+  const auto dir = fresh_dir("transfers");
+  const auto r = run_cli("run --moves \"R U\" --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json s = read_json(dir / "summary.json");
+  EXPECT_TRUE(s["solved_truth"].get<bool>());
+  EXPECT_EQ(s["quarter_turns_truth"], 2);
+  for (const auto& t : s["turns"]) EXPECT_TRUE(t["confirmed"].get<bool>()) << t.dump();
+  const nlohmann::json plan = read_json(dir / "plan.json");
+  int transfers = 0;
+  for (const auto& step : plan["steps"]) transfers += step["skill"] == "Transfer" ? 1 : 0;
+  EXPECT_GE(transfers, 2);
+  // Released on its post at home, not dropped.
+  const auto& p = s["cube_position_truth_m"];
+  EXPECT_NEAR(p[0].get<double>(), 0.0, 0.005);
+  EXPECT_NEAR(p[1].get<double>(), 0.0, 0.005);
+  EXPECT_NEAR(p[2].get<double>(), 1.2, 0.003);
+  EXPECT_GT(count_lines(dir / "truth.csv"), static_cast<int>(s["sim_time_s"].get<double>() * 9));
 }
 
 TEST(RunCli, FailedStageIsNamedAndOutputsKept) {

@@ -147,7 +147,15 @@ TEST(ManipulationPlanner, PlanTimeIsTheSumOfItsParts) {
   }
   EXPECT_NEAR(end, plan.estimated_time_s, 1e-9);
   EXPECT_EQ(steps.front().start_s, 0.0);
-  EXPECT_EQ(steps[2].start_s, 0.0);  // both arms reach for the first grasps at once
+  // Both arms reach for the first grasps at once when both grasp at the start placement; after
+  // an initial pick the other arm reaches while the holder carries the cube.
+  if (plan.initial.ops[1].kind == OpKind::Grasp) {
+    EXPECT_EQ(steps[2].start_s, 0.0);
+  } else {
+    ASSERT_EQ(steps[2].skill, SkillKind::Transfer);
+    ASSERT_NE(steps[3].arm, steps[2].arm);
+    EXPECT_LT(steps[3].start_s, steps[2].start_s + steps[2].duration_s);
+  }
   // The split of the time into gripper, arm, wrist and overhead parts loses nothing.
   const TimeSplit split = time_split(cell, plan);
   EXPECT_NEAR(split.total_s(), plan.estimated_time_s, 1e-9);

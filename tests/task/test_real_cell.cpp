@@ -14,6 +14,7 @@
 #include "bimanip/task/plan_verifier.hpp"
 #include "bimanip/task/planner_setup.hpp"
 #include "bimanip/task/turn_graph.hpp"
+#include "bimanip/task/turn_option.hpp"
 #include "planner_fixture.hpp"
 
 namespace bimanip::task {
@@ -211,15 +212,67 @@ TEST(RealCell, BadPlannerConfigNamesTheKey) {
   EXPECT_NE(message("planner: {cube_positions: [[0, 0, 0], {turns: maybe}]}")
                 .find("cube_positions[1].turns"),
             std::string::npos);
+  EXPECT_NE(message("planner: {cube_positions: [[0, 0, 0], {supported: 2}]}")
+                .find("cube_positions[1].supported"),
+            std::string::npos);
+  EXPECT_NE(message("planner: {pre_grasp_offset: -0.01}").find("planner.pre_grasp_offset"),
+            std::string::npos);
+  EXPECT_NE(message("planner: {pre_grasp_offset: far}").find("planner.pre_grasp_offset"),
+            std::string::npos);
   const PlannerConfig ok = parse_planner_config(
       "planner: {cube_positions: [[0, 0, 0], [0.1, 0, 0], {offset: [0, 0, 0.1], rpy_deg: [90, 0, "
-      "0], turns: true}]}",
+      "0], turns: true, supported: true}], pre_grasp_offset: 0.04}",
       "test.yaml");
   ASSERT_EQ(ok.cube_sites.size(), 3U);
   EXPECT_TRUE(ok.cube_sites[0].turns);
   EXPECT_FALSE(ok.cube_sites[1].turns);  // a plain position is a hand-over station
   EXPECT_TRUE(ok.cube_sites[2].turns);
+  EXPECT_TRUE(ok.cube_sites[0].supported);  // home stands on its post unless it says otherwise
+  EXPECT_FALSE(ok.cube_sites[1].supported);
+  EXPECT_TRUE(ok.cube_sites[2].supported);
+  EXPECT_DOUBLE_EQ(ok.pre_grasp_offset_m, 0.04);
   EXPECT_NEAR((ok.cube_sites[2].rotation * Eigen::Vector3d::UnitY()).z(), 1.0, 1e-12);
+}
+
+TEST(RealCell, OnThePostOnlyTheF1ArmTurnsElsewhereTheF2SideMayTurnTheCube) {
+  // A whole-cube turn (the f2 side's, or a split one) on the post would drag the cube over it.
+  const PlanningCell& cell = setup().cell();
+  std::vector<TurnOption> options;
+  std::array<int, 2> f2_turns{};  // home, diagonal site
+  int home_options = 0;
+  for (int f = 0; f < cube::kFaces; ++f)
+    for (const auto& c : cell.turn_ready(static_cast<cube::Face>(f)))
+      for (std::uint8_t q = 1; q <= 3; ++q) {
+        enumerate_turns(cell, c, {static_cast<cube::Face>(f), q}, options);
+        const bool home = Placement::from_index(c.placement).position == 0;
+        for (const auto& o : options) {
+          home_options += home ? 1 : 0;
+          if (o.turner != f1_arm(cell, c) || o.split()) ++f2_turns[home ? 0 : 1];
+        }
+      }
+  EXPECT_GT(home_options, 0);
+  EXPECT_EQ(f2_turns[0], 0);
+  EXPECT_GT(f2_turns[1], 0);
+}
+
+TEST(RealCell, EveryGraspItUsesHasItsPreGraspPoseOnTheSameJointSolution) {
+  // The run approaches from and retracts to the pose 6 cm back along the approach; the planner
+  // keeps only grasps where that pose is within the joint limits next to the grasp's joints.
+  const PlanningCell& cell = setup().cell();
+  const double d = cell.layout().pre_grasp_offset_m;
+  ASSERT_DOUBLE_EQ(d, 0.06);
+  for (int id = 0; id < cell.state_count(); id += 7) {
+    const ArmState& s = cell.state(id);
+    const Eigen::Isometry3d T = cell.T_world_tool(s.placement, s.grasp);
+    const auto pre = setup().oracle().nearest(s.arm, T * Eigen::Translation3d(0, 0, -d), s.q);
+    ASSERT_TRUE(pre.has_value()) << "state " << id;
+    EXPECT_LE((*pre - s.q).cwiseAbs().maxCoeff(), 0.5) << "state " << id;
+  }
+  // The check matters: without it the cell has grasps whose pre-grasp pose is out of reach.
+  PlannerConfig unchecked = load_planner_config(default_planner_config_path());
+  unchecked.pre_grasp_offset_m = 0.0;
+  const PlannerSetup all(robot::load_cell_model(robot::default_cell_path()), unchecked);
+  EXPECT_GT(all.cell().state_count(), cell.state_count());
 }
 
 TEST(RealCell, CellTheJawsCannotHoldIsRejected) {
@@ -242,15 +295,17 @@ TEST(RealCell, ArmsTooFarApartGiveAnInfeasiblePlanWithTheReason) {
   EXPECT_NE(plan.reason.find("arm1"), std::string::npos) << plan.reason;
 }
 
-TEST(RealCell, HomeTurnsOnlyTheAxisBetweenTheArmsTheDiagonalSiteTurnsEveryFace) {
+TEST(RealCell, HomeTurnsOnlyTheAxisBetweenTheArmsTheDiagonalSiteTurnsOthers) {
   // Why the diagonal site exists: at home (axis-aligned) each orientation lets the arms turn only
-  // the two faces facing them; at the site with a body diagonal along the line between the arms,
-  // every face can be turned in every orientation (by the arm on whose side it faces), and over
-  // the orientations each arm holds each face's layer.
+  // the two faces facing them; at the site with a body diagonal along the line between the arms
+  // each face turns in other orientations too (by the arm on whose side it faces), and over the
+  // orientations each arm holds each face's layer. With the executor's 6 cm pre-grasp pose
+  // checked, the site turns each face in 8 orientations, none of them home's.
   const PlanningCell& cell = setup().cell();
   ASSERT_EQ(cell.layout().cube_sites.size(), 2U);
   for (int f = 0; f < cube::kFaces; ++f) {
     std::array<bool, 2> f1_arms{};
+    int diagonal_only = 0;
     for (int o = 0; o < kOrientations; ++o) {
       bool home = false;
       bool diagonal = false;
@@ -260,12 +315,13 @@ TEST(RealCell, HomeTurnsOnlyTheAxisBetweenTheArmsTheDiagonalSiteTurnsEveryFace) 
         (p.position == 0 ? home : diagonal) = true;
         if (p.position == 1) f1_arms[static_cast<std::size_t>(f1_arm(cell, c))] = true;
       }
-      EXPECT_TRUE(diagonal) << "face " << f << " orientation " << o;
+      diagonal_only += diagonal && !home ? 1 : 0;
       // At home the face must lie on the world x axis (8 of the 24 orientations).
       const double along_x =
           std::abs((orientation_matrix(o) * face_normal(static_cast<cube::Face>(f))).x());
       EXPECT_EQ(home, along_x > 0.5) << "face " << f << " orientation " << o;
     }
+    EXPECT_GE(diagonal_only, 8) << "face " << f;
     EXPECT_TRUE(f1_arms[0] && f1_arms[1]) << "face " << f;
   }
 }

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,6 +62,7 @@ struct CubeTaskReport {
   double solve_ms = 0.0;
   int plan_steps = 0;
   double plan_estimated_s = 0.0;
+  nlohmann::json plan;     // the executed plan (docs/plan-schema.md), null before planning
   std::string final_look;  // what the global camera saw after the last release
   int final_faces_uniform = 0, final_faces_seen = 0;
 };

@@ -22,9 +22,11 @@ namespace bimanip::agents {
 
 struct PlanExecutionOptions {
   // Reach first goes this far back along the approach (> 0): from far poses (home, the viewing
-  // pose) a joint motion straight to the pre-grasp swings the open jaws through the cube.
+  // pose) a joint motion straight to the pre-grasp swings the open jaws through the cube. Release
+  // (but for a slide) ends there too, out of the way of a carry by the other arm.
   double reach_far_m = 0.15;
-  double pre_grasp_offset_m = 0.06;  // Reach stops this far back along the approach
+  // Reach stops this far back along the approach (CubeTask: the planner's pre_grasp_offset).
+  double pre_grasp_offset_m = 0.06;
   double carry_lift_m = 0.03;    // a Transfer leaves and arrives this much higher (clears supports)
   double grip_force_n = 40.0;    // the jaws' force limit while closing
   double min_pad_force_n = 4.0;  // each pad must press this hard before the grasp counts
@@ -74,6 +76,7 @@ class PlanExecution final : public Task {
                               const std::string& what) const;
   effector::JointVector backed_off(const task::SkillStep& step, const std::string& stage) const;
   void add_transfer(Phase& p, Arm arm, const task::SkillStep& step);
+  void add_route(Phase& p, Arm arm, const task::SkillStep& step);
   ArmSkill motion(Arm arm, const effector::JointVector& q, const std::string& what);
 
   skills::CellIo* io_;

@@ -18,6 +18,9 @@ struct PlannerConfig {
   MotionTimes times;
   std::vector<CubeSite> cube_sites{CubeSite{}};  // positions relative to the cell's cube home
   int start_orientation = -1;
+  // The executor's approach/retract distance along the tool z; the planner keeps only grasps
+  // whose pre-grasp pose is reachable (CellLayout::pre_grasp_offset_m).
+  double pre_grasp_offset_m = 0.06;
 };
 
 // Parses the `planner:` section; std::invalid_argument naming the key ("planner.times.slide_s:

@@ -25,6 +25,9 @@ struct CubeSite {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   bool turns = true;  // face turns may happen here (else only hand-overs)
+  // The cube rests on a support here (the post at home): only the f1 arm may turn, since the f2
+  // side's turn (or a split turn) turns the whole cube and would drag it over the support.
+  bool supported = false;
 };
 
 struct CellLayout {
@@ -36,6 +39,10 @@ struct CellLayout {
   // that precedes the turns leaves the cube in whichever orientation the plan wants).
   int start_orientation = -1;
   std::array<JointVector, 2> home_q{JointVector::Zero(), JointVector::Zero()};
+  // The executor approaches every grasp from, and retracts to, the tool pose this far back along
+  // its z axis (the pre-grasp pose); a state counts only if that pose is reachable on the same
+  // inverse-kinematics branch. 0: not checked.
+  double pre_grasp_offset_m = 0.0;
 };
 
 class TurnGraph;
@@ -55,6 +62,8 @@ class PlanningCell {
   [[nodiscard]] const CellLayout& layout() const { return layout_; }
 
   [[nodiscard]] int placements() const { return static_cast<int>(layout_.cube_sites.size()) * 24; }
+  // Whether the cube rests on a support at `placement` (only f1 turns there).
+  [[nodiscard]] bool supported(int placement) const;
   // Whether the first grasps may take the cube at `placement`.
   [[nodiscard]] bool is_start(int placement) const {
     return layout_.start_orientation < 0 ? placement < 24 : placement == layout_.start_orientation;
