@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -51,42 +52,82 @@ effector::JointVector PlanExecution::backed_off(const task::SkillStep& step,
 
 // From the far point of the arm's last grasp round to the far point of `step`'s: waypoints at
 // reach_far_m from a centre moving from the old grasp point to the new one, the jaws pointing
-// at it, about every 30 degrees of tool rotation. A single joint motion between two grasps of
+// at it, about every 30 degrees of tool rotation (the roll about the jaws' axis free: the one
+// nearest the previous waypoint's joints). A single joint motion between two grasps of
 // different sides swings the open jaws through the cube. Nothing where a waypoint is out of
-// reach or on another joint solution (the motion then goes straight).
+// reach at every roll (the motion then goes straight).
 void PlanExecution::add_route(Phase& p, Arm arm, const task::SkillStep& step) {
   const auto& from = last_step_[index(arm)];
   if (!from || from->skill != task::SkillKind::Release || options_.reach_far_m <= 0) return;
-  const Eigen::Quaterniond r0(from->T_world_tool.linear()), r1(step.T_world_tool.linear());
-  const int n = static_cast<int>(std::ceil(r0.angularDistance(r1) / (M_PI / 6)));
+  const auto a = static_cast<std::size_t>(step.arm);
+  const robot::ArmKinematics kin(io_->cell().arms[a]);
+  const Eigen::Isometry3d base_inv = io_->cell().T_world_base[a].inverse();
+  // The jaws' axis swings along the great circle from the old approach to the new one.
+  const Eigen::Matrix3d R0 = from->T_world_tool.linear();
+  const Eigen::Vector3d z0 = R0.col(2), z1 = step.T_world_tool.linear().col(2);
+  const Eigen::Quaterniond swing = Eigen::Quaterniond::FromTwoVectors(z0, z1);
+  const double angle = Eigen::AngleAxisd(swing).angle();
+  const Eigen::Vector3d swing_axis = Eigen::AngleAxisd(swing).axis();
+  const int n = static_cast<int>(std::ceil(angle / (M_PI / 6)));
   std::vector<ArmSkill> route;
   effector::JointVector q = from->q_target;
   for (int k = 1; k < n; ++k) {
     const double t = static_cast<double>(k) / n;
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = r0.slerp(t, r1).toRotationMatrix();
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(t * angle, swing_axis).toRotationMatrix() * R0;
     const Eigen::Vector3d centre =
         (1 - t) * from->T_world_tool.translation() + t * step.T_world_tool.translation();
-    T.translation() = centre - options_.reach_far_m * T.linear().col(2);
-    const auto a = static_cast<std::size_t>(step.arm);
-    const robot::ArmKinematics kin(io_->cell().arms[a]);
-    const auto next = kin.inverse_nearest(io_->cell().T_world_base[a].inverse() * T, q);
-    if (!next || (*next - q).cwiseAbs().maxCoeff() > 1.0) return;
-    q = *next;
+    std::optional<effector::JointVector> best;
+    for (int roll = -5; roll <= 6; ++roll) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = R * Eigen::AngleAxisd(roll * M_PI / 6, Eigen::Vector3d::UnitZ());
+      T.translation() = centre - options_.reach_far_m * R.col(2);
+      const auto next = kin.inverse_nearest(base_inv * T, q);
+      if (next && (!best || (*next - q).cwiseAbs().maxCoeff() < (*best - q).cwiseAbs().maxCoeff()))
+        best = next;
+    }
+    if (!best) return;
+    q = *best;
     route.push_back(motion(arm, q, fmt::format("route {}/{}", k, n - 1)));
   }
   p.skills.insert(p.skills.end(), route.begin(), route.end());
 }
 
 // Up from where the cube is, across, and down onto the placement: a cube slid across its
-// support would be dragged out of the jaws.
+// support would be dragged out of the jaws. Across goes by waypoints on the straight line (and
+// the shortest rotation) between the two lifted tool poses, every 3 cm or 20 degrees: one joint
+// motion swings the cube along a curve that dipped onto the post. Straight where a waypoint is
+// out of reach.
 void PlanExecution::add_transfer(Phase& p, Arm arm, const task::SkillStep& step) {
   const Eigen::Translation3d up(0, 0, options_.carry_lift_m);
   const auto& from = last_step_[index(arm)];
-  if (from)
-    p.skills.push_back(motion(
-        arm, solve(step.arm, up * from->T_world_tool, from->q_target, p.stage, "lift_reachable"),
-        "lift"));
+  if (from) {
+    const Eigen::Isometry3d T0 = up * from->T_world_tool;
+    const effector::JointVector q0 = solve(step.arm, T0, from->q_target, p.stage, "lift_reachable");
+    p.skills.push_back(motion(arm, q0, "lift"));
+    const Eigen::Isometry3d T1 = up * step.T_world_tool;
+    const Eigen::Quaterniond r0(T0.linear()), r1(T1.linear());
+    const int n =
+        static_cast<int>(std::max(std::ceil(r0.angularDistance(r1) / (M_PI / 9)),
+                                  std::ceil((T1.translation() - T0.translation()).norm() / 0.03)));
+    const auto a = static_cast<std::size_t>(step.arm);
+    const robot::ArmKinematics kin(io_->cell().arms[a]);
+    std::vector<ArmSkill> path;
+    effector::JointVector q = q0;
+    for (int k = 1; k < n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = r0.slerp(t, r1).toRotationMatrix();
+      T.translation() = (1 - t) * T0.translation() + t * T1.translation();
+      const auto next = kin.inverse_nearest(io_->cell().T_world_base[a].inverse() * T, q);
+      if (!next || (*next - q).cwiseAbs().maxCoeff() > 0.5) {
+        path.clear();
+        break;
+      }
+      q = *next;
+      path.push_back(motion(arm, q, fmt::format("carry {}/{}", k, n)));
+    }
+    p.skills.insert(p.skills.end(), path.begin(), path.end());
+  }
   p.skills.push_back(motion(
       arm, solve(step.arm, up * step.T_world_tool, step.q_target, p.stage, "carry_reachable"),
       "carry"));

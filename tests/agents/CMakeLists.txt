@@ -10,3 +10,9 @@ bimanip_add_test(test_run_cli
   LABELS cli)
 target_include_directories(test_run_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_run_cli bimanip_cli)
+bimanip_add_test(test_run_slow
+  SOURCES test_run_slow.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS slow)
+target_include_directories(test_run_slow PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(test_run_slow bimanip_cli)

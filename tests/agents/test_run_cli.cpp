@@ -1,7 +1,7 @@
 // `bimanip run` end to end on the simulated cell: the cube localized from arm1's camera, given
 // turns executed physically (at home, and through the raised turning site with transfers), a
-// solved cube at the end (ground-truth check) and the outputs written; the default run names the
-// stage that fails and keeps its partial outputs.
+// solved cube at the end (ground-truth check) and the outputs written; a run on a jammed cube
+// names the stage that fails and keeps its partial outputs.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -93,16 +93,21 @@ TEST(RunCli, TransfersThroughTheTurningSiteEndSolvedBackOnThePost) {
 }
 
 TEST(RunCli, FailedStageIsNamedAndOutputsKept) {
-  const auto dir = fresh_dir("default");
-  const auto r = run_cli("run --out " + dir.string());
+  // Every layer jams far beyond the wrist's torque: the first turn's jaws slide over the layer.
+  const auto dir = fresh_dir("jammed");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "jam.yaml") << "cube: {jam_probability: 1.0, jam_breakaway_factor: 1000}\n";
+  const auto r =
+      run_cli("run --moves R --config " + (dir / "jam.yaml").string() + " --out " + dir.string());
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_THAT(r.out, HasSubstr("FAILED:"));
   EXPECT_THAT(r.out, HasSubstr("NOT solved"));
   const nlohmann::json s = read_json(dir / "summary.json");
   EXPECT_FALSE(s["success"].get<bool>());
   ASSERT_TRUE(s.contains("failure"));
-  EXPECT_FALSE(s["failure"]["stage"].get<std::string>().empty());
-  EXPECT_FALSE(s["failure"]["guard"].get<std::string>().empty());
+  EXPECT_EQ(s["failure"]["stage"], "turn 1/1 R");
+  EXPECT_EQ(s["failure"]["guard"], "jaws_held");
+  EXPECT_EQ(s["quarter_turns_truth"], 0);
   EXPECT_GT(count_lines(dir / "events.jsonl"), 0);
 }
 
