@@ -21,8 +21,10 @@ skills::FaceTurnRequest r_turn(const robot::CellModel& model, skills::TurnContro
   const Eigen::Isometry3d& T = model.T_world_cube_home;
   skills::FaceTurnRequest r;
   r.turner = Arm::A2;
-  r.holder = skills::diagonal_grasp(model, T, skills::GraspType::F2, cube::Face::L, 1);
-  r.turner_grasp = skills::diagonal_grasp(model, T, skills::GraspType::F1, cube::Face::R, 1);
+  r.holder = skills::flat_grasp(model, T, skills::GraspType::F2, Eigen::Vector3d::UnitX(),
+                                Eigen::Vector3d::UnitY());
+  r.turner_grasp = skills::flat_grasp(model, T, skills::GraspType::F1, -Eigen::Vector3d::UnitX(),
+                                      -Eigen::Vector3d::UnitY());
   r.axis_world = T.linear() * Eigen::Vector3d::UnitX();
   r.angle_rad = -std::numbers::pi / 2;
   r.control = control;
@@ -167,7 +169,10 @@ ClosedChainRun run_closed_chain(const robot::CellModel& model, sim::SimConfig co
   config.faults.base_error.rpy_rad = Eigen::Vector3d::Zero();
   config.faults.base_error.rpy_rad[static_cast<int>(error.angle_axis)] =
       error.angle_deg * std::numbers::pi / 180;
-  sim::SimCell cell(model, config);
+  // Flat pads, as the face grasps of the issue-6 experiment need (the V-grooves take edges).
+  robot::CellModel flat = model;
+  for (auto& arm : flat.arms) arm.gripper.groove_face_m = 0.0;
+  sim::SimCell cell(flat, config);
   skills::CellIoConfig io_config;
   // The gripper hangs below the sensor with its centre of mass about 12 cm down the tool axis.
   io_config.controller.payload = {cell.gripper_mass_kg(), Eigen::Vector3d(0, 0, 0.12)};

@@ -215,6 +215,7 @@ class Writer {
   // tool's y axis; a face runs from the apex along (+-1, -s)/sqrt(2) in the tool's x-y plane, so
   // the groove opens towards the other jaw and takes a cube edge parallel to the approach.
   void jaw(Arm a, int k, const robot::GripperModel& g) {
+    if (g.groove_face_m <= 0.0) return flat_jaw(a, k, g);
     const double s = k == 0 ? 1.0 : -1.0;
     const double depth = g.jaw_depth_m;
     const double face = g.groove_face_m;
@@ -243,6 +244,30 @@ class Writer {
     os_ << "<geom type=\"box\" size=\"" << face / std::sqrt(2.0) << ' ' << back / 2 << ' '
         << 0.75 * depth << "\" pos=\"0 " << s * back / 2 << ' ' << -0.25 * depth
         << "\" rgba=\"0.6 0.6 0.65 1\"/>\n"
+        << "</body>\n";
+  }
+
+  // A flat jaw (groove_face 0: the closed-chain bench's pads for face grasps): a 15 mm square
+  // pad (one layer) in the tool's x-z plane, as two halves side by side (the sensors read two
+  // pad geoms per jaw).
+  void flat_jaw(Arm a, int k, const robot::GripperModel& g) {
+    const double s = k == 0 ? 1.0 : -1.0;  // jaw 0 on +y, jaw 1 on -y of the tool frame
+    const double pad = std::min(0.015, model_.cube_size_m / 3 - 0.004);
+    const double depth = g.jaw_depth_m;
+    os_ << "<body name=\"" << names::jaw(a, k) << "\">\n"
+        << "<joint name=\"" << names::jaw(a, k) << "\" type=\"slide\" axis=\"0 " << s
+        << " 0\" range=\"" << g.min_width_m / 2 << ' ' << g.max_width_m / 2
+        << "\" damping=\"5\"/>\n"
+        << "<inertial pos=\"0 " << s * 0.005 << " " << -depth / 2 << "\" mass=\""
+        << config_.jaw_mass_kg << "\" diaginertia=\"2e-5 2e-5 2e-5\"/>\n";
+    for (int half = 0; half < 2; ++half)
+      os_ << "<geom name=\"" << names::pad(a, k, half) << "\" type=\"box\" size=\"" << pad / 4
+          << " 0.0025 " << pad / 2 << "\" pos=\"" << (half == 0 ? 1 : -1) * pad / 4 << ' '
+          << s * 0.0025 << " 0\" rgba=\"0.1 0.1 0.1 1\" contype=\"" << names::kJawBit
+          << "\" conaffinity=\"" << names::kCubeBit << "\" friction=\""
+          << config_.pad_friction * config_.faults.gripper.friction_scale << " 0.005 0.0001\"/>\n";
+    os_ << "<geom type=\"box\" size=\"0.01 0.004 " << depth / 2 << "\" pos=\"0 " << s * 0.009 << ' '
+        << -depth / 2 << "\" rgba=\"0.6 0.6 0.65 1\"/>\n"
         << "</body>\n";
   }
 

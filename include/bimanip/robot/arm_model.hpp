@@ -43,6 +43,7 @@ struct GripperModel {
   double max_force_n = 60.0;
   double jaw_depth_m = 0.03;     // how far the jaws reach along the approach direction
   double groove_face_m = 0.014;  // width of each of the groove's two faces, from the apex
+                                 // (0: flat pads, the closed-chain bench's jaws for face grasps)
 };
 
 struct ArmModel {
