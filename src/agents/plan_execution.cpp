@@ -171,6 +171,17 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
     case task::SkillKind::Reach:
       p.skills.push_back(jaws_open());
       if (step.purpose != "slide") add_route(p, arm, step);
+      // From the arm's start pose, twice as far back first: the motion straight to the far
+      // point swept the gripper through the other arm holding the cube at the turning site.
+      if (!last_step_[index(arm)]) try {
+          p.skills.push_back(motion(
+              arm,
+              solve(step.arm,
+                    step.T_world_tool * Eigen::Translation3d(0, 0, -2 * options_.reach_far_m),
+                    step.q_target, stage, "far_point_reachable"),
+              "reach farther"));
+        } catch (const TaskFailure&) {
+        }
       far_point("reach far");
       p.skills.push_back(motion(arm, backed_off(step, stage), "reach"));
       break;
