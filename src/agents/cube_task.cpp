@@ -12,8 +12,6 @@
 namespace bimanip::agents {
 namespace {
 
-constexpr char kFaces[] = "URFDLB";
-
 // The nine stickers of each face that `seen` shows ('?' not seen) all equal its centre.
 std::pair<int, int> uniform_faces(const std::string& seen) {
   int faces = 0, uniform = 0;
