@@ -1,10 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# bimanip_add_test(<name> SOURCES ... LIBS ... [LABELS ...])
+# bimanip_add_test(<name> SOURCES ... LIBS ... [LABELS ...] [RUNS_CLI])
 # One GoogleTest executable; each TEST becomes a CTest test carrying LABELS (default: unit).
 function(bimanip_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUNS_CLI" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
@@ -14,7 +14,10 @@ function(bimanip_add_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  if(ARG_RUNS_CLI)  # runs build/bin/bimanip: built first
+    add_dependencies(${name} bimanip_cli)
+  endif()
   target_compile_definitions(${name} PRIVATE
     BIMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BIMANIP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -7,12 +7,8 @@ bimanip_add_test(test_agents_sim
 bimanip_add_test(test_run_cli
   SOURCES test_run_cli.cpp
   LIBS nlohmann_json::nlohmann_json
-  LABELS cli)
-target_include_directories(test_run_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-add_dependencies(test_run_cli bimanip_cli)
+  LABELS cli RUNS_CLI)
 bimanip_add_test(test_run_slow
   SOURCES test_run_slow.cpp
   LIBS nlohmann_json::nlohmann_json
-  LABELS slow)
-target_include_directories(test_run_slow PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-add_dependencies(test_run_slow bimanip_cli)
+  LABELS slow RUNS_CLI)

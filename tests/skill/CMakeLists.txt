@@ -4,6 +4,4 @@ bimanip_add_test(test_skill_engine
 bimanip_add_test(test_skill_library
   SOURCES library/test_skills.cpp library/skill_scenarios.cpp
   LIBS bimanip::skill_library bimanip::plant fmt::fmt)
-bimanip_add_test(test_skill_commands SOURCES test_skill_commands.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
-target_include_directories(test_skill_commands PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-add_dependencies(test_skill_commands bimanip_cli)
+bimanip_add_test(test_skill_commands SOURCES test_skill_commands.cpp LIBS nlohmann_json::nlohmann_json LABELS cli RUNS_CLI)

@@ -4,5 +4,4 @@ bimanip_add_test(test_task
     test_real_cell.cpp
   LIBS bimanip::task)
 
-bimanip_add_test(test_plan_cli SOURCES test_plan_cli.cpp LIBS bimanip::task LABELS cli)
-add_dependencies(test_plan_cli bimanip_cli)
+bimanip_add_test(test_plan_cli SOURCES test_plan_cli.cpp LIBS bimanip::task LABELS cli RUNS_CLI)

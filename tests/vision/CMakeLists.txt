@@ -1,8 +1,7 @@
 bimanip_add_test(test_vision_colours SOURCES test_colour_resolver.cpp single_thread.cpp LIBS bimanip::vision)
 bimanip_add_test(test_vision_classifier SOURCES test_sticker_classifier.cpp single_thread.cpp
   LIBS bimanip::vision)
-bimanip_add_test(test_vision_cli SOURCES test_vision_cli.cpp LIBS bimanip::vision nlohmann_json::nlohmann_json LABELS cli)
-add_dependencies(test_vision_cli bimanip_cli)
+bimanip_add_test(test_vision_cli SOURCES test_vision_cli.cpp LIBS bimanip::vision nlohmann_json::nlohmann_json LABELS cli RUNS_CLI)
 bimanip_add_test(test_vision_grids SOURCES test_grid_detector.cpp single_thread.cpp LIBS bimanip::vision)
 bimanip_add_test(test_vision_localize SOURCES test_cube_localizer.cpp single_thread.cpp LIBS bimanip::vision)
 bimanip_add_test(test_vision_localize_slow SOURCES test_cube_localizer_slow.cpp single_thread.cpp
