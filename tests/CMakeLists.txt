@@ -9,7 +9,7 @@ function(bimanip_add_test name)
     set(ARG_LABELS unit)
   endif()
   # The sanitizer run skips these labels (CMakePresets.json, test preset asan): do not build them.
-  if(BIMANIP_SANITIZE AND ARG_LABELS MATCHES "slow|bench")
+  if(BIMANIP_SANITIZE AND ARG_LABELS MATCHES "slow|bench|heavy")
     return()
   endif()
   add_executable(${name} ${ARG_SOURCES})

@@ -1,12 +1,14 @@
 // Solver sub-commands: `solve` (one facelet string or a batch file) and `bench solver`.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -24,6 +26,8 @@ namespace {
 constexpr double kDefaultTimeLimitMs = 100;
 constexpr double kDefaultOptimalTimeLimitMs = 60000;
 
+int default_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
 struct SolveArgs {
   std::string facelets;
   std::string batch;
@@ -31,11 +35,13 @@ struct SolveArgs {
   std::optional<double> time_limit_ms;
   bool optimal = false;
   std::string optimal_table = "auto";
+  int threads = default_threads();
 
   [[nodiscard]] cube::SolveOptions options() const {
     cube::SolveOptions o;
     o.max_length = max_length;
     o.optimal = optimal;
+    o.threads = threads;
     o.optimal_table = cube::parse_optimal_table_use(optimal_table);
     o.time_limit_ms =
         time_limit_ms.value_or(optimal ? kDefaultOptimalTimeLimitMs : kDefaultTimeLimitMs);
@@ -107,9 +113,12 @@ void add_solve(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_flag("--optimal", args->optimal, "Fewest moves (IDA*; may take seconds or more)");
   sub->add_option("--optimal-table", args->optimal_table,
-                  "Optimal mode's 2.5 GB table: auto (use it if cached), build (build it once, "
+                  "Optimal mode's 4.9 GB table: auto (use it if cached), build (build it once, "
                   "minutes, and cache it), off")
       ->check(CLI::IsMember({"auto", "build", "off"}));
+  sub->add_option("--threads", args->threads,
+                  "Optimal mode's search threads (default: all cores; same answer for any count)")
+      ->check(CLI::Range(1, 1024));
   on_run(sub, [args] {
     if (args->batch.empty() == args->facelets.empty()) {
       throw std::runtime_error("give either FACELETS or --batch FILE");
@@ -160,6 +169,9 @@ void add_bench_solver(CLI::App& app) {
   sub->add_option("--optimal-table", config->optimal_table,
                   "Optimal mode's large table: auto (if cached), build (if missing), off")
       ->check(CLI::IsMember({"auto", "build", "off"}));
+  sub->add_option("--optimal-threads", config->optimal_threads,
+                  "Optimal mode's search threads (default 1)")
+      ->check(CLI::Range(1, 1024));
   sub->add_option("--long-budget-states", config->long_budget_states,
                   "States for budgets over 100 ms (default 100)")
       ->check(CLI::Range(1, 10000000));

@@ -7,6 +7,7 @@ bimanip_layer(cube
     random_cube.cpp
     coordinates.cpp
     symmetry.cpp
+    axis_view.cpp
     move_tables.cpp
     sym_classes.cpp
     flip_slice_classes.cpp

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <mutex>
+#include <utility>
 
 #include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/table_cache.hpp"
@@ -18,7 +19,15 @@ Refinement corner_comb_refinement(const SolverTables& t) {
   return r;
 }
 
-std::filesystem::path optimal_table_file() { return table_cache_dir() / "optimal-table-v1.bin"; }
+OptimalTable build_optimal_table(const SolverTables& t, Refinement refinement) {
+  OptimalTable o{std::move(refinement), {}};
+  o.table = NibbleTable::unknown(o.entries());
+  build_refined_phase1_table(t, o.refinement, &o.table);
+  return o;
+}
+
+// v2: exact distances in 4 bits (v1 had them mod 3).
+std::filesystem::path optimal_table_file() { return table_cache_dir() / "optimal-table-v2.bin"; }
 
 namespace {
 
@@ -46,9 +55,9 @@ const OptimalTable* optimal_table(OptimalTableUse use, TableLoadReport* report) 
     const SolverTables& t = solver_tables();
     OptimalTable o{corner_comb_refinement(t), {}};
     std::function<Mod3Table::Words()> builder;
-    if (build) builder = [&] { return build_refined_phase1_table(t, o.refinement).words; };
+    if (build) builder = [&] { return build_optimal_table(t, o.refinement).table.words; };
     std::optional<Mod3Table::Words> words =
-        load_or_build_words(optimal_table_file(), (o.entries() + 31) / 32, builder, &p.report);
+        load_or_build_words(optimal_table_file(), (o.entries() + 15) / 16, builder, &p.report);
     if (words) {
       o.table.words = std::move(*words);
       p.table = std::move(o);

@@ -139,9 +139,10 @@ class Phase1Builder {
 
 class RefinedBuilder {
  public:
-  RefinedBuilder(const SolverTables& t, const Refinement& r)
+  RefinedBuilder(const SolverTables& t, const Refinement& r, NibbleTable* exact)
       : t_(t),
         r_(r),
+        exact_(exact),
         e_(static_cast<std::size_t>(r.size)),
         rows_(static_cast<std::size_t>(t.flip_slice_classes.count()) * kTwists),
         size_(rows_ * e_),
@@ -152,6 +153,8 @@ class RefinedBuilder {
         r.move.size() != static_cast<std::size_t>(r.size) * kMoves ||
         r.conj.size() != static_cast<std::size_t>(r.size) * kSyms)
       throw std::invalid_argument("refined phase-1 table: malformed refinement coordinate");
+    if (exact != nullptr && exact->words.size() != (size_ + 15) / 16)
+      throw std::invalid_argument("refined phase-1 table: the exact table has the wrong size");
     // The extra coordinate moved by m, then seen through s: one permutation of a row per (m, s).
     for (int m = 0; m < kMoves; ++m) {
       for (int s = 0; s < kSyms; ++s) {
@@ -165,6 +168,7 @@ class RefinedBuilder {
 
   Mod3Table build() {
     table_.set(static_cast<std::size_t>(r_.solved), 0);
+    if (exact_ != nullptr) exact_->set(static_cast<std::size_t>(r_.solved), 0);
     std::size_t known = 1, frontier = 1;
     for (int depth = 0; known < size_; ++depth) {
       const auto start = std::chrono::steady_clock::now();
@@ -239,7 +243,11 @@ class RefinedBuilder {
   std::size_t forward(int depth) {
     std::size_t found = 0;
     const int next = (depth + 1) % 3;
-    auto mark = [&](std::size_t j) { found += set_if_unknown(table_, j, next); };
+    auto mark = [&](std::size_t j) {
+      if (set_if_unknown(table_, j, next) == 0) return;
+      ++found;
+      if (exact_ != nullptr) exact_->set(j, depth + 1);
+    };
     // Entries of depth - 3 match too; their neighbours are all known, so they add nothing.
     for_each_row(depth % 3, [&](std::size_t row, const RowMask& mask) {
       std::array<Target, kMoves> targets;
@@ -276,6 +284,7 @@ class RefinedBuilder {
           mask.for_each([&](int e) {
             if (table_.get(x.base + x.perm[e]) != here) return;
             table_.set(row * e_ + static_cast<std::size_t>(e), next);
+            if (exact_ != nullptr) exact_->set(row * e_ + static_cast<std::size_t>(e), depth + 1);
             mask.clear(e);
             ++found;
           });
@@ -288,6 +297,7 @@ class RefinedBuilder {
 
   const SolverTables& t_;
   const Refinement& r_;
+  NibbleTable* exact_;
   std::size_t e_, rows_, size_;
   Mod3Table table_;
   std::vector<std::uint32_t> class_move_;
@@ -312,8 +322,9 @@ Refinement trivial_refinement() {
   return r;
 }
 
-Mod3Table build_refined_phase1_table(const SolverTables& t, const Refinement& r) {
-  return RefinedBuilder(t, r).build();
+Mod3Table build_refined_phase1_table(const SolverTables& t, const Refinement& r,
+                                     NibbleTable* exact) {
+  return RefinedBuilder(t, r, exact).build();
 }
 
 int refined_distance(const SolverTables& t, const Refinement& r, const Mod3Table& table, int tw,

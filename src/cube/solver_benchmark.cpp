@@ -170,7 +170,8 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       o.max_length = 20;
       o.time_limit_ms = config.optimal_time_limit_ms;
       o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
-      const double cpu0 = thread_cpu_ms();
+      o.threads = config.optimal_threads;
+      const double cpu0 = process_cpu_ms();
       SolverBenchmarkResult::OptimalRun run;
       try {
         const Solution s = optimal.solve(c, o);
@@ -185,7 +186,7 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       } catch (const SolveError&) {
         ++r.optimal_timed_out;
       }
-      run.cpu_ms = thread_cpu_ms() - cpu0;
+      run.cpu_ms = process_cpu_ms() - cpu0;
       if (run.length >= 0) cpus.push_back(run.cpu_ms);
       r.optimal_runs.push_back(run);
       // Progress on stderr: a random state can take minutes.
@@ -244,6 +245,7 @@ nlohmann::json to_json(const SolverBenchmarkConfig& config, const SolverBenchmar
     j["optimal"] = {{"states", config.optimal_states},
                     {"scramble_length", config.optimal_scramble_length},
                     {"time_limit_ms", config.optimal_time_limit_ms},
+                    {"threads", config.optimal_threads},
                     {"solved", r.optimal_solved},
                     {"timed_out", r.optimal_timed_out},
                     {"mean_length", r.optimal_mean_length},
@@ -289,7 +291,7 @@ std::string to_text(const SolverBenchmarkConfig& config, const SolverBenchmarkRe
   if (config.optimal_states > 0) {
     s += fmt::format(
         "optimal: {} solved, {} timed out (limit {:g} ms), mean length {:.3f}, mean {:.1f} ms, max "
-        "{:.1f} ms (thread CPU: mean {:.1f} ms, max {:.1f} ms)\n",
+        "{:.1f} ms (CPU of all threads: mean {:.1f} ms, max {:.1f} ms)\n",
         r.optimal_solved, r.optimal_timed_out, config.optimal_time_limit_ms, r.optimal_mean_length,
         r.optimal_mean_ms, r.optimal_max_ms, r.optimal_mean_cpu_ms, r.optimal_max_cpu_ms);
     s += fmt::format(

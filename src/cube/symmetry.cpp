@@ -132,4 +132,9 @@ CubieCube rotate_axis(const CubieCube& c, int k) {
 
 int rotate_axis_move(int k, int m) { return sym_data().axis_move[k][m]; }
 
+const CubieCube& axis_rotation(int k) { return sym_data().axis.at(static_cast<std::size_t>(k)); }
+const CubieCube& axis_rotation_inverse(int k) {
+  return sym_data().axis_inv.at(static_cast<std::size_t>(k));
+}
+
 }  // namespace bimanip::cube

@@ -8,6 +8,7 @@ bimanip_add_test(test_cube
     allocation_counter.cpp
     test_coordinates.cpp
     test_symmetry.cpp
+    test_axis_view.cpp
     test_pruning_tables.cpp
     test_table_cache.cpp
     test_two_phase_solver.cpp
@@ -15,3 +16,6 @@ bimanip_add_test(test_cube
     test_optimal_table.cpp
   LIBS bimanip::cube)
 bimanip_add_test(test_cube_slow SOURCES test_solvers_slow.cpp test_optimal_table_slow.cpp LIBS bimanip::cube LABELS slow)
+# The exact-table search on a 70 MB table built in seconds: release only (label heavy).
+bimanip_add_test(test_cube_exact_table SOURCES test_optimal_exact_table.cpp LIBS bimanip::cube
+  LABELS heavy)

@@ -59,6 +59,22 @@ TEST(OptimalSolver, ScramblesOfTenToTwelveMovesAreSolvedOptimally) {
   }
 }
 
+// The threads split each deep iteration and keep the solution one thread would find first.
+TEST(OptimalSolver, ThreadsGiveTheOneThreadAnswer) {
+  OptimalSolver optimal;
+  std::mt19937_64 rng(5);
+  for (int len : {7, 9, 11, 12}) {
+    const CubieCube c = test::apply_all(test::random_scramble(rng, len));
+    SolveOptions one = optimal_options();
+    SolveOptions three = one;
+    three.threads = 3;
+    const Solution a = optimal.solve(c, one);
+    const Solution b = optimal.solve(c, three);
+    EXPECT_TRUE(solves(c, b.turns)) << len;
+    EXPECT_EQ(b.turns, a.turns) << len;
+  }
+}
+
 TEST(OptimalSolver, ATimeLimitEndsTheSearchWithAClearError) {
   OptimalSolver optimal;
   const CubieCube c = random_cube(std::uint64_t{5});  // ~18 moves: not provable in 1 ms

@@ -10,6 +10,7 @@
 
 #include "bimanip/cube/flip_slice_classes.hpp"
 #include "bimanip/cube/mod3_table.hpp"
+#include "bimanip/cube/nibble_table.hpp"
 #include "bimanip/cube/solver_tables.hpp"
 #include "bimanip/cube/symmetry.hpp"
 
@@ -49,8 +50,10 @@ Refinement trivial_refinement();  // one value: the phase-1 table itself
 
 // Breadth-first search from solved (exact distances, mod 3), row by row (a row: one flip-slice
 // class and twist, all values of the extra coordinate), so each move's target row is one cache
-// line or two.
-Mod3Table build_refined_phase1_table(const SolverTables& t, const Refinement& r);
+// line or two. With `exact`, also writes each entry's distance itself there (sized for the
+// table, all unknown).
+Mod3Table build_refined_phase1_table(const SolverTables& t, const Refinement& r,
+                                     NibbleTable* exact = nullptr);
 
 // The entry of a state in a refined table (flip-slice class, twist and extra coordinate seen
 // through the same symmetry).

@@ -19,6 +19,13 @@ inline double thread_cpu_ms() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
+// CPU time of the whole process (all threads), in ms.
+inline double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
 class SearchBudget {
  public:
   using Clock = std::chrono::steady_clock;
@@ -36,6 +43,8 @@ class SearchBudget {
   }
   [[nodiscard]] bool exhausted() const { return exhausted_; }
   [[nodiscard]] long long nodes() const { return nodes_; }
+  // Time used so far on the budget's own clock.
+  [[nodiscard]] double used_ms() const { return now_ms() - budget_start_; }
   // Wall-clock time since the start, whatever clock the budget runs on.
   [[nodiscard]] double elapsed_ms() const {
     return std::chrono::duration<double, std::milli>(Clock::now() - start_).count();

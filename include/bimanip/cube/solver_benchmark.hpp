@@ -25,6 +25,7 @@ struct SolverBenchmarkConfig {
   int optimal_states = 0;           // random states solved in optimal mode (slow)
   int optimal_scramble_length = 0;  // >0: optimal states are random scrambles of this length
   double optimal_time_limit_ms = 60000;
+  int optimal_threads = 1;  // optimal mode's search threads (its CPU figures count all of them)
   // The optimal solver's large table: used if cached (default), built if missing, or not used.
   std::string optimal_table = "auto";  // auto | build | off
   bool measure_build = true;           // time a fresh table build (about 5 s)

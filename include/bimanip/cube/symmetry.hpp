@@ -32,5 +32,8 @@ int conjugate_move(int s, int m);
 CubieCube rotate_axis(const CubieCube& c, int k);
 // The move that `m` becomes in the rotated frame: rotate_axis(move_cube(m), k).
 int rotate_axis_move(int k, int m);
+// R^k and R^-k themselves (rotations: corner orientations 0..2).
+const CubieCube& axis_rotation(int k);
+const CubieCube& axis_rotation_inverse(int k);
 
 }  // namespace bimanip::cube

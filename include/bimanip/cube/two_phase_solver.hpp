@@ -26,6 +26,9 @@ struct SolveOptions {
   int target_length = 0;      // stop as soon as a solution this short is found (0: keep going)
   bool optimal = false;       // fewest moves (OptimalSolver); time_limit_ms still bounds it
   OptimalTableUse optimal_table = OptimalTableUse::kOff;  // the command uses kIfCached
+  // Optimal mode's search threads; the solution is the same whatever the count. With the
+  // thread-CPU clock, each thread has the whole budget.
+  int threads = 1;
   // What time_limit_ms counts: wall-clock time, or the solving thread's CPU time (for
   // benchmarks on a shared machine: what the wall budget would buy on an idle core).
   BudgetClock budget_clock = BudgetClock::kWall;
