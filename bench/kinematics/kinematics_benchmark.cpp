@@ -1,7 +1,5 @@
 #include "kinematics_benchmark.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -14,6 +12,7 @@
 #include <sstream>
 #include <vector>
 
+#include "bimanip/cube/search_budget.hpp"
 #include "bimanip/robot/arm_kinematics.hpp"
 #include "bimanip/robot/grasp_feasibility.hpp"
 #include "kdl_chain.hpp"
@@ -34,11 +33,7 @@ struct Case {
 
 // CPU time of this thread: unlike wall time it does not count the time other processes hold
 // the core, so the means stay comparable on a busy machine.
-double thread_cpu_us() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) * 1e6 + double(t.tv_nsec) * 1e-3;
-}
+double thread_cpu_us() { return 1e3 * cube::thread_cpu_ms(); }
 
 // Runs `call` once per index: mean from the thread's CPU time over the batch, median and 99th
 // percentile from per-call wall times (latency as a caller sees it, preemptions included).

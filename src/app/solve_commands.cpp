@@ -24,7 +24,7 @@ namespace {
 // The API default is 10 ms; the command defaults to 100 ms so that the rare state whose first
 // solution takes longer (p99 ~25 ms of CPU) is still solved rather than reported as timed out.
 constexpr double kDefaultTimeLimitMs = 100;
-constexpr double kDefaultOptimalTimeLimitMs = 60000;
+constexpr double kDefaultOptimalTimeLimitMs = 300000;  // a hard random cube: ~1 min on 2 cores
 
 int default_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
@@ -109,7 +109,7 @@ void add_solve(CLI::App& app) {
   sub->add_option("--max-length", args->max_length, "Longest solution accepted (half-turn metric)")
       ->check(CLI::Range(0, 31));
   sub->add_option("--time-limit", args->time_limit_ms,
-                  "Time budget per cube in ms (default 100, or 60000 with --optimal)")
+                  "Time budget per cube in ms (default 100, or 300000 with --optimal)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--optimal", args->optimal, "Fewest moves (IDA*; may take seconds or more)");
   sub->add_option("--optimal-table", args->optimal_table,

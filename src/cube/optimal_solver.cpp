@@ -59,8 +59,11 @@ struct FrontierNode {
 // Table: Mod3Table (the phase-1 table; distances tracked from the parent, the position's end
 // only) or NibbleTable (the large table; exact entries, both ends).
 template <class Table>
+constexpr bool kExact = std::is_same_v<Table, NibbleTable>;
+
+template <class Table>
 class Ida {
-  static constexpr bool kBothEnds = std::is_same_v<Table, NibbleTable>;
+  static constexpr bool kBothEnds = kExact<Table>;
   static constexpr int kSideShift = 5;  // path entries: side << 5 | move
 
  public:
@@ -475,10 +478,12 @@ Solution run(const SearchContext<Table>& x) {
       return s;
     }
     if (d.exhausted) {
-      throw SolveError("optimal search reached the time limit of " +
-                       std::to_string(x.options.time_limit_ms) + " ms: no solution shorter than " +
-                       std::to_string(depth) + " moves exists, depth " + std::to_string(depth) +
-                       " not finished");
+      throw SolveError(
+          "optimal search reached the time limit of " +
+          std::to_string(static_cast<long long>(x.options.time_limit_ms)) +
+          " ms: no solution shorter than " + std::to_string(depth) + " moves exists, depth " +
+          std::to_string(depth) + " not finished" +
+          (kExact<Table> ? "" : " (without the large table, which makes it far faster)"));
     }
   }
   throw SolveError("no solution of at most " + std::to_string(x.options.max_length) +

@@ -293,7 +293,9 @@ std::optional<Transition> final_release(const PlanningCell& cell, const CellConf
   const auto release = [&](int arm, int state) {
     return Operation{OpKind::Release, arm, state, -1, -1, -1, t.gripper_open_s + t.retract_s};
   };
-  if (Placement::from_index(last.placement).position == 0) {
+  // CellLayout: site 0 is home, where the post holds the cube once both let go.
+  constexpr int kHomeSite = 0;
+  if (Placement::from_index(last.placement).position == kHomeSite) {
     // On the post: both let go and retract at once.
     Transition tr;
     tr.add(release(0, last.state[0]));
@@ -306,8 +308,8 @@ std::optional<Transition> final_release(const PlanningCell& cell, const CellConf
   std::optional<Transition> best;
   for (int holder = 0; holder < 2; ++holder) {
     const int from = last.state[static_cast<std::size_t>(holder)];
-    for (int home = 0; home < kOrientations; ++home)  // the home site's placements
-      for (int put : cell.states(holder, home, cell.state(from).grasp)) {
+    for (int o = 0; o < kOrientations; ++o)
+      for (int put : cell.states(holder, Placement{kHomeSite, o}.index(), cell.state(from).grasp)) {
         Transition tr;
         tr.add(release(1 - holder, last.state[static_cast<std::size_t>(1 - holder)]));
         tr.add({OpKind::Transfer, holder, from, put, -1, -1, cell.motion_s(from, put)});

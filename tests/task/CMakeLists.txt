@@ -5,3 +5,5 @@ bimanip_add_test(test_task
   LIBS bimanip::task)
 
 bimanip_add_test(test_plan_cli SOURCES test_plan_cli.cpp LIBS bimanip::task LABELS cli RUNS_CLI)
+bimanip_add_test(test_task_two_sites SOURCES test_manipulation_planner_two_sites.cpp
+  LIBS bimanip::task LABELS heavy)

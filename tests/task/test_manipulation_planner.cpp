@@ -6,55 +6,15 @@
 #include "bimanip/task/planner_setup.hpp"
 #include "bimanip/task/skill_plan.hpp"
 #include "bimanip/task/time_split.hpp"
+#include "exhaustive_plan_search.hpp"
 #include "planner_fixture.hpp"
 
 namespace bimanip::task {
 namespace {
 
+using test::Exhaustive;
 using test::random_turns;
 using test::ToyArmOracle;
-
-// Brute force: every initial grasp, turn option and transition choice along the sequence.
-class Exhaustive {
- public:
-  Exhaustive(const PlanningCell& cell, const std::vector<cube::FaceTurn>& moves)
-      : cell_(cell), moves_(moves) {}
-
-  double best() {
-    std::vector<Transition> initial;
-    for (const auto& c : cell_.turn_ready(moves_[0].face)) {
-      enumerate_initial(cell_, c, initial);
-      for (const auto& t : initial) turn(0, c, t.cost_s);
-    }
-    return best_;
-  }
-  long paths() const { return paths_; }
-
- private:
-  void turn(std::size_t k, const CellConfig& before, double cost) {
-    std::vector<TurnOption> options;
-    enumerate_turns(cell_, before, moves_[k], options);
-    for (const auto& opt : options) {
-      const double c = cost + opt.cost_s;
-      if (k + 1 == moves_.size()) {
-        ++paths_;
-        if (const auto release = final_release(cell_, opt.after))
-          best_ = std::min(best_, c + release->cost_s);
-        continue;
-      }
-      std::vector<Transition> transitions;
-      for (const auto& next : cell_.turn_ready(moves_[k + 1].face)) {
-        enumerate_transitions(cell_, opt.after, next, transitions);
-        for (const auto& t : transitions) turn(k + 1, next, c + t.cost_s);
-      }
-    }
-  }
-
-  const PlanningCell& cell_;
-  const std::vector<cube::FaceTurn>& moves_;
-  double best_ = std::numeric_limits<double>::infinity();
-  long paths_ = 0;
-};
 
 TEST(ManipulationPlanner, MatchesExhaustiveSearchOnShortRandomSequences) {
   // A tight wrist (120 degrees) keeps the brute force small and makes the winding matter.
@@ -70,32 +30,6 @@ TEST(ManipulationPlanner, MatchesExhaustiveSearchOnShortRandomSequences) {
     ASSERT_TRUE(plan.feasible) << plan.reason;
     EXPECT_GT(search.paths(), 1);
     EXPECT_NEAR(plan.estimated_time_s, best, 1e-9) << "seed " << seed;
-  }
-}
-
-TEST(ManipulationPlanner, MatchesExhaustiveSearchWithTransfersBetweenTwoSites) {
-  // A second site, raised and rotated 30 degrees about the vertical: transfers between the sites
-  // and the rotated placements are part of the search the brute force must agree with.
-  const auto oracle = ToyArmOracle::facing(2.1, 120.0);
-  CellLayout layout;
-  CubeSite raised;
-  raised.position = Eigen::Vector3d(0, 0, 0.1);
-  raised.rotation = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  layout.cube_sites = {CubeSite{}, raised};
-  const PlanningCell cell(oracle, MotionTimeModel(test::toy_arm_models(), {}), layout);
-  std::array<int, 2> at_site{};
-  for (const auto& c : cell.turn_ready(cube::Face::U))
-    ++at_site[static_cast<std::size_t>(Placement::from_index(c.placement).position)];
-  EXPECT_GT(at_site[0], 0);
-  EXPECT_GT(at_site[1], 0);  // both sites are in the search
-  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
-    auto moves = random_turns(2, seed);
-    for (auto& m : moves) m.quarter_turns = m.quarter_turns == 2 ? 1 : m.quarter_turns;
-    const ManipulationPlan plan = plan_optimal(cell, moves);
-    ASSERT_TRUE(plan.feasible) << plan.reason;
-    Exhaustive search(cell, moves);
-    EXPECT_NEAR(plan.estimated_time_s, search.best(), 1e-9) << "seed " << seed;
-    EXPECT_GT(search.paths(), 1);
   }
 }
 
