@@ -52,6 +52,26 @@ TEST(SolveCli, OptimalModeOnAShortScramble) {
   EXPECT_EQ(cube::parse_face_turns(solution).size(), 6U) << solution;  // no shorter one exists
 }
 
+TEST(SolveCli, OptimalModeGivesTheSameAnswerOnOneOrTwoThreads) {
+  const auto scrambled = run_cli("apply \"R U2 F' L D B2 R' U L2 F\"");
+  ASSERT_EQ(scrambled.exit_code, 0);
+  const std::string f = output_lines(scrambled.out).at(0);
+  const auto one = run_cli("solve " + f + " --optimal --optimal-table off --threads 1");
+  const auto two = run_cli("solve " + f + " --optimal --optimal-table off --threads 2");
+  ASSERT_EQ(one.exit_code, 0) << one.out;
+  ASSERT_EQ(two.exit_code, 0) << two.out;
+  EXPECT_TRUE(solves(f, output_lines(one.out).at(0))) << one.out;
+  EXPECT_EQ(one.out, two.out);
+  EXPECT_LE(cube::parse_face_turns(output_lines(one.out).at(0)).size(), 10U);
+}
+
+TEST(SolveCli, AThreadCountBelowOneIsRejected) {
+  const std::string f = cube::to_facelets(cube::random_cube(std::uint64_t{8}));
+  const auto r = run_cli("solve " + f + " --optimal --threads 0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.out, HasSubstr("--threads"));
+}
+
 TEST(SolveCli, InvalidFaceletsAreRejected) {
   const auto r = run_cli("solve UUU");
   EXPECT_NE(r.exit_code, 0);
