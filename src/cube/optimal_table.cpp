@@ -2,6 +2,8 @@
 
 #include <functional>
 #include <mutex>
+#include <new>
+#include <stdexcept>
 #include <utility>
 
 #include "bimanip/cube/coordinates.hpp"
@@ -56,8 +58,15 @@ const OptimalTable* optimal_table(OptimalTableUse use, TableLoadReport* report) 
     OptimalTable o{corner_comb_refinement(t), {}};
     std::function<Mod3Table::Words()> builder;
     if (build) builder = [&] { return build_optimal_table(t, o.refinement).table.words; };
-    std::optional<Mod3Table::Words> words =
-        load_or_build_words(optimal_table_file(), (o.entries() + 15) / 16, builder, &p.report);
+    std::optional<Mod3Table::Words> words;
+    try {
+      words =
+          load_or_build_words(optimal_table_file(), (o.entries() + 15) / 16, builder, &p.report);
+    } catch (const std::bad_alloc&) {
+      throw std::runtime_error(
+          "optimal table: not enough memory (loading it takes 4.9 GB, building it 7.4 GB); "
+          "optimal mode still works without it (the command: --optimal-table off)");
+    }
     if (words) {
       o.table.words = std::move(*words);
       p.table = std::move(o);
