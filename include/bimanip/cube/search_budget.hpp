@@ -12,19 +12,16 @@ namespace bimanip::cube {
 
 enum class BudgetClock { kWall, kThreadCpu };
 
+// A POSIX clock's time in ms.
+inline double clock_ms(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 // CPU time of the calling thread, in ms: the fair measure of a computation on a shared machine.
-inline double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
-
+inline double thread_cpu_ms() { return clock_ms(CLOCK_THREAD_CPUTIME_ID); }
 // CPU time of the whole process (all threads), in ms.
-inline double process_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
+inline double process_cpu_ms() { return clock_ms(CLOCK_PROCESS_CPUTIME_ID); }
 
 class SearchBudget {
  public:
