@@ -1,6 +1,7 @@
 #pragma once
 // Sub-command registration: one function per layer, each adding its commands to the app.
-// Every command returns through CommandResult so that main() owns exit codes and error printing.
+// Every command's action (CommandAction) returns its exit code and throws on errors, so that main()
+// owns exit codes and error printing (`error: <message>`, exit 1).
 
 #include <CLI/CLI.hpp>
 #include <functional>

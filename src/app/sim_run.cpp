@@ -46,7 +46,7 @@ sim::SimConfig load_config(const SimRunOptions& o) {
   return c;
 }
 
-// Global camera -> the cube's pose and the facelets it shows ('?' where not seen whole).
+// A camera image -> the cube's pose and the facelets it shows ('?' where not seen whole).
 agents::VisionResult localize(const effector::Image& image, const effector::CameraInfo& camera) {
   const vision::CubePose p = vision::localize_cube(vision::to_bgr(image), camera);
   agents::VisionResult r;

@@ -1,5 +1,6 @@
 #pragma once
-// The MP's task of `bimanip run`: localize the cube with the global camera, identify its state,
+// The MP's task of `bimanip run`: localize the cube from CubeTaskConfig::view's camera (in the run,
+// arm1's eye-in-hand camera 0.3 m from the cube, three faces in view), identify its state,
 // solve it, plan the two-arm skills, execute the plan (PlanExecution), and look at it again.
 // Stages are recorded with their sim times and whether they ran physically, so a report says
 // exactly which parts of the chain used the cell's sensors.
@@ -63,7 +64,7 @@ struct CubeTaskReport {
   int plan_steps = 0;
   double plan_estimated_s = 0.0;
   nlohmann::json plan;     // the executed plan (docs/plan-schema.md), null before planning
-  std::string final_look;  // what the global camera saw after the last release
+  std::string final_look;  // what the view's camera saw after the last release
   int final_faces_uniform = 0, final_faces_seen = 0;
 };
 

@@ -3,7 +3,7 @@
 // maximum of the exact distance of the corners alone (corner-permutation class x twist, 6 MB)
 // and a phase-1-based table seen along each of the three axes (the distance to each axis'
 // target bounds the distance to solved). That table is the large one of optimal_table.hpp
-// (phase 1 x the places of four corners, 2.5 GB) when it is available, else the two-phase
+// (phase 1 x the places of four corners, 4.93 GB) when it is available, else the two-phase
 // solver's phase-1 table (35 MB): the same answers, the large table finds them far sooner.
 
 #include <memory>

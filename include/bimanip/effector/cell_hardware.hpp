@@ -37,7 +37,7 @@ struct JointState {
 
 // Parallel-jaw gripper; jaw 0 and jaw 1 each carry a tactile pad.
 struct GripperState {
-  double width_m = 0.0;      // distance between the jaw faces
+  double width_m = 0.0;      // distance between the jaws (apex to apex for V-grooved jaws)
   double velocity_mps = 0.0; // rate of change of width
   double force_n = 0.0;      // grip force the actuator applies
   std::array<bool, 2> jaw_contact{false, false};        // tactile: pad touches something

@@ -1,5 +1,5 @@
-// Localize: capture the global camera, ask the cube localizer, retry a few times; writes
-// cube/pose. Failure edge: nothing found.
+// Localize: capture the `camera` parameter's camera (default global), ask the cube localizer,
+// retry a few times; writes cube/pose. Failure edge: nothing found.
 #include <fmt/format.h>
 
 #include "bimanip/skill/library/skill_definition.hpp"

@@ -1,7 +1,9 @@
 #pragma once
 // What the Localize skill asks of vision: find the cube in a camera image and give its pose.
-// vision/ implements it on real images; RedBlobLocalizer is the minimal one for the test
-// plant's synthetic images (a red square seen from above).
+// The one implementation is RedBlobLocalizer, the minimal one for the test plant's synthetic
+// images (a red square seen from above). vision/ does not implement this interface:
+// `bimanip run` localizes through the VSP's vision job (agents::VisionJob calling
+// vision::localize_cube on the MuJoCo renders), not through the Localize skill.
 
 #include <optional>
 

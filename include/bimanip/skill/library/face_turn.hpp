@@ -5,10 +5,11 @@
 // compliant in Fx, Fy, Fz, torque set-point about z, as MRROC++ did), then the turner and, if
 // asked, the holder release. Works on any CellHardware through CellIo (the MuJoCo cell, the
 // test plant); grasps come as world tool poses, e.g. from task::SkillStep::T_world_tool.
-// On the MuJoCo cell, whose jaws are flat pads, only grasps closing on two opposite faces
-// (flat_grasp) turn the layer: robot/'s diagonal grasps close and "succeed" but the cube turns
-// in the pads instead of the layer (the paper's jaws are V-shaped). A Turn success is the
-// turner's roll, not proof that the layer turned.
+// The MuJoCo cell's jaws are 90-degree V-grooves (config/cell.yaml gripper.groove_face) that take
+// the two cube edges robot/'s face-diagonal grasps close on (diagonal_grasp), as the paper's
+// V-shaped jaws do. flat_grasp (jaws on two opposite faces) is for flat jaws: the closed-chain
+// bench's cell, with groove_face 0. A Turn success is the turner's roll, not proof that the layer
+// turned.
 
 #include <array>
 #include <memory>
@@ -58,7 +59,7 @@ struct FaceTurnRequest {
   bool release_on_failure = true;  // after a failure both hands open and retreat
   TurnControl control = TurnControl::PositionForce;
   double approach_distance_m = 0.06;  // Reach's pre-approach, back from the jaw tips at the face
-  // 30 N slips at about 2 N m on a face (two pads, mu 1.2, 28 mm out): under the 2.5 N m set-point.
+  // Flat pads on a face at 30 N slip at about 2 N m (mu 1.2, 28 mm out): under the 2.5 N m set-point.
   double grip_force_n = 50.0;
   skill::ParameterSet
       turn_parameters;  // overrides for the Turn skill (torque, jam thresholds, ...)
