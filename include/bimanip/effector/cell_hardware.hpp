@@ -101,9 +101,4 @@ class CellHardware {
   virtual Image capture(std::string_view camera, CameraInfo* info_out = nullptr) = 0;
 };
 
-// The names of the state and command interfaces, ros2_control style ("arm1/joint3/position"),
-// so that guards and traces can refer to signals by name.
-std::vector<std::string> state_interface_names();
-std::vector<std::string> command_interface_names();
-
 }  // namespace bimanip::effector

@@ -1,8 +1,23 @@
 #include "bimanip/skill/library/cell_io.hpp"
 
+#include "bimanip/skill/library/signal_names.hpp"
+
 namespace bimanip::skills {
 
 using skill::SignalOrigin;
+namespace names = signal_names;
+
+namespace {
+
+// The sensor signal of `arm` that `n` names, in `n`'s unit.
+template <class T>
+skill::Signal<T> declare(skill::SignalSpace& space, Arm arm, const names::ArmSignalName& n,
+                         const std::string& description = {}) {
+  return space.declare<T>(names::full_name(arm, n), std::string(n.unit), SignalOrigin::Sensor,
+                          description);
+}
+
+}  // namespace
 
 CellIo::CellIo(effector::CellHardware& hardware, const robot::CellModel& cell, CellIoConfig config)
     : hw_(&hardware), cell_(cell), config_(config), space_(std::make_shared<skill::SignalSpace>()) {
@@ -10,32 +25,27 @@ CellIo::CellIo(effector::CellHardware& hardware, const robot::CellModel& cell, C
     const int a = index(arm);
     kin_[a] = std::make_unique<robot::ArmKinematics>(cell_.arms[a]);
     controllers_[a] = std::make_unique<control::ArmController>(*kin_[a], config_.controller);
-    const std::string p(effector::name(arm));
     auto& s = signals_[a];
     auto& sp = *space_;
-    s.tool_pose = sp.declare<Eigen::Isometry3d>(p + "/tool/pose", "", SignalOrigin::Sensor,
-                                                "measured T_world_tool");
-    s.force = sp.declare<Eigen::Vector3d>(p + "/wrist/force", "N", SignalOrigin::Sensor,
-                                          "contact force, tool frame");
-    s.torque = sp.declare<Eigen::Vector3d>(p + "/wrist/torque", "N m", SignalOrigin::Sensor,
-                                           "contact torque, tool frame");
-    s.force_norm = sp.declare<double>(p + "/wrist/force_norm", "N", SignalOrigin::Sensor);
-    s.applied_tz = sp.declare<double>(p + "/wrist/applied_tz", "N m", SignalOrigin::Sensor,
-                                      "torque the arm applies about its approach axis");
-    s.roll = sp.declare<double>(p + "/joint6/position", "rad", SignalOrigin::Sensor);
-    s.width = sp.declare<double>(p + "/gripper/width", "m", SignalOrigin::Sensor);
-    s.normal_force = sp.declare<double>(p + "/gripper/normal_force", "N", SignalOrigin::Sensor,
-                                        "smaller pad force");
-    s.slip_ratio = sp.declare<double>(p + "/gripper/slip_ratio", "", SignalOrigin::Sensor,
-                                      "tangential load over estimated friction capacity");
-    s.jaw0_contact = sp.declare<bool>(p + "/gripper/jaw0/contact", "", SignalOrigin::Sensor);
-    s.jaw1_contact = sp.declare<bool>(p + "/gripper/jaw1/contact", "", SignalOrigin::Sensor);
-    s.both_contacts = sp.declare<bool>(p + "/gripper/both_contacts", "", SignalOrigin::Sensor);
-    s.any_contact = sp.declare<bool>(p + "/gripper/any_contact", "", SignalOrigin::Sensor);
-    s.motion_done = sp.declare<bool>(p + "/motion/done", "", SignalOrigin::Sensor);
+    s.tool_pose = declare<Eigen::Isometry3d>(sp, arm, names::kToolPose, "measured T_world_tool");
+    s.force = declare<Eigen::Vector3d>(sp, arm, names::kWristForce, "contact force, tool frame");
+    s.torque = declare<Eigen::Vector3d>(sp, arm, names::kWristTorque, "contact torque, tool frame");
+    s.force_norm = declare<double>(sp, arm, names::kWristForceNorm);
+    s.applied_tz = declare<double>(sp, arm, names::kWristAppliedTz,
+                                   "torque the arm applies about its approach axis");
+    s.roll = declare<double>(sp, arm, names::kJoint6Position);
+    s.width = declare<double>(sp, arm, names::kGripperWidth);
+    s.normal_force = declare<double>(sp, arm, names::kGripperNormalForce, "smaller pad force");
+    s.slip_ratio = declare<double>(sp, arm, names::kGripperSlipRatio,
+                                   "tangential load over estimated friction capacity");
+    s.jaw0_contact = declare<bool>(sp, arm, names::kJaw0Contact);
+    s.jaw1_contact = declare<bool>(sp, arm, names::kJaw1Contact);
+    s.both_contacts = declare<bool>(sp, arm, names::kBothContacts);
+    s.any_contact = declare<bool>(sp, arm, names::kAnyContact);
+    s.motion_done = declare<bool>(sp, arm, names::kMotionDone);
   }
-  cube_pose_ = space_->declare<Eigen::Isometry3d>("cube/pose", "", SignalOrigin::Internal,
-                                                  "T_world_cube, from Localize");
+  cube_pose_ = space_->declare<Eigen::Isometry3d>(
+      std::string(names::kCubePose), "", SignalOrigin::Internal, "T_world_cube, from Localize");
 }
 
 void CellIo::initialize() {

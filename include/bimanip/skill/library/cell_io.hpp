@@ -16,7 +16,8 @@ namespace bimanip::skills {
 using effector::Arm;
 using skill::Signal;
 
-// Per arm (names "arm1/..."): what guards read.
+// Per arm (names "arm1/...", listed in signal_names.hpp, described in docs/interfaces.md): what
+// guards read.
 struct ArmSignals {
   Signal<Eigen::Isometry3d> tool_pose;  // measured T_world_tool
   Signal<Eigen::Vector3d> force;   // contact force on the tool, tool frame (bias, gravity removed)
