@@ -20,7 +20,8 @@ namespace bimanip::task {
 
 // A pose of the shared workspace where the holder may put the cube. The cube's 24 orientations
 // there are `rotation * orientation_matrix(o)`: a site whose rotation puts a body diagonal of the
-// cube along the line between the arms lets both arms reach all three axes (docs/architecture.md).
+// cube along the line between the arms lets both arms reach all three axes (docs/architecture.md,
+// task/: why two sites).
 struct CubeSite {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
