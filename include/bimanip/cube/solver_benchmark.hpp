@@ -1,7 +1,7 @@
 #pragma once
-// The solver figures of issue 2, measured on seeded uniformly random states with the tables
-// already loaded and every solution verified: first-solution time, the curve of mean length
-// against time budget, budget overruns, table size/build/load times, optimal-mode times.
+// The solver figures (docs/benchmarks.md), measured on seeded uniformly random states with the
+// tables already loaded and every solution verified: first-solution time, the curve of mean
+// length against time budget, budget overruns, table size/build/load times, optimal-mode times.
 // Shared by `bimanip bench solver` and bench/bench_solver.
 
 #include <cstddef>

@@ -1,8 +1,9 @@
 #pragma once
 // MJCF (MuJoCo's XML) of the whole cell, generated from the robot model so that the kinematics
 // (robot/) and the simulation share one set of parameters: two arms on their (real, possibly
-// mis-calibrated) bases, parallel-jaw grippers with tactile pads and a wrist F/T sensor, the
-// Rubik's cube with six layer rotors, a pedestal, and the global and eye-in-hand cameras.
+// mis-calibrated) bases, parallel-jaw grippers whose jaws are tactile V-grooves (flat pads when
+// the gripper's groove_face is 0) and a wrist F/T sensor, the Rubik's cube with six layer
+// rotors, a pedestal, and the global and eye-in-hand cameras.
 
 #include <string>
 

@@ -59,7 +59,8 @@ struct FaceTurnRequest {
   bool release_on_failure = true;  // after a failure both hands open and retreat
   TurnControl control = TurnControl::PositionForce;
   double approach_distance_m = 0.06;  // Reach's pre-approach, back from the jaw tips at the face
-  // Flat pads on a face at 30 N slip at about 2 N m (mu 1.2, 28 mm out): under the 2.5 N m set-point.
+  // Flat pads on a face at 30 N slip at about 2 N m (mu 1.2, 28 mm out), under the 2.5 N m
+  // set-point.
   double grip_force_n = 50.0;
   skill::ParameterSet
       turn_parameters;  // overrides for the Turn skill (torque, jam thresholds, ...)
