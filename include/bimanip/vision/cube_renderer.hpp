@@ -1,6 +1,6 @@
 #pragma once
-// A small pinhole renderer of the cube for tests and benchmarks, until the simulated cell
-// renders: a black body with coloured stickers (gapped), Lambertian shading, a colour cast,
+// A small pinhole renderer of the cube for tests and benchmarks, without the simulated cell:
+// a black body with coloured stickers (gapped), Lambertian shading, a colour cast,
 // background clutter, an occluding gripper-like shape, glare, blur and sensor noise. Visible
 // faces are drawn as projected convex polygons (a convex body needs no depth sort); clutter
 // behind, occluder in front (painter's order).
