@@ -1,7 +1,7 @@
 #pragma once
 // `bimanip run` on the simulated cell: the MuJoCo world with a seeded scrambled cube, the
 // processes (agents/) in lock-step running the cube task, and the run's outputs in a directory
-// (events.jsonl, wrench.csv, summary.json).
+// (events.jsonl, wrench.csv, truth.csv, summary.json, plan.json, view-N.ppm).
 
 #include <cstdint>
 #include <iosfwd>
