@@ -29,5 +29,5 @@ add_executable(bench_vision bench_vision.cpp)
 target_link_libraries(bench_vision PRIVATE bimanip::vision bimanip::sim benchmark::benchmark)
 # The seeded scene generator is shared with the vision tests.
 target_include_directories(bench_vision PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(bench_vision PRIVATE BIMANIP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_definitions(bench_vision PRIVATE BIMANIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 bimanip_warnings(bench_vision)

@@ -21,7 +21,7 @@ const char* const kColourFiles[] = {"3x3x3-solved-01.txt", "3x3x3-checkerboard.t
                                     "3x3x3-random-01.txt", "3x3x3-random-02.txt"};
 
 void BM_ResolveColours(benchmark::State& state) {
-  const CubeColours colours = load_sticker_colours(std::string(BIMANIP_SHARED_DATA_DIR) +
+  const CubeColours colours = load_sticker_colours(std::string(BIMANIP_TEST_DATA_DIR) +
                                                    "/cube-colours/" + kColourFiles[state.range(0)]);
   state.SetLabel(kColourFiles[state.range(0)]);
   for (auto _ : state) benchmark::DoNotOptimize(resolve_colours(colours));

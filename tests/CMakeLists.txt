@@ -20,7 +20,7 @@ function(bimanip_add_test name)
   endif()
   target_compile_definitions(${name} PRIVATE
     BIMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    BIMANIP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    BIMANIP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"  # real data the tests carry, with its licence
     BIMANIP_CLI="$<TARGET_FILE:bimanip_cli>")
   bimanip_warnings(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)

@@ -254,9 +254,9 @@ TEST(FaceletCube, SuperflipIsValidWithAllEdgesFlipped) {
 }
 
 // Real cubes read by a robot's camera: github.com/dwalton76/rubiks-color-resolver
-// (tests/test-data, MIT licence), see shared/data/cube-colours/README.md.
+// (tests/test-data, MIT licence), copied to tests/data/cube-colours/ (see its README.md).
 std::vector<std::pair<std::string, std::string>> expected_cubes() {
-  std::ifstream in(std::string(BIMANIP_SHARED_DATA_DIR) + "/cube-colours/expected.tsv");
+  std::ifstream in(std::string(BIMANIP_TEST_DATA_DIR) + "/cube-colours/expected.tsv");
   std::vector<std::pair<std::string, std::string>> rows;
   std::string line;
   while (std::getline(in, line)) {
@@ -271,7 +271,7 @@ std::vector<std::pair<std::string, std::string>> expected_cubes() {
 
 TEST(FaceletCube, RealCubesFromColourResolverParse) {
   const auto rows = expected_cubes();
-  ASSERT_EQ(rows.size(), 4u) << "shared/data/cube-colours/expected.tsv missing or changed";
+  ASSERT_EQ(rows.size(), 4u) << "tests/data/cube-colours/expected.tsv missing or changed";
   for (const auto& [file, facelets] : rows) {
     EXPECT_NO_THROW(parse_facelets(facelets)) << file;
     EXPECT_EQ(to_facelets(parse_facelets(facelets)), facelets) << file;

@@ -1,41 +1,26 @@
 // Colour resolution on real measured colours and on perturbed and synthetic cubes.
 // Real data: github.com/dwalton76/rubiks-color-resolver (tests/test-data/, MIT licence,
-// Copyright (c) 2019 Daniel Walton), copied to ../shared/data/cube-colours/ with expected answers.
+// Copyright (c) 2019 Daniel Walton), copied to tests/data/cube-colours/ with expected answers.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <random>
-#include <sstream>
 
 #include "bimanip/cube/random_cube.hpp"
 #include "bimanip/vision/colour_resolver.hpp"
 #include "bimanip/vision/srgb.hpp"
 #include "bimanip/vision/sticker_colour_file.hpp"
+#include "expected_tsv.hpp"
 #include "vision/facelet_faces.hpp"
 
 namespace bimanip::vision {
 namespace {
 
-const std::string kDataDir = std::string(BIMANIP_SHARED_DATA_DIR) + "/cube-colours/";
+const std::string kDataDir = std::string(BIMANIP_TEST_DATA_DIR) + "/cube-colours/";
 
-struct RealCase {
-  std::string file, expected;
-};
-
-std::vector<RealCase> real_cases() {
-  std::ifstream in(kDataDir + "expected.tsv");
-  std::vector<RealCase> cases;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ss(line);
-    RealCase c;
-    ss >> c.file >> c.expected;
-    cases.push_back(c);
-  }
-  return cases;
+std::vector<test::ExpectedCube> real_cases() {
+  return test::read_expected_tsv(kDataDir + "expected.tsv");
 }
 
 // Unknown white balance and exposure (per-channel gains in linear light), a colour cast, sensor
@@ -58,10 +43,10 @@ TEST(ColourResolver, ReadsEveryRealMeasurementExactly) {
   const auto cases = real_cases();
   ASSERT_EQ(cases.size(), 4u);
   for (const auto& c : cases) {
-    const ColourReading r = resolve_colours(load_sticker_colours(kDataDir + c.file));
-    EXPECT_EQ(r.status, ReadingStatus::kOk) << c.file << ": " << r.message;
-    EXPECT_EQ(r.facelets, c.expected) << c.file;
-    std::printf("%s margin %.1f mean distance %.1f\n", c.file.c_str(), r.margin, r.mean_distance);
+    const ColourReading r = resolve_colours(load_sticker_colours(kDataDir + c.name));
+    EXPECT_EQ(r.status, ReadingStatus::kOk) << c.name << ": " << r.message;
+    EXPECT_EQ(r.facelets, c.facelets) << c.name;
+    std::printf("%s margin %.1f mean distance %.1f\n", c.name.c_str(), r.margin, r.mean_distance);
   }
 }
 
@@ -71,8 +56,8 @@ TEST(ColourResolver, EqualWeightsReadAsNoWeights) {
   StickerWeights equal;
   equal.fill(0.3);
   for (const auto& c : real_cases()) {
-    const CubeColours rgb = load_sticker_colours(kDataDir + c.file);
-    EXPECT_EQ(resolve_colours(rgb, equal).facelets, c.expected) << c.file;
+    const CubeColours rgb = load_sticker_colours(kDataDir + c.name);
+    EXPECT_EQ(resolve_colours(rgb, equal).facelets, c.facelets) << c.name;
   }
 }
 
@@ -80,13 +65,13 @@ TEST(ColourResolver, ReadsPerturbedRealMeasurements) {
   std::mt19937 rng(7);
   int wrong = 0, ambiguous = 0, total = 0;
   for (const auto& c : real_cases()) {
-    const CubeColours base = load_sticker_colours(kDataDir + c.file);
+    const CubeColours base = load_sticker_colours(kDataDir + c.name);
     for (int trial = 0; trial < 25; ++trial) {
       const ColourReading r = resolve_colours(perturb(base, rng, 0.25, 3.0));
       ++total;
       if (r.status == ReadingStatus::kAmbiguous)
         ++ambiguous;
-      else if (r.facelets != c.expected)
+      else if (r.facelets != c.facelets)
         ++wrong;
     }
   }
@@ -143,11 +128,11 @@ TEST(ColourResolver, ReadsSyntheticScrambledCubesUnderCastsAndNoise) {
 TEST(ColourResolver, ReportsAmbiguityWhenTwoColourClassesMerge) {
   // Make the two closest-coloured faces' non-centre stickers identical: only the centres differ,
   // so many readings explain the colours equally; the resolver must say so rather than guess.
-  const RealCase c = real_cases().at(0);
-  CubeColours colours = load_sticker_colours(kDataDir + c.file);
+  const test::ExpectedCube c = real_cases().at(0);
+  CubeColours colours = load_sticker_colours(kDataDir + c.name);
   const int a = 1, b = 4;  // R and L, opposite faces
   for (int i = 0; i < detail::kFacelets; ++i) {
-    const int f = c.expected[i] == 'R' ? a : c.expected[i] == 'L' ? b : -1;
+    const int f = c.facelets[i] == 'R' ? a : c.facelets[i] == 'L' ? b : -1;
     if (f < 0 || i % 9 == 4) continue;
     colours[i] = {128, 128, 128};
   }
@@ -158,7 +143,7 @@ TEST(ColourResolver, ReportsAmbiguityWhenTwoColourClassesMerge) {
 }
 
 TEST(ColourResolver, SameCentreColoursAreImpossible) {
-  CubeColours colours = load_sticker_colours(kDataDir + real_cases().at(0).file);
+  CubeColours colours = load_sticker_colours(kDataDir + real_cases().at(0).name);
   colours[13] = colours[4];  // R centre painted like U's
   const ColourReading r = resolve_colours(colours);
   EXPECT_EQ(r.status, ReadingStatus::kImpossible);

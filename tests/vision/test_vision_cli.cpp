@@ -14,7 +14,9 @@
 namespace bimanip::test {
 namespace {
 
-const std::string kData = std::string(BIMANIP_SHARED_DATA_DIR) + "/cube-colours/";
+// Real measured colours: github.com/dwalton76/rubiks-color-resolver (MIT licence), see
+// tests/data/cube-colours/README.md.
+const std::string kData = std::string(BIMANIP_TEST_DATA_DIR) + "/cube-colours/";
 
 TEST(ReadColoursCli, PrintsTheFaceletString) {
   const CliResult r = run_cli("read-colours " + kData + "3x3x3-random-02.txt");
