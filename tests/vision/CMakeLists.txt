@@ -14,3 +14,5 @@ bimanip_add_test(test_vision_sim_localize SOURCES test_sim_localize.cpp single_t
   LIBS bimanip::vision bimanip::sim)
 bimanip_add_test(test_vision_sim_localize_slow SOURCES test_sim_localize_slow.cpp single_thread.cpp
   LIBS bimanip::vision bimanip::sim LABELS slow)
+bimanip_add_test(test_vision_face_photos SOURCES test_face_reader_photos.cpp single_thread.cpp
+  LIBS bimanip::vision)

@@ -50,6 +50,20 @@ TEST(ColourResolver, ReadsEveryRealMeasurementExactly) {
   }
 }
 
+// The sticker means that rubiks-cube-tracker measured in its own photos (tests/data/cube-photos/,
+// MIT licence, see its README.md): another camera and light than the cases above.
+TEST(ColourResolver, ReadsTheTrackersMeasurementsOfRealPhotos) {
+  const std::string dir = std::string(BIMANIP_TEST_DATA_DIR) + "/cube-photos/";
+  const auto sets = test::read_expected_tsv(dir + "expected.tsv");
+  ASSERT_EQ(sets.size(), 2u);
+  for (const auto& c : sets) {
+    const ColourReading r =
+        resolve_colours(load_sticker_colours(dir + c.name + "/tracker-rgb.json"));
+    EXPECT_EQ(r.status, ReadingStatus::kOk) << c.name << ": " << r.message;
+    EXPECT_EQ(r.facelets, c.facelets) << c.name;
+  }
+}
+
 // Equal weights on all stickers, corners included, read as no weights (a corner sticker's
 // colour once ignored its weight while the search bound used it, and misread the cube).
 TEST(ColourResolver, EqualWeightsReadAsNoWeights) {

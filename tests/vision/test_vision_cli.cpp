@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "../app/cli_runner.hpp"
+#include "expected_tsv.hpp"
 #include "scenes.hpp"
 
 namespace bimanip::test {
@@ -62,6 +63,22 @@ TEST(ReadFacesCli, ReadsSixRenderedPhotosAndWritesTheGrids) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(r.out, vision::detail::facelet_string(scene.facelet_faces) + "\n");
   EXPECT_TRUE(std::filesystem::exists(dir + "/debug/F-grid.png"));
+}
+
+// Real photos from a cube robot's camera: github.com/dwalton76/rubiks-cube-tracker (MIT licence),
+// see tests/data/cube-photos/README.md.
+TEST(ReadFacesCli, ReadsBothRealPhotoSetsExactly) {
+  const std::string dir = std::string(BIMANIP_TEST_DATA_DIR) + "/cube-photos/";
+  const auto sets = vision::test::read_expected_tsv(dir + "expected.tsv");
+  ASSERT_EQ(sets.size(), 2u);
+  for (const auto& [set, expected] : sets) {
+    std::string args;
+    for (const char face : std::string("URFDLB"))
+      args += " " + dir + set + "/rubiks-side-" + face + ".png";
+    const CliResult r = run_cli("read-faces" + args);
+    EXPECT_EQ(r.exit_code, 0) << set << ": " << r.out;
+    EXPECT_EQ(r.out, expected + "\n") << set;
+  }
 }
 
 std::string camera_yaml(const effector::CameraInfo& c) {
