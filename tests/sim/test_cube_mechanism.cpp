@@ -1,6 +1,9 @@
 // The cube's layers: break-away, quarter-turn locking, state advance, blocking, jams.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <string>
 #include <utility>
 
 #include "bimanip/sim/sim_cell.hpp"
@@ -102,24 +105,59 @@ TEST(CubeMechanism, AJamHoldsTheLayerAboveBreakAway) {
   EXPECT_TRUE(run_until(cell, 1.0, [&] { return cell.cube_truth().completed_quarter_turns == 1; }));
 }
 
+// Twists U above break-away (below a jam's 6x) `starts` times and lets go in between: 'J' where
+// the start jammed (the layer held, the jam clears on letting go), '-' where the layer broke away
+// (it completes its quarter turn within the 50 ms). The checks make each start one draw.
+std::string jam_pattern(std::uint64_t seed, double jam_probability, int starts) {
+  SimConfig config = floating_cube();
+  config.seed = seed;
+  config.cube.jam_probability = jam_probability;
+  SimCell cell(test::irp6_like_cell(), config);
+  std::string pattern;
+  for (int start = 0; start < starts; ++start) {
+    const CubeTruth before = cell.cube_truth();
+    cell.debug_twist_layer(Face::U, -0.8);
+    bool broke_away = false;
+    run_until(cell, 0.05, [&] {
+      broke_away = broke_away || cell.cube_truth().turning_face == U;
+      return false;
+    });
+    const int jams = cell.cube_truth().jams - before.jams;
+    const int quarters = cell.cube_truth().completed_quarter_turns - before.completed_quarter_turns;
+    EXPECT_TRUE((jams == 1 && !broke_away && quarters == 0) ||
+                (jams == 0 && broke_away && quarters == 1))
+        << "start " << start << ": " << jams << " jams, broke away " << broke_away << ", "
+        << quarters << " quarter turns";
+    pattern += jams > 0 ? 'J' : '-';
+    cell.debug_twist_layer(Face::U, 0.0);
+    run_until(cell, 0.6, [] { return false; });
+    EXPECT_EQ(cell.cube_truth().turning_face, -1) << "start " << start << ": not locked again";
+  }
+  return pattern;
+}
+
+// `count` of `n` draws at probability `p` is within 4 standard deviations of the mean.
+void expect_binomial(std::ptrdiff_t count, int n, double p) {
+  const double mean = n * p, bound = 4.0 * std::sqrt(n * p * (1.0 - p));
+  EXPECT_GE(static_cast<double>(count), mean - bound) << n << " draws at " << p;
+  EXPECT_LE(static_cast<double>(count), mean + bound) << n << " draws at " << p;
+}
+
+std::ptrdiff_t jams_in(const std::string& pattern) {
+  return std::count(pattern.begin(), pattern.end(), 'J');
+}
+
+// Measured: seeds 3 and 4 at 0.5 jam 22 and 21 of 40 starts; seed 5 at 0.25, 24 of 80 (the
+// bounds: 22-58 of 80 and 5-35 of 80).
 TEST(CubeMechanism, JamsAreSeeded) {
-  auto jams_with = [](std::uint64_t seed) {
-    SimConfig config = floating_cube();
-    config.seed = seed;
-    config.cube.jam_probability = 0.5;
-    SimCell cell(test::irp6_like_cell(), config);
-    std::string pattern;
-    for (int attempt = 0; attempt < 6; ++attempt) {
-      const int before = cell.cube_truth().jams;
-      cell.debug_twist_layer(Face::U, -0.8);
-      run_until(cell, 0.05, [] { return false; });
-      pattern += cell.cube_truth().jams > before ? 'J' : '-';
-      cell.debug_twist_layer(Face::U, 0.0);  // let go: a jam clears, a started turn goes back
-      run_until(cell, 0.6, [&] { return false; });
-    }
-    return pattern;
-  };
-  EXPECT_EQ(jams_with(3), jams_with(3));
+  constexpr int kStarts = 40;
+  const std::string a = jam_pattern(3, 0.5, kStarts);
+  EXPECT_EQ(jam_pattern(3, 0.5, kStarts), a);
+  // Two seeds agree on 40 fair draws with probability 2^-40.
+  const std::string b = jam_pattern(4, 0.5, kStarts);
+  EXPECT_NE(b, a);
+  expect_binomial(jams_in(a) + jams_in(b), 2 * kStarts, 0.5);
+  expect_binomial(jams_in(jam_pattern(5, 0.25, 2 * kStarts)), 2 * kStarts, 0.25);
 }
 
 TEST(CubeMechanism, ScrambleShowsTheScrambledState) {
