@@ -16,6 +16,7 @@ namespace bimanip::vision::test {
 
 struct SimLocalizeTally {
   int trials = 0, found = 0, failures_reported = 0, wrong = 0;
+  int no_cube = 0;  // failures reported as "no cube found": not even a face of it was fitted
   int facelets_read = 0, facelets_wrong = 0;
   double max_position_mm = 0, max_angle_deg = 0;
   std::map<std::string, int> failure_kinds;  // the failure message up to its first ':'
@@ -56,6 +57,7 @@ inline SimLocalizeTally run_sim_localize_trials(int trials, std::uint64_t seed, 
     if (!p.found) {
       ++t.failures_reported;
       ++t.failure_kinds[p.failure.substr(0, p.failure.find(':'))];
+      t.no_cube += p.failure.starts_with("no cube found") ? 1 : 0;
       if (verbose) std::printf("trial %d: %s\n", i, p.failure.c_str());
       continue;
     }

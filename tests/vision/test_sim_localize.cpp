@@ -8,8 +8,11 @@
 namespace bimanip::vision {
 namespace {
 
+// From arm1's eye-in-hand camera, the view `bimanip run` localizes from (the global camera finds
+// none: see SimLocalizeSlow). Measured 12 of 20 on seed 1 (2026-12-21, 0 wrong); the floor leaves two trials' room for
+// renderers that rasterize differently.
 TEST(SimLocalize, FindsTheCubeOrSaysItCannot) {
-  test::expect_right_or_reported(test::run_sim_localize_trials(20, 1, true), 20);
+  test::expect_right_or_reported(test::run_sim_localize_trials(20, 1, true, true), 20, 10);
 }
 
 }  // namespace
