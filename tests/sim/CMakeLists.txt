@@ -8,7 +8,8 @@ bimanip_add_test(test_sim
     test_sticker_cube.cpp
     test_two_hand_turn.cpp
   LIBS bimanip::sim)
-bimanip_add_test(test_sim_cli SOURCES test_sim_cli.cpp LABELS cli RUNS_CLI)
+bimanip_add_test(test_sim_cli SOURCES test_sim_cli.cpp
+  LIBS bimanip::sim nlohmann_json::nlohmann_json LABELS cli RUNS_CLI)
 bimanip_add_test(test_closed_chain_bench_cli SOURCES test_closed_chain_bench_cli.cpp
   LIBS nlohmann_json::nlohmann_json LABELS cli bench RUNS_CLI)
 bimanip_add_test(test_sim_skills SOURCES test_face_turn_sim.cpp

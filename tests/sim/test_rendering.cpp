@@ -5,6 +5,7 @@
 
 #include "bimanip/sim/sim_cell.hpp"
 #include "cell_fixture.hpp"
+#include "image_checks.hpp"
 
 namespace bimanip::sim {
 namespace {
@@ -16,8 +17,8 @@ int count_pixels(const effector::Image& img, bool (*is)(int, int, int)) {
     n += is(img.rgb[i], img.rgb[i + 1], img.rgb[i + 2]);
   return n;
 }
-bool red(int r, int g, int b) { return r > 100 && g < r / 3 && b < r / 3; }
-bool green(int r, int g, int b) { return g > 80 && r < g / 2 && b < g / 2; }
+using test::green;
+using test::red;
 
 TEST(Rendering, GlobalCameraSeesTheStickersAndAUTurnShowsRedOnTheFront) {
   SimConfig config;
@@ -30,13 +31,10 @@ TEST(Rendering, GlobalCameraSeesTheStickersAndAUTurnShowsRedOnTheFront) {
   ASSERT_EQ(before.rgb.size(), 320u * 240u * 3u);
   EXPECT_EQ(info.name, "global");
   // The cube's centre projects inside the image through the reported intrinsics and pose.
-  const Eigen::Vector3d p =
-      info.T_world_camera.inverse() * cell.cube_truth().T_world_cube.translation();
-  ASSERT_GT(p.z(), 0.0);
-  const double u = info.intrinsics.fx * p.x() / p.z() + info.intrinsics.cx;
-  const double v = info.intrinsics.fy * p.y() / p.z() + info.intrinsics.cy;
-  EXPECT_NEAR(u, 160, 5);
-  EXPECT_NEAR(v, 120, 5);
+  const auto uv = test::project(info, cell.cube_truth().T_world_cube.translation());
+  ASSERT_TRUE(uv.has_value());
+  EXPECT_NEAR(uv->x(), 160, 5);
+  EXPECT_NEAR(uv->y(), 120, 5);
   const int green_before = count_pixels(before, green);  // the front face F
   EXPECT_GT(green_before, 30);
   EXPECT_LT(count_pixels(before, red), 5);  // R faces sideways, out of view
