@@ -6,7 +6,7 @@ bimanip_add_test(test_agents_sim
   LIBS bimanip::agents bimanip::sim)
 bimanip_add_test(test_run_cli
   SOURCES test_run_cli.cpp
-  LIBS nlohmann_json::nlohmann_json
+  LIBS bimanip::cube nlohmann_json::nlohmann_json
   LABELS cli RUNS_CLI)
 bimanip_add_test(test_run_slow
   SOURCES test_run_slow.cpp

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/cli_runner.hpp"
+#include "app/symbolic_run_checks.hpp"
 
 namespace bimanip::test {
 namespace {
@@ -111,11 +112,7 @@ TEST(RunCli, FailedStageIsNamedAndOutputsKept) {
   EXPECT_GT(count_lines(dir / "events.jsonl"), 0);
 }
 
-TEST(RunCli, SymbolicJobStillVerifies) {
-  const auto r = run_cli("run --symbolic --seed 5");
-  EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("verified"));
-}
+TEST(RunCli, SymbolicJobStillVerifies) { expect_symbolic_run_verifies(5); }
 
 }  // namespace
 }  // namespace bimanip::test

@@ -4,14 +4,17 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
 #include "bimanip/cube/random_cube.hpp"
 #include "cli_runner.hpp"
+#include "symbolic_run_checks.hpp"
 
 namespace bimanip::test {
 namespace {
@@ -23,12 +26,6 @@ std::vector<std::string> output_lines(const std::string& text) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
-}
-
-bool solves(const std::string& facelets, const std::string& moves) {
-  cube::CubieCube c = cube::parse_facelets(facelets);
-  for (cube::FaceTurn t : cube::parse_face_turns(moves)) cube::apply(c, t);
-  return c.is_solved();
 }
 
 TEST(SolveCli, PrintsASolutionThatSolves) {
@@ -102,10 +99,10 @@ TEST(SolveCli, BatchKeepsOrderSkipsCommentsAndFlagsInvalidLines) {
 
 TEST(SolveCli, NeedsExactlyOneInput) { EXPECT_NE(run_cli("solve").exit_code, 0); }
 
-TEST(RunCli, ScramblesSolvesAndVerifies) {
-  const auto r = run_cli("run --symbolic --seed 3");
-  EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("verified"));
+TEST(RunCli, ScramblesSolvesAndVerifies) { expect_symbolic_run_verifies(3); }
+
+bool finite_non_negative(const nlohmann::json& v) {
+  return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() >= 0.0;
 }
 
 TEST(BenchSolverCli, PrintsOneJsonObject) {
@@ -114,6 +111,37 @@ TEST(BenchSolverCli, PrintsOneJsonObject) {
   EXPECT_THAT(r.out, HasSubstr("\"curve\""));
   EXPECT_THAT(r.out, HasSubstr("\"first_solution\""));
   EXPECT_THAT(r.out, HasSubstr("\"verified\""));
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["states"], 3);
+  EXPECT_GT(j["tables"]["bytes"].get<double>(), 0.0);
+  // The first solution of every state, at most 21 moves; a median never above the p99.
+  const auto& first = j["first_solution"];
+  EXPECT_EQ(first["max_length"], 21);
+  for (const char* key : {"median_ms", "p99_ms", "mean_ms", "cpu_median_ms", "cpu_p99_ms"})
+    EXPECT_TRUE(finite_non_negative(first[key])) << key << " " << first.dump();
+  EXPECT_LE(first["median_ms"].get<double>(), first["p99_ms"].get<double>());
+  EXPECT_LE(first["cpu_median_ms"].get<double>(), first["cpu_p99_ms"].get<double>());
+  EXPECT_GT(first["mean_length"].get<double>(), 0.0);
+  EXPECT_LE(first["mean_length"].get<double>(), 21.0);
+  // One point per budget, in order, each over the 3 states; every solution found is verified.
+  const auto& curve = j["curve"];
+  ASSERT_EQ(curve.size(), 2u) << curve.dump();
+  int solved = 0;
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    const auto& p = curve[i];
+    EXPECT_DOUBLE_EQ(p["budget_ms"].get<double>(), i == 0 ? 1.0 : 5.0);
+    EXPECT_EQ(p["states"], 3);
+    const int unsolved = p["unsolved"].get<int>();
+    EXPECT_GE(unsolved, 0);
+    EXPECT_LE(unsolved, 3);
+    solved += 3 - unsolved;
+    EXPECT_TRUE(finite_non_negative(p["mean_cpu_ms"])) << p.dump();
+    if (unsolved < 3) {
+      EXPECT_TRUE(finite_non_negative(p["mean_ms"])) << p.dump();
+      EXPECT_GT(p["mean_length"].get<double>(), 0.0) << p.dump();
+    }
+  }
+  EXPECT_EQ(j["verified"].get<int>(), 3 + solved);
 }
 
 }  // namespace
