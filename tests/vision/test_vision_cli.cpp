@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -60,6 +61,14 @@ TEST(ReadFacesCli, ReadsSixRenderedPhotosAndWritesTheGrids) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(r.out, vision::detail::facelet_string(scene.facelet_faces) + "\n");
   EXPECT_TRUE(std::filesystem::exists(dir + "/debug/F-grid.png"));
+  // Each face's grid is drawn over its photo: the photo's size, not the photo unchanged.
+  for (const char face : std::string("URFDLB")) {
+    const cv::Mat photo = cv::imread(dir + "/" + face + ".png");
+    const cv::Mat grid = cv::imread(dir + "/debug/" + face + "-grid.png");
+    ASSERT_EQ(grid.size(), photo.size()) << face;
+    ASSERT_EQ(grid.type(), photo.type()) << face;
+    EXPECT_GT(cv::norm(grid, photo, cv::NORM_L1), 0.0) << face;
+  }
 }
 
 std::string camera_yaml(const effector::CameraInfo& c) {
@@ -121,6 +130,15 @@ TEST(BenchVisionCli, PrintsFiguresAsJson) {
   EXPECT_GT(j["resolve_colours_cpu_ms"].get<double>(), 0.0);
   EXPECT_GT(j["localize_640x480_cpu_ms"].get<double>(), 0.0);
   EXPECT_TRUE(j["localize_found"].get<bool>());
+  // Each figure on both clocks, and nothing else.
+  EXPECT_EQ(j.size(), 7u) << r.out;
+  for (const char* figure : {"resolve_colours", "localize_640x480", "sample_stickers_640x480"})
+    for (const char* clock : {"_cpu_ms", "_wall_ms"}) {
+      const std::string key = std::string(figure) + clock;
+      ASSERT_TRUE(j.contains(key) && j[key].is_number()) << key << "\n" << r.out;
+      const double ms = j[key];
+      EXPECT_TRUE(std::isfinite(ms) && ms >= 0.0) << key << " " << ms;
+    }
 }
 
 }  // namespace
