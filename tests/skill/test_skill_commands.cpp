@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "app/cli_runner.hpp"
 
@@ -29,6 +30,35 @@ TEST(SkillsCommand, ExportsDotMermaidAndJson) {
   ASSERT_EQ(j.size(), 5u);
   EXPECT_EQ(j[3]["name"], "turn");
   EXPECT_FALSE(j[3]["automaton"]["edges"].empty());
+  // The exports draw the automata the JSON lists: every mode and every edge, named; the DOT one
+  // is built for arm2, so its guards read arm2's signals.
+  const auto& turn = j[3]["automaton"];
+  ASSERT_FALSE(turn["modes"].empty());
+  for (const auto& m : turn["modes"]) {
+    const std::string name = m["name"];
+    EXPECT_NE(dot.out.find("\n  " + name + " [label=\"" + name), std::string::npos) << name;
+  }
+  for (const auto& e : turn["edges"]) {
+    const std::string line = "\n  " + e["from"].get<std::string>() + " -> " +
+                             e["to"].get<std::string>() + " [label=\"" +
+                             e["guard"]["name"].get<std::string>() + "\n";
+    EXPECT_NE(dot.out.find(line), std::string::npos) << line;
+  }
+  EXPECT_NE(dot.out.find("arm2/"), std::string::npos);
+  EXPECT_EQ(dot.out.find("arm1/"), std::string::npos);
+  ASSERT_EQ(j[2]["name"], "grasp");
+  const auto& grasp = j[2]["automaton"];
+  ASSERT_FALSE(grasp["edges"].empty());
+  for (const auto& m : grasp["modes"]) {
+    const std::string name = m["name"];
+    EXPECT_NE(mermaid.out.find("state \"" + name + "\" as " + name), std::string::npos) << name;
+  }
+  for (const auto& e : grasp["edges"]) {
+    const std::string line = "\n  " + e["from"].get<std::string>() + " --> " +
+                             e["to"].get<std::string>() + " : " +
+                             e["guard"]["name"].get<std::string>() + " [";
+    EXPECT_NE(mermaid.out.find(line), std::string::npos) << line;
+  }
 }
 
 TEST(SkillsCommand, UnknownSkillIsAnErrorNamingIt) {
