@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "app/cli_runner.hpp"
 #include "app/symbolic_run_checks.hpp"
@@ -110,6 +111,16 @@ TEST(RunCli, FailedStageIsNamedAndOutputsKept) {
   EXPECT_EQ(s["failure"]["guard"], "jaws_held");
   EXPECT_EQ(s["quarter_turns_truth"], 0);
   EXPECT_GT(count_lines(dir / "events.jsonl"), 0);
+  // The kept event log is JSON line by line, and records the one failure the summary names.
+  std::ifstream events(dir / "events.jsonl");
+  std::vector<nlohmann::json> failures;
+  for (std::string line; std::getline(events, line);) {
+    const auto e = nlohmann::json::parse(line);
+    if (e["event"] == "failure") failures.push_back(e);
+  }
+  ASSERT_EQ(failures.size(), 1u);
+  for (const char* key : {"stage", "guard", "phase", "cause"})
+    EXPECT_EQ(failures[0][key], s["failure"][key]) << key;
 }
 
 TEST(RunCli, SymbolicJobStillVerifies) { expect_symbolic_run_verifies(5); }
