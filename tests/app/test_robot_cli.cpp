@@ -2,10 +2,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "cli_runner.hpp"
 
@@ -95,7 +95,8 @@ TEST(RobotCli, BenchKinematicsJsonHasEverySolver) {
   EXPECT_LT(j["closed_form"]["max_error_m"].get<double>(), 1e-9);
   EXPECT_EQ(j["poses"], 50);
   EXPECT_EQ(j["seed"], 3);
-  for (const char* solver : {"closed_form", "numeric", "kdl_nr_jl", "kdl_lma", "grasp_feasibility"}) {
+  for (const char* solver :
+       {"closed_form", "numeric", "kdl_nr_jl", "kdl_lma", "grasp_feasibility"}) {
     const auto& f = j[solver];
     EXPECT_EQ(f["attempts"], std::string(solver) == "grasp_feasibility" ? 20 : 50) << solver;
     // A success (within the limits) is a reached pose; its error is under the 1e-6 m criterion.

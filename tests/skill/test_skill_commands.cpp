@@ -8,6 +8,27 @@
 
 using bimanip::test::run_cli;
 
+namespace {
+
+// Every mode and edge of the JSON `automaton` is in `text`, as `mode(name)` and
+// `edge(from, to, name)` write them.
+template <typename Mode, typename Edge>
+void expect_drawn(const nlohmann::json& automaton, const std::string& text, Mode mode, Edge edge) {
+  ASSERT_FALSE(automaton["modes"].empty());
+  ASSERT_FALSE(automaton["edges"].empty());
+  for (const auto& m : automaton["modes"]) {
+    const std::string drawn = mode(m["name"].get<std::string>());
+    EXPECT_NE(text.find(drawn), std::string::npos) << drawn;
+  }
+  for (const auto& e : automaton["edges"]) {
+    const std::string drawn = edge(e["from"].get<std::string>(), e["to"].get<std::string>(),
+                                   e["guard"]["name"].get<std::string>());
+    EXPECT_NE(text.find(drawn), std::string::npos) << drawn;
+  }
+}
+
+}  // namespace
+
 TEST(SkillsCommand, ListsEverySkillWithParametersAndEdges) {
   const auto r = run_cli("skills");
   ASSERT_EQ(r.exit_code, 0) << r.out;
@@ -30,35 +51,20 @@ TEST(SkillsCommand, ExportsDotMermaidAndJson) {
   ASSERT_EQ(j.size(), 5u);
   EXPECT_EQ(j[3]["name"], "turn");
   EXPECT_FALSE(j[3]["automaton"]["edges"].empty());
-  // The exports draw the automata the JSON lists: every mode and every edge, named; the DOT one
-  // is built for arm2, so its guards read arm2's signals.
-  const auto& turn = j[3]["automaton"];
-  ASSERT_FALSE(turn["modes"].empty());
-  for (const auto& m : turn["modes"]) {
-    const std::string name = m["name"];
-    EXPECT_NE(dot.out.find("\n  " + name + " [label=\"" + name), std::string::npos) << name;
-  }
-  for (const auto& e : turn["edges"]) {
-    const std::string line = "\n  " + e["from"].get<std::string>() + " -> " +
-                             e["to"].get<std::string>() + " [label=\"" +
-                             e["guard"]["name"].get<std::string>() + "\n";
-    EXPECT_NE(dot.out.find(line), std::string::npos) << line;
-  }
+  // The exports draw the automata the JSON lists, every mode and edge named; the DOT one is
+  // built for arm2, so its guards read arm2's signals.
+  using S = const std::string&;
+  expect_drawn(
+      j[3]["automaton"], dot.out, [](S m) { return "\n  " + m + " [label=\"" + m; },
+      [](S from, S to, S edge) {
+        return "\n  " + from + " -> " + to + " [label=\"" + edge + "\n";
+      });
   EXPECT_NE(dot.out.find("arm2/"), std::string::npos);
   EXPECT_EQ(dot.out.find("arm1/"), std::string::npos);
   ASSERT_EQ(j[2]["name"], "grasp");
-  const auto& grasp = j[2]["automaton"];
-  ASSERT_FALSE(grasp["edges"].empty());
-  for (const auto& m : grasp["modes"]) {
-    const std::string name = m["name"];
-    EXPECT_NE(mermaid.out.find("state \"" + name + "\" as " + name), std::string::npos) << name;
-  }
-  for (const auto& e : grasp["edges"]) {
-    const std::string line = "\n  " + e["from"].get<std::string>() + " --> " +
-                             e["to"].get<std::string>() + " : " +
-                             e["guard"]["name"].get<std::string>() + " [";
-    EXPECT_NE(mermaid.out.find(line), std::string::npos) << line;
-  }
+  expect_drawn(
+      j[2]["automaton"], mermaid.out, [](S m) { return "state \"" + m + "\" as " + m; },
+      [](S from, S to, S edge) { return "\n  " + from + " --> " + to + " : " + edge + " ["; });
 }
 
 TEST(SkillsCommand, UnknownSkillIsAnErrorNamingIt) {

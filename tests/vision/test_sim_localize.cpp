@@ -9,8 +9,8 @@ namespace bimanip::vision {
 namespace {
 
 // From arm1's eye-in-hand camera, the view `bimanip run` localizes from (the global camera finds
-// none: see SimLocalizeSlow). Measured 12 of 20 on seed 1 (2026-12-21, 0 wrong); the floor leaves two trials' room for
-// renderers that rasterize differently.
+// none: see SimLocalizeSlow). Measured 12 of 20 on seed 1 (2026-12-21, 0 wrong); the floor leaves
+// two trials' room for renderers that rasterize differently.
 TEST(SimLocalize, FindsTheCubeOrSaysItCannot) {
   test::expect_right_or_reported(test::run_sim_localize_trials(20, 1, true, true), 20, 10);
 }

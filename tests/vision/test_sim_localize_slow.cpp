@@ -10,7 +10,7 @@ namespace bimanip::vision {
 namespace {
 
 // The global camera, 1.05 m away, sees stickers 10 px across: it sees the cube but cannot hold
-// a pose to 2 mm / 1 deg, so it finds none (docs/architecture.md, the global camera's figures)
+// a pose to 2 mm / 1 deg, so it finds none (docs/benchmarks.md, "MuJoCo renders, global camera")
 // and the floor is on the trials where the cube was seen (a reported failure other than "no cube
 // found"). Measured on seed 2026 (2026-12-21): 0 found; 171 seen (157 ambiguous: one face seen,
 // 14 too uncertain), 29 no cube found. Floor 160.
