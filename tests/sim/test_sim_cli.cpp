@@ -81,9 +81,9 @@ TEST(SimCli, RenderWritesAnImage) {
   const bimanip::effector::Image expected = cell.capture("global", &info);
   ASSERT_EQ(width, info.intrinsics.width);
   ASSERT_EQ(height, info.intrinsics.height);
-  EXPECT_NE(r.out.find("(" + std::to_string(width) + "x" + std::to_string(height)),
-            std::string::npos)
-      << r.out;
+  const std::string printed_size =
+      std::to_string(width).append("x").append(std::to_string(height)).append(", fx");
+  EXPECT_NE(r.out.find(printed_size), std::string::npos) << r.out;
   double abs_diff = 0;
   for (std::size_t i = 0; i < rgb.size(); ++i)
     abs_diff += std::abs(static_cast<int>(rgb[i]) - static_cast<int>(expected.rgb[i]));
