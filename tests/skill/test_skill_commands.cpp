@@ -32,8 +32,14 @@ void expect_drawn(const nlohmann::json& automaton, const std::string& text, Mode
 TEST(SkillsCommand, ListsEverySkillWithParametersAndEdges) {
   const auto r = run_cli("skills");
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  for (const char* s : {"localize", "reach", "grasp", "turn", "release"})
+  // Each skill's listing starts on a line of its own, "<name> — <description>", in order.
+  std::size_t at = 0;
+  for (const char* s : {"localize", "reach", "grasp", "turn", "release"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
+    const std::size_t heading = r.out.find(std::string("\n").append(s).append(" — "), at);
+    EXPECT_NE(heading, std::string::npos) << s << "\n" << r.out;
+    at = heading == std::string::npos ? at : heading;
+  }
   EXPECT_NE(r.out.find("torque_nm (real, N m) = 2.5"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("rotate -> wiggle  jam_retry"), std::string::npos) << r.out;
 }
