@@ -26,6 +26,7 @@ function(bimanip_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(cube)
 add_subdirectory(robot)
 add_subdirectory(control)

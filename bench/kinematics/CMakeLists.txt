@@ -6,5 +6,5 @@ target_include_directories(bimanip_bench_kinematics PUBLIC ${CMAKE_CURRENT_SOURC
   PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(bimanip_bench_kinematics
   PUBLIC bimanip::robot nlohmann_json::nlohmann_json
-  PRIVATE ${orocos_kdl_LIBRARIES})
+  PRIVATE bimanip::common ${orocos_kdl_LIBRARIES})
 bimanip_warnings(bimanip_bench_kinematics)

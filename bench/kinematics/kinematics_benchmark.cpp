@@ -12,7 +12,7 @@
 #include <sstream>
 #include <vector>
 
-#include "bimanip/cube/search_budget.hpp"
+#include "bimanip/common/clock.hpp"
 #include "bimanip/robot/arm_kinematics.hpp"
 #include "bimanip/robot/grasp_feasibility.hpp"
 #include "kdl_chain.hpp"
@@ -33,7 +33,7 @@ struct Case {
 
 // CPU time of this thread: unlike wall time it does not count the time other processes hold
 // the core, so the means stay comparable on a busy machine.
-double thread_cpu_us() { return 1e3 * cube::thread_cpu_ms(); }
+double thread_cpu_us() { return 1e3 * common::thread_cpu_ms(); }
 
 // Runs `call` once per index: mean from the thread's CPU time over the batch, median and 99th
 // percentile from per-call wall times (latency as a caller sees it, preemptions included).

@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "app/line_plot.hpp"
+#include "bimanip/common/clock.hpp"
 #include "bimanip/sim/sim_cell.hpp"
-#include "sim/cpu_clock.hpp"
 
 namespace bimanip::app {
 namespace {
@@ -181,9 +181,9 @@ ClosedChainRun run_closed_chain(const robot::CellModel& model, sim::SimConfig co
   place_arms(cell, io, request);
   const sim::CubeTruth before = cell.cube_truth();
   ClosedChainRun run;
-  const double t0 = cell.time_s(), cpu0 = sim::thread_cpu_seconds();
+  const double t0 = cell.time_s(), cpu0 = common::thread_cpu_s();
   run.result = skills::turn_face(io, request);
-  run.cpu_s = sim::thread_cpu_seconds() - cpu0;
+  run.cpu_s = common::thread_cpu_s() - cpu0;
   run.sim_s = cell.time_s() - t0;
   cube::CubieCube expected = before.state;
   cube::apply_face_turn(expected, cube::Face::R, 1);

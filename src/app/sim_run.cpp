@@ -1,7 +1,6 @@
 #include "app/sim_run.hpp"
 
 #include <fmt/format.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -14,6 +13,7 @@
 
 #include "bimanip/agents/cube_task.hpp"
 #include "bimanip/agents/lock_step.hpp"
+#include "bimanip/common/clock.hpp"
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
 #include "bimanip/cube/random_cube.hpp"
@@ -27,13 +27,6 @@
 
 namespace bimanip::app {
 namespace {
-
-double process_cpu_s() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 sim::SimConfig load_config(const SimRunOptions& o) {
   sim::SimConfig c = o.config_path.empty() ? sim::SimConfig{} : sim::load_sim_config(o.config_path);
@@ -208,7 +201,7 @@ class TruthCsv {
 
 int run_simulated(const SimRunOptions& o, std::ostream& out) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const double cpu0 = process_cpu_s();
+  const double cpu0 = common::process_cpu_s();
   const std::filesystem::path dir(o.out_dir);
   std::filesystem::create_directories(dir);
   std::ofstream events(dir / "events.jsonl");
@@ -278,7 +271,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   const bool solved = truth.state == cube::CubieCube();
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  const double cpu_s = process_cpu_s() - cpu0;
+  const double cpu_s = common::process_cpu_s() - cpu0;
   if (result.failure) out << "FAILED:    " << result.failure->to_string() << '\n';
   out << "check:     ground truth (independent of the run): " << truth.shown_facelets << " — "
       << (solved ? "solved" : "NOT solved") << ", " << truth.completed_quarter_turns

@@ -20,6 +20,7 @@ bimanip_layer(cube
     optimal_solver.cpp
     solver_benchmark.cpp
   PRIVATE_DEPS
+    bimanip::common
     spdlog::spdlog
     fmt::fmt
   PUBLIC_DEPS

@@ -8,11 +8,11 @@
 #include <numeric>
 #include <random>
 
+#include "bimanip/common/clock.hpp"
 #include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
 #include "bimanip/cube/optimal_table.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/search_budget.hpp"
 #include "bimanip/cube/solver_tables.hpp"
 #include "bimanip/cube/table_cache.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
@@ -82,30 +82,30 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
   const SolverTables& tables = solver_tables();  // built or loaded before any clock starts
   r.table_bytes = tables.total_bytes();
   auto t = std::chrono::steady_clock::now();
-  double cpu = thread_cpu_ms();
+  double cpu = common::thread_cpu_ms();
   std::string problem;
   const bool loaded = read_table_file(table_cache_file(), &problem).has_value();
   r.load_ms = loaded ? ms_since(t) : -1;
-  r.load_cpu_ms = loaded ? thread_cpu_ms() - cpu : -1;
+  r.load_cpu_ms = loaded ? common::thread_cpu_ms() - cpu : -1;
   if (config.measure_build) {
     t = std::chrono::steady_clock::now();
-    cpu = thread_cpu_ms();
+    cpu = common::thread_cpu_ms();
     const SolverTables fresh = SolverTables::build();
     r.build_ms = ms_since(t);
-    r.build_cpu_ms = thread_cpu_ms() - cpu;
+    r.build_cpu_ms = common::thread_cpu_ms() - cpu;
   }
 
   const std::vector<CubieCube> states = random_states(config.states, config.seed);
   TwoPhaseSolver solver(tables);
   std::vector<double> times, cpu_times, lengths;
   for (const CubieCube& c : states) {
-    const double cpu0 = thread_cpu_ms();
+    const double cpu0 = common::thread_cpu_ms();
     SolveOptions o;
     o.max_length = config.first_max_length;
     o.target_length = config.first_max_length;
     o.time_limit_ms = 60000;
     const Solution s = solver.solve(c, o);  // verified inside; throws if not
-    cpu_times.push_back(thread_cpu_ms() - cpu0);
+    cpu_times.push_back(common::thread_cpu_ms() - cpu0);
     ++r.verified;
     times.push_back(s.elapsed_ms);
     lengths.push_back(static_cast<double>(s.turns.size()));
@@ -130,10 +130,10 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       o.time_limit_ms = budget;
       o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
       ++p.states;
-      const double cpu0 = thread_cpu_ms();
+      const double cpu0 = common::thread_cpu_ms();
       try {
         const Solution s = solver.solve(states[i], o);
-        const double used_cpu = thread_cpu_ms() - cpu0;
+        const double used_cpu = common::thread_cpu_ms() - cpu0;
         ++r.verified;
         ls.push_back(static_cast<double>(s.turns.size()));
         ts.push_back(s.elapsed_ms);
@@ -142,7 +142,7 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       } catch (const SolveError&) {
         ++p.unsolved;
       }
-      cpu += thread_cpu_ms() - cpu0;
+      cpu += common::thread_cpu_ms() - cpu0;
     }
     p.mean_cpu_ms = cpu / p.states;
     p.mean_length = mean(ls);
@@ -171,7 +171,7 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       o.time_limit_ms = config.optimal_time_limit_ms;
       o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
       o.threads = config.optimal_threads;
-      const double cpu0 = process_cpu_ms();
+      const double cpu0 = common::process_cpu_ms();
       SolverBenchmarkResult::OptimalRun run;
       try {
         const Solution s = optimal.solve(c, o);
@@ -186,7 +186,7 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       } catch (const SolveError&) {
         ++r.optimal_timed_out;
       }
-      run.cpu_ms = process_cpu_ms() - cpu0;
+      run.cpu_ms = common::process_cpu_ms() - cpu0;
       if (run.length >= 0) cpus.push_back(run.cpu_ms);
       r.optimal_runs.push_back(run);
       // Progress on stderr: a random state can take minutes.

@@ -13,5 +13,5 @@ bimanip_layer(sim
     sticker_cube.cpp
     two_hand_turn.cpp
   PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen
-  PRIVATE_DEPS mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
+  PRIVATE_DEPS bimanip::common mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
 )

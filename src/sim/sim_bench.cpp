@@ -4,9 +4,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "bimanip/common/clock.hpp"
 #include "bimanip/sim/sim_cell.hpp"
 #include "bimanip/sim/two_hand_turn.hpp"
-#include "sim/cpu_clock.hpp"
 
 namespace bimanip::sim {
 namespace {
@@ -16,7 +16,7 @@ double free_motion_steps_per_s(const robot::CellModel& model, int steps) {
   const robot::JointVector q0 = (robot::JointVector() << 0.0, 0.1, 0.3, 0.0, 0.2, 0.0).finished();
   for (effector::Arm a : effector::kArms) cell.set_joint_positions(a, q0);
   const double w = 2 * M_PI * 0.5;
-  const double t0 = thread_cpu_seconds();
+  const double t0 = common::thread_cpu_s();
   for (int i = 0; i < steps; ++i) {
     const double t = cell.time_s();
     for (effector::Arm a : effector::kArms) {
@@ -27,7 +27,7 @@ double free_motion_steps_per_s(const robot::CellModel& model, int steps) {
     }
     cell.step();
   }
-  return steps / (thread_cpu_seconds() - t0);
+  return steps / (common::thread_cpu_s() - t0);
 }
 
 double render_fps(SimCell& cell, const char* camera, int frames) {

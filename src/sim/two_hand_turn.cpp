@@ -4,8 +4,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "bimanip/common/clock.hpp"
 #include "bimanip/robot/grasp.hpp"
-#include "sim/cpu_clock.hpp"
 
 namespace bimanip::sim {
 namespace {
@@ -127,7 +127,7 @@ PositionTurnResult position_controlled_turn(SimCell& cell, const TwoHandGrasp& g
   turning.rest(cell);  // internal force of the turn itself, on top of the grasp
   const int n = static_cast<int>(std::lround(turn_time_s / cell.servo_period_s()));
   const double rate = grasp.turn_direction * (M_PI / 2) / turn_time_s;
-  const double t0 = thread_cpu_seconds();
+  const double t0 = common::thread_cpu_s();
   for (int i = 1; i <= n + 100; ++i) {
     const double s = std::min(1.0, static_cast<double>(i) / n);
     turner.position[5] = grasp.q_turner[5] + s * grasp.turn_direction * M_PI / 2;
@@ -142,7 +142,7 @@ PositionTurnResult position_controlled_turn(SimCell& cell, const TwoHandGrasp& g
       result.constraint_rows = counts[1];
     }
   }
-  result.turn_cpu_s = thread_cpu_seconds() - t0;
+  result.turn_cpu_s = common::thread_cpu_s() - t0;
   result.turn = turning.result();
 
   holder.gripper_width_m = turner.gripper_width_m = 0.091;

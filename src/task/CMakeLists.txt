@@ -20,6 +20,6 @@ bimanip_layer(task
     plan_benchmark.cpp
     time_split.cpp
   PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE_DEPS fmt::fmt
+  PRIVATE_DEPS fmt::fmt bimanip::common
 )
 target_compile_definitions(bimanip_task PRIVATE BIMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

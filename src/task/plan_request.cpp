@@ -3,7 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "bimanip/cube/search_budget.hpp"
+#include "bimanip/common/clock.hpp"
 #include "bimanip/task/co_optimizer.hpp"
 #include "bimanip/task/fixed_rule_planner.hpp"
 
@@ -20,7 +20,7 @@ PlanResult make_plan(const PlannerSetup& setup, cube::TwoPhaseSolver& solver,
     throw std::invalid_argument("unknown strategy '" + request.strategy + "' (optimal or fixed)");
   if (request.alternatives < 1) throw std::invalid_argument("--alternatives must be at least 1");
   const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = cube::thread_cpu_ms();
+  const double cpu0 = common::thread_cpu_ms();
   PlanResult out;
   std::vector<std::vector<cube::FaceTurn>> candidates;
   if (request.cube) {
@@ -54,7 +54,7 @@ PlanResult make_plan(const PlannerSetup& setup, cube::TwoPhaseSolver& solver,
   }
   out.steps = to_skills(setup.cell(), out.plan);
   out.planning_ms = ms_since(t0);
-  out.planning_cpu_ms = cube::thread_cpu_ms() - cpu0;
+  out.planning_cpu_ms = common::thread_cpu_ms() - cpu0;
   return out;
 }
 

@@ -4,24 +4,13 @@
 // is overrun by at most one such interval. The budget is wall-clock time (steady clock) or,
 // for measurements on a shared machine, the CPU time of the searching thread.
 
-#include <time.h>
-
 #include <chrono>
+
+#include "bimanip/common/clock.hpp"
 
 namespace bimanip::cube {
 
 enum class BudgetClock { kWall, kThreadCpu };
-
-// A POSIX clock's time in ms.
-inline double clock_ms(clockid_t clock) {
-  timespec ts{};
-  clock_gettime(clock, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
-// CPU time of the calling thread, in ms: the fair measure of a computation on a shared machine.
-inline double thread_cpu_ms() { return clock_ms(CLOCK_THREAD_CPUTIME_ID); }
-// CPU time of the whole process (all threads), in ms.
-inline double process_cpu_ms() { return clock_ms(CLOCK_PROCESS_CPUTIME_ID); }
 
 class SearchBudget {
  public:
@@ -49,10 +38,7 @@ class SearchBudget {
 
  private:
   [[nodiscard]] double now_ms() const {
-    if (clock_ == BudgetClock::kWall) {
-      return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
-    }
-    return thread_cpu_ms();
+    return clock_ == BudgetClock::kWall ? common::wall_ms() : common::thread_cpu_ms();
   }
 
   BudgetClock clock_;
