@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bimanip/robot/pose.hpp"
 #include "bimanip/sim/sticker_cube.hpp"
 #include "sim/cube_geometry.hpp"
 #include "sim/mjcf_names.hpp"
@@ -428,13 +429,7 @@ Eigen::Isometry3d real_base_pose(const robot::CellModel& model, const SimConfig&
   Eigen::Isometry3d T = model.T_world_base[index(arm)];
   const BaseCalibrationError& e = config.faults.base_error;
   if (e.arm != arm) return T;
-  Eigen::Isometry3d T_err = Eigen::Isometry3d::Identity();
-  T_err.translation() = e.position_m;
-  T_err.linear() = (Eigen::AngleAxisd(e.rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(e.rpy_rad.y(), Eigen::Vector3d::UnitY()) *
-                    Eigen::AngleAxisd(e.rpy_rad.x(), Eigen::Vector3d::UnitX()))
-                       .toRotationMatrix();
-  return T * T_err;
+  return T * robot::pose_from_xyz_rpy(e.position_m, e.rpy_rad);
 }
 
 std::string generate_mjcf(const robot::CellModel& model, const SimConfig& config) {

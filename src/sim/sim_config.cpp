@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bimanip/robot/pose.hpp"
+
 namespace bimanip::sim {
 namespace {
 
@@ -95,13 +97,7 @@ void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
     Eigen::Vector3d p = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
     r.vector3(n["position_m"], "cube.position_m", p, 100);
     r.vector3(n["rpy_rad"], "cube.rpy_rad", rpy, 10);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = p;
-    T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
-    c.T_world_cube = T;
+    c.T_world_cube = robot::pose_from_xyz_rpy(p, rpy);
   }
 }
 
