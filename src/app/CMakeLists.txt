@@ -7,6 +7,8 @@ add_executable(bimanip_cli
   plan_commands.cpp
   run_command.cpp
   sim_run.cpp
+  sim_config_loading.cpp
+  ppm_image.cpp
   skill_commands.cpp
   robot_commands.cpp
   sim_commands.cpp

@@ -3,7 +3,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -11,6 +10,8 @@
 
 #include "app/closed_chain_bench.hpp"
 #include "app/commands.hpp"
+#include "app/ppm_image.hpp"
+#include "app/sim_config_loading.hpp"
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/sim/sim_bench.hpp"
 #include "bimanip/sim/sim_cell.hpp"
@@ -28,10 +29,6 @@ void add_cell_options(CLI::App* sub, CellOptions& o) {
   sub->add_option("--cell", o.cell_path, "robot model YAML (default: config/cell.yaml)");
   sub->add_option("--config", o.config_path,
                   "sim config YAML: seed, cube, faults (default: nominal)");
-}
-
-sim::SimConfig load_config(const CellOptions& o) {
-  return o.config_path.empty() ? sim::SimConfig{} : sim::load_sim_config(o.config_path);
 }
 
 nlohmann::json to_json(const sim::TurnPhaseStats& s) {
@@ -57,7 +54,7 @@ void add_sim_turn(CLI::App& app) {
   sub->add_flag("--json", *json, "print one JSON object");
   on_run(sub, [=] {
     const robot::CellModel model = robot::load_cell_model(o->cell_path);
-    sim::SimConfig config = load_config(*o);
+    sim::SimConfig config = load_sim_config_with_faults(o->config_path);
     if (*error_mm != 0.0 || *error_deg != 0.0) {
       config.faults.base_error.arm = effector::Arm::A2;
       config.faults.base_error.position_m = Eigen::Vector3d(*error_mm / 1000.0, 0, 0);
@@ -91,14 +88,6 @@ void add_sim_turn(CLI::App& app) {
   });
 }
 
-void write_ppm(const std::string& path, const effector::Image& img) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  out << "P6\n" << img.width << ' ' << img.height << "\n255\n";
-  out.write(reinterpret_cast<const char*>(img.rgb.data()),
-            static_cast<std::streamsize>(img.rgb.size()));
-}
-
 void add_sim_render(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "sim-render", "Render one camera of the simulated cell (headless) to a PPM image");
@@ -109,7 +98,8 @@ void add_sim_render(CLI::App& app) {
   sub->add_option("--camera", *camera, "global, arm1_eye or arm2_eye");
   sub->add_option("--out", *out, "output file (.ppm)")->required();
   on_run(sub, [=] {
-    sim::SimCell cell(robot::load_cell_model(o->cell_path), load_config(*o));
+    sim::SimCell cell(robot::load_cell_model(o->cell_path),
+                      load_sim_config_with_faults(o->config_path));
     effector::CameraInfo info;
     write_ppm(*out, cell.capture(*camera, &info));
     std::cout << "wrote " << *out << " (" << info.intrinsics.width << "x" << info.intrinsics.height
@@ -203,7 +193,7 @@ void add_bench_closed_chain(CLI::App& app) {
                   "into this directory");
   on_run(sub, [=] {
     const robot::CellModel model = robot::load_cell_model(o->cell_path);
-    const sim::SimConfig config = load_config(*o);
+    const sim::SimConfig config = load_sim_config_with_faults(o->config_path);
     error->angle_axis = parse_base_axis(*axis);
     const ClosedChainRun p = run_closed_chain(model, config, *error, skills::TurnControl::Position);
     const ClosedChainRun f =

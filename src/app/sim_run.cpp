@@ -11,6 +11,8 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "app/ppm_image.hpp"
+#include "app/sim_config_loading.hpp"
 #include "bimanip/agents/cube_task.hpp"
 #include "bimanip/agents/lock_step.hpp"
 #include "bimanip/common/clock.hpp"
@@ -27,17 +29,6 @@
 
 namespace bimanip::app {
 namespace {
-
-sim::SimConfig load_config(const SimRunOptions& o) {
-  sim::SimConfig c = o.config_path.empty() ? sim::SimConfig{} : sim::load_sim_config(o.config_path);
-  if (!o.faults_path.empty()) {
-    const sim::SimConfig f = sim::load_sim_config(o.faults_path);
-    c.faults = f.faults;
-    c.cube.jam_probability = f.cube.jam_probability;
-  }
-  c.seed = o.seed;
-  return c;
-}
 
 // Global camera -> the cube's pose and the facelets it shows ('?' where not seen whole).
 agents::VisionResult localize(const effector::Image& image, const effector::CameraInfo& camera) {
@@ -103,14 +94,6 @@ std::vector<cube::FaceTurn> scramble_for(const cube::CubieCube& target,
 agents::ViewPoint eye_view(const robot::CellModel& model) {
   if (auto q = robot::default_cube_view_joints(model)) return {"arm1_eye", effector::Arm::A1, *q};
   return {};  // the global camera
-}
-
-void write_ppm(const std::filesystem::path& path, const effector::Image& img) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-  out << "P6\n" << img.width << ' ' << img.height << "\n255\n";
-  out.write(reinterpret_cast<const char*>(img.rgb.data()),
-            static_cast<std::streamsize>(img.rgb.size()));
 }
 
 nlohmann::json stages_json(const agents::CubeTaskReport& r) {
@@ -210,7 +193,8 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
 
   const std::string cell_path = o.cell_path.empty() ? robot::default_cell_path() : o.cell_path;
   const robot::CellModel model = robot::load_cell_model(cell_path);
-  const sim::SimConfig config = load_config(o);
+  sim::SimConfig config = load_sim_config_with_faults(o.config_path, o.faults_path);
+  config.seed = o.seed;
   cube::TwoPhaseSolver solver;
   const std::vector<cube::FaceTurn> given = cube::to_face_turns(cube::parse_moves(o.moves));
   const cube::CubieCube target = given.empty() ? cube::random_cube(o.seed) : cube::CubieCube();
