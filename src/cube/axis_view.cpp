@@ -1,7 +1,7 @@
-#include "bimanip/cube/axis_view.hpp"
+#include "cube/axis_view.hpp"
 
-#include "bimanip/cube/coordinates.hpp"
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/symmetry.hpp"
 
 namespace bimanip::cube {
 

@@ -1,4 +1,4 @@
-#include "bimanip/cube/coordinates.hpp"
+#include "cube/coordinates.hpp"
 
 #include <algorithm>
 #include <stdexcept>

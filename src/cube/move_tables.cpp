@@ -1,7 +1,7 @@
-#include "bimanip/cube/move_tables.hpp"
+#include "cube/move_tables.hpp"
 
-#include "bimanip/cube/coordinates.hpp"
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/symmetry.hpp"
 
 namespace bimanip::cube {
 namespace {

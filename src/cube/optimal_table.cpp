@@ -1,4 +1,4 @@
-#include "bimanip/cube/optimal_table.hpp"
+#include "cube/optimal_table.hpp"
 
 #include <functional>
 #include <mutex>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "bimanip/cube/coordinates.hpp"
-#include "bimanip/cube/table_cache.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/table_cache.hpp"
 
 namespace bimanip::cube {
 

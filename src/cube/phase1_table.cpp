@@ -1,4 +1,4 @@
-#include "bimanip/cube/phase1_table.hpp"
+#include "cube/phase1_table.hpp"
 
 #include <array>
 #include <bit>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "bimanip/cube/table_cache.hpp"
+#include "cube/table_cache.hpp"
 
 namespace bimanip::cube {
 namespace {

@@ -1,6 +1,6 @@
-#include "bimanip/cube/pruning_tables.hpp"
+#include "cube/pruning_tables.hpp"
 
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/symmetry.hpp"
 
 namespace bimanip::cube {
 namespace {

@@ -9,13 +9,13 @@
 #include <random>
 
 #include "bimanip/common/clock.hpp"
-#include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
-#include "bimanip/cube/optimal_table.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/solver_tables.hpp"
-#include "bimanip/cube/table_cache.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/optimal_table.hpp"
+#include "cube/solver_tables.hpp"
+#include "cube/table_cache.hpp"
 
 namespace bimanip::cube {
 namespace {

@@ -1,11 +1,11 @@
-#include "bimanip/cube/solver_tables.hpp"
+#include "cube/solver_tables.hpp"
 
 #include <numeric>
 
-#include "bimanip/cube/coordinates.hpp"
-#include "bimanip/cube/flip_slice_classes.hpp"
-#include "bimanip/cube/phase1_table.hpp"
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/flip_slice_classes.hpp"
+#include "cube/phase1_table.hpp"
+#include "cube/symmetry.hpp"
 
 namespace bimanip::cube {
 namespace {

@@ -1,6 +1,6 @@
-#include "bimanip/cube/sym_classes.hpp"
+#include "cube/sym_classes.hpp"
 
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/symmetry.hpp"
 
 namespace bimanip::cube {
 

@@ -1,8 +1,8 @@
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/symmetry.hpp"
 
 #include <stdexcept>
 
-#include "bimanip/cube/coordinates.hpp"
+#include "cube/coordinates.hpp"
 
 namespace bimanip::cube {
 namespace {

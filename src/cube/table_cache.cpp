@@ -1,4 +1,4 @@
-#include "bimanip/cube/table_cache.hpp"
+#include "cube/table_cache.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>

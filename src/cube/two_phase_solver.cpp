@@ -4,13 +4,13 @@
 #include <array>
 #include <string>
 
-#include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
-#include "bimanip/cube/phase1_table.hpp"
-#include "bimanip/cube/search_budget.hpp"
-#include "bimanip/cube/solver_tables.hpp"
-#include "bimanip/cube/symmetry.hpp"
-#include "bimanip/cube/table_cache.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/phase1_table.hpp"
+#include "cube/search_budget.hpp"
+#include "cube/solver_tables.hpp"
+#include "cube/symmetry.hpp"
+#include "cube/table_cache.hpp"
 
 namespace bimanip::cube {
 

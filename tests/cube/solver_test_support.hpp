@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "bimanip/cube/coordinates.hpp"
+#include "cube/coordinates.hpp"
 
 namespace bimanip::cube::test {
 

@@ -1,10 +1,9 @@
-#include "bimanip/cube/axis_view.hpp"
-
 #include <gtest/gtest.h>
 
-#include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/axis_view.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/symmetry.hpp"
 
 namespace bimanip::cube {
 namespace {

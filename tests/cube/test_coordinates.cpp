@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/solver_tables.hpp"
-#include "bimanip/cube/table_cache.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/solver_tables.hpp"
+#include "cube/table_cache.hpp"
 #include "solver_test_support.hpp"
 
 namespace bimanip::cube {

@@ -5,12 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
-#include "bimanip/cube/optimal_table.hpp"
-#include "bimanip/cube/phase1_table.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/solver_tables.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/optimal_table.hpp"
+#include "cube/phase1_table.hpp"
+#include "cube/solver_tables.hpp"
 #include "solver_test_support.hpp"
 
 namespace bimanip::cube {

@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <vector>
 
-#include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
-#include "bimanip/cube/optimal_table.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/solver_tables.hpp"
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/optimal_table.hpp"
+#include "cube/solver_tables.hpp"
+#include "cube/symmetry.hpp"
 #include "solver_test_support.hpp"
 
 namespace bimanip::cube {

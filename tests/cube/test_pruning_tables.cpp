@@ -5,13 +5,13 @@
 
 #include <bit>
 
-#include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
-#include "bimanip/cube/phase1_table.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/solver_tables.hpp"
-#include "bimanip/cube/symmetry.hpp"
-#include "bimanip/cube/table_cache.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/phase1_table.hpp"
+#include "cube/solver_tables.hpp"
+#include "cube/symmetry.hpp"
+#include "cube/table_cache.hpp"
 #include "solver_test_support.hpp"
 
 namespace bimanip::cube {

@@ -2,12 +2,12 @@
 
 #include <set>
 
-#include "bimanip/cube/coordinates.hpp"
-#include "bimanip/cube/flip_slice_classes.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/solver_tables.hpp"
-#include "bimanip/cube/symmetry.hpp"
-#include "bimanip/cube/table_cache.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/flip_slice_classes.hpp"
+#include "cube/solver_tables.hpp"
+#include "cube/symmetry.hpp"
+#include "cube/table_cache.hpp"
 
 namespace bimanip::cube {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <fstream>
 
-#include "bimanip/cube/table_cache.hpp"
+#include "cube/table_cache.hpp"
 
 namespace bimanip::cube {
 namespace {

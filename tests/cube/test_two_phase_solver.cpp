@@ -2,9 +2,9 @@
 
 #include <set>
 
-#include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/random_cube.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
+#include "cube/coordinates.hpp"
 #include "solver_test_support.hpp"
 
 namespace bimanip::cube {

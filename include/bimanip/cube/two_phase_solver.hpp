@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "bimanip/cube/cubie_cube.hpp"
-#include "bimanip/cube/search_budget.hpp"
 
 namespace bimanip::cube {
 
@@ -19,6 +18,10 @@ struct SolverTables;
 // How optimal mode gets its large table (optimal_table.hpp): use the cache file if there is
 // one, build (minutes) and cache it if missing, or never use it (the small heuristic only).
 enum class OptimalTableUse : std::uint8_t { kIfCached, kBuild, kOff };
+
+// The clock a solve's time budget runs on: wall-clock time (steady clock), or the CPU time of
+// the searching thread (for measurements on a shared machine).
+enum class BudgetClock { kWall, kThreadCpu };
 
 struct SolveOptions {
   int max_length = 21;        // no solution longer than this (half-turn metric)

@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "bimanip/cube/cubie_cube.hpp"
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/symmetry.hpp"
 
 namespace bimanip::cube {
 

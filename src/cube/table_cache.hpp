@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "bimanip/cube/solver_tables.hpp"
+#include "cube/solver_tables.hpp"
 
 namespace bimanip::cube {
 

@@ -7,10 +7,9 @@
 #include <chrono>
 
 #include "bimanip/common/clock.hpp"
+#include "bimanip/cube/two_phase_solver.hpp"  // BudgetClock
 
 namespace bimanip::cube {
-
-enum class BudgetClock { kWall, kThreadCpu };
 
 class SearchBudget {
  public:

@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "bimanip/cube/mod3_table.hpp"
-#include "bimanip/cube/move_tables.hpp"
-#include "bimanip/cube/pruning_tables.hpp"
-#include "bimanip/cube/sym_classes.hpp"
+#include "cube/mod3_table.hpp"
+#include "cube/move_tables.hpp"
+#include "cube/pruning_tables.hpp"
+#include "cube/sym_classes.hpp"
 
 namespace bimanip::cube {
 

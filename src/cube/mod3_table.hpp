@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "bimanip/cube/huge_page_allocator.hpp"
+#include "cube/huge_page_allocator.hpp"
 
 namespace bimanip::cube {
 

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "bimanip/cube/mod3_table.hpp"
+#include "cube/mod3_table.hpp"
 
 namespace bimanip::cube {
 

@@ -7,8 +7,8 @@
 #include <functional>
 #include <vector>
 
-#include "bimanip/cube/huge_page_allocator.hpp"
-#include "bimanip/cube/move_tables.hpp"
+#include "cube/huge_page_allocator.hpp"
+#include "cube/move_tables.hpp"
 
 namespace bimanip::cube {
 

@@ -4,9 +4,9 @@
 // classes. The flip alone is not well defined under conjugation (a quarter turn about U-D flips
 // the slice edges), the pair is.
 
-#include "bimanip/cube/coordinates.hpp"
-#include "bimanip/cube/move_tables.hpp"
-#include "bimanip/cube/sym_classes.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/move_tables.hpp"
+#include "cube/sym_classes.hpp"
 
 namespace bimanip::cube {
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "bimanip/cube/move_tables.hpp"
-#include "bimanip/cube/sym_classes.hpp"
+#include "cube/move_tables.hpp"
+#include "cube/sym_classes.hpp"
 
 namespace bimanip::cube {
 

@@ -8,11 +8,11 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "bimanip/cube/flip_slice_classes.hpp"
-#include "bimanip/cube/mod3_table.hpp"
-#include "bimanip/cube/nibble_table.hpp"
-#include "bimanip/cube/solver_tables.hpp"
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/flip_slice_classes.hpp"
+#include "cube/mod3_table.hpp"
+#include "cube/nibble_table.hpp"
+#include "cube/solver_tables.hpp"
+#include "cube/symmetry.hpp"
 
 namespace bimanip::cube {
 

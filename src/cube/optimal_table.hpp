@@ -18,10 +18,10 @@
 #include <optional>
 #include <string>
 
-#include "bimanip/cube/nibble_table.hpp"
-#include "bimanip/cube/phase1_table.hpp"
-#include "bimanip/cube/table_cache.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
+#include "cube/nibble_table.hpp"
+#include "cube/phase1_table.hpp"
+#include "cube/table_cache.hpp"
 
 namespace bimanip::cube {
 
