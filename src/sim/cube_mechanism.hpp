@@ -18,7 +18,7 @@
 
 #include "bimanip/cube/cubie_cube.hpp"
 #include "bimanip/sim/sim_config.hpp"
-#include "bimanip/sim/sticker_cube.hpp"
+#include "sim/sticker_cube.hpp"
 
 namespace bimanip::sim {
 

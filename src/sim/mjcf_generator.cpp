@@ -2,7 +2,7 @@
 // joint frame (T_parent_joint) and whose hinge turns about the model's axis, so MuJoCo's forward
 // kinematics is the model's by construction. Inertias are given explicitly (visual geoms carry
 // no mass); only jaw pads, cube boxes and static geoms collide.
-#include "bimanip/sim/mjcf_generator.hpp"
+#include "sim/mjcf_generator.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "bimanip/robot/pose.hpp"
-#include "bimanip/sim/sticker_cube.hpp"
 #include "sim/cube_geometry.hpp"
 #include "sim/mjcf_names.hpp"
+#include "sim/sticker_cube.hpp"
 
 namespace bimanip::sim {
 namespace {

@@ -8,8 +8,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "bimanip/sim/mjcf_generator.hpp"
 #include "sim/cube_mechanism.hpp"
+#include "sim/mjcf_generator.hpp"
 #include "sim/mjcf_names.hpp"
 #include "sim/mujoco_errors.hpp"
 #include "sim/renderer.hpp"

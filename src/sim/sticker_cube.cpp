@@ -1,6 +1,6 @@
 // Stickers as (position, normal) pairs: a face turn is a rotation of the integer grid, so the
 // colours shown follow from geometry alone, without the cubie tables of cube/.
-#include "bimanip/sim/sticker_cube.hpp"
+#include "sim/sticker_cube.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "bimanip/sim/mjcf_generator.hpp"
 #include "bimanip/sim/sim_cell.hpp"
 #include "cell_fixture.hpp"
+#include "sim/mjcf_generator.hpp"
 #include "sim/mujoco_errors.hpp"
 
 namespace bimanip::sim {

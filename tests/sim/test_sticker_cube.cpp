@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "bimanip/sim/sticker_cube.hpp"
 #include "kociemba_facelets.hpp"
+#include "sim/sticker_cube.hpp"
 
 namespace bimanip::sim {
 namespace {
