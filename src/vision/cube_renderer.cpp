@@ -4,7 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "bimanip/vision/srgb.hpp"
+#include "vision/srgb.hpp"
 
 namespace bimanip::vision {
 namespace {

@@ -6,8 +6,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "bimanip/vision/cielab.hpp"
-#include "bimanip/vision/srgb.hpp"
+#include "vision/cielab.hpp"
+#include "vision/srgb.hpp"
 
 namespace bimanip::vision {
 namespace {

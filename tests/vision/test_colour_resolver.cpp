@@ -11,9 +11,9 @@
 
 #include "bimanip/cube/random_cube.hpp"
 #include "bimanip/vision/colour_resolver.hpp"
-#include "bimanip/vision/srgb.hpp"
 #include "bimanip/vision/sticker_colour_file.hpp"
 #include "vision/facelet_faces.hpp"
+#include "vision/srgb.hpp"
 
 namespace bimanip::vision {
 namespace {
