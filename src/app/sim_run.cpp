@@ -1,7 +1,6 @@
 #include "app/sim_run.hpp"
 
 #include <fmt/format.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -12,8 +11,11 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "app/ppm_image.hpp"
+#include "app/sim_config_loading.hpp"
 #include "bimanip/agents/cube_task.hpp"
 #include "bimanip/agents/lock_step.hpp"
+#include "bimanip/common/clock.hpp"
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
 #include "bimanip/cube/random_cube.hpp"
@@ -27,24 +29,6 @@
 
 namespace bimanip::app {
 namespace {
-
-double process_cpu_s() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-sim::SimConfig load_config(const SimRunOptions& o) {
-  sim::SimConfig c = o.config_path.empty() ? sim::SimConfig{} : sim::load_sim_config(o.config_path);
-  if (!o.faults_path.empty()) {
-    const sim::SimConfig f = sim::load_sim_config(o.faults_path);
-    c.faults = f.faults;
-    c.cube.jam_probability = f.cube.jam_probability;
-  }
-  c.seed = o.seed;
-  return c;
-}
 
 // A camera image -> the cube's pose and the facelets it shows ('?' where not seen whole).
 agents::VisionResult localize(const effector::Image& image, const effector::CameraInfo& camera) {
@@ -110,14 +94,6 @@ std::vector<cube::FaceTurn> scramble_for(const cube::CubieCube& target,
 agents::ViewPoint eye_view(const robot::CellModel& model) {
   if (auto q = robot::default_cube_view_joints(model)) return {"arm1_eye", effector::Arm::A1, *q};
   return {};  // the global camera
-}
-
-void write_ppm(const std::filesystem::path& path, const effector::Image& img) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-  out << "P6\n" << img.width << ' ' << img.height << "\n255\n";
-  out.write(reinterpret_cast<const char*>(img.rgb.data()),
-            static_cast<std::streamsize>(img.rgb.size()));
 }
 
 nlohmann::json stages_json(const agents::CubeTaskReport& r) {
@@ -208,7 +184,7 @@ class TruthCsv {
 
 int run_simulated(const SimRunOptions& o, std::ostream& out) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const double cpu0 = process_cpu_s();
+  const double cpu0 = common::process_cpu_s();
   const std::filesystem::path dir(o.out_dir);
   std::filesystem::create_directories(dir);
   std::ofstream events(dir / "events.jsonl");
@@ -217,7 +193,8 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
 
   const std::string cell_path = o.cell_path.empty() ? robot::default_cell_path() : o.cell_path;
   const robot::CellModel model = robot::load_cell_model(cell_path);
-  const sim::SimConfig config = load_config(o);
+  sim::SimConfig config = load_sim_config_with_faults(o.config_path, o.faults_path);
+  config.seed = o.seed;
   cube::TwoPhaseSolver solver;
   const std::vector<cube::FaceTurn> given = cube::to_face_turns(cube::parse_moves(o.moves));
   const cube::CubieCube target = given.empty() ? cube::random_cube(o.seed) : cube::CubieCube();
@@ -278,7 +255,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   const bool solved = truth.state == cube::CubieCube();
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  const double cpu_s = process_cpu_s() - cpu0;
+  const double cpu_s = common::process_cpu_s() - cpu0;
   if (result.failure) out << "FAILED:    " << result.failure->to_string() << '\n';
   out << "check:     ground truth (independent of the run): " << truth.shown_facelets << " — "
       << (solved ? "solved" : "NOT solved") << ", " << truth.completed_quarter_turns

@@ -2,7 +2,7 @@
 // joint frame (T_parent_joint) and whose hinge turns about the model's axis, so MuJoCo's forward
 // kinematics is the model's by construction. Inertias are given explicitly (visual geoms carry
 // no mass); only jaw pads, cube boxes and static geoms collide.
-#include "bimanip/sim/mjcf_generator.hpp"
+#include "sim/mjcf_generator.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -10,9 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "bimanip/sim/sticker_cube.hpp"
+#include "bimanip/robot/pose.hpp"
 #include "sim/cube_geometry.hpp"
 #include "sim/mjcf_names.hpp"
+#include "sim/sticker_cube.hpp"
 
 namespace bimanip::sim {
 namespace {
@@ -428,13 +429,7 @@ Eigen::Isometry3d real_base_pose(const robot::CellModel& model, const SimConfig&
   Eigen::Isometry3d T = model.T_world_base[index(arm)];
   const BaseCalibrationError& e = config.faults.base_error;
   if (e.arm != arm) return T;
-  Eigen::Isometry3d T_err = Eigen::Isometry3d::Identity();
-  T_err.translation() = e.position_m;
-  T_err.linear() = (Eigen::AngleAxisd(e.rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(e.rpy_rad.y(), Eigen::Vector3d::UnitY()) *
-                    Eigen::AngleAxisd(e.rpy_rad.x(), Eigen::Vector3d::UnitX()))
-                       .toRotationMatrix();
-  return T * T_err;
+  return T * robot::pose_from_xyz_rpy(e.position_m, e.rpy_rad);
 }
 
 std::string generate_mjcf(const robot::CellModel& model, const SimConfig& config) {

@@ -9,10 +9,10 @@
 
 #include "bimanip/cube/random_cube.hpp"
 #include "bimanip/vision/colour_resolver.hpp"
-#include "bimanip/vision/srgb.hpp"
 #include "bimanip/vision/sticker_colour_file.hpp"
 #include "expected_tsv.hpp"
 #include "vision/facelet_faces.hpp"
+#include "vision/srgb.hpp"
 
 namespace bimanip::vision {
 namespace {
