@@ -23,7 +23,7 @@ namespace {
 
 // Prints the facelet string, or why there is none (exit 3: ambiguous or impossible reading).
 int print_reading(const vision::ColourReading& r) {
-  if (r.status != vision::ReadingStatus::kOk) {
+  if (r.status != vision::ReadingStatus::Ok) {
     std::cerr << "error: " << vision::to_string(r.status) << " reading: " << r.message << '\n';
     return 3;
   }

@@ -48,10 +48,10 @@ ProcessOptimalTable& process_optimal_table() {
 }  // namespace
 
 const OptimalTable* optimal_table(OptimalTableUse use, TableLoadReport* report) {
-  if (use == OptimalTableUse::kOff) return nullptr;
+  if (use == OptimalTableUse::Off) return nullptr;
   ProcessOptimalTable& p = process_optimal_table();
   const std::lock_guard<std::mutex> lock(p.mutex);
-  const bool build = use == OptimalTableUse::kBuild;
+  const bool build = use == OptimalTableUse::Build;
   if (!p.table && (!p.tried || build)) {
     p.tried = true;
     const SolverTables& t = solver_tables();

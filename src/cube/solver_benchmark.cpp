@@ -70,9 +70,9 @@ std::string read_load_average() {
 }  // namespace
 
 OptimalTableUse parse_optimal_table_use(const std::string& text) {
-  if (text == "auto") return OptimalTableUse::kIfCached;
-  if (text == "build") return OptimalTableUse::kBuild;
-  if (text == "off") return OptimalTableUse::kOff;
+  if (text == "auto") return OptimalTableUse::IfCached;
+  if (text == "build") return OptimalTableUse::Build;
+  if (text == "off") return OptimalTableUse::Off;
   throw std::invalid_argument("optimal table: '" + text + "' is not one of auto, build, off");
 }
 
@@ -128,7 +128,7 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
     for (std::size_t i = 0; i < n; ++i) {
       SolveOptions o;
       o.time_limit_ms = budget;
-      o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
+      o.budget_clock = config.cpu_budget ? BudgetClock::ThreadCpu : BudgetClock::Wall;
       ++p.states;
       const double cpu0 = thread_cpu_ms();
       try {
@@ -169,7 +169,7 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       o.optimal = true;
       o.max_length = 20;
       o.time_limit_ms = config.optimal_time_limit_ms;
-      o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
+      o.budget_clock = config.cpu_budget ? BudgetClock::ThreadCpu : BudgetClock::Wall;
       o.threads = config.optimal_threads;
       const double cpu0 = process_cpu_ms();
       SolverBenchmarkResult::OptimalRun run;

@@ -147,11 +147,11 @@ void check_input(const CubeColours& rgb, const StickerWeights& w) {
 
 const char* to_string(ReadingStatus status) {
   switch (status) {
-    case ReadingStatus::kOk:
+    case ReadingStatus::Ok:
       return "ok";
-    case ReadingStatus::kAmbiguous:
+    case ReadingStatus::Ambiguous:
       return "ambiguous";
-    case ReadingStatus::kImpossible:
+    case ReadingStatus::Impossible:
       return "impossible";
   }
   return "?";
@@ -220,11 +220,11 @@ ColourReading resolve_colours(const CubeColours& rgb, const StickerWeights& weig
   reading.margin =
       (std::min(best[1].cost, std::max(reach, upper_bound)) - best[0].cost) / (2.0 * sigma2);
   if (reading.margin < options.ambiguity_margin) {
-    reading.status = ReadingStatus::kAmbiguous;
+    reading.status = ReadingStatus::Ambiguous;
     reading.message = "two readings explain the colours about equally well: " + reading.facelets +
                       " and " + reading.runner_up;
   } else {
-    reading.status = ReadingStatus::kOk;
+    reading.status = ReadingStatus::Ok;
   }
   return reading;
 }

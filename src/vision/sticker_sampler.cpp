@@ -170,7 +170,7 @@ StickerSample sample_one(const cv::Mat& bgr, const Projector& project,
   const Vec3 c_cam = project.T_camera_cube * c;
   const Vec3 n_cam = project.T_camera_cube.linear() * f.normal;
   s.cos_view = -n_cam.dot(c_cam.normalized());
-  if (s.cos_view <= 0) return s;  // kBackFacing
+  if (s.cos_view <= 0) return s;  // BackFacing
   const double half = 0.5 * o.patch_fraction * o.geometry.sticker;
   const std::array<Vec3, 4> corners{
       c - half * f.right - half * f.down, c + half * f.right - half * f.down,
@@ -179,7 +179,7 @@ StickerSample sample_one(const cv::Mat& bgr, const Projector& project,
   for (int k = 0; k < 4; ++k) {
     const auto p = project(corners[static_cast<std::size_t>(k)]);
     if (!p || !project.inside(*p)) {
-      s.visibility = StickerVisibility::kOutOfImage;
+      s.visibility = StickerVisibility::OutOfImage;
       return s;
     }
     q[static_cast<std::size_t>(k)] = *p;
@@ -187,11 +187,11 @@ StickerSample sample_one(const cv::Mat& bgr, const Projector& project,
   s.patch_px = std::min(0.5 * (cv::norm(q[1] - q[0]) + cv::norm(q[2] - q[3])),
                         0.5 * (cv::norm(q[3] - q[0]) + cv::norm(q[2] - q[1])));
   if (s.cos_view < o.min_cos_view || s.patch_px < o.min_patch_px) {
-    s.visibility = StickerVisibility::kOblique;
+    s.visibility = StickerVisibility::Oblique;
     return s;
   }
   if (hidden_by_occluders(corners, c, T_world_cube, camera, o)) {
-    s.visibility = StickerVisibility::kOccluded;
+    s.visibility = StickerVisibility::Occluded;
     return s;
   }
   const int n = std::clamp(static_cast<int>(std::ceil(s.patch_px)), 3, 24);
@@ -200,10 +200,10 @@ StickerSample sample_one(const cv::Mat& bgr, const Projector& project,
   const double inside = std::max({s.rgb[0], s.rgb[1], s.rgb[2]});
   s.gap_contrast = gap ? inside / std::max(*gap, 1.0) : 0.0;
   if (s.uniformity < o.min_uniformity || (gap && s.gap_contrast < o.min_gap_contrast)) {
-    s.visibility = StickerVisibility::kOccluded;
+    s.visibility = StickerVisibility::Occluded;
     return s;
   }
-  s.visibility = StickerVisibility::kSeen;
+  s.visibility = StickerVisibility::Seen;
   // Squarely seen, large patches count fully; grazing or tiny ones less.
   s.confidence = std::max(0.2, ramp(s.cos_view, o.min_cos_view, 0.7) *
                                    ramp(s.patch_px, o.min_patch_px, 3.0 * o.min_patch_px));
@@ -220,15 +220,15 @@ std::string names_of(const std::vector<int>& facelets) {
 
 const char* to_string(StickerVisibility v) {
   switch (v) {
-    case StickerVisibility::kSeen:
+    case StickerVisibility::Seen:
       return "seen";
-    case StickerVisibility::kBackFacing:
+    case StickerVisibility::BackFacing:
       return "back-facing";
-    case StickerVisibility::kOblique:
+    case StickerVisibility::Oblique:
       return "oblique";
-    case StickerVisibility::kOutOfImage:
+    case StickerVisibility::OutOfImage:
       return "out of image";
-    case StickerVisibility::kOccluded:
+    case StickerVisibility::Occluded:
       return "occluded";
   }
   return "?";
@@ -266,8 +266,8 @@ cv::Mat draw_sticker_samples(const cv::Mat& bgr, const effector::CameraInfo& cam
   const double half = 0.5 * o.patch_fraction * o.geometry.sticker;
   for (int i = 0; i < cube::kFacelets; ++i) {
     const StickerSample& s = samples[static_cast<std::size_t>(i)];
-    if (s.visibility == StickerVisibility::kBackFacing ||
-        s.visibility == StickerVisibility::kOutOfImage)
+    if (s.visibility == StickerVisibility::BackFacing ||
+        s.visibility == StickerVisibility::OutOfImage)
       continue;
     const FaceFrame& f = face_frame(i / 9);
     const Vec3 c = sticker_centre(o.geometry, i / 9, (i % 9) / 3, i % 3);
@@ -276,7 +276,7 @@ cv::Mat draw_sticker_samples(const cv::Mat& bgr, const effector::CameraInfo& cam
       if (const auto q = project(c + half * (a * f.right + b * f.down)))
         poly.emplace_back(cvRound(q->x), cvRound(q->y));
     const cv::Scalar colour = s.seen() ? cv::Scalar(0, 255, 0)
-                              : s.visibility == StickerVisibility::kOccluded
+                              : s.visibility == StickerVisibility::Occluded
                                   ? cv::Scalar(0, 0, 255)
                                   : cv::Scalar(0, 255, 255);
     cv::polylines(out, poly, true, colour, 1);

@@ -64,7 +64,7 @@ TEST(OptimalTable, ACubeAndItsConjugatesShareTheirCornerCombinationEntry) {
 // built by the tests (minutes, 2.5 GB).
 TEST(OptimalTable, TheLargeTableGivesTheSameOptimalLengths) {
   if (!std::filesystem::exists(optimal_table_file())) GTEST_SKIP() << "no large table file";
-  const OptimalTable* large = optimal_table(OptimalTableUse::kIfCached);
+  const OptimalTable* large = optimal_table(OptimalTableUse::IfCached);
   ASSERT_NE(large, nullptr);
   OptimalSolver with(solver_tables(), large);
   OptimalSolver without(solver_tables());

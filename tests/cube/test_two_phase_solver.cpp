@@ -93,7 +93,7 @@ TEST(TwoPhaseSolver, AThreadCpuBudgetAlsoEndsTheSearch) {
   const CubieCube c = random_cube(std::uint64_t{23});
   SolveOptions o;
   o.time_limit_ms = 30;
-  o.budget_clock = BudgetClock::kThreadCpu;
+  o.budget_clock = BudgetClock::ThreadCpu;
   try {
     const Solution s = solver.solve(c, o);
     EXPECT_TRUE(s.stopped_on_budget);

@@ -59,7 +59,7 @@ TEST(ColourResolver, ReadsEveryRealMeasurementExactly) {
   ASSERT_EQ(cases.size(), 4u);
   for (const auto& c : cases) {
     const ColourReading r = resolve_colours(load_sticker_colours(kDataDir + c.file));
-    EXPECT_EQ(r.status, ReadingStatus::kOk) << c.file << ": " << r.message;
+    EXPECT_EQ(r.status, ReadingStatus::Ok) << c.file << ": " << r.message;
     EXPECT_EQ(r.facelets, c.expected) << c.file;
     std::printf("%s margin %.1f mean distance %.1f\n", c.file.c_str(), r.margin, r.mean_distance);
   }
@@ -84,7 +84,7 @@ TEST(ColourResolver, ReadsPerturbedRealMeasurements) {
     for (int trial = 0; trial < 25; ++trial) {
       const ColourReading r = resolve_colours(perturb(base, rng, 0.25, 3.0));
       ++total;
-      if (r.status == ReadingStatus::kAmbiguous)
+      if (r.status == ReadingStatus::Ambiguous)
         ++ambiguous;
       else if (r.facelets != c.expected)
         ++wrong;
@@ -130,7 +130,7 @@ TEST(ColourResolver, ReadsSyntheticScrambledCubesUnderCastsAndNoise) {
     std::string expected;
     const CubeColours colours = perturb(synthetic_cube(rng, &expected), rng, 0.2, 2.0);
     const ColourReading r = resolve_colours(colours);
-    if (r.status == ReadingStatus::kAmbiguous)
+    if (r.status == ReadingStatus::Ambiguous)
       ++ambiguous;
     else if (r.facelets != expected)
       ++wrong;
@@ -152,7 +152,7 @@ TEST(ColourResolver, ReportsAmbiguityWhenTwoColourClassesMerge) {
     colours[i] = {128, 128, 128};
   }
   const ColourReading r = resolve_colours(colours);
-  EXPECT_EQ(r.status, ReadingStatus::kAmbiguous) << r.facelets;
+  EXPECT_EQ(r.status, ReadingStatus::Ambiguous) << r.facelets;
   EXPECT_FALSE(r.runner_up.empty());
   EXPECT_NE(r.runner_up, r.facelets);
 }
@@ -161,7 +161,7 @@ TEST(ColourResolver, SameCentreColoursAreImpossible) {
   CubeColours colours = load_sticker_colours(kDataDir + real_cases().at(0).file);
   colours[13] = colours[4];  // R centre painted like U's
   const ColourReading r = resolve_colours(colours);
-  EXPECT_EQ(r.status, ReadingStatus::kImpossible);
+  EXPECT_EQ(r.status, ReadingStatus::Impossible);
   EXPECT_NE(r.message.find("centres of U and R"), std::string::npos) << r.message;
 }
 

@@ -69,7 +69,7 @@ TEST(FaceReader, ReadsScrambledCubesFromSixPhotos) {
       photos[f] = render_cube(scene, o);
     }
     const CubeFromFaces r = read_cube_faces(photos);
-    if (r.reading.status != ReadingStatus::kOk) {
+    if (r.reading.status != ReadingStatus::Ok) {
       ++reported;
       std::printf("%s\n", r.reading.message.c_str());
     } else if (r.reading.facelets == detail::facelet_string(scene.facelet_faces))

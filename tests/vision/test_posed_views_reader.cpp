@@ -50,7 +50,7 @@ const Shots& shots() {
 
 TEST(PosedViewsReader, FourEyeInHandViewsReadAll54) {
   const MergedColours m = read_posed_views(shots().views);
-  EXPECT_EQ(m.reading.status, ReadingStatus::kOk);
+  EXPECT_EQ(m.reading.status, ReadingStatus::Ok);
   EXPECT_EQ(m.reading.facelets, shots().truth);
   EXPECT_TRUE(m.unseen.empty());
   for (int i = 0; i < 54; ++i) EXPECT_GE(m.view[static_cast<std::size_t>(i)], 0) << i;

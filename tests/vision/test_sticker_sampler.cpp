@@ -40,7 +40,7 @@ void debug_crop(const test::SimView& v, const StickerSamples& s, int k, cv::Mat 
   cv::resize(img(roi), big, cv::Size(480, 480), 0, 0, cv::INTER_NEAREST);
   cv::imwrite("/tmp/vis/raw" + std::to_string(k) + ".png", big);
   for (int i = 0; i < 54; ++i)
-    if (s[i].visibility != StickerVisibility::kBackFacing)
+    if (s[i].visibility != StickerVisibility::BackFacing)
       std::printf("view %d %s %s cos %.2f px %.1f uniform %.2f gap %.2f rgb %.0f %.0f %.0f\n", k,
                   cube::facelet_name(i).c_str(), to_string(s[i].visibility), s[i].cos_view,
                   s[i].patch_px, s[i].uniformity, s[i].gap_contrast, s[i].rgb[0], s[i].rgb[1],
@@ -75,8 +75,8 @@ int count(const StickerSamples& s, StickerVisibility v) {
 
 TEST(StickerSampler, SeesThreeFacesOfTheCubeTurnedAtHome) {
   for (const StickerSamples& s : four_views().samples) {
-    EXPECT_EQ(count(s, StickerVisibility::kSeen), 27);
-    EXPECT_EQ(count(s, StickerVisibility::kBackFacing), 27);
+    EXPECT_EQ(count(s, StickerVisibility::Seen), 27);
+    EXPECT_EQ(count(s, StickerVisibility::BackFacing), 27);
   }
 }
 
@@ -84,7 +84,7 @@ TEST(StickerSampler, FourViewsResolveAllFiftyFourFacelets) {
   const Views& v = four_views();
   const MergedColours m = merge_and_resolve(v.samples);
   EXPECT_TRUE(m.unseen.empty());
-  EXPECT_EQ(m.reading.status, ReadingStatus::kOk) << m.reading.message;
+  EXPECT_EQ(m.reading.status, ReadingStatus::Ok) << m.reading.message;
   EXPECT_EQ(m.reading.facelets, v.sim[0].truth.shown_facelets);
 }
 
@@ -97,7 +97,7 @@ TEST(StickerSampler, APoseOffByTwoMillimetresAndADegreeStillReadsRight) {
     T.linear() = T.linear() * AngleAxisd(M_PI / 180, Vector3d(1, 1, 0).normalized());
     samples.push_back(sample_stickers(v.sim[k].image, v.sim[k].camera, T));
     if (getenv("BIMANIP_VISION_DEBUG")) debug_crop(v.sim[k], samples.back(), 10 + k);
-    EXPECT_EQ(count(samples.back(), StickerVisibility::kSeen), 27) << "view " << k;
+    EXPECT_EQ(count(samples.back(), StickerVisibility::Seen), 27) << "view " << k;
   }
   const MergedColours m = merge_and_resolve(samples);
   EXPECT_EQ(m.reading.facelets, v.sim[0].truth.shown_facelets);
@@ -125,7 +125,7 @@ TEST(StickerSampler, APadOverHalfASticker_FarAway_MakesItOccluded) {
   paint_over(bgr, v, F, -0.0095, 0.0, -0.0095, 0.0095, cv::Scalar(25, 25, 25));  // F5's left half
   const StickerSamples s = sample_stickers(bgr, v.camera, v.truth.T_world_cube);
   if (getenv("BIMANIP_VISION_DEBUG")) debug_crop(v, s, 9, bgr);
-  EXPECT_EQ(s[F * 9 + 4].visibility, StickerVisibility::kOccluded);
+  EXPECT_EQ(s[F * 9 + 4].visibility, StickerVisibility::Occluded);
   for (int i : {F * 9 + 3, F * 9 + 5}) EXPECT_TRUE(s[static_cast<std::size_t>(i)].seen());
 }
 
@@ -145,7 +145,7 @@ TEST(StickerSampler, AJawOrPadCoveringStickersNearby_MakesThemOccluded) {
   const StickerSamples s = sample_stickers(bgr, v.camera, v.truth.T_world_cube);
   if (getenv("BIMANIP_VISION_DEBUG")) debug_crop(v, s, 8, bgr);
   for (int i : {0, 1, 2, F * 9 + 4})
-    EXPECT_EQ(s[static_cast<std::size_t>(i)].visibility, StickerVisibility::kOccluded)
+    EXPECT_EQ(s[static_cast<std::size_t>(i)].visibility, StickerVisibility::Occluded)
         << cube::facelet_name(i) << ": " << to_string(s[static_cast<std::size_t>(i)].visibility);
   EXPECT_EQ(std::count_if(s.begin(), s.end(), [](const StickerSample& x) { return x.seen(); }),
             27 - 4);
@@ -166,7 +166,7 @@ TEST(StickerSampler, AKnownJawBoxHidesTheStickersBehindIt) {
   o.occluders.push_back(jaw);
   const StickerSamples s = sample_stickers(v.image, v.camera, v.truth.T_world_cube, o);
   for (int i : {0, 1, 2})
-    EXPECT_EQ(s[static_cast<std::size_t>(i)].visibility, StickerVisibility::kOccluded)
+    EXPECT_EQ(s[static_cast<std::size_t>(i)].visibility, StickerVisibility::Occluded)
         << cube::facelet_name(i);
   EXPECT_EQ(std::count_if(s.begin(), s.end(), [](const StickerSample& x) { return x.seen(); }),
             27 - 3);
@@ -182,7 +182,7 @@ TEST(StickerSampler, MissingCentresAndStickersAreNamed) {
     EXPECT_NE(std::string(e.what()).find("D5"), std::string::npos) << e.what();
   }
   std::vector<StickerSamples> samples = v.samples;
-  for (StickerSamples& s : samples) s[12].visibility = StickerVisibility::kOccluded;  // R4
+  for (StickerSamples& s : samples) s[12].visibility = StickerVisibility::Occluded;  // R4
   try {
     merge_and_resolve(samples);
     FAIL() << "R4 was never seen";

@@ -30,7 +30,7 @@ class OptimalSolver {
 
   // The heuristic's value at `cube` (a lower bound on its distance to solved).
   [[nodiscard]] int lower_bound(const CubieCube& cube,
-                                OptimalTableUse use = OptimalTableUse::kOff) const;
+                                OptimalTableUse use = OptimalTableUse::Off) const;
 
  private:
   const SolverTables& t_;

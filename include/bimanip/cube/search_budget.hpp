@@ -10,7 +10,7 @@
 
 namespace bimanip::cube {
 
-enum class BudgetClock { kWall, kThreadCpu };
+enum class BudgetClock { Wall, ThreadCpu };
 
 // A POSIX clock's time in ms.
 inline double clock_ms(clockid_t clock) {
@@ -27,7 +27,7 @@ class SearchBudget {
  public:
   using Clock = std::chrono::steady_clock;
 
-  explicit SearchBudget(double time_limit_ms, BudgetClock clock = BudgetClock::kWall)
+  explicit SearchBudget(double time_limit_ms, BudgetClock clock = BudgetClock::Wall)
       : clock_(clock),
         start_(Clock::now()),
         budget_start_(now_ms()),
@@ -49,7 +49,7 @@ class SearchBudget {
 
  private:
   [[nodiscard]] double now_ms() const {
-    if (clock_ == BudgetClock::kWall) {
+    if (clock_ == BudgetClock::Wall) {
       return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
     }
     return thread_cpu_ms();

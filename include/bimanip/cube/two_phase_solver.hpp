@@ -18,20 +18,20 @@ struct SolverTables;
 
 // How optimal mode gets its large table (optimal_table.hpp): use the cache file if there is
 // one, build (minutes) and cache it if missing, or never use it (the small heuristic only).
-enum class OptimalTableUse : std::uint8_t { kIfCached, kBuild, kOff };
+enum class OptimalTableUse : std::uint8_t { IfCached, Build, Off };
 
 struct SolveOptions {
   int max_length = 21;        // no solution longer than this (half-turn metric)
   double time_limit_ms = 10;  // wall-clock budget of the whole call
   int target_length = 0;      // stop as soon as a solution this short is found (0: keep going)
   bool optimal = false;       // fewest moves (OptimalSolver); time_limit_ms still bounds it
-  OptimalTableUse optimal_table = OptimalTableUse::kOff;  // the command uses kIfCached
+  OptimalTableUse optimal_table = OptimalTableUse::Off;  // the command uses IfCached
   // Optimal mode's search threads; the solution is the same whatever the count. With the
   // thread-CPU clock, each thread has the whole budget.
   int threads = 1;
   // What time_limit_ms counts: wall-clock time, or the solving thread's CPU time (for
   // benchmarks on a shared machine: what the wall budget would buy on an idle core).
-  BudgetClock budget_clock = BudgetClock::kWall;
+  BudgetClock budget_clock = BudgetClock::Wall;
 };
 
 struct Solution {

@@ -20,10 +20,10 @@ using StickerRgb = std::array<double, 3>;
 // The 54 sticker colours in facelet order: faces U, R, F, D, L, B, each row-major as in the net.
 using CubeColours = std::array<StickerRgb, 54>;
 
-enum class ReadingStatus { kOk, kAmbiguous, kImpossible };
+enum class ReadingStatus { Ok, Ambiguous, Impossible };
 
 struct ColourReading {
-  ReadingStatus status = ReadingStatus::kImpossible;
+  ReadingStatus status = ReadingStatus::Impossible;
   std::string facelets;   // the best valid reading, URFDLB letters naming faces by their centre
   std::string runner_up;  // the second-best valid reading (empty if none within reach)
   // Log-likelihood of the best over the runner-up, with the colour noise estimated from the

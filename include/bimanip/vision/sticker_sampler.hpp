@@ -24,24 +24,24 @@
 namespace bimanip::vision {
 
 enum class StickerVisibility {
-  kSeen,        // sampled and trusted
-  kBackFacing,  // its face turns away from the camera
-  kOblique,     // seen too obliquely or too small to sample
-  kOutOfImage,  // (part of) its patch falls outside the image or behind the camera
-  kOccluded,    // something covers it: patch not uniform or no dark gap around it
+  Seen,        // sampled and trusted
+  BackFacing,  // its face turns away from the camera
+  Oblique,     // seen too obliquely or too small to sample
+  OutOfImage,  // (part of) its patch falls outside the image or behind the camera
+  Occluded,    // something covers it: patch not uniform or no dark gap around it
 };
 const char* to_string(StickerVisibility v);
 
 struct StickerSample {
-  StickerVisibility visibility = StickerVisibility::kBackFacing;
-  double confidence = 0;        // 0..1; 0 unless kSeen
+  StickerVisibility visibility = StickerVisibility::BackFacing;
+  double confidence = 0;        // 0..1; 0 unless Seen
   StickerRgb rgb{};             // trimmed-mean sRGB of the inner patch (also when not trusted)
   std::array<double, 3> lab{};  // the same in CIELAB (L* 0..100)
   double cos_view = 0;          // cosine between the face normal and the direction to the camera
   double patch_px = 0;          // shorter side of the projected inner patch (pixels)
   double uniformity = 0;        // fraction of patch pixels within max_patch_delta_e of its median
   double gap_contrast = 0;      // patch brightness / brightness of the body gap around it
-  [[nodiscard]] bool seen() const { return visibility == StickerVisibility::kSeen; }
+  [[nodiscard]] bool seen() const { return visibility == StickerVisibility::Seen; }
 };
 
 // Facelet order URFDLB, each face row-major as in the net (cube_geometry.hpp).
@@ -56,7 +56,7 @@ struct OccluderBox {
 struct SamplerOptions {
   CubeGeometry geometry;
   // Stickers whose patch a known box hides from the camera (a ray from the camera to its centre
-  // or a corner passes through the box) are kOccluded whatever the image shows: the reliable
+  // or a corner passes through the box) are Occluded whatever the image shows: the reliable
   // check for a jaw covering whole stickers of a far-away cube.
   std::vector<OccluderBox> occluders;
   double patch_fraction = 0.5;    // inner patch side / sticker side
