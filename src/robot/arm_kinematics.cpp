@@ -17,7 +17,7 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kBranchTolerance = 1e-9;  // a branch must reproduce the pose to this (m, rad)
 
 using text::degrees;
-const auto fmt = [](double v, int precision = 4) { return text::fixed(v, precision); };
+std::string fmt(double v, int precision = 4) { return text::fixed(v, precision); }
 
 // Position error and rotation error (angle-axis) taking `from` to `to`, both in the base frame.
 Eigen::Matrix<double, 6, 1> twist_error(const Eigen::Isometry3d& from,

@@ -14,20 +14,20 @@ double segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   const double a = d1.squaredNorm();
   const double e = d2.squaredNorm();
   const double f = d2.dot(r);
-  constexpr double eps = 1e-18;
+  constexpr double kEps = 1e-18;
   double s = 0.0;
   double t = 0.0;
-  if (a <= eps && e <= eps) return r.norm();
-  if (a <= eps) {
+  if (a <= kEps && e <= kEps) return r.norm();
+  if (a <= kEps) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
     const double c = d1.dot(r);
-    if (e <= eps) {
+    if (e <= kEps) {
       s = std::clamp(-c / a, 0.0, 1.0);
     } else {
       const double b = d1.dot(d2);
       const double denom = a * e - b * b;
-      s = denom > eps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      s = denom > kEps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
       t = (b * s + f) / e;
       if (t < 0.0) {
         t = 0.0;

@@ -44,14 +44,14 @@ Eigen::Matrix3d rotation(const Eigen::Vector3d& u, double phi) {
 
 double face_turn_angle(int quarter_turns, bool prefer_positive) {
   const int q = ((quarter_turns % 4) + 4) % 4;  // 0..3 clockwise quarter turns
-  constexpr double half = std::numbers::pi / 2.0;
+  constexpr double kHalfPi = std::numbers::pi / 2.0;
   switch (q) {
     case 1:
-      return -half;
+      return -kHalfPi;
     case 2:
       return prefer_positive ? std::numbers::pi : -std::numbers::pi;
     case 3:
-      return half;
+      return kHalfPi;
     default:
       return 0.0;
   }

@@ -11,7 +11,7 @@ namespace {
 
 // Thermostat: heater on, x' = a (T_on - x); off, x' = -a x. Switches off at 22, on at 18.
 struct Thermostat {
-  static constexpr double a = 0.5, T_on = 30.0, low = 18.0, high = 22.0;
+  static constexpr double a = 0.5, T_on = 30.0, kLow = 18.0, kHigh = 22.0;
   std::shared_ptr<SignalSpace> space = std::make_shared<SignalSpace>();
   Signal<double> x = space->declare<double>("temperature", "degC", SignalOrigin::Internal);
   std::shared_ptr<Automaton> automaton = build();
@@ -30,14 +30,14 @@ struct Thermostat {
                     }});
     h->edge("on", "off",
             Guard::custom("hot", "temperature >= 22", {x},
-                          [sx](const GuardContext& c) { return c.x.get(sx) >= high; }));
+                          [sx](const GuardContext& c) { return c.x.get(sx) >= kHigh; }));
     h->edge("off", "on",
             Guard::custom("cold", "temperature <= 18", {x},
-                          [sx](const GuardContext& c) { return c.x.get(sx) <= low; }));
+                          [sx](const GuardContext& c) { return c.x.get(sx) <= kLow; }));
     h->invariant("on", Guard::below("below_30", x, 29.9));
     h->invariant("off", Guard::above("above_0", x, 0.0));
     h->edge("on", "broken", Guard::above("overheat", x, 29.0));
-    h->initial("on", Guard::below("starts_cold", x, high));
+    h->initial("on", Guard::below("starts_cold", x, kHigh));
     return h;
   }
 };
@@ -59,13 +59,13 @@ TEST(Thermostat, SwitchingTimesMatchTheClosedForm) {
   opt.macro_step_s = 1e-3;
   opt.trace = &trace;
   Executor ex(th.automaton, nullptr, opt);
-  ex.state().set(th.x, Thermostat::low);
+  ex.state().set(th.x, Thermostat::kLow);
   ex.run(20.0);
   EXPECT_EQ(ex.status(), Status::Running);
   const double heat =
-      std::log((Thermostat::T_on - Thermostat::low) / (Thermostat::T_on - Thermostat::high)) /
+      std::log((Thermostat::T_on - Thermostat::kLow) / (Thermostat::T_on - Thermostat::kHigh)) /
       Thermostat::a;
-  const double cool = std::log(Thermostat::high / Thermostat::low) / Thermostat::a;
+  const double cool = std::log(Thermostat::kHigh / Thermostat::kLow) / Thermostat::a;
   const auto times = edge_times(trace);
   ASSERT_GE(times.size(), 4u);
   // Each switch is detected at most one macro-step late; errors add up over switches.

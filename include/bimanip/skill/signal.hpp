@@ -39,23 +39,23 @@ template <class T>
 struct SignalTraits;
 template <>
 struct SignalTraits<double> {
-  static constexpr SignalType type = SignalType::Real;
-  static constexpr int width = 1;
+  static constexpr SignalType kType = SignalType::Real;
+  static constexpr int kWidth = 1;
 };
 template <>
 struct SignalTraits<bool> {
-  static constexpr SignalType type = SignalType::Bool;
-  static constexpr int width = 1;
+  static constexpr SignalType kType = SignalType::Bool;
+  static constexpr int kWidth = 1;
 };
 template <>
 struct SignalTraits<Eigen::Vector3d> {
-  static constexpr SignalType type = SignalType::Vec3;
-  static constexpr int width = 3;
+  static constexpr SignalType kType = SignalType::Vec3;
+  static constexpr int kWidth = 3;
 };
 template <>
 struct SignalTraits<Eigen::Isometry3d> {
-  static constexpr SignalType type = SignalType::Pose;
-  static constexpr int width = 7;  // x y z, then quaternion w x y z
+  static constexpr SignalType kType = SignalType::Pose;
+  static constexpr int kWidth = 7;  // x y z, then quaternion w x y z
 };
 
 // Untyped handle: enough to print a signal and to list what a guard reads or a flow writes.
@@ -79,7 +79,7 @@ class SignalSpace {
   Signal<T> declare(const std::string& name, const std::string& unit, SignalOrigin origin,
                     const std::string& description = {}) {
     Signal<T> s;
-    s.info = &declare_untyped(name, SignalTraits<T>::type, SignalTraits<T>::width, unit, origin,
+    s.info = &declare_untyped(name, SignalTraits<T>::kType, SignalTraits<T>::kWidth, unit, origin,
                               description);
     return s;
   }
@@ -87,7 +87,7 @@ class SignalSpace {
   template <class T>
   [[nodiscard]] Signal<T> find(std::string_view name) const {
     Signal<T> s;
-    s.info = &find_untyped(name, SignalTraits<T>::type);
+    s.info = &find_untyped(name, SignalTraits<T>::kType);
     return s;
   }
   [[nodiscard]] std::optional<SignalRef> lookup(std::string_view name) const;
