@@ -49,7 +49,7 @@ class CubeMechanism {
   [[nodiscard]] bool is_cube_geom(int geom) const;
 
  private:
-  double lock_torque(const mjData* d, int face) const;
+  [[nodiscard]] double lock_torque(const mjData* d, int face) const;
   // Layers some gripper holds together with another layer of the active axis: the middle one
   // (f2), or the opposite one across it (jaws on a face diagonal of another axis pinch a corner
   // of each). Its jaws keep them from turning, so the load on the lock between them is no turn.

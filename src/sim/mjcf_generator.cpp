@@ -286,7 +286,7 @@ class Writer {
     os_ << "</body>\n</body>\n";
   }
 
-  Eigen::Isometry3d cube_start() const {
+  [[nodiscard]] Eigen::Isometry3d cube_start() const {
     return config_.cube.T_world_cube.value_or(model_.T_world_cube_home);
   }
 

@@ -131,7 +131,7 @@ struct SimCell::Impl {
     }
   }
 
-  effector::JointVector joint_positions(Arm a) const {
+  [[nodiscard]] effector::JointVector joint_positions(Arm a) const {
     effector::JointVector q;
     for (int j = 0; j < kArmDof; ++j) q[j] = d->qpos[ids[index(a)].qpos[j]];
     return q;
@@ -167,7 +167,7 @@ struct SimCell::Impl {
 
   // The cube axis both gripping hands agree on: each gripper whose two pads touch the cube
   // votes for the cube axis nearest its approach direction.
-  int gripped_axis() const {
+  [[nodiscard]] int gripped_axis() const {
     int vote = -1;
     const Eigen::Isometry3d T_world_cube =
         pose_of(d->xpos + 3 * cube->core_body(), d->xmat + 9 * cube->core_body());
@@ -211,7 +211,7 @@ struct SimCell::Impl {
     cube->after_step(d.get(), gripped_axis());
   }
 
-  effector::CameraInfo camera_info(int cam) const {
+  [[nodiscard]] effector::CameraInfo camera_info(int cam) const {
     effector::CameraInfo info;
     info.name = mj_id2name(m.get(), mjOBJ_CAMERA, cam);
     info.intrinsics.width = config.image_width;

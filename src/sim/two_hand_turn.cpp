@@ -66,7 +66,7 @@ class StatsAccumulator {
       ++n_;
     }
   }
-  TurnPhaseStats result() const {
+  [[nodiscard]] TurnPhaseStats result() const {
     TurnPhaseStats s = stats_;
     s.rms_force_n = n_ > 0 ? std::sqrt(sum_sq_ / n_) : 0.0;
     return s;

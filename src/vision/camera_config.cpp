@@ -20,7 +20,7 @@ struct Reader {
     if (!parent.IsMap() || !parent[name]) fail(key, "is missing");
     return parent[name];
   }
-  double number(const YAML::Node& n, const std::string& key) const {
+  [[nodiscard]] double number(const YAML::Node& n, const std::string& key) const {
     try {
       return n.as<double>();
     } catch (const YAML::Exception&) {

@@ -94,7 +94,9 @@ class Solver {
   }
 
  private:
-  double cost(int facelet, const Vec& mean) const { return w_[facelet] * sq(lab_[facelet], mean); }
+  [[nodiscard]] double cost(int facelet, const Vec& mean) const {
+    return w_[facelet] * sq(lab_[facelet], mean);
+  }
 
   template <typename Costs>
   static double min_total(const Costs& costs) {

@@ -83,7 +83,7 @@ class CubiePlacementSearch {
     }
   }
 
-  Placement<N, O> trace(int state, int rank) const {
+  [[nodiscard]] Placement<N, O> trace(int state, int rank) const {
     Placement<N, O> p;
     int at = state * kBest + rank;
     p.cost = entries_[static_cast<std::size_t>(at)].cost;

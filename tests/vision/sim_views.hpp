@@ -24,6 +24,7 @@ struct SimView {
 inline std::vector<cube::FaceTurn> random_turns(std::mt19937_64& rng, int count = 25) {
   std::uniform_int_distribution<int> face(0, 5), turns(1, 3);
   std::vector<cube::FaceTurn> out;
+  out.reserve(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i)
     out.push_back({static_cast<cube::Face>(face(rng)), static_cast<std::uint8_t>(turns(rng))});
   return out;

@@ -105,7 +105,7 @@ class Automaton {
   [[nodiscard]] const std::shared_ptr<SignalSpace>& space() const { return space_; }
 
  private:
-  int index_of(const std::string& mode, const char* role) const;
+  [[nodiscard]] int index_of(const std::string& mode, const char* role) const;
   void check_local(std::vector<Diagnostic>& out) const;
   void collect_writes(std::vector<SignalRef>& out) const;
   void collect_reads(std::vector<std::pair<SignalRef, std::string>>& out) const;

@@ -62,8 +62,8 @@ class Executor {
   void discrete(Node& node);
   void begin_halt(Node& node);
   void flows(Node& node);
-  NamedValues values_of(const Guard& guard, const Node& node) const;
-  std::shared_ptr<const FailureCause> failed_region_cause(const Node& node) const;
+  [[nodiscard]] NamedValues values_of(const Guard& guard, const Node& node) const;
+  [[nodiscard]] std::shared_ptr<const FailureCause> failed_region_cause(const Node& node) const;
   void emit(TraceEvent::Kind kind, const Node& node, std::string mode, std::string to = {},
             const Edge* edge = nullptr, NamedValues values = {}, std::string message = {});
 

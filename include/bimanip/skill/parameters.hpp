@@ -55,7 +55,7 @@ class ParameterSet {
 
  private:
   template <class T>
-  const T& get(const std::string& name, const char* type) const;
+  [[nodiscard]] const T& get(const std::string& name, const char* type) const;
   std::map<std::string, ParamValue> values_;
 };
 

@@ -98,7 +98,7 @@ class SignalSpace {
   const SignalInfo& declare_untyped(const std::string& name, SignalType type, int width,
                                     const std::string& unit, SignalOrigin origin,
                                     const std::string& description);
-  const SignalInfo& find_untyped(std::string_view name, SignalType type) const;
+  [[nodiscard]] const SignalInfo& find_untyped(std::string_view name, SignalType type) const;
 
   std::deque<SignalInfo> signals_;  // deque: handles keep pointers to the entries
   std::map<std::string, std::uint32_t, std::less<>> by_name_;
@@ -110,12 +110,12 @@ class State {
  public:
   explicit State(std::shared_ptr<const SignalSpace> space);
 
-  double get(Signal<double> s) const { return values_[s.info->offset]; }
-  bool get(Signal<bool> s) const { return values_[s.info->offset] != 0.0; }
-  Eigen::Vector3d get(Signal<Eigen::Vector3d> s) const {
+  [[nodiscard]] double get(Signal<double> s) const { return values_[s.info->offset]; }
+  [[nodiscard]] bool get(Signal<bool> s) const { return values_[s.info->offset] != 0.0; }
+  [[nodiscard]] Eigen::Vector3d get(Signal<Eigen::Vector3d> s) const {
     return Eigen::Vector3d::Map(&values_[s.info->offset]);
   }
-  Eigen::Isometry3d get(Signal<Eigen::Isometry3d> s) const;
+  [[nodiscard]] Eigen::Isometry3d get(Signal<Eigen::Isometry3d> s) const;
 
   void set(Signal<double> s, double v) { values_[s.info->offset] = v; }
   void set(Signal<bool> s, bool v) { values_[s.info->offset] = v ? 1.0 : 0.0; }
