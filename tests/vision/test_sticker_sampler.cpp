@@ -96,7 +96,8 @@ TEST(StickerSampler, APoseOffByTwoMillimetresAndADegreeStillReadsRight) {
     T.translation() += Vector3d(0.0012, -0.0012, 0.0012) * (k % 2 ? 1.0 : -1.0);
     T.linear() = T.linear() * AngleAxisd(M_PI / 180, Vector3d(1, 1, 0).normalized());
     samples.push_back(sample_stickers(v.sim[k].image, v.sim[k].camera, T));
-    if (getenv("BIMANIP_VISION_DEBUG")) debug_crop(v.sim[k], samples.back(), 10 + k);
+    if (getenv("BIMANIP_VISION_DEBUG"))
+      debug_crop(v.sim[k], samples.back(), 10 + static_cast<int>(k));
     EXPECT_EQ(count(samples.back(), StickerVisibility::Seen), 27) << "view " << k;
   }
   const MergedColours m = merge_and_resolve(samples);
