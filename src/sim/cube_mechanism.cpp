@@ -26,6 +26,7 @@ int id_of(const mjModel* m, mjtObj type, const std::string& name) {
 
 }  // namespace
 
+// NOLINTNEXTLINE(modernize-pass-by-value): CubeConfig is scalars and an Eigen pose, copy-only
 CubeMechanism::CubeMechanism(mjModel* m, const CubeConfig& config, std::uint64_t seed)
     : m_(m), config_(config), rng_(seed) {
   core_body_ = id_of(m, mjOBJ_BODY, names::kCube);
@@ -113,7 +114,9 @@ void CubeMechanism::after_step(mjData* d, int wanted_axis) {
     if (std::abs(error) > 3 * kLockTolerance) left_start_ = true;
     const bool near = std::abs(error) < 3 * kLockTolerance;
     idle_steps_ = near && std::abs(d->qvel[dof_[free_face_]]) < kIdleSpeed ? idle_steps_ + 1 : 0;
-    // A gripper holding the layer together with the middle one locks it too.
+    // A gripper holding the layer together with the middle one locks it too. The order matters
+    // (a crossing wins over the slow lock), so the two equal branches cannot merge.
+    // NOLINTBEGIN(bugprone-branch-clone)
     if (idle_steps_ >= kIdleSteps ||
         (near && clamped_to_middle(d)[static_cast<std::size_t>(free_face_)])) {
       lock(d, free_face_, quarters);
@@ -122,6 +125,7 @@ void CubeMechanism::after_step(mjData* d, int wanted_axis) {
     } else if (std::abs(error) < kLockTolerance && (quarters != 0 || left_start_)) {
       lock(d, free_face_, quarters);
     }
+    // NOLINTEND(bugprone-branch-clone)
     return;
   }
   if (settle_steps_ > 0) {

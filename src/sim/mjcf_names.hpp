@@ -38,10 +38,11 @@ inline std::string pad(effector::Arm a, int k, int face) {
 }
 inline std::string jaw_coupling(effector::Arm a) { return arm(a) + "_jawcoupling"; }
 inline std::string eye_camera(effector::Arm a) { return arm(a) + "_eye"; }
-inline const char* kGlobalCamera = "global";
+inline constexpr const char* kGlobalCamera = "global";
 
-inline const char* kCube = "cube";
-inline const char* kCubeSkin = "cube_skin";  // the cubies and stickers: seen, never touched
+inline constexpr const char* kCube = "cube";
+inline constexpr const char* kCubeSkin =
+    "cube_skin";  // the cubies and stickers: seen, never touched
 inline std::string rotor(cube::Face f) { return std::string("cube_") + cube::face_letter(f); }
 inline std::string rotor_hinge(cube::Face f) { return rotor(f) + "_hinge"; }
 inline std::string rotor_lock(cube::Face f) { return rotor(f) + "_lock"; }

@@ -14,8 +14,8 @@ struct Reader {
   [[noreturn]] void fail(const std::string& key, const std::string& why) const {
     throw std::invalid_argument(source + ": key '" + key + "' " + why);
   }
-  YAML::Node child(const YAML::Node& parent, const std::string& path,
-                   const std::string& name) const {
+  [[nodiscard]] YAML::Node child(const YAML::Node& parent, const std::string& path,
+                                 const std::string& name) const {
     const std::string key = path.empty() ? name : path + "." + name;
     if (!parent.IsMap() || !parent[name]) fail(key, "is missing");
     return parent[name];
@@ -27,8 +27,8 @@ struct Reader {
       fail(key, "must be a number");
     }
   }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& key,
-                              std::size_t count) const {
+  [[nodiscard]] std::vector<double> numbers(const YAML::Node& n, const std::string& key,
+                                            std::size_t count) const {
     if (!n.IsSequence() || n.size() != count)
       fail(key, "must be a list of " + std::to_string(count) + " numbers");
     std::vector<double> v;

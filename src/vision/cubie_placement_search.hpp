@@ -35,7 +35,7 @@ class CubiePlacementSearch {
         for (int o = 0; o < O; ++o) m = std::min(m, cost[k][j][o]);
       rest[k] = rest[k + 1] + m;
     }
-    entries_.assign(static_cast<std::size_t>(kStates * kBest), Entry{});
+    entries_.assign(static_cast<std::size_t>(kStates) * kBest, Entry{});
     entries_[0].cost = 0.0;
     for (int mask = 0; mask < (1 << N) - 1; ++mask) {
       const int slot = std::popcount(static_cast<unsigned>(mask));
@@ -70,8 +70,8 @@ class CubiePlacementSearch {
       const int inversions = std::popcount(static_cast<unsigned>(mask >> (j + 1))) & 1;
       for (int o = 0; o < O; ++o) {
         const double c = base + cost[slot][j][o];
-        Entry* t = &entries_[static_cast<std::size_t>(
-            index(mask | (1 << j), (sum + o) % O, par ^ inversions) * kBest)];
+        const int to = index(mask | (1 << j), (sum + o) % O, par ^ inversions);
+        Entry* t = &entries_[static_cast<std::size_t>(to) * kBest];
         const Entry e{c, from, static_cast<std::uint8_t>(j), static_cast<std::uint8_t>(o)};
         if (c < t[0].cost) {
           t[1] = t[0];

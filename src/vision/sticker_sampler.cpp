@@ -67,7 +67,7 @@ double median(std::vector<double> v) {
 std::vector<cv::Vec3b> patch_pixels(const cv::Mat& bgr, const Projector& project, const Vec3& c,
                                     const FaceFrame& f, double half, int n) {
   std::vector<cv::Vec3b> px;
-  px.reserve(static_cast<std::size_t>(n * n));
+  px.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const double a = half * (2.0 * (i + 0.5) / n - 1.0), b = half * (2.0 * (j + 0.5) / n - 1.0);
@@ -88,6 +88,7 @@ void measure_patch(const std::vector<cv::Vec3b>& px, double max_delta_e, Sticker
   std::array<double, 3> med{};
   for (int c = 0; c < 3; ++c) {
     std::vector<double> ch;
+    ch.reserve(static_cast<std::size_t>(lab.cols));
     for (int i = 0; i < lab.cols; ++i) ch.push_back(lab.at<cv::Vec3f>(0, i)[c]);
     med[static_cast<std::size_t>(c)] = median(std::move(ch));
   }

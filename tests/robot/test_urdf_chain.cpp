@@ -14,7 +14,7 @@ namespace {
 
 // The IRp-6 arm of config/cell.yaml written as a URDF by hand, with a fixed mounting joint
 // before joint1 and the tool as a fixed joint after joint6.
-const char* kIrp6Urdf = R"(<?xml version="1.0"?>
+constexpr const char* kIrp6Urdf = R"(<?xml version="1.0"?>
 <robot name="irp6">
   <link name="world"/>
   <link name="base"/>
