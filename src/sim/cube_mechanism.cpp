@@ -26,7 +26,6 @@ int id_of(const mjModel* m, mjtObj type, const std::string& name) {
 
 }  // namespace
 
-// NOLINTNEXTLINE(modernize-pass-by-value): CubeConfig is scalars and an Eigen pose, copy-only
 CubeMechanism::CubeMechanism(mjModel* m, const CubeConfig& config, std::uint64_t seed)
     : m_(m), config_(config), rng_(seed) {
   core_body_ = id_of(m, mjOBJ_BODY, names::kCube);

@@ -251,6 +251,7 @@ void SimCell::step() { impl_->step(); }
 
 std::vector<effector::CameraInfo> SimCell::cameras() const {
   std::vector<effector::CameraInfo> out;
+  out.reserve(static_cast<std::size_t>(impl_->m->ncam));
   for (int c = 0; c < impl_->m->ncam; ++c) out.push_back(impl_->camera_info(c));
   return out;
 }
