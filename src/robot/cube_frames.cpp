@@ -1,6 +1,7 @@
 #include "bimanip/robot/cube_frames.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace bimanip::robot {
@@ -27,7 +28,7 @@ Face opposite(Face face) { return static_cast<Face>((static_cast<int>(face) + 3)
 
 Face face_along(const Eigen::Vector3d& direction_in_cube) {
   Face best = Face::U;
-  double best_dot = -INFINITY;
+  double best_dot = -std::numeric_limits<double>::infinity();
   for (Face f : kAllFaces) {
     const double d = face_normal(f).dot(direction_in_cube);
     if (d > best_dot) {
@@ -93,7 +94,7 @@ int orientation_index(const Eigen::Matrix3d& R, double tolerance) {
 int nearest_orientation(const Eigen::Matrix3d& R) {
   const auto& all = cube_orientations();
   int best = 0;
-  double best_trace = -INFINITY;
+  double best_trace = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < 24; ++i) {
     // trace(A^T R) = 1 + 2 cos(angle between them): largest = nearest.
     const double t = (all[std::size_t(i)].transpose() * R).trace();

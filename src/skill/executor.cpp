@@ -103,7 +103,7 @@ void Executor::finish(Node& node, Status status, const std::string& message) {
        std::string(to_string(status)), nullptr, {}, message);
 }
 
-void Executor::fail(Node& node, std::shared_ptr<FailureCause> cause) {
+void Executor::fail(Node& node, const std::shared_ptr<FailureCause>& cause) {
   cause->t = state_.time_s;
   cause->path = node.path;
   if (cause->mode.empty() && node.mode >= 0) cause->mode = node.current().name;

@@ -58,7 +58,7 @@ class Executor {
   void enter(Node& node, int mode);
   void take(Node& node, int edge, int& fired);
   void finish(Node& node, Status status, const std::string& message);
-  void fail(Node& node, std::shared_ptr<FailureCause> cause);
+  void fail(Node& node, const std::shared_ptr<FailureCause>& cause);
   void discrete(Node& node);
   void begin_halt(Node& node);
   void flows(Node& node);
