@@ -226,7 +226,7 @@ class Ida {
   // The axes whose turns cannot come next at end `side` in a solution of `togo` moves: where the
   // other end's entry is `togo` (no solution starts there), and for the last move where this
   // end's entry is 1 (no solution ends there).
-  unsigned barred_axes(const State& s, int side, int togo) const {
+  [[nodiscard]] unsigned barred_axes(const State& s, int side, int togo) const {
     unsigned barred = 0;
     for (int k = 0; k < kAxes; ++k) {
       if constexpr (kBothEnds) {
@@ -338,7 +338,7 @@ class Ida {
   }
 
   // The heuristic at 0 leaves edges permuted inside their slices possible: check the cubies.
-  bool solved_by_path(int length) const { return solves(cube_, path(length)); }
+  [[nodiscard]] bool solved_by_path(int length) const { return solves(cube_, path(length)); }
 
   [[nodiscard]] bool cancelled() const {
     return first_solved_ != nullptr && first_solved_->load(std::memory_order_relaxed) < item_;

@@ -37,6 +37,7 @@ double mean(const std::vector<double>& v) {
 std::vector<CubieCube> random_states(int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<CubieCube> states;
+  states.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) states.push_back(random_cube(rng));
   return states;
 }

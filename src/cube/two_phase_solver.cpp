@@ -35,12 +35,12 @@ class TwoPhaseSolver::Search {
     }
   }
 
-  // Runs the search; solutions go to found_ (all within the window in `collect` mode, else
+  // Runs the search; solutions go to found (all within the window in `collect` mode, else
   // each one shorter than the last). Returns true if the search space was exhausted.
   bool run(const CubieCube& cube, int max_length, int target_length, int collect_extra,
            int collect_count, SearchBudget& budget) {
     budget_ = &budget;
-    found_.clear();
+    found.clear();
     collect_extra_ = collect_extra;
     collect_count_ = collect_count;
     limit_ = max_length;
@@ -63,24 +63,24 @@ class TwoPhaseSolver::Search {
   struct Found {
     std::vector<FaceTurn> turns;
   };
-  std::vector<Found> found_;
+  std::vector<Found> found;
 
   // Collecting: keeps the `collect_count_` shortest distinct solutions (ties in the order found);
   // with that many in hand only strictly shorter ones can still enter.
   void keep_best() {
-    std::stable_sort(found_.begin(), found_.end(), [](const Found& a, const Found& b) {
+    std::stable_sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
       return a.turns.size() < b.turns.size();
     });
     std::vector<Found> kept;
-    for (Found& f : found_) {
+    for (Found& f : found) {
       if (kept.size() == static_cast<std::size_t>(collect_count_)) break;
       const bool seen =
           std::any_of(kept.begin(), kept.end(), [&](const Found& k) { return k.turns == f.turns; });
       if (!seen) kept.push_back(std::move(f));
     }
-    found_ = std::move(kept);
-    if (found_.size() == static_cast<std::size_t>(collect_count_))
-      limit_ = std::min(limit_, static_cast<int>(found_.back().turns.size()) - 1);
+    found = std::move(kept);
+    if (found.size() == static_cast<std::size_t>(collect_count_))
+      limit_ = std::min(limit_, static_cast<int>(found.back().turns.size()) - 1);
   }
 
  private:
@@ -238,13 +238,13 @@ class TwoPhaseSolver::Search {
       const int m = s.inverse ? inverse_move(moves[n - 1 - i]) : moves[i];
       f.turns.push_back(move_turn(m));
     }
-    found_.push_back(std::move(f));
+    found.push_back(std::move(f));
     if (collect_extra_ < 0) {
       limit_ = n - 1;  // from now on only shorter ones
       if (n <= target_) stop_ = true;
     } else {
       limit_ = std::min(limit_, n + collect_extra_);
-      if (found_.size() >= 2 * static_cast<std::size_t>(collect_count_)) keep_best();
+      if (found.size() >= 2 * static_cast<std::size_t>(collect_count_)) keep_best();
     }
   }
 
@@ -307,8 +307,8 @@ Solution TwoPhaseSolver::solve(const CubieCube& cube, const SolveOptions& option
   SearchBudget budget(options.time_limit_ms, options.budget_clock);
   const bool exhausted =
       search_->run(cube, options.max_length, options.target_length, -1, 1, budget);
-  if (search_->found_.empty()) no_solution(options.max_length, budget);
-  return verified(cube, std::move(search_->found_.back().turns), budget, exhausted);
+  if (search_->found.empty()) no_solution(options.max_length, budget);
+  return verified(cube, std::move(search_->found.back().turns), budget, exhausted);
 }
 
 std::vector<Solution> TwoPhaseSolver::alternatives(const CubieCube& cube, int count,
@@ -319,7 +319,7 @@ std::vector<Solution> TwoPhaseSolver::alternatives(const CubieCube& cube, int co
     throw SolveError("alternatives: count must be >= 1 and extra moves >= 0");
   SearchBudget budget(time_limit_ms);
   const bool exhausted = search_->run(cube, max_length, 0, max_extra_moves, count, budget);
-  auto& found = search_->found_;
+  auto& found = search_->found;
   if (found.empty()) no_solution(max_length, budget);
   search_->keep_best();
   const std::size_t window = found.front().turns.size() + static_cast<std::size_t>(max_extra_moves);

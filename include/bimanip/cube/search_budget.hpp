@@ -4,7 +4,7 @@
 // is overrun by at most one such interval. The budget is wall-clock time (steady clock) or,
 // for measurements on a shared machine, the CPU time of the searching thread.
 
-#include <time.h>
+#include <time.h>  // NOLINT(modernize-deprecated-headers): POSIX clock_gettime is declared here
 
 #include <chrono>
 

@@ -69,7 +69,7 @@ class GraspFeasibility {
     double clearance_m;
     int a, b;
   };
-  Gap gap(const ArmCapsules& x, const ArmCapsules& y) const;
+  [[nodiscard]] Gap gap(const ArmCapsules& x, const ArmCapsules& y) const;
   GraspCheck solve(const Eigen::Isometry3d& T_world_cube, const std::array<const Grasp*, 2>& grasps,
                    const std::array<JointVector, 2>* prefer, int turner, int quarter_turns) const;
 
