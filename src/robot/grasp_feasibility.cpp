@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "robot/text.hpp"
@@ -111,7 +112,7 @@ GraspCheck GraspFeasibility::solve(const Eigen::Isometry3d& T_world_cube,
   // Among the solution pairs, the first clear one wins; otherwise report the failure that got
   // furthest (a turn-limit after a clear grasp beats a collision; the least deep collision).
   std::array<double, 2> width{grasps[0]->jaw_opening_m, grasps[1]->jaw_opening_m};
-  double best_collision = -INFINITY;
+  double best_collision = -std::numeric_limits<double>::infinity();
   bool turn_limited = false;
   const auto collision = [&](const Gap& g, const ArmCapsules& x, const ArmCapsules& y,
                              const char* when) {
