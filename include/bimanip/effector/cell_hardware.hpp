@@ -37,7 +37,7 @@ struct JointState {
 
 // Parallel-jaw gripper; jaw 0 and jaw 1 each carry a tactile pad.
 struct GripperState {
-  double width_m = 0.0;      // distance between the jaw faces
+  double width_m = 0.0;      // distance between the jaws (apex to apex for V-grooved jaws)
   double velocity_mps = 0.0; // rate of change of width
   double force_n = 0.0;      // grip force the actuator applies
   std::array<bool, 2> jaw_contact{false, false};        // tactile: pad touches something
@@ -100,10 +100,5 @@ class CellHardware {
   // Camera poses of eye-in-hand cameras move with the arm: CameraInfo is read at capture time.
   virtual Image capture(std::string_view camera, CameraInfo* info_out = nullptr) = 0;
 };
-
-// The names of the state and command interfaces, ros2_control style ("arm1/joint3/position"),
-// so that guards and traces can refer to signals by name.
-std::vector<std::string> state_interface_names();
-std::vector<std::string> command_interface_names();
 
 }  // namespace bimanip::effector
