@@ -1,6 +1,6 @@
 #include "bimanip/common/clock.hpp"
 
-#include <time.h>
+#include <time.h>  // NOLINT(modernize-deprecated-headers): POSIX clock_gettime is declared here
 
 #include <chrono>
 

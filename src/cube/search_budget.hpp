@@ -15,7 +15,7 @@ class SearchBudget {
  public:
   using Clock = std::chrono::steady_clock;
 
-  explicit SearchBudget(double time_limit_ms, BudgetClock clock = BudgetClock::kWall)
+  explicit SearchBudget(double time_limit_ms, BudgetClock clock = BudgetClock::Wall)
       : clock_(clock),
         start_(Clock::now()),
         budget_start_(now_ms()),
@@ -37,7 +37,7 @@ class SearchBudget {
 
  private:
   [[nodiscard]] double now_ms() const {
-    return clock_ == BudgetClock::kWall ? common::wall_ms() : common::thread_cpu_ms();
+    return clock_ == BudgetClock::Wall ? common::wall_ms() : common::thread_cpu_ms();
   }
 
   BudgetClock clock_;

@@ -44,7 +44,7 @@ TEST(ColourResolver, ReadsEveryRealMeasurementExactly) {
   ASSERT_EQ(cases.size(), 4u);
   for (const auto& c : cases) {
     const ColourReading r = resolve_colours(load_sticker_colours(kDataDir + c.name));
-    EXPECT_EQ(r.status, ReadingStatus::kOk) << c.name << ": " << r.message;
+    EXPECT_EQ(r.status, ReadingStatus::Ok) << c.name << ": " << r.message;
     EXPECT_EQ(r.facelets, c.facelets) << c.name;
     std::printf("%s margin %.1f mean distance %.1f\n", c.name.c_str(), r.margin, r.mean_distance);
   }
@@ -59,7 +59,7 @@ TEST(ColourResolver, ReadsTheTrackersMeasurementsOfRealPhotos) {
   for (const auto& c : sets) {
     const ColourReading r =
         resolve_colours(load_sticker_colours(dir + c.name + "/tracker-rgb.json"));
-    EXPECT_EQ(r.status, ReadingStatus::kOk) << c.name << ": " << r.message;
+    EXPECT_EQ(r.status, ReadingStatus::Ok) << c.name << ": " << r.message;
     EXPECT_EQ(r.facelets, c.facelets) << c.name;
   }
 }
@@ -83,7 +83,7 @@ TEST(ColourResolver, ReadsPerturbedRealMeasurements) {
     for (int trial = 0; trial < 25; ++trial) {
       const ColourReading r = resolve_colours(perturb(base, rng, 0.25, 3.0));
       ++total;
-      if (r.status == ReadingStatus::kAmbiguous)
+      if (r.status == ReadingStatus::Ambiguous)
         ++ambiguous;
       else if (r.facelets != c.facelets)
         ++wrong;
@@ -129,7 +129,7 @@ TEST(ColourResolver, ReadsSyntheticScrambledCubesUnderCastsAndNoise) {
     std::string expected;
     const CubeColours colours = perturb(synthetic_cube(rng, &expected), rng, 0.2, 2.0);
     const ColourReading r = resolve_colours(colours);
-    if (r.status == ReadingStatus::kAmbiguous)
+    if (r.status == ReadingStatus::Ambiguous)
       ++ambiguous;
     else if (r.facelets != expected)
       ++wrong;
@@ -151,7 +151,7 @@ TEST(ColourResolver, ReportsAmbiguityWhenTwoColourClassesMerge) {
     colours[i] = {128, 128, 128};
   }
   const ColourReading r = resolve_colours(colours);
-  EXPECT_EQ(r.status, ReadingStatus::kAmbiguous) << r.facelets;
+  EXPECT_EQ(r.status, ReadingStatus::Ambiguous) << r.facelets;
   EXPECT_FALSE(r.runner_up.empty());
   EXPECT_NE(r.runner_up, r.facelets);
 }
@@ -160,7 +160,7 @@ TEST(ColourResolver, SameCentreColoursAreImpossible) {
   CubeColours colours = load_sticker_colours(kDataDir + real_cases().at(0).name);
   colours[13] = colours[4];  // R centre painted like U's
   const ColourReading r = resolve_colours(colours);
-  EXPECT_EQ(r.status, ReadingStatus::kImpossible);
+  EXPECT_EQ(r.status, ReadingStatus::Impossible);
   EXPECT_NE(r.message.find("centres of U and R"), std::string::npos) << r.message;
 }
 

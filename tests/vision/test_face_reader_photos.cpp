@@ -42,7 +42,7 @@ TEST(FaceReaderPhotos, ReadsBothRealPhotoSetsExactly) {
     const std::array<cv::Mat, 6> photos = load_photos(set);
     for (const cv::Mat& p : photos) ASSERT_EQ(p.size(), cv::Size(640, 480)) << set;
     const CubeFromFaces r = read_cube_faces(photos);
-    EXPECT_EQ(r.reading.status, ReadingStatus::kOk) << set << ": " << r.reading.message;
+    EXPECT_EQ(r.reading.status, ReadingStatus::Ok) << set << ": " << r.reading.message;
     EXPECT_EQ(r.reading.facelets, expected) << set << differences(r.reading.facelets, expected);
     for (int f = 0; f < 6; ++f) {
       // The robot holds the face in the middle of its view: a grid elsewhere would be clutter.
