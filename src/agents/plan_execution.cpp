@@ -145,7 +145,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   const std::string stage = stage_of(step);
   Phase p{stage,
           fmt::format("{} {} arm{} ({})", next_step_, task::skill_name(step.skill), step.arm + 1,
-                      step.purpose),
+                      task::purpose_name(step.purpose)),
           {},
           {}};
   auto jaws_open = [&] {
@@ -170,7 +170,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   switch (step.skill) {
     case task::SkillKind::Reach:
       p.skills.push_back(jaws_open());
-      if (step.purpose != "slide") add_route(p, arm, step);
+      if (step.purpose != task::StepPurpose::Slide) add_route(p, arm, step);
       // From the arm's start pose, twice as far back first: the motion straight to the far
       // point swept the gripper through the other arm holding the cube at the turning site.
       if (!last_step_[index(arm)]) try {
@@ -197,7 +197,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
       p.skills.push_back(motion(arm, backed_off(step, stage), "retract"));
       // Out of the way: the other arm may carry the cube next, and the open jaws 6 cm off it
       // would be in the cube's path (a slide comes straight back instead).
-      if (step.purpose != "slide") far_point("retract far");
+      if (step.purpose != task::StepPurpose::Slide) far_point("retract far");
       break;
     case task::SkillKind::Transfer:
       add_transfer(p, arm, step);

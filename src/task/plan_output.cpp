@@ -73,7 +73,7 @@ nlohmann::json plan_to_json(const PlanningCell& cell, const ManipulationPlan& pl
     nlohmann::json step{{"index", i},
                         {"skill", skill_name(s.skill)},
                         {"arm", s.arm + 1},
-                        {"purpose", s.purpose},
+                        {"purpose", purpose_name(s.purpose)},
                         {"start_s", s.start_s},
                         {"duration_s", s.duration_s},
                         {"q_target", vec(s.q_target)},
@@ -110,7 +110,7 @@ std::string plan_table(const PlanningCell& cell, const ManipulationPlan& plan,
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const SkillStep& s = steps[i];
     out += fmt::format("{:>4} {:>8.2f} {:>4} {:<9} {:<22} {}\n", i + 1, s.start_s, s.arm + 1,
-                       skill_name(s.skill), s.purpose, details(s));
+                       skill_name(s.skill), purpose_name(s.purpose), details(s));
   }
   return out;
 }

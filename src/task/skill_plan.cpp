@@ -12,11 +12,11 @@ class SkillWriter {
  public:
   SkillWriter(const PlanningCell& cell, std::vector<SkillStep>& out) : cell_(cell), out_(out) {}
 
-  void reach(int arm, int state, double duration, const std::string& purpose,
+  void reach(int arm, int state, double duration, StepPurpose purpose,
              bool concurrent = false) {
     emit(base(SkillKind::Reach, arm, state, duration, purpose), concurrent);
   }
-  void grasp(int arm, int state, double duration, const std::string& purpose) {
+  void grasp(int arm, int state, double duration, StepPurpose purpose) {
     SkillStep s = base(SkillKind::Grasp, arm, state, duration, purpose);
     const ArmState& a = cell_.state(state);
     s.grasp_type = a.grasp.type;
@@ -25,11 +25,11 @@ class SkillWriter {
     s.approach_world = s.T_world_tool.linear().col(2);
     emit(s);
   }
-  void release(int arm, int state, double duration, const std::string& purpose,
+  void release(int arm, int state, double duration, StepPurpose purpose,
                bool concurrent = false) {
     emit(base(SkillKind::Release, arm, state, duration, purpose), concurrent);
   }
-  void transfer(int arm, int state, double duration, const std::string& purpose) {
+  void transfer(int arm, int state, double duration, StepPurpose purpose) {
     SkillStep s = base(SkillKind::Transfer, arm, state, duration, purpose);
     s.T_world_cube = cell_.T_world_cube(cell_.state(state).placement);
     emit(s);
@@ -47,7 +47,7 @@ class SkillWriter {
     emit(partner, true);
   }
 
-  void operation(const Operation& op, const std::string& context) {
+  void operation(const Operation& op) {
     const auto& t = cell_.motion().times();
     const double release_s = t.gripper_open_s + t.retract_s;
     const double grasp_s = t.approach_s + t.gripper_close_s;
@@ -57,53 +57,55 @@ class SkillWriter {
             op.arm, cell_.layout().home_q[static_cast<std::size_t>(op.arm)],
             cell_.state(op.to_state).q);
         if (op.with_previous) {
-          reach_at(op.arm, op.to_state, reach_s, context, op_start_);
+          reach_at(op.arm, op.to_state, reach_s, StepPurpose::FirstGrasp, op_start_);
         } else {
           op_start_ = clock_;
-          reach(op.arm, op.to_state, reach_s, context);
+          reach(op.arm, op.to_state, reach_s, StepPurpose::FirstGrasp);
         }
-        grasp(op.arm, op.to_state, grasp_s, context);
+        grasp(op.arm, op.to_state, grasp_s, StepPurpose::FirstGrasp);
         break;
       }
       case OpKind::Slide:
         op_start_ = clock_;
-        release(op.arm, op.from_state, t.gripper_open_s, "slide");
-        reach(op.arm, op.to_state, op.cost_s - t.gripper_open_s - t.gripper_close_s, "slide");
-        grasp(op.arm, op.to_state, t.gripper_close_s, "slide");
+        release(op.arm, op.from_state, t.gripper_open_s, StepPurpose::Slide);
+        reach(op.arm, op.to_state, op.cost_s - t.gripper_open_s - t.gripper_close_s,
+              StepPurpose::Slide);
+        grasp(op.arm, op.to_state, t.gripper_close_s, StepPurpose::Slide);
         break;
       case OpKind::FullRegrasp:
         op_start_ = clock_;
-        release(op.arm, op.from_state, release_s, "full re-grasp");
-        reach(op.arm, op.to_state, op.cost_s - release_s - grasp_s, "full re-grasp");
-        grasp(op.arm, op.to_state, grasp_s, "full re-grasp");
+        release(op.arm, op.from_state, release_s, StepPurpose::FullRegrasp);
+        reach(op.arm, op.to_state, op.cost_s - release_s - grasp_s, StepPurpose::FullRegrasp);
+        grasp(op.arm, op.to_state, grasp_s, StepPurpose::FullRegrasp);
         break;
       case OpKind::Transfer: {
         op_start_ = clock_;
-        if (op.other_from < 0) {  // first grasps: the other arm is still free and reaches meanwhile
-          const double grasp_s = op.other_to < 0 ? 0.0 : t.approach_s + t.gripper_close_s;
-          transfer(op.arm, op.to_state, op.cost_s - grasp_s, "transfer");
-          if (op.other_to >= 0) {  // ... and takes its grasp at the new placement
-            reach(1 - op.arm, op.other_to, 0.0, "first grasp (during the carry)");
-            grasp(1 - op.arm, op.other_to, grasp_s, "first grasp");
+        if (op.other_from == kHome) {  // first grasps: the other arm is free and reaches meanwhile
+          const double grasp_s = op.other_to == kHome ? 0.0 : t.approach_s + t.gripper_close_s;
+          transfer(op.arm, op.to_state, op.cost_s - grasp_s, StepPurpose::Transfer);
+          if (op.other_to != kHome) {  // ... and takes its grasp at the new placement
+            reach(1 - op.arm, op.other_to, 0.0, StepPurpose::FirstGraspDuringCarry);
+            grasp(1 - op.arm, op.other_to, grasp_s, StepPurpose::FirstGrasp);
           }
           break;
         }
-        release(1 - op.arm, op.other_from, release_s, "transfer");
-        transfer(op.arm, op.to_state, cell_.motion_s(op.from_state, op.to_state), "transfer");
+        release(1 - op.arm, op.other_from, release_s, StepPurpose::Transfer);
+        transfer(op.arm, op.to_state, cell_.motion_s(op.from_state, op.to_state),
+                 StepPurpose::Transfer);
         reach(1 - op.arm, op.other_to, cell_.motion_s(op.other_from, op.other_to),
-              "transfer (during the carry)", true);
-        grasp(1 - op.arm, op.other_to, grasp_s, "transfer");
+              StepPurpose::TransferDuringCarry, true);
+        grasp(1 - op.arm, op.other_to, grasp_s, StepPurpose::Transfer);
         break;
       }
       case OpKind::Release:
         if (!op.with_previous) op_start_ = clock_;
-        release(op.arm, op.from_state, release_s, "release", op.with_previous);
+        release(op.arm, op.from_state, release_s, StepPurpose::Release, op.with_previous);
         break;
     }
   }
 
-  void transition(const Transition& tr, const std::string& context) {
-    for (int i = 0; i < tr.count; ++i) operation(tr.ops[static_cast<std::size_t>(i)], context);
+  void transition(const Transition& tr) {
+    for (int i = 0; i < tr.count; ++i) operation(tr.ops[static_cast<std::size_t>(i)]);
   }
 
  private:
@@ -117,7 +119,7 @@ class SkillWriter {
     clock_ = std::max(clock_, start + s.duration_s);
     out_.push_back(std::move(s));
   }
-  void reach_at(int arm, int state, double duration, const std::string& purpose, double start) {
+  void reach_at(int arm, int state, double duration, StepPurpose purpose, double start) {
     emit_at(base(SkillKind::Reach, arm, state, duration, purpose), start);
   }
 
@@ -131,7 +133,7 @@ class SkillWriter {
     s.skill = SkillKind::Turn;
     s.arm = arm;
     s.duration_s = duration;
-    s.purpose = "turn";
+    s.purpose = StepPurpose::Turn;
     s.q_target = q_to;
     s.T_world_tool = cell_.oracle().forward(arm, q_to);
     s.move = move;
@@ -141,7 +143,7 @@ class SkillWriter {
   }
 
   SkillStep base(SkillKind kind, int arm, int state, double duration,
-                 const std::string& purpose) const {
+                 StepPurpose purpose) const {
     SkillStep s;
     s.skill = kind;
     s.arm = arm;
@@ -174,16 +176,38 @@ std::string_view skill_name(SkillKind kind) {
   return "?";
 }
 
+std::string_view purpose_name(StepPurpose purpose) {
+  switch (purpose) {
+    case StepPurpose::FirstGrasp:
+      return "first grasp";
+    case StepPurpose::FirstGraspDuringCarry:
+      return "first grasp (during the carry)";
+    case StepPurpose::Slide:
+      return "slide";
+    case StepPurpose::FullRegrasp:
+      return "full re-grasp";
+    case StepPurpose::Transfer:
+      return "transfer";
+    case StepPurpose::TransferDuringCarry:
+      return "transfer (during the carry)";
+    case StepPurpose::Turn:
+      return "turn";
+    case StepPurpose::Release:
+      return "release";
+  }
+  return "?";
+}
+
 std::vector<SkillStep> to_skills(const PlanningCell& cell, const ManipulationPlan& plan) {
   std::vector<SkillStep> out;
   if (!plan.feasible || plan.turns.empty()) return out;
   SkillWriter w(cell, out);
-  w.transition(plan.initial, "first grasp");
+  w.transition(plan.initial);
   for (std::size_t k = 0; k < plan.turns.size(); ++k) {
-    if (k > 0) w.transition(plan.between[k - 1], "re-grasp");
+    if (k > 0) w.transition(plan.between[k - 1]);
     w.turn(plan.turns[k]);
   }
-  w.transition(plan.release, "release");
+  w.transition(plan.release);
   return out;
 }
 

@@ -15,8 +15,8 @@ double fixed_part(const MotionTimes& t, const Operation& op) {
     case OpKind::FullRegrasp:
       return t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
     case OpKind::Transfer:  // a carry during the first grasps has no gripper action of its own
-      return op.other_from < 0 ? 0.0
-                               : t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
+      return op.other_from == kHome ? 0.0
+                                    : t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
     case OpKind::Release:
       return t.gripper_open_s + t.retract_s;
   }

@@ -38,9 +38,16 @@ int arm_options(const PlanningCell& cell, int arm, int a, int b, std::array<Oper
   if (a == b) return 0;
   int n = 0;
   if (can_slide(cell, a, b))
-    out[static_cast<std::size_t>(n++)] = {OpKind::Slide, arm, a, b, -1, -1, slide_cost(cell, a, b)};
-  out[static_cast<std::size_t>(n++)] = {OpKind::FullRegrasp,  arm, a, b, -1, -1,
-                                        full_cost(cell, a, b)};
+    out[static_cast<std::size_t>(n++)] = {.kind = OpKind::Slide,
+                                          .arm = arm,
+                                          .from_state = a,
+                                          .to_state = b,
+                                          .cost_s = slide_cost(cell, a, b)};
+  out[static_cast<std::size_t>(n++)] = {.kind = OpKind::FullRegrasp,
+                                        .arm = arm,
+                                        .from_state = a,
+                                        .to_state = b,
+                                        .cost_s = full_cost(cell, a, b)};
   return n;
 }
 
@@ -96,13 +103,13 @@ void with_transfer(const PlanningCell& cell, const CellConfig& from, const CellC
       const double carry =
           std::max(cell.motion_s(from.state[h], mid), cell.motion_s(from.state[o], to.state[o]));
       const Operation transfer{
-          OpKind::Transfer,
-          holder,
-          from.state[h],
-          mid,
-          from.state[o],
-          to.state[o],
-          t.gripper_open_s + t.retract_s + carry + t.approach_s + t.gripper_close_s};
+          .kind = OpKind::Transfer,
+          .arm = holder,
+          .from_state = from.state[h],
+          .to_state = mid,
+          .other_from = from.state[o],
+          .other_to = to.state[o],
+          .cost_s = t.gripper_open_s + t.retract_s + carry + t.approach_s + t.gripper_close_s};
       std::array<Operation, 2> opts;
       const int n = arm_options(cell, holder, mid, to.state[h], opts);
       if (n == 0) {
@@ -143,8 +150,20 @@ void through_stations(const PlanningCell& cell, const CellConfig& from, const Ce
           if (!cell.compatible(mid, x)) continue;
           const double first = fixed + std::max(carry_h, cell.motion_s(from.state[o], x));
           const double second = fixed + std::max(cell.motion_s(x, to.state[o]), back_h);
-          visit(Operation{OpKind::Transfer, holder, from.state[h], mid, from.state[o], x, first},
-                Operation{OpKind::Transfer, 1 - holder, x, to.state[o], mid, to.state[h], second});
+          visit(Operation{.kind = OpKind::Transfer,
+                          .arm = holder,
+                          .from_state = from.state[h],
+                          .to_state = mid,
+                          .other_from = from.state[o],
+                          .other_to = x,
+                          .cost_s = first},
+                Operation{.kind = OpKind::Transfer,
+                          .arm = 1 - holder,
+                          .from_state = x,
+                          .to_state = to.state[o],
+                          .other_from = mid,
+                          .other_to = to.state[h],
+                          .cost_s = second});
         }
       }
     }
@@ -157,15 +176,11 @@ Operation first_grasp(const PlanningCell& cell, int arm, int state, double overl
   const auto& t = cell.motion().times();
   const double reach = cell.motion().joint_motion_s(
       arm, cell.layout().home_q[static_cast<std::size_t>(arm)], cell.state(state).q);
-  Operation op{OpKind::Grasp,
-               arm,
-               -1,
-               state,
-               -1,
-               -1,
-               std::max(0.0, reach - overlap_s) + t.approach_s + t.gripper_close_s};
-  op.with_previous = overlap_s > 0.0;
-  return op;
+  return {.kind = OpKind::Grasp,
+          .arm = arm,
+          .to_state = state,
+          .cost_s = std::max(0.0, reach - overlap_s) + t.approach_s + t.gripper_close_s,
+          .with_previous = overlap_s > 0.0};
 }
 
 }  // namespace
@@ -256,7 +271,11 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
         Transition t;
         t.add(first_grasp(cell, holder, pick));
         const double carry = cell.motion_s(pick, to.state[h]);
-        t.add({OpKind::Transfer, holder, pick, to.state[h], -1, -1, carry});
+        t.add({.kind = OpKind::Transfer,
+               .arm = holder,
+               .from_state = pick,
+               .to_state = to.state[h],
+               .cost_s = carry});
         t.add(first_grasp(cell, 1 - holder, to.state[1 - h], carry));
         out.push_back(t);
       }
@@ -277,7 +296,12 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
             for (int i = 0; i < n; ++i) {
               Transition t;
               t.add(first_grasp(cell, holder, pick));
-              t.add({OpKind::Transfer, holder, pick, mid, -1, to.state[o], carry});
+              t.add({.kind = OpKind::Transfer,
+                     .arm = holder,
+                     .from_state = pick,
+                     .to_state = mid,
+                     .other_to = to.state[o],
+                     .cost_s = carry});
               t.add(change[static_cast<std::size_t>(i)]);
               out.push_back(t);
             }
@@ -291,7 +315,10 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
 std::optional<Transition> final_release(const PlanningCell& cell, const CellConfig& last) {
   const auto& t = cell.motion().times();
   const auto release = [&](int arm, int state) {
-    return Operation{OpKind::Release, arm, state, -1, -1, -1, t.gripper_open_s + t.retract_s};
+    return Operation{.kind = OpKind::Release,
+                     .arm = arm,
+                     .from_state = state,
+                     .cost_s = t.gripper_open_s + t.retract_s};
   };
   // CellLayout: site 0 is home, where the post holds the cube once both let go.
   constexpr int kHomeSite = 0;
@@ -312,7 +339,11 @@ std::optional<Transition> final_release(const PlanningCell& cell, const CellConf
       for (int put : cell.states(holder, Placement{kHomeSite, o}.index(), cell.state(from).grasp)) {
         Transition tr;
         tr.add(release(1 - holder, last.state[static_cast<std::size_t>(1 - holder)]));
-        tr.add({OpKind::Transfer, holder, from, put, -1, -1, cell.motion_s(from, put)});
+        tr.add({.kind = OpKind::Transfer,
+                .arm = holder,
+                .from_state = from,
+                .to_state = put,
+                .cost_s = cell.motion_s(from, put)});
         tr.add(release(holder, put));
         if (!best || tr.cost_s < best->cost_s) best = tr;
       }
@@ -321,7 +352,8 @@ std::optional<Transition> final_release(const PlanningCell& cell, const CellConf
 }
 
 int closures(const Operation& op) {
-  return op.kind == OpKind::Release ? 0 : (op.kind == OpKind::Transfer && op.other_to < 0 ? 0 : 1);
+  return op.kind == OpKind::Release ? 0
+                                     : (op.kind == OpKind::Transfer && op.other_to == kHome ? 0 : 1);
 }
 
 }  // namespace bimanip::task

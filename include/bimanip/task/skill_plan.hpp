@@ -15,6 +15,20 @@ namespace bimanip::task {
 enum class SkillKind { Reach, Grasp, Turn, Release, Transfer };
 std::string_view skill_name(SkillKind kind);
 
+// The part of the plan a step belongs to (the executor treats a slide's steps differently).
+enum class StepPurpose {
+  FirstGrasp,
+  FirstGraspDuringCarry,  // the free arm reaches while the holder carries the cube
+  Slide,
+  FullRegrasp,
+  Transfer,
+  TransferDuringCarry,  // the other arm reaches while the holder carries the cube
+  Turn,
+  Release,
+};
+// "first grasp", "first grasp (during the carry)", "slide", "full re-grasp", ...
+std::string_view purpose_name(StepPurpose purpose);
+
 struct SkillStep {
   SkillKind skill = SkillKind::Reach;
   int arm = 0;              // 0 or 1 (arm1, arm2)
@@ -24,7 +38,7 @@ struct SkillStep {
   // carries, a split turn's two wrists, both release at the end). The list order is a valid
   // order too; the plan's estimated_time_s is the latest start_s + duration_s.
   double start_s = 0.0;
-  std::string purpose;  // "first grasp", "slide", "full re-grasp", "transfer", "turn", "release"
+  StepPurpose purpose = StepPurpose::FirstGrasp;
   JointVector q_target = JointVector::Zero();  // joint goal (Release: where it opens)
   Eigen::Isometry3d T_world_tool = Eigen::Isometry3d::Identity();  // tool pose at q_target
   // Grasp: what is held and from where.

@@ -20,13 +20,16 @@ namespace bimanip::task {
 enum class OpKind { Grasp, Slide, FullRegrasp, Transfer, Release };
 std::string_view op_kind_name(OpKind kind);
 
+// A state id meaning "no arm state": the arm is at its home pose, holding nothing.
+inline constexpr int kHome = -1;
+
 struct Operation {
   OpKind kind = OpKind::Grasp;
-  int arm = 0;          // the arm that changes its grasp (Transfer: the holder moving the cube)
-  int from_state = -1;  // -1: the arm comes from its home pose (Grasp) / goes home (Release)
-  int to_state = -1;
-  int other_from = -1;  // Transfer: the other arm lets go of other_from ...
-  int other_to = -1;    // ... and grasps other_to at the new placement
+  int arm = 0;  // the arm that changes its grasp (Transfer: the holder moving the cube)
+  int from_state = kHome;  // kHome: the arm comes from its home pose (Grasp)
+  int to_state = kHome;    // kHome: the arm goes home (Release)
+  int other_from = kHome;  // Transfer: the other arm lets go of other_from (kHome: it was free) ...
+  int other_to = kHome;    // ... and grasps other_to at the new placement (kHome: it stays free)
   double cost_s = 0.0;  // what the operation adds to the plan's time
   // The arm's free motion (Grasp: the reach; Release: opening and retracting) starts together
   // with the previous operation's, by the other arm: cost_s is only what it adds beyond it.
