@@ -174,9 +174,9 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   execution_->on_turn([this](const TurnRecord& r) {
     if (config_.print)
       config_.print(fmt::format(
-          "[{:8.3f} s] turn {:>2}   {:<3} arm{} joint6 {:+.1f} deg "
+          "[{:8.3f} s] turn {:>2}   {:<3} {} joint6 {:+.1f} deg "
           "(planned {:+.1f}), peak wrist torque {:.2f} N m{}",
-          r.t_end_s, r.index, r.move, r.turner + 1, r.measured_rad * 180 / M_PI,
+          r.t_end_s, r.index, r.move, effector::name(r.turner), r.measured_rad * 180 / M_PI,
           r.planned_rad * 180 / M_PI, r.peak_torque_nm, r.confirmed ? "" : "  NOT CONFIRMED"));
   });
   t_execute_start_ = t_s;

@@ -29,16 +29,17 @@ std::string PlanExecution::stage_of(const task::SkillStep& step) const {
   return fmt::format("re-grasp before turn {}", turns_begun_ + 1);
 }
 
-effector::JointVector PlanExecution::solve(int arm, const Eigen::Isometry3d& T_world_tool,
+effector::JointVector PlanExecution::solve(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                            const effector::JointVector& seed,
                                            const std::string& stage,
                                            const std::string& what) const {
-  const auto a = static_cast<std::size_t>(arm);
+  const auto a = static_cast<std::size_t>(index(arm));
   const robot::ArmKinematics kin(io_->cell().arms[a]);
   robot::IkFailure failure{};
   const auto q =
       kin.inverse_nearest(io_->cell().T_world_base[a].inverse() * T_world_tool, seed, &failure);
-  if (!q) throw TaskFailure(stage, what, fmt::format("arm{}: {}", arm + 1, failure.message));
+  if (!q)
+    throw TaskFailure(stage, what, fmt::format("{}: {}", effector::name(arm), failure.message));
   return *q;
 }
 
@@ -59,7 +60,7 @@ effector::JointVector PlanExecution::backed_off(const task::SkillStep& step,
 void PlanExecution::add_route(Phase& p, Arm arm, const task::SkillStep& step) {
   const auto& from = last_step_[index(arm)];
   if (!from || from->skill != task::SkillKind::Release || options_.reach_far_m <= 0) return;
-  const auto a = static_cast<std::size_t>(step.arm);
+  const auto a = static_cast<std::size_t>(index(step.arm));
   const robot::ArmKinematics kin(io_->cell().arms[a]);
   const Eigen::Isometry3d base_inv = io_->cell().T_world_base[a].inverse();
   // The jaws' axis swings along the great circle from the old approach to the new one.
@@ -109,7 +110,7 @@ void PlanExecution::add_transfer(Phase& p, Arm arm, const task::SkillStep& step)
     const int n =
         static_cast<int>(std::max(std::ceil(r0.angularDistance(r1) / (M_PI / 9)),
                                   std::ceil((T1.translation() - T0.translation()).norm() / 0.03)));
-    const auto a = static_cast<std::size_t>(step.arm);
+    const auto a = static_cast<std::size_t>(index(step.arm));
     const robot::ArmKinematics kin(io_->cell().arms[a]);
     std::vector<ArmSkill> path;
     effector::JointVector q = q0;
@@ -141,11 +142,11 @@ ArmSkill PlanExecution::motion(Arm arm, const effector::JointVector& q, const st
 }
 
 Phase PlanExecution::phase_for(const task::SkillStep& step) {
-  const Arm arm = step.arm == 0 ? Arm::A1 : Arm::A2;
+  const Arm arm = step.arm;
   const std::string stage = stage_of(step);
   Phase p{stage,
-          fmt::format("{} {} arm{} ({})", next_step_, task::skill_name(step.skill), step.arm + 1,
-                      task::purpose_name(step.purpose)),
+          fmt::format("{} {} {} ({})", next_step_, task::skill_name(step.skill),
+                      effector::name(arm), task::purpose_name(step.purpose)),
           {},
           {}};
   auto jaws_open = [&] {
@@ -225,7 +226,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
 void PlanExecution::sample(const effector::CellHardware& hw) {
   if (!in_turn_) return;
   TurnRecord& r = turns_.back();
-  const double tz = std::abs(hw.read(r.turner == 0 ? Arm::A1 : Arm::A2).wrist.torque.z());
+  const double tz = std::abs(hw.read(r.turner).wrist.torque.z());
   r.peak_torque_nm = std::max(r.peak_torque_nm, tz);
 }
 
@@ -233,7 +234,7 @@ void PlanExecution::check_turn(double t_s) {
   in_turn_ = false;
   TurnRecord& r = turns_.back();
   r.t_end_s = t_s;
-  const effector::ArmSensors& s = io_->hardware().read(r.turner == 0 ? Arm::A1 : Arm::A2);
+  const effector::ArmSensors& s = io_->hardware().read(r.turner);
   r.measured_rad = s.joints.position[5] - q6_start_;
   r.width_change_m = s.gripper.width_m - width_start_;
   const bool held = std::abs(r.width_change_m) <= options_.turn_max_width_change_m;
@@ -244,19 +245,19 @@ void PlanExecution::check_turn(double t_s) {
   if (on_turn_) on_turn_(r);
   if (!angle_ok)
     throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "turn_angle",
-                      fmt::format("arm{} joint 6 turned {:.3f} rad, planned {:.3f} rad",
-                                  r.turner + 1, r.measured_rad, r.planned_rad));
+                      fmt::format("{} joint 6 turned {:.3f} rad, planned {:.3f} rad",
+                                  effector::name(r.turner), r.measured_rad, r.planned_rad));
   if (!held)
     throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "jaws_held",
-                      fmt::format("arm{} jaw width changed by {:.1f} mm during the turn: the jaws "
+                      fmt::format("{} jaw width changed by {:.1f} mm during the turn: the jaws "
                                   "slid over the cube",
-                                  r.turner + 1, 1000 * r.width_change_m));
+                                  effector::name(r.turner), 1000 * r.width_change_m));
   if (!felt)
-    throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move),
-                      "layer_resisted",
-                      fmt::format("arm{} wrist torque peaked at {:.3f} N m (< {:g}): no layer "
-                                  "was turned",
-                                  r.turner + 1, r.peak_torque_nm, options_.turn_min_torque_nm));
+    throw TaskFailure(
+        fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "layer_resisted",
+        fmt::format("{} wrist torque peaked at {:.3f} N m (< {:g}): no layer "
+                    "was turned",
+                    effector::name(r.turner), r.peak_torque_nm, options_.turn_min_torque_nm));
 }
 
 std::optional<Phase> PlanExecution::next(const PhaseOutcome* last) {

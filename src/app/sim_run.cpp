@@ -137,7 +137,7 @@ nlohmann::json turns_json(const agents::PlanExecution* e) {
   for (const auto& t : e->turns())
     a.push_back({{"index", t.index},
                  {"move", t.move},
-                 {"turner", t.turner + 1},
+                 {"turner", index(t.turner) + 1},
                  {"planned_rad", t.planned_rad},
                  {"measured_rad", t.measured_rad},
                  {"peak_torque_nm", t.peak_torque_nm},

@@ -16,10 +16,10 @@ Eigen::Isometry3d camera_looking_at(const Eigen::Vector3d& target, const Eigen::
   return T_world_camera;
 }
 
-std::optional<JointVector> camera_view_joints(const CellModel& cell, int arm,
+std::optional<JointVector> camera_view_joints(const CellModel& cell, effector::Arm arm,
                                               const Eigen::Vector3d& target, double distance_m,
                                               std::span<const Eigen::Vector3d> directions) {
-  const auto a = static_cast<std::size_t>(arm);
+  const auto a = static_cast<std::size_t>(index(arm));
   const ArmModel& model = cell.arms.at(a);
   const ArmKinematics kin(model);
   for (const Eigen::Vector3d& dir : directions) {
@@ -36,7 +36,8 @@ std::optional<JointVector> default_cube_view_joints(const CellModel& cell) {
   const std::array<Eigen::Vector3d, 3> directions{Eigen::Vector3d(-0.6, -0.5, 0.65),
                                                   Eigen::Vector3d(-0.7, 0.4, 0.6),
                                                   Eigen::Vector3d(-0.8, -0.3, 0.5)};
-  return camera_view_joints(cell, 0, cell.T_world_cube_home.translation(), 0.3, directions);
+  return camera_view_joints(cell, effector::Arm::A1, cell.T_world_cube_home.translation(), 0.3,
+                            directions);
 }
 
 }  // namespace bimanip::robot

@@ -11,25 +11,27 @@ CellGraspOracle::CellGraspOracle(const robot::CellKinematics& cell, double min_c
       min_clearance_m_(min_clearance_m),
       jaw_opening_m_(cell.model().cube_size_m * std::sqrt(2.0)) {}  // jaws across a face diagonal
 
-std::vector<JointVector> CellGraspOracle::solutions(int arm, const Eigen::Isometry3d& T_world_tool,
+std::vector<JointVector> CellGraspOracle::solutions(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                                     std::string* why) const {
   robot::IkFailure failure{robot::IkFailure::Reason::OutOfReach, ""};
-  auto out = cell_.arm(arm).inverse_all(cell_.T_base_tool_for(arm, T_world_tool), &failure);
+  const int i = index(arm);
+  auto out = cell_.arm(i).inverse_all(cell_.T_base_tool_for(i, T_world_tool), &failure);
   if (out.empty() && why != nullptr) *why = failure.message;
   return out;
 }
 
-std::optional<JointVector> CellGraspOracle::nearest(int arm, const Eigen::Isometry3d& T_world_tool,
+std::optional<JointVector> CellGraspOracle::nearest(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                                     const JointVector& seed) const {
-  return cell_.arm(arm).inverse_nearest(cell_.T_base_tool_for(arm, T_world_tool), seed);
+  return cell_.arm(index(arm))
+      .inverse_nearest(cell_.T_base_tool_for(index(arm), T_world_tool), seed);
 }
 
-Eigen::Isometry3d CellGraspOracle::forward(int arm, const JointVector& q) const {
-  return cell_.T_world_tool(arm, q);
+Eigen::Isometry3d CellGraspOracle::forward(Arm arm, const JointVector& q) const {
+  return cell_.T_world_tool(index(arm), q);
 }
 
-bool CellGraspOracle::within_limits(int arm, const JointVector& q) const {
-  return cell_.arm(arm).within_limits(q);
+bool CellGraspOracle::within_limits(Arm arm, const JointVector& q) const {
+  return cell_.arm(index(arm)).within_limits(q);
 }
 
 bool CellGraspOracle::arms_clear(const JointVector& q0, const JointVector& q1,

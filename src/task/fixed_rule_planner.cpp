@@ -30,7 +30,7 @@ std::optional<Transition> full_handover(const PlanningCell& cell, const CellConf
 std::optional<TurnOption> fixed_turn(const PlanningCell& cell, const CellConfig& c,
                                      cube::FaceTurn move, std::vector<TurnOption>& scratch) {
   enumerate_turns(cell, c, move, scratch);
-  const int f1 = f1_arm(cell, c);
+  const Arm f1 = f1_arm(cell, c);
   for (const auto& opt : scratch)
     if (opt.turner == f1 && !opt.split()) return opt;
   for (const auto& opt : scratch)

@@ -47,25 +47,24 @@ double trapezoid_time(double distance, double v, double a) {
 
 MotionTimeModel::MotionTimeModel(const std::array<robot::ArmModel, 2>& arms, MotionTimes times)
     : times_(times) {
-  for (int arm = 0; arm < 2; ++arm) {
-    const auto& joints = arms[static_cast<std::size_t>(arm)].joints;
+  for (const effector::Arm arm : effector::kArms) {
+    const auto& joints = arms[static_cast<std::size_t>(index(arm))].joints;
     if (joints.size() != 6)
-      throw std::invalid_argument("arm " + std::to_string(arm + 1) +
+      throw std::invalid_argument("arm " + std::to_string(index(arm) + 1) +
                                   ": the planner needs 6 joints, got " +
                                   std::to_string(joints.size()));
     for (const auto& j : joints) {
       if (!(j.max_velocity_radps > 0.0) || !(j.max_acceleration_radps2 > 0.0))
         throw std::invalid_argument("joint " + j.name +
                                     ": velocity and acceleration limits must be positive");
-      limits_[static_cast<std::size_t>(arm)].push_back(
-          {j.max_velocity_radps, j.max_acceleration_radps2});
+      limits_[arm].push_back({j.max_velocity_radps, j.max_acceleration_radps2});
     }
   }
 }
 
-double MotionTimeModel::joint_motion_s(int arm, const robot::JointVector& q0,
+double MotionTimeModel::joint_motion_s(effector::Arm arm, const robot::JointVector& q0,
                                        const robot::JointVector& q1) const {
-  const auto& lim = limits_.at(static_cast<std::size_t>(arm));
+  const auto& lim = limits_[arm];
   double t = 0.0;
   for (int i = 0; i < 6; ++i) {
     const auto& l = lim[static_cast<std::size_t>(i)];
@@ -74,9 +73,9 @@ double MotionTimeModel::joint_motion_s(int arm, const robot::JointVector& q0,
   return t;
 }
 
-double MotionTimeModel::turn_s(int arm, const robot::JointVector& q0,
+double MotionTimeModel::turn_s(effector::Arm arm, const robot::JointVector& q0,
                                const robot::JointVector& q1) const {
-  const auto& lim = limits_.at(static_cast<std::size_t>(arm));
+  const auto& lim = limits_[arm];
   double t = 0.0;
   for (int i = 0; i < 6; ++i) {
     const auto& l = lim[static_cast<std::size_t>(i)];
@@ -86,13 +85,13 @@ double MotionTimeModel::turn_s(int arm, const robot::JointVector& q0,
   return t + times_.turn_overhead_s;
 }
 
-double MotionTimeModel::full_regrasp_s(int arm, const robot::JointVector& q0,
+double MotionTimeModel::full_regrasp_s(effector::Arm arm, const robot::JointVector& q0,
                                        const robot::JointVector& q1) const {
   return times_.gripper_open_s + times_.retract_s + joint_motion_s(arm, q0, q1) +
          times_.approach_s + times_.gripper_close_s;
 }
 
-double MotionTimeModel::slide_s(int arm, const robot::JointVector& q0,
+double MotionTimeModel::slide_s(effector::Arm arm, const robot::JointVector& q0,
                                 const robot::JointVector& q1) const {
   return times_.gripper_open_s + std::max(times_.slide_s, joint_motion_s(arm, q0, q1)) +
          times_.gripper_close_s;

@@ -72,7 +72,7 @@ nlohmann::json plan_to_json(const PlanningCell& cell, const ManipulationPlan& pl
     const SkillStep& s = steps[i];
     nlohmann::json step{{"index", i},
                         {"skill", skill_name(s.skill)},
-                        {"arm", s.arm + 1},
+                        {"arm", index(s.arm) + 1},
                         {"purpose", purpose_name(s.purpose)},
                         {"start_s", s.start_s},
                         {"duration_s", s.duration_s},
@@ -109,7 +109,7 @@ std::string plan_table(const PlanningCell& cell, const ManipulationPlan& plan,
                      "parameters");
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const SkillStep& s = steps[i];
-    out += fmt::format("{:>4} {:>8.2f} {:>4} {:<9} {:<22} {}\n", i + 1, s.start_s, s.arm + 1,
+    out += fmt::format("{:>4} {:>8.2f} {:>4} {:<9} {:<22} {}\n", i + 1, s.start_s, index(s.arm) + 1,
                        skill_name(s.skill), purpose_name(s.purpose), details(s));
   }
   return out;

@@ -48,7 +48,7 @@ class Replay {
 
   bool joint_goal_ok(const SkillStep& s) {
     if (!oracle_.within_limits(s.arm, s.q_target)) {
-      fail("arm" + std::to_string(s.arm + 1) + " joint goal outside the limits");
+      fail(std::string(effector::name(s.arm)) + " joint goal outside the limits");
       return false;
     }
     if (!same_pose(oracle_.forward(s.arm, s.q_target), s.T_world_tool)) {
@@ -59,8 +59,8 @@ class Replay {
   }
 
   void check(const SkillStep& s) {
-    Hand& me = hands_[static_cast<std::size_t>(s.arm)];
-    Hand& other = hands_[static_cast<std::size_t>(1 - s.arm)];
+    Hand& me = hands_[s.arm];
+    Hand& other = hands_[effector::other(s.arm)];
     switch (s.skill) {
       case SkillKind::Reach:
         if (me.holding) fail("Reach while holding the cube");
@@ -146,20 +146,20 @@ class Replay {
     made.quarter_turns = static_cast<std::uint8_t>((made.quarter_turns + clockwise) % 4);
   }
 
-  bool arms_clear(int arm, const JointVector& q, const JointVector& other_q) const {
-    return arm == 0 ? oracle_.arms_clear(q, other_q, nullptr)
-                    : oracle_.arms_clear(other_q, q, nullptr);
+  bool arms_clear(Arm arm, const JointVector& q, const JointVector& other_q) const {
+    return arm == Arm::A1 ? oracle_.arms_clear(q, other_q, nullptr)
+                          : oracle_.arms_clear(other_q, q, nullptr);
   }
 
   const GraspOracle& oracle_;
   robot::GraspGeometry a_;
   Eigen::Isometry3d T_world_cube_;
-  std::array<Hand, 2> hands_{};
+  PerArm<Hand> hands_{};
   bool released_both_ = false;
   std::size_t step_ = 0;
   struct LastTurn {
-    std::size_t step = static_cast<std::size_t>(-1);
-    int arm = -1;
+    std::size_t step = static_cast<std::size_t>(-1);  // none yet
+    Arm arm = Arm::A1;
   } last_turn_;
   Verification result_;
 };

@@ -16,7 +16,7 @@ namespace {
 constexpr double kMaxPreGraspJumpRad = 0.5;
 
 // Whether the pre-grasp pose of a grasp at `q` is reachable near q; else why not.
-bool pre_grasp_ok(const GraspOracle& oracle, int arm, const Eigen::Isometry3d& T_world_tool,
+bool pre_grasp_ok(const GraspOracle& oracle, Arm arm, const Eigen::Isometry3d& T_world_tool,
                   const JointVector& q, double offset_m, std::string* why) {
   if (offset_m <= 0.0) return true;
   const auto pre = oracle.nearest(arm, T_world_tool * Eigen::Translation3d(0, 0, -offset_m), q);
@@ -42,9 +42,9 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
   for (int gi = 0; gi < kGrasps; ++gi)
     tool_frames_[static_cast<std::size_t>(gi)] =
         T_cube_tool(grasp_from_index(gi), layout_.geometry);
-  by_slot_.resize(static_cast<std::size_t>(2 * placements() * kGrasps));
+  by_slot_.resize(kArms.size() * static_cast<std::size_t>(placements() * kGrasps));
   slot_failure_.resize(by_slot_.size());
-  for (int arm = 0; arm < 2; ++arm) {
+  for (const Arm arm : kArms) {
     for (int p = 0; p < placements(); ++p) {
       for (int gi = 0; gi < kGrasps; ++gi) {
         const Grasp g = grasp_from_index(gi);
@@ -61,45 +61,45 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
     }
   }
   // States are stored arm by arm; tabulate each arm's motion times if the table stays small.
-  arm_begin_ = {0, 0, state_count()};
+  arm_begin_ = {0, 0};
+  arm_end_ = {0, state_count()};
   for (int id = 0; id < state_count(); ++id)
-    if (state(id).arm == 0) arm_begin_[1] = id + 1;
+    if (state(id).arm == Arm::A1) arm_end_[Arm::A1] = arm_begin_[Arm::A2] = id + 1;
   constexpr std::size_t kMaxTable = 40'000'000;
   std::size_t total = 0;
-  for (std::size_t a = 0; a < 2; ++a) {
-    const auto n = static_cast<std::size_t>(arm_begin_[a + 1] - arm_begin_[a]);
+  for (const Arm a : kArms) {
+    const auto n = static_cast<std::size_t>(arm_end_[a] - arm_begin_[a]);
     motion_offset_[a] = total;
     total += n * n;
   }
   if (total <= kMaxTable) {
     motion_table_.resize(total);
-    for (std::size_t a = 0; a < 2; ++a)
-      for (int i = arm_begin_[a]; i < arm_begin_[a + 1]; ++i)
-        for (int j = arm_begin_[a]; j < arm_begin_[a + 1]; ++j)
+    for (const Arm a : kArms)
+      for (int i = arm_begin_[a]; i < arm_end_[a]; ++i)
+        for (int j = arm_begin_[a]; j < arm_end_[a]; ++j)
           motion_table_[motion_offset_[a] +
                         static_cast<std::size_t>(i - arm_begin_[a]) *
-                            static_cast<std::size_t>(arm_begin_[a + 1] - arm_begin_[a]) +
+                            static_cast<std::size_t>(arm_end_[a] - arm_begin_[a]) +
                         static_cast<std::size_t>(j - arm_begin_[a])] =
-              static_cast<float>(
-                  motion_.joint_motion_s(static_cast<int>(a), state(i).q, state(j).q));
+              static_cast<float>(motion_.joint_motion_s(a, state(i).q, state(j).q));
   }
   conflict_.resize(kGrasps * kGrasps);
   for (int a = 0; a < kGrasps; ++a)
     for (int b = 0; b < kGrasps; ++b)
       conflict_[static_cast<std::size_t>(a * kGrasps + b)] =
           jaws_conflict(grasp_from_index(a), grasp_from_index(b));
-  clear_cache_.assign(static_cast<std::size_t>(arm_begin_[1]) *
-                          static_cast<std::size_t>(arm_begin_[2] - arm_begin_[1]),
+  clear_cache_.assign(static_cast<std::size_t>(arm_end_[Arm::A1]) *
+                          static_cast<std::size_t>(arm_end_[Arm::A2] - arm_begin_[Arm::A2]),
                       0);
-  stations_.resize(2 * kGrasps * kGrasps);
-  for (int holder = 0; holder < 2; ++holder)
+  for (const Arm holder : kArms) {
+    stations_[holder].resize(kGrasps * kGrasps);
     for (int p = 0; p < placements(); ++p)
       for (int gh = 0; gh < kGrasps; ++gh)
         for (int go = 0; go < kGrasps; ++go)
           if (!states(holder, p, grasp_from_index(gh)).empty() &&
-              !states(1 - holder, p, grasp_from_index(go)).empty())
-            stations_[static_cast<std::size_t>((holder * kGrasps + gh) * kGrasps + go)].push_back(
-                p);
+              !states(other(holder), p, grasp_from_index(go)).empty())
+            stations_[holder][static_cast<std::size_t>(gh * kGrasps + go)].push_back(p);
+  }
   turn_end_.resize(states_.size() * 4);
   turn_known_.resize(states_.size() * 4, false);
   for (int f = 0; f < cube::kFaces; ++f) {
@@ -107,17 +107,17 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
     for (int p = 0; p < placements(); ++p) {
       if (!layout_.cube_sites[static_cast<std::size_t>(Placement::from_index(p).position)].turns)
         continue;
-      for (int f1_arm = 0; f1_arm < 2; ++f1_arm) {
+      for (const Arm f1_arm : kArms) {
         for (int r1 = 0; r1 < 4; ++r1) {
           for (int r2 = 0; r2 < 4; ++r2) {
             const Grasp g1{face, GraspType::F1, r1};
             const Grasp g2{opposite(face), GraspType::F2, r2};
             for (int s1 : states(f1_arm, p, g1)) {
-              for (int s2 : states(1 - f1_arm, p, g2)) {
+              for (int s2 : states(other(f1_arm), p, g2)) {
                 if (!compatible(s1, s2)) continue;
                 CellConfig c{p, {}};
-                c.state[static_cast<std::size_t>(f1_arm)] = s1;
-                c.state[static_cast<std::size_t>(1 - f1_arm)] = s2;
+                c.state[f1_arm] = s1;
+                c.state[other(f1_arm)] = s2;
                 turn_ready_[static_cast<std::size_t>(f)].push_back(c);
               }
             }
@@ -135,8 +135,9 @@ const TurnGraph& PlanningCell::graph() const {
   return *graph_;
 }
 
-std::size_t PlanningCell::slot(int arm, int placement, const Grasp& g) const {
-  return static_cast<std::size_t>((arm * placements() + placement) * kGrasps + grasp_index(g));
+std::size_t PlanningCell::slot(Arm arm, int placement, const Grasp& g) const {
+  return static_cast<std::size_t>((index(arm) * placements() + placement) * kGrasps +
+                                  grasp_index(g));
 }
 
 bool PlanningCell::supported(int placement) const {
@@ -157,11 +158,11 @@ Eigen::Isometry3d PlanningCell::T_world_tool(int placement, const Grasp& g) cons
   return T_world_cube(placement) * tool_frames_[static_cast<std::size_t>(grasp_index(g))];
 }
 
-const std::vector<int>& PlanningCell::states(int arm, int placement, const Grasp& g) const {
+const std::vector<int>& PlanningCell::states(Arm arm, int placement, const Grasp& g) const {
   return by_slot_.at(slot(arm, placement, g));
 }
 
-int PlanningCell::find_state(int arm, int placement, const Grasp& g, const JointVector& q) const {
+int PlanningCell::find_state(Arm arm, int placement, const Grasp& g, const JointVector& q) const {
   for (int id : states(arm, placement, g))
     if ((state(id).q - q).cwiseAbs().maxCoeff() < 1e-3) return id;
   return -1;
@@ -173,10 +174,10 @@ const std::vector<CellConfig>& PlanningCell::turn_ready(cube::Face face) const {
 
 bool PlanningCell::compatible(int a, int b) const {
   if (conflict(a, b)) return false;
-  if (state(a).arm == 1) std::swap(a, b);
-  const std::size_t k =
-      static_cast<std::size_t>(a) * static_cast<std::size_t>(arm_begin_[2] - arm_begin_[1]) +
-      static_cast<std::size_t>(b - arm_begin_[1]);
+  if (state(a).arm == Arm::A2) std::swap(a, b);
+  const std::size_t k = static_cast<std::size_t>(a) *
+                            static_cast<std::size_t>(arm_end_[Arm::A2] - arm_begin_[Arm::A2]) +
+                        static_cast<std::size_t>(b - arm_begin_[Arm::A2]);
   if (clear_cache_[k] == 0)
     clear_cache_[k] = oracle_->arms_clear(state(a).q, state(b).q, nullptr) ? 1 : -1;
   return clear_cache_[k] > 0;
@@ -185,8 +186,8 @@ bool PlanningCell::compatible(int a, int b) const {
 double PlanningCell::motion_s(int from, int to) const {
   const ArmState& a = state(from);
   if (motion_table_.empty()) return motion_.joint_motion_s(a.arm, a.q, state(to).q);
-  const auto arm = static_cast<std::size_t>(a.arm);
-  const auto n = static_cast<std::size_t>(arm_begin_[arm + 1] - arm_begin_[arm]);
+  const Arm arm = a.arm;
+  const auto n = static_cast<std::size_t>(arm_end_[arm] - arm_begin_[arm]);
   return motion_table_[motion_offset_[arm] + static_cast<std::size_t>(from - arm_begin_[arm]) * n +
                        static_cast<std::size_t>(to - arm_begin_[arm])];
 }
@@ -209,13 +210,13 @@ std::string PlanningCell::why_not_turnable(cube::Face face) const {
   if (!turn_ready(face).empty()) return {};
   // Report the home placement's reasons for both arms and both grasp types: the usual cause.
   std::map<std::string, int> reasons;
-  for (int arm = 0; arm < 2; ++arm)
+  for (const Arm arm : kArms)
     for (int r = 0; r < 4; ++r)
       for (const Grasp g :
            {Grasp{face, GraspType::F1, r}, Grasp{opposite(face), GraspType::F2, r}}) {
         const std::string& why = slot_failure_[slot(arm, start_placement(), g)];
         if (!why.empty())
-          ++reasons["arm" + std::to_string(arm + 1) + " " + grasp_name(g) + ": " + why];
+          ++reasons[std::string(effector::name(arm)) + " " + grasp_name(g) + ": " + why];
       }
   std::string out =
       std::string("no placement lets both arms grasp face ") + cube::face_letter(face);

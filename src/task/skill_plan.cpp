@@ -12,11 +12,10 @@ class SkillWriter {
  public:
   SkillWriter(const PlanningCell& cell, std::vector<SkillStep>& out) : cell_(cell), out_(out) {}
 
-  void reach(int arm, int state, double duration, StepPurpose purpose,
-             bool concurrent = false) {
+  void reach(Arm arm, int state, double duration, StepPurpose purpose, bool concurrent = false) {
     emit(base(SkillKind::Reach, arm, state, duration, purpose), concurrent);
   }
-  void grasp(int arm, int state, double duration, StepPurpose purpose) {
+  void grasp(Arm arm, int state, double duration, StepPurpose purpose) {
     SkillStep s = base(SkillKind::Grasp, arm, state, duration, purpose);
     const ArmState& a = cell_.state(state);
     s.grasp_type = a.grasp.type;
@@ -25,11 +24,10 @@ class SkillWriter {
     s.approach_world = s.T_world_tool.linear().col(2);
     emit(s);
   }
-  void release(int arm, int state, double duration, StepPurpose purpose,
-               bool concurrent = false) {
+  void release(Arm arm, int state, double duration, StepPurpose purpose, bool concurrent = false) {
     emit(base(SkillKind::Release, arm, state, duration, purpose), concurrent);
   }
-  void transfer(int arm, int state, double duration, StepPurpose purpose) {
+  void transfer(Arm arm, int state, double duration, StepPurpose purpose) {
     SkillStep s = base(SkillKind::Transfer, arm, state, duration, purpose);
     s.T_world_cube = cell_.T_world_cube(cell_.state(state).placement);
     emit(s);
@@ -41,8 +39,8 @@ class SkillWriter {
                     motion.turn_s(o.turner, o.q_from, o.q_to)));
     if (!o.split()) return;
     SkillStep partner =
-        wrist_turn(t.move, 1 - o.turner, o.partner_from, o.partner_to, o.partner_quarters,
-                   motion.turn_s(1 - o.turner, o.partner_from, o.partner_to));
+        wrist_turn(t.move, other(o.turner), o.partner_from, o.partner_to, o.partner_quarters,
+                   motion.turn_s(other(o.turner), o.partner_from, o.partner_to));
     partner.with_previous = true;
     emit(partner, true);
   }
@@ -53,9 +51,8 @@ class SkillWriter {
     const double grasp_s = t.approach_s + t.gripper_close_s;
     switch (op.kind) {
       case OpKind::Grasp: {  // from the home pose; the reach may overlap the other arm's work
-        const double reach_s = cell_.motion().joint_motion_s(
-            op.arm, cell_.layout().home_q[static_cast<std::size_t>(op.arm)],
-            cell_.state(op.to_state).q);
+        const double reach_s = cell_.motion().joint_motion_s(op.arm, cell_.layout().home_q[op.arm],
+                                                             cell_.state(op.to_state).q);
         if (op.with_previous) {
           reach_at(op.arm, op.to_state, reach_s, StepPurpose::FirstGrasp, op_start_);
         } else {
@@ -84,17 +81,17 @@ class SkillWriter {
           const double grasp_s = op.other_to == kHome ? 0.0 : t.approach_s + t.gripper_close_s;
           transfer(op.arm, op.to_state, op.cost_s - grasp_s, StepPurpose::Transfer);
           if (op.other_to != kHome) {  // ... and takes its grasp at the new placement
-            reach(1 - op.arm, op.other_to, 0.0, StepPurpose::FirstGraspDuringCarry);
-            grasp(1 - op.arm, op.other_to, grasp_s, StepPurpose::FirstGrasp);
+            reach(other(op.arm), op.other_to, 0.0, StepPurpose::FirstGraspDuringCarry);
+            grasp(other(op.arm), op.other_to, grasp_s, StepPurpose::FirstGrasp);
           }
           break;
         }
-        release(1 - op.arm, op.other_from, release_s, StepPurpose::Transfer);
+        release(other(op.arm), op.other_from, release_s, StepPurpose::Transfer);
         transfer(op.arm, op.to_state, cell_.motion_s(op.from_state, op.to_state),
                  StepPurpose::Transfer);
-        reach(1 - op.arm, op.other_to, cell_.motion_s(op.other_from, op.other_to),
+        reach(other(op.arm), op.other_to, cell_.motion_s(op.other_from, op.other_to),
               StepPurpose::TransferDuringCarry, true);
-        grasp(1 - op.arm, op.other_to, grasp_s, StepPurpose::Transfer);
+        grasp(other(op.arm), op.other_to, grasp_s, StepPurpose::Transfer);
         break;
       }
       case OpKind::Release:
@@ -119,7 +116,7 @@ class SkillWriter {
     clock_ = std::max(clock_, start + s.duration_s);
     out_.push_back(std::move(s));
   }
-  void reach_at(int arm, int state, double duration, StepPurpose purpose, double start) {
+  void reach_at(Arm arm, int state, double duration, StepPurpose purpose, double start) {
     emit_at(base(SkillKind::Reach, arm, state, duration, purpose), start);
   }
 
@@ -127,7 +124,7 @@ class SkillWriter {
   double last_start_ = 0.0;  // the last step's start
   double op_start_ = 0.0;    // the current operation's first step's start
 
-  SkillStep wrist_turn(cube::FaceTurn move, int arm, const JointVector& q_from,
+  SkillStep wrist_turn(cube::FaceTurn move, Arm arm, const JointVector& q_from,
                        const JointVector& q_to, int signed_quarters, double duration) const {
     SkillStep s;
     s.skill = SkillKind::Turn;
@@ -142,8 +139,7 @@ class SkillWriter {
     return s;
   }
 
-  SkillStep base(SkillKind kind, int arm, int state, double duration,
-                 StepPurpose purpose) const {
+  SkillStep base(SkillKind kind, Arm arm, int state, double duration, StepPurpose purpose) const {
     SkillStep s;
     s.skill = kind;
     s.arm = arm;

@@ -34,7 +34,7 @@ double cheapest_change(const PlanningCell& cell, int a, int b) {
 }
 
 // The single-arm operations taking `arm` from state a to state b at one placement.
-int arm_options(const PlanningCell& cell, int arm, int a, int b, std::array<Operation, 2>& out) {
+int arm_options(const PlanningCell& cell, Arm arm, int a, int b, std::array<Operation, 2>& out) {
   if (a == b) return 0;
   int n = 0;
   if (can_slide(cell, a, b))
@@ -54,19 +54,16 @@ int arm_options(const PlanningCell& cell, int arm, int a, int b, std::array<Oper
 // Both arms change in turn at one placement: `first` moves while the other holds, then the other.
 void same_placement(const PlanningCell& cell, const CellConfig& from, const CellConfig& to,
                     std::vector<Transition>& out) {
-  std::array<std::array<Operation, 2>, 2> opts;
-  std::array<int, 2> n{};
-  for (int arm = 0; arm < 2; ++arm)
-    n[static_cast<std::size_t>(arm)] =
-        arm_options(cell, arm, from.state[static_cast<std::size_t>(arm)],
-                    to.state[static_cast<std::size_t>(arm)], opts[static_cast<std::size_t>(arm)]);
-  if (n[0] == 0 && n[1] == 0) {
+  PerArm<std::array<Operation, 2>> opts;
+  PerArm<int> n{};
+  for (const Arm arm : kArms)
+    n[arm] = arm_options(cell, arm, from.state[arm], to.state[arm], opts[arm]);
+  if (n[Arm::A1] == 0 && n[Arm::A2] == 0) {
     out.emplace_back();
     return;
   }
-  for (int first = 0; first < 2; ++first) {
-    const auto f = static_cast<std::size_t>(first);
-    const auto s = static_cast<std::size_t>(1 - first);
+  for (const Arm f : kArms) {
+    const Arm s = other(f);
     if (n[f] == 0) continue;
     // Midway the first arm already holds its new grasp and the second still its old one.
     if (n[s] > 0 && !cell.compatible(to.state[f], from.state[s])) continue;
@@ -93,25 +90,24 @@ void same_placement(const PlanningCell& cell, const CellConfig& from, const Cell
 void with_transfer(const PlanningCell& cell, const CellConfig& from, const CellConfig& to,
                    std::vector<Transition>& out) {
   const auto& t = cell.motion().times();
-  for (int holder = 0; holder < 2; ++holder) {
-    const auto h = static_cast<std::size_t>(holder);
-    const auto o = static_cast<std::size_t>(1 - holder);
+  for (const Arm h : kArms) {
+    const Arm o = other(h);
     const ArmState& held = cell.state(from.state[h]);
-    for (int mid : cell.states(holder, to.placement, held.grasp)) {
+    for (int mid : cell.states(h, to.placement, held.grasp)) {
       // Both hold the cube at the new placement before the holder changes its grasp.
       if (!cell.compatible(mid, to.state[o])) continue;
       const double carry =
           std::max(cell.motion_s(from.state[h], mid), cell.motion_s(from.state[o], to.state[o]));
       const Operation transfer{
           .kind = OpKind::Transfer,
-          .arm = holder,
+          .arm = h,
           .from_state = from.state[h],
           .to_state = mid,
           .other_from = from.state[o],
           .other_to = to.state[o],
           .cost_s = t.gripper_open_s + t.retract_s + carry + t.approach_s + t.gripper_close_s};
       std::array<Operation, 2> opts;
-      const int n = arm_options(cell, holder, mid, to.state[h], opts);
+      const int n = arm_options(cell, h, mid, to.state[h], opts);
       if (n == 0) {
         Transition tr;
         tr.add(transfer);
@@ -136,29 +132,28 @@ void through_stations(const PlanningCell& cell, const CellConfig& from, const Ce
                       Visit&& visit) {
   const auto& t = cell.motion().times();
   const double fixed = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
-  for (int holder = 0; holder < 2; ++holder) {
-    const auto h = static_cast<std::size_t>(holder);
-    const auto o = static_cast<std::size_t>(1 - holder);
+  for (const Arm h : kArms) {
+    const Arm o = other(h);
     const Grasp& gh = grasp_of(cell, from.state[h]);
     const Grasp& go = grasp_of(cell, to.state[o]);
-    for (int station : cell.stations(holder, gh, go)) {
+    for (int station : cell.stations(h, gh, go)) {
       if (station == from.placement || station == to.placement) continue;
-      for (int mid : cell.states(holder, station, gh)) {
+      for (int mid : cell.states(h, station, gh)) {
         const double carry_h = cell.motion_s(from.state[h], mid);
         const double back_h = cell.motion_s(mid, to.state[h]);
-        for (int x : cell.states(1 - holder, station, go)) {
+        for (int x : cell.states(o, station, go)) {
           if (!cell.compatible(mid, x)) continue;
           const double first = fixed + std::max(carry_h, cell.motion_s(from.state[o], x));
           const double second = fixed + std::max(cell.motion_s(x, to.state[o]), back_h);
           visit(Operation{.kind = OpKind::Transfer,
-                          .arm = holder,
+                          .arm = h,
                           .from_state = from.state[h],
                           .to_state = mid,
                           .other_from = from.state[o],
                           .other_to = x,
                           .cost_s = first},
                 Operation{.kind = OpKind::Transfer,
-                          .arm = 1 - holder,
+                          .arm = o,
                           .from_state = x,
                           .to_state = to.state[o],
                           .other_from = mid,
@@ -172,10 +167,10 @@ void through_stations(const PlanningCell& cell, const CellConfig& from, const Ce
 
 // From the home pose to `state`; the first `overlap_s` of the reach happen while the previous
 // operation (the other arm's) goes on.
-Operation first_grasp(const PlanningCell& cell, int arm, int state, double overlap_s = 0.0) {
+Operation first_grasp(const PlanningCell& cell, Arm arm, int state, double overlap_s = 0.0) {
   const auto& t = cell.motion().times();
-  const double reach = cell.motion().joint_motion_s(
-      arm, cell.layout().home_q[static_cast<std::size_t>(arm)], cell.state(state).q);
+  const double reach =
+      cell.motion().joint_motion_s(arm, cell.layout().home_q[arm], cell.state(state).q);
   return {.kind = OpKind::Grasp,
           .arm = arm,
           .to_state = state,
@@ -224,21 +219,23 @@ double cheapest_transition_cost(const PlanningCell& cell, const CellConfig& from
     best = std::min(best, a.cost_s + b.cost_s);
   });
   if (from.placement == to.placement) {
-    const std::array<int, 2> a = from.state;
-    const std::array<int, 2> b = to.state;
-    const bool order01 = a[1] == b[1] || cell.compatible(b[0], a[1]);
-    const bool order10 = a[0] == b[0] || cell.compatible(b[1], a[0]);
-    if (order01 || order10)
-      best = std::min(best, cheapest_change(cell, a[0], b[0]) + cheapest_change(cell, a[1], b[1]));
+    const PerArm<int>& a = from.state;
+    const PerArm<int>& b = to.state;
+    constexpr Arm k1 = Arm::A1, k2 = Arm::A2;
+    const bool order12 = a[k2] == b[k2] || cell.compatible(b[k1], a[k2]);
+    const bool order21 = a[k1] == b[k1] || cell.compatible(b[k2], a[k1]);
+    if (order12 || order21)
+      best =
+          std::min(best, cheapest_change(cell, a[k1], b[k1]) + cheapest_change(cell, a[k2], b[k2]));
     return best;
   }
   const double fixed = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
-  for (std::size_t h = 0; h < 2; ++h) {
-    const std::size_t o = 1 - h;
-    const double other = cell.motion_s(from.state[o], to.state[o]);
-    for (int mid : cell.states(static_cast<int>(h), to.placement, grasp_of(cell, from.state[h]))) {
+  for (const Arm h : kArms) {
+    const Arm o = other(h);
+    const double other_motion = cell.motion_s(from.state[o], to.state[o]);
+    for (int mid : cell.states(h, to.placement, grasp_of(cell, from.state[h]))) {
       if (!cell.compatible(mid, to.state[o])) continue;
-      const double c = fixed + std::max(cell.motion_s(from.state[h], mid), other) +
+      const double c = fixed + std::max(cell.motion_s(from.state[h], mid), other_motion) +
                        cheapest_change(cell, mid, to.state[h]);
       best = std::min(best, c);
     }
@@ -251,53 +248,52 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
   out.clear();
   if (cell.is_start(to.placement)) {
     // Either arm first; the other reaches meanwhile and grasps once the first holds.
-    for (int first = 0; first < 2; ++first) {
+    for (const Arm first : kArms) {
       Transition t;
-      t.add(first_grasp(cell, first, to.state[static_cast<std::size_t>(first)]));
-      t.add(first_grasp(cell, 1 - first, to.state[static_cast<std::size_t>(1 - first)], t.cost_s));
+      t.add(first_grasp(cell, first, to.state[first]));
+      t.add(first_grasp(cell, other(first), to.state[other(first)], t.cost_s));
       out.push_back(t);
     }
     return;
   }
   const auto& times = cell.motion().times();
-  for (int holder = 0; holder < 2; ++holder) {
-    const auto h = static_cast<std::size_t>(holder);
-    const auto o = static_cast<std::size_t>(1 - holder);
+  for (const Arm h : kArms) {
+    const Arm o = other(h);
     const ArmState& final_state = cell.state(to.state[h]);
     for (int start = 0; start < kOrientations; ++start) {
       if (!cell.is_start(start)) continue;
       // One arm takes the cube at a start placement with its final grasp and carries it over.
-      for (int pick : cell.states(holder, start, final_state.grasp)) {
+      for (int pick : cell.states(h, start, final_state.grasp)) {
         Transition t;
-        t.add(first_grasp(cell, holder, pick));
+        t.add(first_grasp(cell, h, pick));
         const double carry = cell.motion_s(pick, to.state[h]);
         t.add({.kind = OpKind::Transfer,
-               .arm = holder,
+               .arm = h,
                .from_state = pick,
                .to_state = to.state[h],
                .cost_s = carry});
-        t.add(first_grasp(cell, 1 - holder, to.state[1 - h], carry));
+        t.add(first_grasp(cell, o, to.state[o], carry));
         out.push_back(t);
       }
       // Or with a grasp the start allows (the arms reach only some faces there): carried over,
       // the other arm takes its final grasp, then the holder changes to its own.
-      const double reach_other = cell.motion().joint_motion_s(1 - holder, cell.layout().home_q[o],
-                                                              cell.state(to.state[o]).q);
+      const double reach_other =
+          cell.motion().joint_motion_s(o, cell.layout().home_q[o], cell.state(to.state[o]).q);
       for (int g = 0; g < kGrasps; ++g) {
         const Grasp grasp = grasp_from_index(g);
         if (grasp == final_state.grasp) continue;
-        for (int pick : cell.states(holder, start, grasp)) {
-          for (int mid : cell.states(holder, to.placement, grasp)) {
+        for (int pick : cell.states(h, start, grasp)) {
+          for (int mid : cell.states(h, to.placement, grasp)) {
             if (!cell.compatible(mid, to.state[o])) continue;
             std::array<Operation, 2> change;
-            const int n = arm_options(cell, holder, mid, to.state[h], change);
+            const int n = arm_options(cell, h, mid, to.state[h], change);
             const double carry = std::max(cell.motion_s(pick, mid), reach_other) +
                                  times.approach_s + times.gripper_close_s;
             for (int i = 0; i < n; ++i) {
               Transition t;
-              t.add(first_grasp(cell, holder, pick));
+              t.add(first_grasp(cell, h, pick));
               t.add({.kind = OpKind::Transfer,
-                     .arm = holder,
+                     .arm = h,
                      .from_state = pick,
                      .to_state = mid,
                      .other_to = to.state[o],
@@ -314,7 +310,7 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
 
 std::optional<Transition> final_release(const PlanningCell& cell, const CellConfig& last) {
   const auto& t = cell.motion().times();
-  const auto release = [&](int arm, int state) {
+  const auto release = [&](Arm arm, int state) {
     return Operation{.kind = OpKind::Release,
                      .arm = arm,
                      .from_state = state,
@@ -325,20 +321,20 @@ std::optional<Transition> final_release(const PlanningCell& cell, const CellConf
   if (Placement::from_index(last.placement).position == kHomeSite) {
     // On the post: both let go and retract at once.
     Transition tr;
-    tr.add(release(0, last.state[0]));
-    Operation second = release(1, last.state[1]);
+    tr.add(release(Arm::A1, last.state[Arm::A1]));
+    Operation second = release(Arm::A2, last.state[Arm::A2]);
     second.cost_s = 0.0;
     second.with_previous = true;
     tr.add(second);
     return tr;
   }
   std::optional<Transition> best;
-  for (int holder = 0; holder < 2; ++holder) {
-    const int from = last.state[static_cast<std::size_t>(holder)];
+  for (const Arm holder : kArms) {
+    const int from = last.state[holder];
     for (int o = 0; o < kOrientations; ++o)
       for (int put : cell.states(holder, Placement{kHomeSite, o}.index(), cell.state(from).grasp)) {
         Transition tr;
-        tr.add(release(1 - holder, last.state[static_cast<std::size_t>(1 - holder)]));
+        tr.add(release(other(holder), last.state[other(holder)]));
         tr.add({.kind = OpKind::Transfer,
                 .arm = holder,
                 .from_state = from,

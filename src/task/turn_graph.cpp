@@ -9,7 +9,8 @@ namespace {
 
 std::uint64_t config_key(const CellConfig& c) {
   return (static_cast<std::uint64_t>(c.placement) << 40) |
-         (static_cast<std::uint64_t>(c.state[0]) << 20) | static_cast<std::uint64_t>(c.state[1]);
+         (static_cast<std::uint64_t>(c.state[Arm::A1]) << 20) |
+         static_cast<std::uint64_t>(c.state[Arm::A2]);
 }
 
 std::size_t face_index(cube::Face f) { return static_cast<std::size_t>(f); }

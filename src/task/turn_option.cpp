@@ -11,11 +11,11 @@ constexpr double kStepRad = M_PI / 12.0;  // 15 degrees between checked wrist po
 constexpr double kMaxJumpRad = 0.5;       // a larger change means another IK branch
 }  // namespace
 
-int f1_arm(const PlanningCell& cell, const CellConfig& c) {
-  return cell.state(c.state[0]).grasp.type == GraspType::F1 ? 0 : 1;
+Arm f1_arm(const PlanningCell& cell, const CellConfig& c) {
+  return cell.state(c.state[Arm::A1]).grasp.type == GraspType::F1 ? Arm::A1 : Arm::A2;
 }
 
-std::optional<JointVector> follow_wrist_turn(const GraspOracle& oracle, int arm,
+std::optional<JointVector> follow_wrist_turn(const GraspOracle& oracle, Arm arm,
                                              const JointVector& q_start, double angle_rad) {
   const Eigen::Isometry3d T_start = oracle.forward(arm, q_start);
   const int steps = static_cast<int>(std::ceil(std::abs(angle_rad) / kStepRad));
@@ -34,12 +34,12 @@ namespace {
 
 // The configuration after the f1 arm's wrist turned by a1 and the f2 arm's by a2 quarters
 // (either may be 0), or nothing if the table lacks an end state or the arms would touch.
-std::optional<CellConfig> after_turn(const PlanningCell& cell, const CellConfig& before, int f1,
+std::optional<CellConfig> after_turn(const PlanningCell& cell, const CellConfig& before, Arm f1,
                                      int quarter_turns, const std::optional<JointVector>& q1_end,
                                      const std::optional<JointVector>& q2_end, int a2) {
-  const int f2 = 1 - f1;
-  const ArmState& s1 = cell.state(before.state[static_cast<std::size_t>(f1)]);
-  const ArmState& s2 = cell.state(before.state[static_cast<std::size_t>(f2)]);
+  const Arm f2 = other(f1);
+  const ArmState& s1 = cell.state(before.state[f1]);
+  const ArmState& s2 = cell.state(before.state[f2]);
   // The f2 side's turn turns the whole cube about the f1 face's normal.
   const Placement p = Placement::from_index(before.placement);
   const int placement =
@@ -50,8 +50,8 @@ std::optional<CellConfig> after_turn(const PlanningCell& cell, const CellConfig&
   if (id1 < 0 || id2 < 0) return std::nullopt;  // an end pose the table does not know: skip it
   if (!cell.compatible(id1, id2)) return std::nullopt;  // the arms would touch at the end
   CellConfig c{placement, {}};
-  c.state[static_cast<std::size_t>(f1)] = id1;
-  c.state[static_cast<std::size_t>(f2)] = id2;
+  c.state[f1] = id1;
+  c.state[f2] = id2;
   return c;
 }
 
@@ -60,16 +60,16 @@ std::optional<CellConfig> after_turn(const PlanningCell& cell, const CellConfig&
 void enumerate_turns(const PlanningCell& cell, const CellConfig& before, cube::FaceTurn turn,
                      std::vector<TurnOption>& out) {
   out.clear();
-  const int f1 = f1_arm(cell, before);
-  const int f2 = 1 - f1;
-  const int id1 = before.state[static_cast<std::size_t>(f1)];
-  const int id2 = before.state[static_cast<std::size_t>(f2)];
+  const Arm f1 = f1_arm(cell, before);
+  const Arm f2 = other(f1);
+  const int id1 = before.state[f1];
+  const int id2 = before.state[f2];
   const int q = turn.quarter_turns;
   const auto& motion = cell.motion();
   const bool f1_only = cell.supported(before.placement);  // the whole cube cannot turn there
   for (int signed_q : {1, -1, 2, -2}) {
     if ((signed_q % 4 + 4) % 4 != q) continue;
-    for (int turner : {f1, f2}) {
+    for (const Arm turner : {f1, f2}) {
       if (turner == f2 && f1_only) continue;
       const int id = turner == f1 ? id1 : id2;
       const auto& q_end = cell.wrist_turn_end(id, signed_q);

@@ -39,7 +39,8 @@ TEST(CameraView, NoneWhenNoDirectionIsReachable) {
   const CellModel& cell = test::repo_cell();
   // 5 m above the cube: out of any arm's reach.
   const std::array<Eigen::Vector3d, 1> up{Eigen::Vector3d::UnitZ()};
-  EXPECT_FALSE(camera_view_joints(cell, 0, cell.T_world_cube_home.translation(), 5.0, up));
+  EXPECT_FALSE(
+      camera_view_joints(cell, effector::Arm::A1, cell.T_world_cube_home.translation(), 5.0, up));
 }
 
 }  // namespace

@@ -73,11 +73,11 @@ TEST(ManipulationPlanner, PlanTimeIsTheSumOfItsParts) {
   // The skills' schedule ends at the plan's time, and no arm does two things at once.
   const auto steps = to_skills(cell, plan);
   double end = 0.0;
-  std::array<double, 2> arm_free{0.0, 0.0};
+  PerArm<double> arm_free{0.0, 0.0};
   for (const auto& s : steps) {
     end = std::max(end, s.start_s + s.duration_s);
-    EXPECT_GE(s.start_s + 1e-9, arm_free[static_cast<std::size_t>(s.arm)]);
-    arm_free[static_cast<std::size_t>(s.arm)] = s.start_s + s.duration_s;
+    EXPECT_GE(s.start_s + 1e-9, arm_free[s.arm]);
+    arm_free[s.arm] = s.start_s + s.duration_s;
   }
   EXPECT_NEAR(end, plan.estimated_time_s, 1e-9);
   EXPECT_EQ(steps.front().start_s, 0.0);
@@ -109,8 +109,8 @@ TEST(ManipulationPlanner, PlanTimeIsTheSumOfItsParts) {
     const Operation& last = t.ops[static_cast<std::size_t>(t.count - 1)];
     const auto& after = plan.turns[k].option.after.state;
     const auto& before = plan.turns[k + 1].before.state;
-    EXPECT_EQ(first.from_state, after[static_cast<std::size_t>(first.arm)]);
-    EXPECT_EQ(last.to_state, before[static_cast<std::size_t>(last.arm)]);
+    EXPECT_EQ(first.from_state, after[first.arm]);
+    EXPECT_EQ(last.to_state, before[last.arm]);
   }
 }
 

@@ -77,7 +77,7 @@ TEST(RealCell, WristStaysInsideItsRangeEvenForRepeatedTurnsOneWay) {
   ASSERT_TRUE(plan.feasible) << plan.reason;
   const auto& kin = setup().kinematics();
   for (const auto& s : to_skills(setup().cell(), plan)) {
-    EXPECT_TRUE(kin.arm(s.arm).within_limits(s.q_target));
+    EXPECT_TRUE(kin.arm(index(s.arm)).within_limits(s.q_target));
     EXPECT_LE(std::abs(s.q_target[5]), 167.9 * M_PI / 180.0);
   }
   EXPECT_TRUE(replay(plan).ok) << replay(plan).error;
@@ -304,7 +304,7 @@ TEST(RealCell, HomeTurnsOnlyTheAxisBetweenTheArmsTheDiagonalSiteTurnsOthers) {
   const PlanningCell& cell = setup().cell();
   ASSERT_EQ(cell.layout().cube_sites.size(), 2U);
   for (int f = 0; f < cube::kFaces; ++f) {
-    std::array<bool, 2> f1_arms{};
+    PerArm<bool> f1_arms{};
     int diagonal_only = 0;
     for (int o = 0; o < kOrientations; ++o) {
       bool home = false;
@@ -313,7 +313,7 @@ TEST(RealCell, HomeTurnsOnlyTheAxisBetweenTheArmsTheDiagonalSiteTurnsOthers) {
         const Placement p = Placement::from_index(c.placement);
         if (p.orientation != o) continue;
         (p.position == 0 ? home : diagonal) = true;
-        if (p.position == 1) f1_arms[static_cast<std::size_t>(f1_arm(cell, c))] = true;
+        if (p.position == 1) f1_arms[f1_arm(cell, c)] = true;
       }
       diagonal_only += diagonal && !home ? 1 : 0;
       // At home the face must lie on the world x axis (8 of the 24 orientations).
@@ -322,7 +322,7 @@ TEST(RealCell, HomeTurnsOnlyTheAxisBetweenTheArmsTheDiagonalSiteTurnsOthers) {
       EXPECT_EQ(home, along_x > 0.5) << "face " << f << " orientation " << o;
     }
     EXPECT_GE(diagonal_only, 8) << "face " << f;
-    EXPECT_TRUE(f1_arms[0] && f1_arms[1]) << "face " << f;
+    EXPECT_TRUE(f1_arms[Arm::A1] && f1_arms[Arm::A2]) << "face " << f;
   }
 }
 
@@ -356,18 +356,18 @@ TEST(RealCell, PrecomputedTransitionCostsAreTheCheapestEnumeratedTransition) {
 class CollidingOracle : public GraspOracle {
  public:
   explicit CollidingOracle(const GraspOracle& real) : real_(real) {}
-  std::vector<JointVector> solutions(int arm, const Eigen::Isometry3d& T,
+  std::vector<JointVector> solutions(Arm arm, const Eigen::Isometry3d& T,
                                      std::string* why) const override {
     return real_.solutions(arm, T, why);
   }
-  std::optional<JointVector> nearest(int arm, const Eigen::Isometry3d& T,
+  std::optional<JointVector> nearest(Arm arm, const Eigen::Isometry3d& T,
                                      const JointVector& seed) const override {
     return real_.nearest(arm, T, seed);
   }
-  Eigen::Isometry3d forward(int arm, const JointVector& q) const override {
+  Eigen::Isometry3d forward(Arm arm, const JointVector& q) const override {
     return real_.forward(arm, q);
   }
-  bool within_limits(int arm, const JointVector& q) const override {
+  bool within_limits(Arm arm, const JointVector& q) const override {
     return real_.within_limits(arm, q);
   }
   bool arms_clear(const JointVector&, const JointVector&, std::string*) const override {

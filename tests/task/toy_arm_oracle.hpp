@@ -16,6 +16,7 @@
 
 namespace bimanip::test {
 
+using task::Arm;
 using task::JointVector;
 
 struct ToyArm {
@@ -44,9 +45,9 @@ class ToyArmOracle : public task::GraspOracle {
     return ToyArmOracle(arms);
   }
 
-  std::vector<JointVector> solutions(int arm, const Eigen::Isometry3d& T_world_tool,
+  std::vector<JointVector> solutions(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                      std::string* why) const override {
-    const ToyArm& a = arms_[static_cast<std::size_t>(arm)];
+    const ToyArm& a = arms_[static_cast<std::size_t>(index(arm))];
     const Eigen::Isometry3d T = a.T_world_base.inverse() * T_world_tool;
     const Eigen::Vector3d p = T.translation() - Eigen::Vector3d(0, 0, a.shoulder_height);
     const double d = p.norm();
@@ -85,7 +86,7 @@ class ToyArmOracle : public task::GraspOracle {
     return out;
   }
 
-  std::optional<JointVector> nearest(int arm, const Eigen::Isometry3d& T_world_tool,
+  std::optional<JointVector> nearest(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                      const JointVector& seed) const override {
     std::optional<JointVector> best;
     for (const auto& q : solutions(arm, T_world_tool, nullptr))
@@ -93,8 +94,8 @@ class ToyArmOracle : public task::GraspOracle {
     return best;
   }
 
-  Eigen::Isometry3d forward(int arm, const JointVector& q) const override {
-    const ToyArm& a = arms_[static_cast<std::size_t>(arm)];
+  Eigen::Isometry3d forward(Arm arm, const JointVector& q) const override {
+    const ToyArm& a = arms_[static_cast<std::size_t>(index(arm))];
     const double d = std::sqrt(2 * a.link * a.link - 2 * a.link * a.link * std::cos(M_PI - q[2]));
     const Eigen::Vector3d p(d * std::cos(q[1]) * std::cos(q[0]),
                             d * std::cos(q[1]) * std::sin(q[0]),
@@ -113,8 +114,8 @@ class ToyArmOracle : public task::GraspOracle {
     return a.T_world_base * T;
   }
 
-  bool within_limits(int arm, const JointVector& q) const override {
-    const ToyArm& a = arms_[static_cast<std::size_t>(arm)];
+  bool within_limits(Arm arm, const JointVector& q) const override {
+    const ToyArm& a = arms_[static_cast<std::size_t>(index(arm))];
     return std::abs(q[3]) <= a.q4_limit && std::abs(q[4]) <= a.q5_limit &&
            std::abs(q[5]) <= a.q6_limit;
   }

@@ -41,7 +41,7 @@ struct PlanExecutionOptions {
 struct TurnRecord {
   int index = 0;  // 1-based
   std::string move;
-  int turner = 0;  // 0: arm1, 1: arm2
+  Arm turner = Arm::A1;
   double planned_rad = 0.0;
   double measured_rad = 0.0;    // joint 6, end minus start
   double peak_torque_nm = 0.0;  // largest |wrist torque z| in F_s during the turn
@@ -71,7 +71,7 @@ class PlanExecution final : public Task {
   void check_turn(double t_s);
   [[nodiscard]] std::string stage_of(const task::SkillStep& step) const;
   // IK of `T_world_tool` nearest `seed` for `arm`, or a TaskFailure naming `what`.
-  effector::JointVector solve(int arm, const Eigen::Isometry3d& T_world_tool,
+  effector::JointVector solve(Arm arm, const Eigen::Isometry3d& T_world_tool,
                               const effector::JointVector& seed, const std::string& stage,
                               const std::string& what) const;
   effector::JointVector backed_off(const task::SkillStep& step, const std::string& stage) const;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 
+#include "bimanip/effector/cell_hardware.hpp"
 #include "bimanip/robot/arm_kinematics.hpp"
 
 namespace bimanip::robot {
@@ -17,7 +18,7 @@ Eigen::Isometry3d camera_looking_at(const Eigen::Vector3d& target, const Eigen::
                                     double distance_m);
 
 // The first direction whose camera pose the arm reaches, as joints; nullopt if none.
-std::optional<JointVector> camera_view_joints(const CellModel& cell, int arm,
+std::optional<JointVector> camera_view_joints(const CellModel& cell, effector::Arm arm,
                                               const Eigen::Vector3d& target, double distance_m,
                                               std::span<const Eigen::Vector3d> directions);
 

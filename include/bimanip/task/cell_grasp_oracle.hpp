@@ -13,12 +13,12 @@ class CellGraspOracle : public GraspOracle {
   // Keeps a reference to `cell`. Arms closer than `min_clearance_m` count as colliding.
   explicit CellGraspOracle(const robot::CellKinematics& cell, double min_clearance_m = 0.005);
 
-  [[nodiscard]] std::vector<JointVector> solutions(int arm, const Eigen::Isometry3d& T_world_tool,
+  [[nodiscard]] std::vector<JointVector> solutions(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                                    std::string* why) const override;
-  [[nodiscard]] std::optional<JointVector> nearest(int arm, const Eigen::Isometry3d& T_world_tool,
+  [[nodiscard]] std::optional<JointVector> nearest(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                                    const JointVector& seed) const override;
-  [[nodiscard]] Eigen::Isometry3d forward(int arm, const JointVector& q) const override;
-  [[nodiscard]] bool within_limits(int arm, const JointVector& q) const override;
+  [[nodiscard]] Eigen::Isometry3d forward(Arm arm, const JointVector& q) const override;
+  [[nodiscard]] bool within_limits(Arm arm, const JointVector& q) const override;
   [[nodiscard]] bool arms_clear(const JointVector& q0, const JointVector& q1,
                                 std::string* why) const override;
 

@@ -3,7 +3,6 @@
 // its 24 orientations), each arm's grasp with the joint solution it uses (which fixes the wrist
 // winding), and the configurations in which both arms hold the cube.
 
-#include <array>
 #include <vector>
 
 #include "bimanip/task/grasp.hpp"
@@ -22,7 +21,7 @@ struct Placement {
 
 // One arm holding the cube with `grasp` at `placement`, in joint configuration `q`.
 struct ArmState {
-  int arm = 0;
+  Arm arm = Arm::A1;
   int placement = 0;
   Grasp grasp;
   JointVector q = JointVector::Zero();
@@ -31,7 +30,7 @@ struct ArmState {
 // Both arms hold the cube: state ids into the PlanningCell's table, one per arm.
 struct CellConfig {
   int placement = 0;
-  std::array<int, 2> state{-1, -1};
+  PerArm<int> state{-1, -1};
   bool operator==(const CellConfig&) const = default;
 };
 

@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "bimanip/effector/per_arm.hpp"
 #include "bimanip/robot/arm_kinematics.hpp"
 #include "bimanip/robot/arm_model.hpp"
 
@@ -36,23 +37,23 @@ class MotionTimeModel {
 
   [[nodiscard]] const MotionTimes& times() const { return times_; }
   // Rest-to-rest joint motion of `arm` from q0 to q1: the slowest joint's trapezoid.
-  [[nodiscard]] double joint_motion_s(int arm, const robot::JointVector& q0,
+  [[nodiscard]] double joint_motion_s(effector::Arm arm, const robot::JointVector& q0,
                                       const robot::JointVector& q1) const;
   // A face turn: the wrist motion at the reduced turning speed plus the fixed overhead.
-  [[nodiscard]] double turn_s(int arm, const robot::JointVector& q0,
+  [[nodiscard]] double turn_s(effector::Arm arm, const robot::JointVector& q0,
                               const robot::JointVector& q1) const;
   // Release, retract, move to the new grasp, approach, close.
-  [[nodiscard]] double full_regrasp_s(int arm, const robot::JointVector& q0,
+  [[nodiscard]] double full_regrasp_s(effector::Arm arm, const robot::JointVector& q0,
                                       const robot::JointVector& q1) const;
   // Open, shift one layer along the axis, close.
-  [[nodiscard]] double slide_s(int arm, const robot::JointVector& q0,
+  [[nodiscard]] double slide_s(effector::Arm arm, const robot::JointVector& q0,
                                const robot::JointVector& q1) const;
 
  private:
   struct JointLimits {
     double velocity, acceleration;
   };
-  std::array<std::vector<JointLimits>, 2> limits_;
+  effector::PerArm<std::vector<JointLimits>> limits_;
   MotionTimes times_;
 };
 

@@ -38,7 +38,7 @@ struct CellLayout {
   // The cube's orientation at home before the first grasp; -1: any (the identification phase
   // that precedes the turns leaves the cube in whichever orientation the plan wants).
   int start_orientation = -1;
-  std::array<JointVector, 2> home_q{JointVector::Zero(), JointVector::Zero()};
+  PerArm<JointVector> home_q{JointVector::Zero(), JointVector::Zero()};
   // The executor approaches every grasp from, and retracts to, the tool pose this far back along
   // its z axis (the pre-grasp pose); a state counts only if that pose is reachable on the same
   // inverse-kinematics branch. 0: not checked.
@@ -78,9 +78,9 @@ class PlanningCell {
   }
   [[nodiscard]] int state_count() const { return static_cast<int>(states_.size()); }
   // Ids of the arm states of `arm` holding `g` at `placement` (one per joint solution).
-  [[nodiscard]] const std::vector<int>& states(int arm, int placement, const Grasp& g) const;
+  [[nodiscard]] const std::vector<int>& states(Arm arm, int placement, const Grasp& g) const;
   // The id of the state with joint vector q (within 1e-3 rad), or -1.
-  [[nodiscard]] int find_state(int arm, int placement, const Grasp& g, const JointVector& q) const;
+  [[nodiscard]] int find_state(Arm arm, int placement, const Grasp& g, const JointVector& q) const;
 
   // Configurations ready to turn `face` (f1 on it, f2 on the opposite side), all placements.
   [[nodiscard]] const std::vector<CellConfig>& turn_ready(cube::Face face) const;
@@ -97,10 +97,9 @@ class PlanningCell {
 
   // Placements where arm `holder` can hold grasp gh while the other arm holds go: where a
   // hand-over may stop to change the grasp across axes.
-  [[nodiscard]] const std::vector<int>& stations(int holder, const Grasp& gh,
+  [[nodiscard]] const std::vector<int>& stations(Arm holder, const Grasp& gh,
                                                  const Grasp& go) const {
-    return stations_[static_cast<std::size_t>((holder * kGrasps + grasp_index(gh)) * kGrasps +
-                                              grasp_index(go))];
+    return stations_[holder][static_cast<std::size_t>(grasp_index(gh) * kGrasps + grasp_index(go))];
   }
 
   // Whether both arms may hold the cube in these states at once: the jaws grip different
@@ -112,7 +111,7 @@ class PlanningCell {
   [[nodiscard]] const std::optional<JointVector>& wrist_turn_end(int id, int signed_quarters) const;
 
  private:
-  [[nodiscard]] std::size_t slot(int arm, int placement, const Grasp& g) const;
+  [[nodiscard]] std::size_t slot(Arm arm, int placement, const Grasp& g) const;
 
   const GraspOracle* oracle_;
   MotionTimeModel motion_;
@@ -122,12 +121,13 @@ class PlanningCell {
   std::vector<std::vector<int>> by_slot_;  // (arm, placement, grasp) -> state ids
   std::vector<std::string> slot_failure_;  // the oracle's reason when a slot is empty
   std::array<std::vector<CellConfig>, 6> turn_ready_;
-  std::array<int, 3> arm_begin_{};   // states of arm a: [arm_begin_[a], arm_begin_[a+1])
+  PerArm<int> arm_begin_{};  // states of arm a: [arm_begin_[a], arm_end_[a])
+  PerArm<int> arm_end_{};
   std::vector<float> motion_table_;  // per arm, row-major, when small enough
-  std::array<std::size_t, 2> motion_offset_{};
+  PerArm<std::size_t> motion_offset_{};
   std::vector<bool> conflict_;
-  std::vector<std::vector<int>> stations_;
-  mutable std::vector<std::int8_t> clear_cache_;  // arm-0 state x arm-1 state: 0 unknown, 1, -1
+  PerArm<std::vector<std::vector<int>>> stations_;  // [holder][gh * kGrasps + go]
+  mutable std::vector<std::int8_t> clear_cache_;    // arm1 state x arm2 state: 0 unknown, 1, -1
   mutable std::vector<std::optional<JointVector>> turn_end_;  // (state, +1 -1 +2 -2)
   mutable std::vector<bool> turn_known_;
   mutable std::unique_ptr<TurnGraph> graph_;

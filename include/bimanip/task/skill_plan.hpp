@@ -31,7 +31,7 @@ std::string_view purpose_name(StepPurpose purpose);
 
 struct SkillStep {
   SkillKind skill = SkillKind::Reach;
-  int arm = 0;              // 0 or 1 (arm1, arm2)
+  Arm arm = Arm::A1;
   double duration_s = 0.0;  // estimated by the motion-time model
   // When the step may start in the two-arm schedule (from the first step): steps of the two arms
   // overlap where they can (both arms reach at the start, the free arm moves while the other

@@ -25,7 +25,7 @@ inline constexpr int kHome = -1;
 
 struct Operation {
   OpKind kind = OpKind::Grasp;
-  int arm = 0;  // the arm that changes its grasp (Transfer: the holder moving the cube)
+  Arm arm = Arm::A1;       // the arm that changes its grasp (Transfer: the holder moving the cube)
   int from_state = kHome;  // kHome: the arm comes from its home pose (Grasp)
   int to_state = kHome;    // kHome: the arm goes home (Release)
   int other_from = kHome;  // Transfer: the other arm lets go of other_from (kHome: it was free) ...

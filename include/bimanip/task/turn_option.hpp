@@ -14,7 +14,7 @@
 namespace bimanip::task {
 
 struct TurnOption {
-  int turner = 0;           // the arm whose wrist turns
+  Arm turner = Arm::A1;     // the arm whose wrist turns
   int signed_quarters = 1;  // right-handed quarter turns of the turner's tool about its z axis
   JointVector q_from = JointVector::Zero();
   JointVector q_to = JointVector::Zero();
@@ -29,11 +29,11 @@ struct TurnOption {
 };
 
 // The arm holding the f1 grasp in a turn-ready configuration.
-int f1_arm(const PlanningCell& cell, const CellConfig& c);
+Arm f1_arm(const PlanningCell& cell, const CellConfig& c);
 
 // Follows the tool of `arm` from q_start while it rotates by `angle_rad` about its own z axis;
 // the final joint vector, or nothing if a step leaves the limits or jumps between solutions.
-std::optional<JointVector> follow_wrist_turn(const GraspOracle& oracle, int arm,
+std::optional<JointVector> follow_wrist_turn(const GraspOracle& oracle, Arm arm,
                                              const JointVector& q_start, double angle_rad);
 
 // Every feasible way to make `turn` from `before` (appended to `out`, cleared first).
