@@ -21,9 +21,9 @@ skills::FaceTurnRequest r_turn(const robot::CellModel& model, skills::TurnContro
   const Eigen::Isometry3d& T = model.T_world_cube_home;
   skills::FaceTurnRequest r;
   r.turner = Arm::A2;
-  r.holder = skills::flat_grasp(model, T, skills::GraspType::F2, Eigen::Vector3d::UnitX(),
+  r.holder = skills::flat_grasp(model, T, robot::GraspType::F2, Eigen::Vector3d::UnitX(),
                                 Eigen::Vector3d::UnitY());
-  r.turner_grasp = skills::flat_grasp(model, T, skills::GraspType::F1, -Eigen::Vector3d::UnitX(),
+  r.turner_grasp = skills::flat_grasp(model, T, robot::GraspType::F1, -Eigen::Vector3d::UnitX(),
                                       -Eigen::Vector3d::UnitY());
   r.axis_world = T.linear() * Eigen::Vector3d::UnitX();
   r.angle_rad = -std::numbers::pi / 2;

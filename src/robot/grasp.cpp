@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace bimanip::robot {
 namespace {
@@ -15,6 +16,14 @@ void face_axes(Face face, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
 }
 
 }  // namespace
+
+std::string_view to_string(GraspType type) { return type == GraspType::F1 ? "f1" : "f2"; }
+
+GraspType parse_grasp_type(std::string_view text) {
+  if (text == "f1") return GraspType::F1;
+  if (text == "f2") return GraspType::F2;
+  throw std::invalid_argument("grasp type '" + std::string(text) + "' is neither f1 nor f2");
+}
 
 GraspGeometry GraspGeometry::from(const CellModel& cell) {
   GraspGeometry g;

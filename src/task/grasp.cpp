@@ -30,7 +30,7 @@ std::vector<Eigen::Vector3i> touched_cubies(const Grasp& g) {
   const Eigen::Vector3d y = jaw_direction(g) * std::sqrt(2.0);
   std::vector<Eigen::Vector3i> out;
   for (double jaw : {1.0, -1.0}) {
-    for (int layer = 0; layer < static_cast<int>(g.type); ++layer) {
+    for (int layer = 0; layer < robot::layers_held(g.type); ++layer) {
       const Eigen::Vector3d c = n * (1.0 - layer) + jaw * y;
       out.push_back(c.array().round().cast<int>().matrix());
     }
@@ -41,24 +41,23 @@ std::vector<Eigen::Vector3i> touched_cubies(const Grasp& g) {
 }  // namespace
 
 int grasp_index(const Grasp& g) {
-  return (static_cast<int>(g.side) * 2 + (static_cast<int>(g.type) - 1)) * 4 + g.roll;
+  return (static_cast<int>(g.side) * 2 + static_cast<int>(g.type)) * 4 + g.roll;
 }
 
 Grasp grasp_from_index(int index) {
   if (index < 0 || index >= kGrasps) throw std::out_of_range("grasp_from_index");
-  return Grasp{static_cast<cube::Face>(index / 8), static_cast<GraspType>(index / 4 % 2 + 1),
+  return Grasp{static_cast<cube::Face>(index / 8), static_cast<robot::GraspType>(index / 4 % 2),
                index % 4};
 }
 
 std::string grasp_name(const Grasp& g) {
-  return std::string(g.type == GraspType::F1 ? "f1@" : "f2@") + cube::face_letter(g.side) + "/r" +
+  return std::string(robot::to_string(g.type)) + "@" + cube::face_letter(g.side) + "/r" +
          std::to_string(g.roll);
 }
 
 robot::Grasp robot_grasp(const Grasp& g, const robot::GraspGeometry& geometry) {
-  const auto type = g.type == GraspType::F1 ? robot::GraspType::F1 : robot::GraspType::F2;
   const Eigen::Vector3d y = jaw_direction(g);
-  for (const robot::Grasp& r : robot::grasps_from(type, g.side, geometry))
+  for (const robot::Grasp& r : robot::grasps_from(g.type, g.side, geometry))
     if (r.T_cube_feature.linear().col(1).dot(y) > 0.9) return r;
   throw std::logic_error("robot_grasp: no robot grasp has the jaws of " + grasp_name(g));
 }
@@ -75,7 +74,8 @@ Grasp turned(const Grasp& g, int quarter_turns) {
 
 bool jaws_conflict(const Grasp& a, const Grasp& b) {
   if (a.side == b.side) return true;
-  if (a.side == opposite(b.side)) return static_cast<int>(a.type) + static_cast<int>(b.type) > 3;
+  if (a.side == opposite(b.side))
+    return robot::layers_held(a.type) + robot::layers_held(b.type) > 3;
   for (const auto& ca : touched_cubies(a))
     for (const auto& cb : touched_cubies(b))
       if (ca == cb) return true;

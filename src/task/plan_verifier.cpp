@@ -104,9 +104,9 @@ class Replay {
 
   void turn(const SkillStep& s, Hand& me, Hand& other) {
     if (!me.holding || !other.holding) return fail("Turn needs both arms holding");
-    const Hand& f1 = me.grasp.type == GraspType::F1 ? me : other;
-    const Hand& f2 = me.grasp.type == GraspType::F1 ? other : me;
-    if (f1.grasp.type != GraspType::F1 || f2.grasp.type != GraspType::F2 ||
+    const Hand& f1 = me.grasp.type == robot::GraspType::F1 ? me : other;
+    const Hand& f2 = me.grasp.type == robot::GraspType::F1 ? other : me;
+    if (f1.grasp.type != robot::GraspType::F1 || f2.grasp.type != robot::GraspType::F2 ||
         f2.grasp.side != opposite(f1.grasp.side))
       return fail("Turn without an f1 and an opposite f2 grasp");
     if (!joint_goal_ok(s)) return;
@@ -129,7 +129,7 @@ class Replay {
       T_world_cube_ = T1 * T0.inverse() * T_world_cube_;
     }
     if (!arms_clear(s.arm, s.q_target, other.q)) return fail("the arms collide after the turn");
-    Hand& f1_hand = me.grasp.type == GraspType::F1 ? me : other;
+    Hand& f1_hand = me.grasp.type == robot::GraspType::F1 ? me : other;
     f1_hand.grasp = turned(f1_hand.grasp, clockwise);
     me.q = s.q_target;
     cube::apply_face_turn(result_.final_cube, face, clockwise);

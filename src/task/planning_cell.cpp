@@ -110,8 +110,8 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
       for (const Arm f1_arm : kArms) {
         for (int r1 = 0; r1 < 4; ++r1) {
           for (int r2 = 0; r2 < 4; ++r2) {
-            const Grasp g1{face, GraspType::F1, r1};
-            const Grasp g2{opposite(face), GraspType::F2, r2};
+            const Grasp g1{face, robot::GraspType::F1, r1};
+            const Grasp g2{opposite(face), robot::GraspType::F2, r2};
             for (int s1 : states(f1_arm, p, g1)) {
               for (int s2 : states(other(f1_arm), p, g2)) {
                 if (!compatible(s1, s2)) continue;
@@ -213,7 +213,7 @@ std::string PlanningCell::why_not_turnable(cube::Face face) const {
   for (const Arm arm : kArms)
     for (int r = 0; r < 4; ++r)
       for (const Grasp g :
-           {Grasp{face, GraspType::F1, r}, Grasp{opposite(face), GraspType::F2, r}}) {
+           {Grasp{face, robot::GraspType::F1, r}, Grasp{opposite(face), robot::GraspType::F2, r}}) {
         const std::string& why = slot_failure_[slot(arm, start_placement(), g)];
         if (!why.empty())
           ++reasons[std::string(effector::name(arm)) + " " + grasp_name(g) + ": " + why];

@@ -12,7 +12,7 @@ constexpr double kMaxJumpRad = 0.5;       // a larger change means another IK br
 }  // namespace
 
 Arm f1_arm(const PlanningCell& cell, const CellConfig& c) {
-  return cell.state(c.state[Arm::A1]).grasp.type == GraspType::F1 ? Arm::A1 : Arm::A2;
+  return cell.state(c.state[Arm::A1]).grasp.type == robot::GraspType::F1 ? Arm::A1 : Arm::A2;
 }
 
 std::optional<JointVector> follow_wrist_turn(const GraspOracle& oracle, Arm arm,

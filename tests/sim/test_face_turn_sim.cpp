@@ -16,7 +16,7 @@ namespace bimanip::sim {
 namespace {
 
 using effector::Arm;
-using skills::GraspType;
+using robot::GraspType;
 
 const robot::CellModel& model() {
   static const robot::CellModel m = robot::load_cell_model(robot::default_cell_path());
@@ -142,7 +142,7 @@ TEST(FaceTurnSim, GraspTypeSetsTheInsertionDepth) {
          skills::find_skill("grasp").build(
              io, Arm::A1,
              skill::ParameterSet()
-                 .set("grasp_type", std::string(skills::to_string(type)))
+                 .set("grasp_type", std::string(robot::to_string(type)))
                  .set("insert", true))});
     skill::Executor ex(task, &io);
     EXPECT_EQ(ex.run(20.0), skill::Status::Succeeded);

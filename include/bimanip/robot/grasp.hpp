@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bimanip/robot/arm_model.hpp"
@@ -16,6 +17,11 @@
 namespace bimanip::robot {
 
 enum class GraspType : std::uint8_t { F1, F2 };  // one slice, two slices
+
+constexpr int layers_held(GraspType type) { return type == GraspType::F1 ? 1 : 2; }
+std::string_view to_string(GraspType type);  // "f1", "f2"
+// Throws std::invalid_argument naming the text if it is neither "f1" nor "f2".
+GraspType parse_grasp_type(std::string_view text);
 
 // What the grasp frames depend on.
 struct GraspGeometry {

@@ -12,11 +12,9 @@
 
 namespace bimanip::task {
 
-enum class GraspType { F1 = 1, F2 = 2 };  // layers held
-
 struct Grasp {
   cube::Face side = cube::Face::U;
-  GraspType type = GraspType::F1;
+  robot::GraspType type = robot::GraspType::F1;
   int roll = 0;  // 0..3: jaw direction at 45 + 90*roll degrees about the outward normal
 
   bool operator==(const Grasp&) const = default;

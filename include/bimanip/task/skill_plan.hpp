@@ -42,7 +42,7 @@ struct SkillStep {
   JointVector q_target = JointVector::Zero();  // joint goal (Release: where it opens)
   Eigen::Isometry3d T_world_tool = Eigen::Isometry3d::Identity();  // tool pose at q_target
   // Grasp: what is held and from where.
-  GraspType grasp_type = GraspType::F1;
+  robot::GraspType grasp_type = robot::GraspType::F1;
   cube::Face cube_face = cube::Face::U;  // the face the gripper approaches (cube frame)
   int roll = 0;
   Eigen::Vector3d approach_world = Eigen::Vector3d::Zero();  // unit, towards the cube

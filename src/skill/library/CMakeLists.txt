@@ -11,7 +11,7 @@ bimanip_layer(skill_library
     release.cpp
     joint_motion.cpp
     skill_library.cpp
-    grasp_type.cpp
+    grasp_insertion.cpp
     face_turn.cpp
   PUBLIC_DEPS bimanip::skill bimanip::control
   PRIVATE_DEPS fmt::fmt

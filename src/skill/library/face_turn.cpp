@@ -73,7 +73,7 @@ AutomatonPtr grasp(CellIo& io, Arm arm, const HandGrasp& g, double force, bool c
   return find_skill("grasp").build(io, arm,
                                    ParameterSet()
                                        .set("preshape_width_m", preshape)
-                                       .set("grasp_type", std::string(to_string(g.type)))
+                                       .set("grasp_type", std::string(robot::to_string(g.type)))
                                        .set("insert", true)
                                        .set("grip_force_n", force)
                                        .set("compliant", compliant));
@@ -171,7 +171,7 @@ WrenchStats FaceTurnResult::stats(std::initializer_list<FaceTurnPhase> phases) c
 }
 
 HandGrasp flat_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_world_cube,
-                     GraspType type, const Eigen::Vector3d& approach_cube,
+                     robot::GraspType type, const Eigen::Vector3d& approach_cube,
                      const Eigen::Vector3d& closing_cube) {
   const robot::GripperModel& gm = cell.arms[0].gripper;
   const Eigen::Vector3d z = approach_cube.normalized();
@@ -186,10 +186,9 @@ HandGrasp flat_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_wo
 }
 
 HandGrasp diagonal_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_world_cube,
-                         GraspType type, cube::Face face, int diagonal) {
+                         robot::GraspType type, cube::Face face, int diagonal) {
   const robot::Grasp g =
-      robot::make_grasp(type == GraspType::F1 ? robot::GraspType::F1 : robot::GraspType::F2, face,
-                        diagonal, 0, robot::GraspGeometry::from(cell));
+      robot::make_grasp(type, face, diagonal, 0, robot::GraspGeometry::from(cell));
   return {T_world_cube * g.T_cube_feature, type};
 }
 

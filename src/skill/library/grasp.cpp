@@ -4,7 +4,7 @@
 // (from the tactile pads and the wrist F/T).
 #include <fmt/format.h>
 
-#include "bimanip/skill/library/grasp_type.hpp"
+#include "bimanip/skill/library/grasp_insertion.hpp"
 #include "bimanip/skill/library/skill_definition.hpp"
 
 namespace bimanip::skills {
@@ -50,7 +50,7 @@ SkillDefinition grasp_skill() {
     const double lift = p.real("lift_m");
     const bool compliant = p.boolean("compliant");
     const double insertion =
-        p.boolean("insert") ? grasp_insertion_m(parse_grasp_type(p.choice("grasp_type")),
+        p.boolean("insert") ? grasp_insertion_m(robot::parse_grasp_type(p.choice("grasp_type")),
                                                 io.cell().cube_size_m, gm, p.real("clearance_m"))
                             : 0.0;
     const control::AxisSettings axes =

@@ -16,29 +16,30 @@
 #include <vector>
 
 #include "bimanip/skill/library/cell_io.hpp"
-#include "bimanip/skill/library/grasp_type.hpp"
+#include "bimanip/skill/library/grasp_insertion.hpp"
 #include "bimanip/skill/parameters.hpp"
 
 namespace bimanip::skills {
 
-// A hand's grasp of the cube: where its tool frame is when it holds (z: approach into the cube,
-// y: jaw closing), and how many layers it immobilises.
+// A hand's grasp of the cube as the skills take it: where its tool frame is in the world when it
+// holds (z: approach into the cube, y: jaw closing), and how many layers it immobilises. Not a
+// grasp identity (robot::Grasp, task::Grasp): flat_grasp poses are none of the 48.
 struct HandGrasp {
   Eigen::Isometry3d T_world_tool = Eigen::Isometry3d::Identity();
-  GraspType type = GraspType::F1;
+  robot::GraspType type = robot::GraspType::F1;
 };
 
 // A grasp with the jaws closing on two opposite faces of the cube (not along a diagonal):
 // approaching along approach_cube (unit, into the cube, cube frame), closing along closing_cube,
 // the jaw centre at the depth robot::make_grasp uses for the type.
 HandGrasp flat_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_world_cube,
-                     GraspType type, const Eigen::Vector3d& approach_cube,
+                     robot::GraspType type, const Eigen::Vector3d& approach_cube,
                      const Eigen::Vector3d& closing_cube);
 
 // robot/'s grasp (jaws across a face diagonal, the grooves on two edges): `diagonal` 0 or 1 of
 // `face`, jaw side 0.
 HandGrasp diagonal_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_world_cube,
-                         GraspType type, cube::Face face, int diagonal);
+                         robot::GraspType type, cube::Face face, int diagonal);
 
 // PositionForce: the turner compliant in Fx, Fy, Fz with a torque set-point about z (MRROC++).
 // Position: the rigid baseline; after the same compliant grasp the turner tracks the planned turn
@@ -47,7 +48,7 @@ enum class TurnControl { PositionForce, Position };
 
 struct FaceTurnRequest {
   Arm turner = Arm::A2;  // the other arm holds the cube
-  HandGrasp holder{Eigen::Isometry3d::Identity(), GraspType::F2};
+  HandGrasp holder{Eigen::Isometry3d::Identity(), robot::GraspType::F2};
   HandGrasp turner_grasp;
   // The turn: right-handed by angle_rad about axis_world (the plan's axis). The axis must lie
   // along the turner's approach (either sense); the angle a non-zero multiple of pi/2.
