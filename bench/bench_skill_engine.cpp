@@ -25,14 +25,14 @@ class FrozenEnvironment final : public skill::Environment {
 struct Fixture {
   robot::CellModel cell = robot::load_cell_model(robot::default_cell_path());
   plant::PlantCell plant{cell};
-  skills::CellIo io{plant, cell};
+  skill::library::CellIo io{plant, cell};
 };
 
 void hold_in_rotate(benchmark::State& state, bool nested) {
   Fixture f;
   FrozenEnvironment env;
   std::shared_ptr<const skill::Automaton> task =
-      skills::find_skill("turn").build(f.io, Arm::A2, {});
+      skill::library::find_skill("turn").build(f.io, Arm::A2, {});
   if (nested) task = skill::parallel_phases("task", {{nullptr, task}});
   skill::Executor ex(task, &env, {});
   ex.state().set(f.io.signals(Arm::A2).both_contacts, true);

@@ -20,18 +20,19 @@ int main() {
   plant::PlantConfig cfg;
   cfg.jammed_turns = 1;  // the paper's Fig. 6: the face is jammed when the turn starts
   plant::PlantCell plant(cell, cfg);
-  skills::CellIoConfig io_cfg;
+  skill::library::CellIoConfig io_cfg;
   io_cfg.controller.payload = {cfg.gripper_mass_kg, cfg.gripper_com_sensor};
   io_cfg.controller.position_force.max_offset_rad = 3.5;
-  skills::CellIo io(plant, cell, io_cfg);
-  skills::RedBlobLocalizer localizer(
+  skill::library::CellIo io(plant, cell, io_cfg);
+  skill::library::RedBlobLocalizer localizer(
       cell.T_world_cube_home.translation().z() + 0.5 * cell.cube_size_m, cell.cube_size_m);
   io.set_localizer(&localizer);
 
   // Start both arms 15 cm back from their grasp poses.
   for (Arm arm : effector::kArms) {
-    const Eigen::Isometry3d T = skills::grasp_pose(cell, arm, cell.T_world_cube_home, 0.0095) *
-                                Eigen::Translation3d(0, 0, -0.15);
+    const Eigen::Isometry3d T =
+        skill::library::grasp_pose(cell, arm, cell.T_world_cube_home, 0.0095) *
+        Eigen::Translation3d(0, 0, -0.15);
     const auto q = plant.kinematics(arm).inverse_nearest(
         cell.T_world_base[index(arm)].inverse() * T, effector::JointVector::Zero());
     if (!q) {
@@ -42,13 +43,13 @@ int main() {
   }
 
   const auto build = [&](const std::string& name, Arm arm, const skill::ParameterSet& p = {}) {
-    return skills::find_skill(name).build(io, arm, p);
+    return skill::library::find_skill(name).build(io, arm, p);
   };
   const auto reach = [&](Arm arm) {
     // The grasp pose in the cube frame: Reach composes it with the pose Localize found.
     const Eigen::Isometry3d goal_cube =
         cell.T_world_cube_home.inverse() *
-        skills::grasp_pose(cell, arm, cell.T_world_cube_home, 0.0095);
+        skill::library::grasp_pose(cell, arm, cell.T_world_cube_home, 0.0095);
     return build("reach", arm,
                  skill::ParameterSet().set("goal", goal_cube).set("relative_to_cube", true));
   };

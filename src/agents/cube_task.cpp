@@ -28,8 +28,8 @@ std::pair<int, int> uniform_faces(const std::string& seen) {
 
 }  // namespace
 
-CubeTask::CubeTask(skills::CellIo& io, task::PlannerConfig planner, cube::TwoPhaseSolver& solver,
-                   CubeTaskConfig config)
+CubeTask::CubeTask(skill::library::CellIo& io, task::PlannerConfig planner,
+                   cube::TwoPhaseSolver& solver, CubeTaskConfig config)
     : io_(&io), planner_(std::move(planner)), solver_(&solver), config_(std::move(config)) {
   // The planner kept only grasps whose pre-grasp pose at this distance is reachable.
   config_.execution.pre_grasp_offset_m = planner_.pre_grasp_offset_m;
@@ -51,8 +51,9 @@ Phase CubeTask::view_phase(const std::string& stage) {
   return Phase{
       stage,
       fmt::format("{} to its viewing pose", effector::name(v.arm)),
-      {{v.arm, {0, "narrow", skills::open_jaws(*io_, v.arm, narrow), 5.0}},
-       {v.arm, {0, "view", skills::joint_motion(*io_, v.arm, *v.q, 20.0, 0.0, "view"), 21.0}}},
+      {{v.arm, {0, "narrow", skill::library::open_jaws(*io_, v.arm, narrow), 5.0}},
+       {v.arm,
+        {0, "view", skill::library::joint_motion(*io_, v.arm, *v.q, 20.0, 0.0, "view"), 21.0}}},
       {}};
 }
 

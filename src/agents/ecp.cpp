@@ -11,13 +11,13 @@ namespace {
 // they do nothing here.
 class EcpEnvironment final : public skill::Environment {
  public:
-  explicit EcpEnvironment(skills::CellIo& io) : io_(&io) {}
+  explicit EcpEnvironment(skill::library::CellIo& io) : io_(&io) {}
   void sense(skill::State& x) override { io_->sense(x); }
   void servo_step() override {}
   [[nodiscard]] double servo_period_s() const override { return io_->servo_period_s(); }
 
  private:
-  skills::CellIo* io_;
+  skill::library::CellIo* io_;
 };
 
 // Forwards the executor's automaton events to the run's log in sim time.
@@ -42,14 +42,14 @@ struct Ecp::Running {
   LogTrace trace;
   skill::Executor executor;
   std::string halt_reason;
-  Running(SkillCommand c, double t, skills::CellIo& io, EventLog& log, const std::string& process,
-          int servo_steps)
+  Running(SkillCommand c, double t, skill::library::CellIo& io, EventLog& log,
+          const std::string& process, int servo_steps)
       : command(std::move(c)),
         t_start(t),
         env(io),
         trace(log, process, t),
         executor(command.automaton, &env, options(servo_steps, io, &trace)) {}
-  static skill::ExecutorOptions options(int servo_steps, const skills::CellIo& io,
+  static skill::ExecutorOptions options(int servo_steps, const skill::library::CellIo& io,
                                         skill::TraceSink* trace) {
     skill::ExecutorOptions o;
     o.servo_steps_per_macro = servo_steps;
@@ -59,7 +59,7 @@ struct Ecp::Running {
   }
 };
 
-Ecp::Ecp(Arm arm, skills::CellIo& io, EventLog& log, int servo_steps_per_macro)
+Ecp::Ecp(Arm arm, skill::library::CellIo& io, EventLog& log, int servo_steps_per_macro)
     : arm_(arm),
       name_(fmt::format("ecp{}", index(arm) + 1)),
       io_(&io),

@@ -4,7 +4,7 @@
 
 namespace bimanip::agents {
 
-LockStep::LockStep(skills::CellIo& io, Task& task, LockStepOptions options)
+LockStep::LockStep(skill::library::CellIo& io, Task& task, LockStepOptions options)
     : options_(options), edp_(io), vsp_(edp_, log_), mp_(task, log_) {
   for (Arm arm : effector::kArms)
     ecps_[index(arm)] = std::make_unique<Ecp>(arm, io, log_, options_.servo_steps_per_macro);

@@ -13,7 +13,7 @@
 
 namespace bimanip::agents {
 
-PlanExecution::PlanExecution(skills::CellIo& io, std::vector<task::SkillStep> steps,
+PlanExecution::PlanExecution(skill::library::CellIo& io, std::vector<task::SkillStep> steps,
                              PlanExecutionOptions options)
     : io_(&io), steps_(std::move(steps)), options_(options) {
   for (const auto& s : steps_)
@@ -136,9 +136,10 @@ void PlanExecution::add_transfer(Phase& p, Arm arm, const task::SkillStep& step)
 }
 
 ArmSkill PlanExecution::motion(Arm arm, const effector::JointVector& q, const std::string& what) {
-  return {arm,
-          {0, what, skills::joint_motion(*io_, arm, q, options_.motion_timeout_s, 0.0, what),
-           options_.motion_timeout_s + 1.0}};
+  return {
+      arm,
+      {0, what, skill::library::joint_motion(*io_, arm, q, options_.motion_timeout_s, 0.0, what),
+       options_.motion_timeout_s + 1.0}};
 }
 
 Phase PlanExecution::phase_for(const task::SkillStep& step) {
@@ -150,7 +151,8 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
           {},
           {}};
   auto jaws_open = [&] {
-    return ArmSkill{arm, {0, "open", skills::open_jaws(*io_, arm, options_.open_width_m), 5.0}};
+    return ArmSkill{arm,
+                    {0, "open", skill::library::open_jaws(*io_, arm, options_.open_width_m), 5.0}};
   };
   // The point reach_far_m back along the approach or, where a joint limit forbids it, halfway
   // between there and the pre-grasp pose (else none).
@@ -191,7 +193,8 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
       p.skills.push_back(
           {arm,
            {0, "close",
-            skills::close_jaws(*io_, arm, options_.grip_force_n, options_.min_pad_force_n), 5.0}});
+            skill::library::close_jaws(*io_, arm, options_.grip_force_n, options_.min_pad_force_n),
+            5.0}});
       break;
     case task::SkillKind::Release:
       p.skills.push_back(jaws_open());

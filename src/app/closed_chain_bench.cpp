@@ -13,18 +13,19 @@ namespace bimanip::app {
 namespace {
 
 using effector::Arm;
-using skills::FaceTurnPhase;
+using skill::library::FaceTurnPhase;
 
 // The R turn at home: arm1 holds L and M from -x (f2), arm2 grips R from +x (f1), clockwise
 // seen from outside R.
-skills::FaceTurnRequest r_turn(const robot::CellModel& model, skills::TurnControl control) {
+skill::library::FaceTurnRequest r_turn(const robot::CellModel& model,
+                                       skill::library::TurnControl control) {
   const Eigen::Isometry3d& T = model.T_world_cube_home;
-  skills::FaceTurnRequest r;
+  skill::library::FaceTurnRequest r;
   r.turner = Arm::A2;
-  r.holder = skills::flat_grasp(model, T, robot::GraspType::F2, Eigen::Vector3d::UnitX(),
-                                Eigen::Vector3d::UnitY());
-  r.turner_grasp = skills::flat_grasp(model, T, robot::GraspType::F1, -Eigen::Vector3d::UnitX(),
-                                      -Eigen::Vector3d::UnitY());
+  r.holder = skill::library::flat_grasp(model, T, robot::GraspType::F2, Eigen::Vector3d::UnitX(),
+                                        Eigen::Vector3d::UnitY());
+  r.turner_grasp = skill::library::flat_grasp(model, T, robot::GraspType::F1,
+                                              -Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY());
   r.axis_world = T.linear() * Eigen::Vector3d::UnitX();
   r.angle_rad = -std::numbers::pi / 2;
   r.control = control;
@@ -32,9 +33,10 @@ skills::FaceTurnRequest r_turn(const robot::CellModel& model, skills::TurnContro
 }
 
 // Each arm starts 9 cm back from its grasp along its approach axis (IK on the model's bases).
-void place_arms(sim::SimCell& cell, skills::CellIo& io, const skills::FaceTurnRequest& r) {
+void place_arms(sim::SimCell& cell, skill::library::CellIo& io,
+                const skill::library::FaceTurnRequest& r) {
   for (Arm a : effector::kArms) {
-    const skills::HandGrasp& g = a == r.turner ? r.turner_grasp : r.holder;
+    const skill::library::HandGrasp& g = a == r.turner ? r.turner_grasp : r.holder;
     const Eigen::Isometry3d pre = g.T_world_tool * Eigen::Translation3d(0, 0, -0.09);
     robot::IkFailure failure{};
     const auto q = io.controller(a).kinematics().inverse_nearest(
@@ -66,8 +68,10 @@ std::string sweep_plot(const robot::CellModel& model, const sim::SimConfig& conf
   for (int i = 0; i <= 10; ++i) {
     const double mm = 0.5 * i, deg = 0.25 * mm;
     const ChainError e{-mm, deg, axis};
-    const ClosedChainRun p = run_closed_chain(model, config, e, skills::TurnControl::Position);
-    const ClosedChainRun f = run_closed_chain(model, config, e, skills::TurnControl::PositionForce);
+    const ClosedChainRun p =
+        run_closed_chain(model, config, e, skill::library::TurnControl::Position);
+    const ClosedChainRun f =
+        run_closed_chain(model, config, e, skill::library::TurnControl::PositionForce);
     pos.x.push_back(mm);
     pos.y.push_back(p.closed.peak_force_n);
     pf.x.push_back(mm);
@@ -104,12 +108,12 @@ Rgb phase_colour(FaceTurnPhase p) {
 }
 
 // One band per run of equal phases.
-std::vector<PlotBand> phase_bands(const std::vector<skills::FaceTurnSample>& samples) {
+std::vector<PlotBand> phase_bands(const std::vector<skill::library::FaceTurnSample>& samples) {
   std::vector<PlotBand> bands;
   for (const auto& s : samples) {
-    if (bands.empty() || bands.back().label != skills::to_string(s.phase))
+    if (bands.empty() || bands.back().label != skill::library::to_string(s.phase))
       bands.push_back(
-          {s.t_s, s.t_s, std::string(skills::to_string(s.phase)), phase_colour(s.phase)});
+          {s.t_s, s.t_s, std::string(skill::library::to_string(s.phase)), phase_colour(s.phase)});
     bands.back().x1 = s.t_s;
   }
   return bands;
@@ -121,7 +125,7 @@ std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config, Ba
   ChainError error;
   error.angle_axis = angle_axis;
   const ClosedChainRun run =
-      run_closed_chain(model, config, error, skills::TurnControl::PositionForce);
+      run_closed_chain(model, config, error, skill::library::TurnControl::PositionForce);
   const auto& samples = run.result.samples;
   const std::string csv = (dir / "turn_wrench.csv").string();
   std::ofstream out(csv);
@@ -149,9 +153,9 @@ std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config, Ba
       torque.series[k].x.push_back(s.t_s);
       torque.series[k].y.push_back(w.torque[k]);
     }
-    out << s.t_s << ',' << skills::to_string(s.phase) << ',' << w.force.x() << ',' << w.force.y()
-        << ',' << w.force.z() << ',' << w.torque.x() << ',' << w.torque.y() << ',' << w.torque.z()
-        << '\n';
+    out << s.t_s << ',' << skill::library::to_string(s.phase) << ',' << w.force.x() << ','
+        << w.force.y() << ',' << w.force.z() << ',' << w.torque.x() << ',' << w.torque.y() << ','
+        << w.torque.z() << '\n';
   }
   files.push_back(csv);
   force.bands = torque.bands = phase_bands(samples);
@@ -163,7 +167,7 @@ std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config, Ba
 }  // namespace
 
 ClosedChainRun run_closed_chain(const robot::CellModel& model, sim::SimConfig config,
-                                const ChainError& error, skills::TurnControl control) {
+                                const ChainError& error, skill::library::TurnControl control) {
   config.faults.base_error.arm = Arm::A2;
   config.faults.base_error.position_m = Eigen::Vector3d(error.position_mm / 1000, 0, 0);
   config.faults.base_error.rpy_rad = Eigen::Vector3d::Zero();
@@ -173,16 +177,16 @@ ClosedChainRun run_closed_chain(const robot::CellModel& model, sim::SimConfig co
   robot::CellModel flat = model;
   for (auto& arm : flat.arms) arm.gripper.groove_face_m = 0.0;
   sim::SimCell cell(flat, config);
-  skills::CellIoConfig io_config;
+  skill::library::CellIoConfig io_config;
   // The gripper hangs below the sensor with its centre of mass about 12 cm down the tool axis.
   io_config.controller.payload = {cell.gripper_mass_kg(), Eigen::Vector3d(0, 0, 0.12)};
-  skills::CellIo io(cell, model, io_config);
-  const skills::FaceTurnRequest request = r_turn(model, control);
+  skill::library::CellIo io(cell, model, io_config);
+  const skill::library::FaceTurnRequest request = r_turn(model, control);
   place_arms(cell, io, request);
   const sim::CubeTruth before = cell.cube_truth();
   ClosedChainRun run;
   const double t0 = cell.time_s(), cpu0 = sim::thread_cpu_seconds();
-  run.result = skills::turn_face(io, request);
+  run.result = skill::library::turn_face(io, request);
   run.cpu_s = sim::thread_cpu_seconds() - cpu0;
   run.sim_s = cell.time_s() - t0;
   cube::CubieCube expected = before.state;

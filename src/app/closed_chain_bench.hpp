@@ -16,12 +16,12 @@ namespace bimanip::app {
 
 struct ClosedChainRun {
   bool completed = false;      // the skills succeeded and the cube's state advanced by R
-  skills::WrenchStats closed;  // while both hands hold (grasp and turn phases)
+  skill::library::WrenchStats closed;  // while both hands hold (grasp and turn phases)
   int jams = 0;                // jammed turn starts the cube saw
   // The whole cell (both arms, cube, sensors, controllers, skills; no rendering): simulated
   // time of the task against this thread's CPU time for it.
   double sim_s = 0.0, cpu_s = 0.0;
-  skills::FaceTurnResult result;
+  skill::library::FaceTurnResult result;
 };
 
 // The rotation axes of arm2's base frame (x towards arm1, z up).
@@ -47,7 +47,7 @@ struct ChainError {
 
 // arm2's base moved by `error` on top of `config`.
 ClosedChainRun run_closed_chain(const robot::CellModel& model, sim::SimConfig config,
-                                const ChainError& error, skills::TurnControl control);
+                                const ChainError& error, skill::library::TurnControl control);
 
 // Writes DIR/calibration_sweep.png and .csv (peak internal force of both controllers for base
 // errors of 0..5 mm away from the cube, with 0.25 deg per mm about `angle_axis`) and

@@ -132,8 +132,8 @@ void add_bench_sim(CLI::App& app) {
     const sim::SimBenchFigures f = sim::run_sim_bench(model, !*no_render);
     // The whole cell: both arms, cube, sensors, the control programs and the skills of a face
     // turn (reach, grasp, turn, release), no rendering.
-    const ClosedChainRun cell =
-        run_closed_chain(model, sim::SimConfig{}, {0.0, 0.0}, skills::TurnControl::PositionForce);
+    const ClosedChainRun cell = run_closed_chain(model, sim::SimConfig{}, {0.0, 0.0},
+                                                 skill::library::TurnControl::PositionForce);
     const double cell_x = cell.cpu_s > 0 ? cell.sim_s / cell.cpu_s : 0.0;
     if (*json) {
       nlohmann::json j = nlohmann::json::parse(sim::to_json(f));
@@ -205,9 +205,10 @@ void add_bench_closed_chain(CLI::App& app) {
     const robot::CellModel model = robot::load_cell_model(o->cell_path);
     const sim::SimConfig config = load_config(*o);
     error->angle_axis = parse_base_axis(*axis);
-    const ClosedChainRun p = run_closed_chain(model, config, *error, skills::TurnControl::Position);
+    const ClosedChainRun p =
+        run_closed_chain(model, config, *error, skill::library::TurnControl::Position);
     const ClosedChainRun f =
-        run_closed_chain(model, config, *error, skills::TurnControl::PositionForce);
+        run_closed_chain(model, config, *error, skill::library::TurnControl::PositionForce);
     std::vector<std::string> files;
     if (!plots->empty()) files = write_closed_chain_plots(model, config, error->angle_axis, *plots);
     const double ratio =

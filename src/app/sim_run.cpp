@@ -231,7 +231,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       << '\n';
 
   TruthCsv truth_log(dir / "truth.csv", cell, 10 * std::max(1, o.wrench_every));
-  skills::CellIo io(cell, model);
+  skill::library::CellIo io(cell, model);
   io.initialize();
   agents::CubeTaskConfig tc;
   int views = 0;

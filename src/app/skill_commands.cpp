@@ -40,7 +40,7 @@ nlohmann::json parameters_json(const skill::ParameterSchema& schema) {
   return out;
 }
 
-void print_listing(const skills::SkillDefinition& d, const skill::Automaton& a) {
+void print_listing(const skill::library::SkillDefinition& d, const skill::Automaton& a) {
   std::cout << d.name << " — " << d.description << "\n  parameters:\n";
   const skill::ParameterSchema schema = d.schema();  // keep it alive while iterating
   for (const auto& p : schema.specs()) {
@@ -65,21 +65,21 @@ int run_skills(const SkillsOptions& o) {
   const robot::CellModel cell =
       robot::load_cell_model(o.cell_path.empty() ? robot::default_cell_path() : o.cell_path);
   plant::PlantCell plant(cell);
-  skills::CellIo io(plant, cell);
-  const auto build = [&](const skills::SkillDefinition& d) {
+  skill::library::CellIo io(plant, cell);
+  const auto build = [&](const skill::library::SkillDefinition& d) {
     return d.build(io, arm, d.example(cell, arm));
   };
   if (!o.dot.empty()) {
-    std::cout << skill::to_dot(*build(skills::find_skill(o.dot)));
+    std::cout << skill::to_dot(*build(skill::library::find_skill(o.dot)));
     return 0;
   }
   if (!o.mermaid.empty()) {
-    std::cout << skill::to_mermaid(*build(skills::find_skill(o.mermaid)));
+    std::cout << skill::to_mermaid(*build(skill::library::find_skill(o.mermaid)));
     return 0;
   }
   if (o.json) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& d : skills::skill_library()) {
+    for (const auto& d : skill::library::skill_library()) {
       out.push_back({{"name", d.name},
                      {"description", d.description},
                      {"parameters", parameters_json(d.schema())},
@@ -90,7 +90,7 @@ int run_skills(const SkillsOptions& o) {
   }
   std::cout << "Skills (modes marked * are terminal; built for " << o.arm
             << " with example parameters)\n\n";
-  for (const auto& d : skills::skill_library()) print_listing(d, *build(d));
+  for (const auto& d : skill::library::skill_library()) print_listing(d, *build(d));
   return 0;
 }
 

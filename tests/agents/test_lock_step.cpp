@@ -26,7 +26,7 @@ effector::JointVector pose(double q1, double q3) {
 
 struct Rig {
   plant::PlantCell plant;
-  skills::CellIo io;
+  skill::library::CellIo io;
   explicit Rig(unsigned seed) : plant(model(), config(seed)), io(plant, model()) {
     io.initialize();
   }
@@ -37,7 +37,7 @@ struct Rig {
     return c;
   }
   ArmSkill move(Arm arm, const effector::JointVector& q, double timeout_s = 20.0) {
-    return {arm, {0, "move", skills::joint_motion(io, arm, q, timeout_s), 60.0}};
+    return {arm, {0, "move", skill::library::joint_motion(io, arm, q, timeout_s), 60.0}};
   }
 };
 

@@ -49,7 +49,7 @@ TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
   sim::SimCell cell(model(), run_config());
   const auto scramble = turns("L2 D B' U F2 R'");
   cell.scramble(scramble);
-  skills::CellIo io(cell, model());
+  skill::library::CellIo io(cell, model());
   io.initialize();
   PlanExecution execution(io, plan.steps);
   LockStep system(io, execution, {10, 120.0});
@@ -93,7 +93,7 @@ TEST(PlanExecution, JawsSlidingOverAJammedLayerAreCaughtBySensors) {
   config.cube.jam_probability = 1.0;  // every turn start jams
   config.cube.jam_breakaway_factor = 1000.0;
   sim::SimCell cell(model(), config);
-  skills::CellIo io(cell, model());
+  skill::library::CellIo io(cell, model());
   io.initialize();
   PlanExecution execution(io, plan.steps);
   LockStep system(io, execution, {10, 60.0});

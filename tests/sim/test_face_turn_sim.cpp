@@ -32,21 +32,22 @@ SimConfig with_error(double mm, double deg) {
 }
 
 // The R turn at home: arm1 holds L and M from -x (f2), arm2 grips R from +x (f1).
-skills::FaceTurnRequest r_turn(double angle = std::numbers::pi / 2) {
+skill::library::FaceTurnRequest r_turn(double angle = std::numbers::pi / 2) {
   const Eigen::Isometry3d T = model().T_world_cube_home;
-  skills::FaceTurnRequest r;
+  skill::library::FaceTurnRequest r;
   r.turner = Arm::A2;
-  r.holder = skills::diagonal_grasp(model(), T, GraspType::F2, cube::Face::L, 1);
-  r.turner_grasp = skills::diagonal_grasp(model(), T, GraspType::F1, cube::Face::R, 1);
+  r.holder = skill::library::diagonal_grasp(model(), T, GraspType::F2, cube::Face::L, 1);
+  r.turner_grasp = skill::library::diagonal_grasp(model(), T, GraspType::F1, cube::Face::R, 1);
   r.axis_world = T.linear() * Eigen::Vector3d::UnitX();  // R's outward normal
   r.angle_rad = -angle;                                  // clockwise seen from outside R
   return r;
 }
 
 // Both arms start at their pre-approach poses (IK on the model's bases).
-void place_arms(SimCell& cell, skills::CellIo& io, const skills::FaceTurnRequest& r) {
+void place_arms(SimCell& cell, skill::library::CellIo& io,
+                const skill::library::FaceTurnRequest& r) {
   for (Arm a : effector::kArms) {
-    const skills::HandGrasp& g = a == r.turner ? r.turner_grasp : r.holder;
+    const skill::library::HandGrasp& g = a == r.turner ? r.turner_grasp : r.holder;
     const Eigen::Isometry3d pre = g.T_world_tool * Eigen::Translation3d(0, 0, -0.09);
     const auto q = io.controller(a).kinematics().inverse_nearest(io.T_world_base(a).inverse() * pre,
                                                                  effector::JointVector::Zero());
@@ -57,26 +58,27 @@ void place_arms(SimCell& cell, skills::CellIo& io, const skills::FaceTurnRequest
   for (int i = 0; i < 50; ++i) cell.step();
 }
 
-skills::CellIoConfig io_config(const SimCell& cell) {
-  skills::CellIoConfig c;
+skill::library::CellIoConfig io_config(const SimCell& cell) {
+  skill::library::CellIoConfig c;
   c.controller.payload = {cell.gripper_mass_kg(), Eigen::Vector3d(0, 0, 0.12)};
   return c;
 }
 
 TEST(FaceTurnSim, PositionForceTurnsRWithACalibrationError) {
   SimCell cell(model(), with_error(2.0, 0.5));
-  skills::CellIo io(cell, model(), io_config(cell));
+  skill::library::CellIo io(cell, model(), io_config(cell));
   const auto request = r_turn();
   place_arms(cell, io, request);
   const auto before = cell.cube_truth();
-  const skills::FaceTurnResult r = skills::turn_face(io, request);
+  const skill::library::FaceTurnResult r = skill::library::turn_face(io, request);
   ASSERT_EQ(r.status, skill::Status::Succeeded) << r.failure << "\n" << r.summary;
   cube::CubieCube expected = before.state;
   cube::apply_face_turn(expected, cube::Face::R, 1);
   const auto after = cell.cube_truth();
   EXPECT_EQ(after.completed_quarter_turns, before.completed_quarter_turns + 1);
   EXPECT_TRUE(after.state == expected);
-  const auto closed = r.stats({skills::FaceTurnPhase::Grasp, skills::FaceTurnPhase::Turn});
+  const auto closed =
+      r.stats({skill::library::FaceTurnPhase::Grasp, skill::library::FaceTurnPhase::Turn});
   EXPECT_LT(closed.peak_force_n, 20.0);
   std::printf("closed chain: peak %.2f N rms %.2f N peak torque %.2f N m, %.2f s\n",
               closed.peak_force_n, closed.rms_force_n, closed.peak_torque_nm, r.samples.back().t_s);
@@ -89,10 +91,10 @@ TEST(FaceTurnSim, AJamIsNeverASilentSuccess) {
   SimConfig config = with_error(2.0, 0.5);
   config.cube.jammed_turns = 1;
   SimCell cell(model(), config);
-  skills::CellIo io(cell, model(), io_config(cell));
+  skill::library::CellIo io(cell, model(), io_config(cell));
   const auto request = r_turn();
   place_arms(cell, io, request);
-  const skills::FaceTurnResult r = skills::turn_face(io, request);
+  const skill::library::FaceTurnResult r = skill::library::turn_face(io, request);
   EXPECT_EQ(cell.cube_truth().jams, 1);
   std::printf("jam: %s, %d wiggles, %d quarter turns\n%s\n",
               std::string(skill::to_string(r.status)).c_str(), r.wiggles,
@@ -112,38 +114,39 @@ TEST(FaceTurnSim, AJamIsNeverASilentSuccess) {
 // f2 goes two layers deep, f1 one: the jaw centre ends a layer (less nothing) further in.
 TEST(FaceTurnSim, GraspTypeSetsTheInsertionDepth) {
   const auto& gm = model().arms[0].gripper;
-  const double f1 = skills::grasp_insertion_m(GraspType::F1, model().cube_size_m, gm);
-  const double f2 = skills::grasp_insertion_m(GraspType::F2, model().cube_size_m, gm);
+  const double f1 = skill::library::grasp_insertion_m(GraspType::F1, model().cube_size_m, gm);
+  const double f2 = skill::library::grasp_insertion_m(GraspType::F2, model().cube_size_m, gm);
   EXPECT_NEAR(f1, 0.057 / 3 - 0.002, 1e-12);
   EXPECT_NEAR(f2, 0.030, 1e-12);  // two layers less the clearance exceed the jaws' depth
   const Eigen::Isometry3d T = model().T_world_cube_home;
-  const auto h1 = skills::flat_grasp(model(), T, GraspType::F1, Eigen::Vector3d::UnitX(),
-                                     Eigen::Vector3d::UnitY());
-  const auto h2 = skills::flat_grasp(model(), T, GraspType::F2, Eigen::Vector3d::UnitX(),
-                                     Eigen::Vector3d::UnitY());
+  const auto h1 = skill::library::flat_grasp(model(), T, GraspType::F1, Eigen::Vector3d::UnitX(),
+                                             Eigen::Vector3d::UnitY());
+  const auto h2 = skill::library::flat_grasp(model(), T, GraspType::F2, Eigen::Vector3d::UnitX(),
+                                             Eigen::Vector3d::UnitY());
   EXPECT_NEAR(h2.T_world_tool.translation().x() - h1.T_world_tool.translation().x(), f2 - f1,
               1e-12);
 
   // On the sim: the holder's Grasp with insert ends that much deeper for f2 than for f1.
   auto depth_after_grasp = [&](GraspType type) {
     SimCell cell(model(), SimConfig{});
-    skills::CellIo io(cell, model(), io_config(cell));
+    skill::library::CellIo io(cell, model(), io_config(cell));
     auto request = r_turn();
-    request.holder =
-        skills::flat_grasp(model(), T, type, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+    request.holder = skill::library::flat_grasp(model(), T, type, Eigen::Vector3d::UnitX(),
+                                                Eigen::Vector3d::UnitY());
     place_arms(cell, io, request);
     io.initialize();
     const Eigen::Isometry3d at_face =
         request.holder.T_world_tool *
-        Eigen::Translation3d(0, 0, -skills::grasp_insertion_m(type, model().cube_size_m, gm));
-    auto task = skill::sequence(
-        "holder",
-        {skills::find_skill("reach").build(io, Arm::A1, skill::ParameterSet().set("goal", at_face)),
-         skills::find_skill("grasp").build(
-             io, Arm::A1,
-             skill::ParameterSet()
-                 .set("grasp_type", std::string(robot::to_string(type)))
-                 .set("insert", true))});
+        Eigen::Translation3d(0, 0,
+                             -skill::library::grasp_insertion_m(type, model().cube_size_m, gm));
+    auto task =
+        skill::sequence("holder", {skill::library::find_skill("reach").build(
+                                       io, Arm::A1, skill::ParameterSet().set("goal", at_face)),
+                                   skill::library::find_skill("grasp").build(
+                                       io, Arm::A1,
+                                       skill::ParameterSet()
+                                           .set("grasp_type", std::string(robot::to_string(type)))
+                                           .set("insert", true))});
     skill::Executor ex(task, &io);
     EXPECT_EQ(ex.run(20.0), skill::Status::Succeeded);
     EXPECT_TRUE(cell.read(Arm::A1).gripper.jaw_contact[0] &&

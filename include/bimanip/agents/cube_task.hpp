@@ -70,7 +70,7 @@ struct CubeTaskReport {
 class CubeTask final : public Task {
  public:
   // The planner is set up once the cube is localized: its start orientation is the one seen.
-  CubeTask(skills::CellIo& io, task::PlannerConfig planner, cube::TwoPhaseSolver& solver,
+  CubeTask(skill::library::CellIo& io, task::PlannerConfig planner, cube::TwoPhaseSolver& solver,
            CubeTaskConfig config);
   ~CubeTask() override;
 
@@ -92,7 +92,7 @@ class CubeTask final : public Task {
   void after_look(const PhaseOutcome& last);
   void stage(StageRecord r);
 
-  skills::CellIo* io_;
+  skill::library::CellIo* io_;
   task::PlannerConfig planner_;
   cube::TwoPhaseSolver* solver_;
   CubeTaskConfig config_;

@@ -1,8 +1,8 @@
 #pragma once
 // ECP, the effector control process of one arm: runs the skills the MP sends it, one at a time,
-// through skill::Executor over the arm's signals (skills::CellIo), one macro-step per tick, and
-// reports how each ended. It never steps the hardware: in lock-step the EDP does that after every
-// ECP has run its macro-step.
+// through skill::Executor over the arm's signals (skill::library::CellIo), one macro-step per tick,
+// and reports how each ended. It never steps the hardware: in lock-step the EDP does that after
+// every ECP has run its macro-step.
 
 #include <memory>
 #include <optional>
@@ -17,7 +17,7 @@ namespace bimanip::agents {
 
 class Ecp {
  public:
-  Ecp(Arm arm, skills::CellIo& io, EventLog& log, int servo_steps_per_macro);
+  Ecp(Arm arm, skill::library::CellIo& io, EventLog& log, int servo_steps_per_macro);
   ~Ecp();
   Ecp(const Ecp&) = delete;
   Ecp& operator=(const Ecp&) = delete;
@@ -39,7 +39,7 @@ class Ecp {
 
   Arm arm_;
   std::string name_;
-  skills::CellIo* io_;
+  skill::library::CellIo* io_;
   EventLog* log_;
   int servo_steps_;
   std::unique_ptr<Running> running_;

@@ -1,7 +1,7 @@
 #pragma once
 // EDP, the effector driver process: owns the cell's hardware and its control programs
-// (skills::CellIo) and is the only process that steps them. Other processes read sensors through
-// CellIo (ECP) or ask it for images (VSP); a sampler sees every servo step (F/T traces).
+// (skill::library::CellIo) and is the only process that steps them. Other processes read sensors
+// through CellIo (ECP) or ask it for images (VSP); a sampler sees every servo step (F/T traces).
 
 #include <functional>
 #include <string_view>
@@ -15,7 +15,7 @@ class Edp {
  public:
   using Sampler = std::function<void(const effector::CellHardware&)>;
 
-  explicit Edp(skills::CellIo& io) : io_(&io) {}
+  explicit Edp(skill::library::CellIo& io) : io_(&io) {}
 
   // Runs the control programs and the cell for `servo_steps` servo periods.
   void advance(int servo_steps);
@@ -29,7 +29,7 @@ class Edp {
   [[nodiscard]] long long servo_steps() const { return steps_; }
 
  private:
-  skills::CellIo* io_;
+  skill::library::CellIo* io_;
   Sampler sampler_;
   long long steps_ = 0;
 };

@@ -23,7 +23,7 @@ struct LockStepOptions {
 class LockStep {
  public:
   // `io` must be initialized (controllers holding, F/T tared) before run().
-  LockStep(skills::CellIo& io, Task& task, LockStepOptions options = {});
+  LockStep(skill::library::CellIo& io, Task& task, LockStepOptions options = {});
 
   // Runs until the task ends or the budget is spent.
   const MpResult& run();

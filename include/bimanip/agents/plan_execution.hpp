@@ -52,7 +52,7 @@ struct TurnRecord {
 
 class PlanExecution final : public Task {
  public:
-  PlanExecution(skills::CellIo& io, std::vector<task::SkillStep> steps,
+  PlanExecution(skill::library::CellIo& io, std::vector<task::SkillStep> steps,
                 PlanExecutionOptions options = {});
 
   std::optional<Phase> next(const PhaseOutcome* last) override;
@@ -79,7 +79,7 @@ class PlanExecution final : public Task {
   void add_route(Phase& p, Arm arm, const task::SkillStep& step);
   ArmSkill motion(Arm arm, const effector::JointVector& q, const std::string& what);
 
-  skills::CellIo* io_;
+  skill::library::CellIo* io_;
   std::vector<task::SkillStep> steps_;
   PlanExecutionOptions options_;
   std::size_t next_step_ = 0;

@@ -1,6 +1,6 @@
 #include "bimanip/skill/library/cell_io.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 using skill::SignalOrigin;
 
@@ -95,4 +95,4 @@ skill::Guard within_time(const std::string& name, double seconds) {
   return (!skill::Guard::after(name, seconds)).named(name);
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

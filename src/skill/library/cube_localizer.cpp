@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 std::optional<CubeDetection> RedBlobLocalizer::locate(const effector::Image& image,
                                                       const effector::CameraInfo& camera) {
@@ -39,4 +39,4 @@ std::optional<CubeDetection> RedBlobLocalizer::locate(const effector::Image& ima
   return d;
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -12,7 +12,7 @@
 #include "bimanip/skill/library/skill_definition.hpp"
 #include "bimanip/skill/trace.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 namespace {
 
 using skill::AutomatonPtr;
@@ -256,4 +256,4 @@ FaceTurnResult turn_face(CellIo& io, const FaceTurnRequest& request, double max_
   return result;
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -7,7 +7,7 @@
 #include "bimanip/skill/library/grasp_insertion.hpp"
 #include "bimanip/skill/library/skill_definition.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 using skill::Guard;
 using skill::ModeKind;
@@ -151,4 +151,4 @@ SkillDefinition grasp_skill() {
   return d;
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

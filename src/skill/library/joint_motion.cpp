@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 using skill::Automaton;
 using skill::Guard;
@@ -84,4 +84,4 @@ std::shared_ptr<Automaton> open_jaws(CellIo& io, Arm arm, double width_m, double
   return a;
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -4,7 +4,7 @@
 
 #include "bimanip/skill/library/skill_definition.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 using skill::Guard;
 using skill::ModeKind;
@@ -79,4 +79,4 @@ SkillDefinition localize_skill() {
   return d;
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -5,7 +5,7 @@
 
 #include "bimanip/skill/library/skill_definition.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 using skill::Guard;
 using skill::ModeKind;
@@ -104,4 +104,4 @@ SkillDefinition reach_skill() {
   return d;
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -2,7 +2,7 @@
 
 #include "bimanip/skill/library/skill_definition.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 const std::vector<SkillDefinition>& skill_library() {
   static const std::vector<SkillDefinition> all{localize_skill(), reach_skill(), grasp_skill(),
@@ -46,4 +46,4 @@ Eigen::Isometry3d grasp_pose(const robot::CellModel& cell, Arm arm,
   return T;
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -1,7 +1,8 @@
-// Turn (Transfer with the grasped object): rotate the gripped face layer about the approach
-// axis under position-force control, compliant in Fx, Fy, Fz and Tz with a torque set-point (as
-// MRROC++ did), then settle it in position at the goal angle. A jam (torque at the set-point,
-// no progress) is recovered by wiggle-and-retry: push back briefly, then try again.
+// Turn (the paper's Reach with the gripped layer as the end effector): rotate the gripped face
+// layer about the approach axis under position-force control, compliant in Fx, Fy, Fz and Tz
+// with a torque set-point (as MRROC++ did), then settle it in position at the goal angle. A jam
+// (torque at the set-point, no progress) is recovered by wiggle-and-retry: push back briefly,
+// then try again.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -9,7 +10,7 @@
 
 #include "bimanip/skill/library/skill_definition.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 using skill::Guard;
 using skill::ModeKind;
@@ -204,4 +205,4 @@ SkillDefinition turn_skill() {
   return d;
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

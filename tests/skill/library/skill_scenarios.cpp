@@ -7,7 +7,7 @@
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/skill/executor.hpp"
 
-namespace bimanip::skills::testing {
+namespace bimanip::skill::library::testing {
 
 using skill::AutomatonPtr;
 using skill::Status;
@@ -323,4 +323,4 @@ ScenarioResult run_scenario(const std::string& name) {
   throw std::invalid_argument("no scenario " + name);
 }
 
-}  // namespace bimanip::skills::testing
+}  // namespace bimanip::skill::library::testing

@@ -10,7 +10,7 @@
 #include "bimanip/skill/compose.hpp"
 #include "bimanip/skill/library/skill_definition.hpp"
 
-namespace bimanip::skills::testing {
+namespace bimanip::skill::library::testing {
 
 struct ScenarioResult {
   skill::Status status = skill::Status::Idle;
@@ -34,4 +34,4 @@ using Scenario = std::function<ScenarioResult()>;
 std::vector<std::pair<std::string, Scenario>> all_scenarios();
 ScenarioResult run_scenario(const std::string& name);
 
-}  // namespace bimanip::skills::testing
+}  // namespace bimanip::skill::library::testing

@@ -7,8 +7,8 @@
 #include "skill_scenarios.hpp"
 
 using namespace bimanip;
-using namespace bimanip::skills;
-using namespace bimanip::skills::testing;
+using namespace bimanip::skill::library;
+using namespace bimanip::skill::library::testing;
 using skill::Status;
 
 namespace {

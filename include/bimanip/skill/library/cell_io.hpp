@@ -11,7 +11,7 @@
 #include "bimanip/skill/executor.hpp"
 #include "bimanip/skill/library/cube_localizer.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 using effector::Arm;
 using skill::Signal;
@@ -84,4 +84,4 @@ skill::Guard motion_finished(const CellIo& io, Arm arm, const std::string& name)
 // Invariant: the mode has not run longer than `seconds`.
 skill::Guard within_time(const std::string& name, double seconds);
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -7,7 +7,7 @@
 
 #include "bimanip/effector/cell_hardware.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 struct CubeDetection {
   Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
@@ -36,4 +36,4 @@ class RedBlobLocalizer final : public CubeLocalizer {
   double size_;
 };
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -19,7 +19,7 @@
 #include "bimanip/skill/library/grasp_insertion.hpp"
 #include "bimanip/skill/parameters.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 // A hand's grasp of the cube as the skills take it: where its tool frame is in the world when it
 // holds (z: approach into the cube, y: jaw closing), and how many layers it immobilises. Not a
@@ -103,4 +103,4 @@ std::shared_ptr<skill::Automaton> face_turn_task(CellIo& io, const FaceTurnReque
 FaceTurnResult turn_face(CellIo& io, const FaceTurnRequest& request, double max_duration_s = 40.0,
                          skill::TraceSink* trace = nullptr);
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -5,11 +5,11 @@
 #include "bimanip/robot/arm_model.hpp"
 #include "bimanip/robot/grasp.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 // How far the jaw tips go past the approached face: the type's layers less a clearance to the
 // next layer, at most the jaws' depth (as robot::make_grasp places the grasp frames).
 double grasp_insertion_m(robot::GraspType type, double cube_size_m,
                          const robot::GripperModel& gripper, double clearance_m = 0.002);
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

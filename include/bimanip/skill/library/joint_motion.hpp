@@ -9,7 +9,7 @@
 
 #include "bimanip/skill/library/cell_io.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 // Moves `arm` to `goal` (synchronized trapezoidal profiles); fails when it takes longer than
 // `timeout_s`, or, when `max_force_n` > 0, when the wrist force exceeds it (unexpected contact).
@@ -28,4 +28,4 @@ std::shared_ptr<skill::Automaton> close_jaws(CellIo& io, Arm arm, double grip_fo
 std::shared_ptr<skill::Automaton> open_jaws(CellIo& io, Arm arm, double width_m,
                                             double timeout_s = 2.0);
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

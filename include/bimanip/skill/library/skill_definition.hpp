@@ -11,7 +11,7 @@
 #include "bimanip/skill/library/cell_io.hpp"
 #include "bimanip/skill/parameters.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 using skill::Automaton;
 using skill::ParameterSchema;
@@ -47,4 +47,4 @@ void check_jaw_width(const robot::GripperModel& gripper, const std::string& skil
 Eigen::Isometry3d grasp_pose(const robot::CellModel& cell, Arm arm,
                              const Eigen::Isometry3d& T_world_cube, double depth_m);
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library
