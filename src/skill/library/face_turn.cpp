@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "bimanip/effector/per_arm.hpp"
 #include "bimanip/robot/grasp.hpp"
 #include "bimanip/skill/compose.hpp"
 #include "bimanip/skill/executor.hpp"
@@ -15,9 +16,8 @@
 namespace bimanip::skill::library {
 namespace {
 
+using effector::other;
 using skill::AutomatonPtr;
-
-Arm other(Arm arm) { return arm == Arm::A1 ? Arm::A2 : Arm::A1; }
 
 // Where Reach ends: the grasp pose backed off by the grasp type's insertion, jaw tips at the face.
 Eigen::Isometry3d at_face(const CellIo& io, Arm arm, const HandGrasp& g) {
