@@ -13,7 +13,7 @@
 
 namespace bimanip::agents {
 
-PlanExecution::PlanExecution(skills::CellIo& io, std::vector<task::SkillStep> steps,
+PlanExecution::PlanExecution(skill::library::CellIo& io, std::vector<task::SkillStep> steps,
                              PlanExecutionOptions options)
     : io_(&io), steps_(std::move(steps)), options_(options) {
   for (const auto& s : steps_)
@@ -29,16 +29,17 @@ std::string PlanExecution::stage_of(const task::SkillStep& step) const {
   return fmt::format("re-grasp before turn {}", turns_begun_ + 1);
 }
 
-effector::JointVector PlanExecution::solve(int arm, const Eigen::Isometry3d& T_world_tool,
+effector::JointVector PlanExecution::solve(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                            const effector::JointVector& seed,
                                            const std::string& stage,
                                            const std::string& what) const {
-  const auto a = static_cast<std::size_t>(arm);
+  const auto a = static_cast<std::size_t>(index(arm));
   const robot::ArmKinematics kin(io_->cell().arms[a]);
   robot::IkFailure failure{};
   const auto q =
       kin.inverse_nearest(io_->cell().T_world_base[a].inverse() * T_world_tool, seed, &failure);
-  if (!q) throw TaskFailure(stage, what, fmt::format("arm{}: {}", arm + 1, failure.message));
+  if (!q)
+    throw TaskFailure(stage, what, fmt::format("{}: {}", effector::name(arm), failure.message));
   return *q;
 }
 
@@ -59,7 +60,7 @@ effector::JointVector PlanExecution::backed_off(const task::SkillStep& step,
 void PlanExecution::add_route(Phase& p, Arm arm, const task::SkillStep& step) {
   const auto& from = last_step_[index(arm)];
   if (!from || from->skill != task::SkillKind::Release || options_.reach_far_m <= 0) return;
-  const auto a = static_cast<std::size_t>(step.arm);
+  const auto a = static_cast<std::size_t>(index(step.arm));
   const robot::ArmKinematics kin(io_->cell().arms[a]);
   const Eigen::Isometry3d base_inv = io_->cell().T_world_base[a].inverse();
   // The jaws' axis swings along the great circle from the old approach to the new one.
@@ -109,7 +110,7 @@ void PlanExecution::add_transfer(Phase& p, Arm arm, const task::SkillStep& step)
     const int n =
         static_cast<int>(std::max(std::ceil(r0.angularDistance(r1) / (M_PI / 9)),
                                   std::ceil((T1.translation() - T0.translation()).norm() / 0.03)));
-    const auto a = static_cast<std::size_t>(step.arm);
+    const auto a = static_cast<std::size_t>(index(step.arm));
     const robot::ArmKinematics kin(io_->cell().arms[a]);
     std::vector<ArmSkill> path;
     effector::JointVector q = q0;
@@ -135,21 +136,23 @@ void PlanExecution::add_transfer(Phase& p, Arm arm, const task::SkillStep& step)
 }
 
 ArmSkill PlanExecution::motion(Arm arm, const effector::JointVector& q, const std::string& what) {
-  return {arm,
-          {0, what, skills::joint_motion(*io_, arm, q, options_.motion_timeout_s, 0.0, what),
-           options_.motion_timeout_s + 1.0}};
+  return {
+      arm,
+      {0, what, skill::library::joint_motion(*io_, arm, q, options_.motion_timeout_s, 0.0, what),
+       options_.motion_timeout_s + 1.0}};
 }
 
 Phase PlanExecution::phase_for(const task::SkillStep& step) {
-  const Arm arm = step.arm == 0 ? Arm::A1 : Arm::A2;
+  const Arm arm = step.arm;
   const std::string stage = stage_of(step);
   Phase p{stage,
-          fmt::format("{} {} arm{} ({})", next_step_, task::skill_name(step.skill), step.arm + 1,
-                      step.purpose),
+          fmt::format("{} {} {} ({})", next_step_, task::skill_name(step.skill),
+                      effector::name(arm), task::purpose_name(step.purpose)),
           {},
           {}};
   auto jaws_open = [&] {
-    return ArmSkill{arm, {0, "open", skills::open_jaws(*io_, arm, options_.open_width_m), 5.0}};
+    return ArmSkill{arm,
+                    {0, "open", skill::library::open_jaws(*io_, arm, options_.open_width_m), 5.0}};
   };
   // The point reach_far_m back along the approach or, where a joint limit forbids it, halfway
   // between there and the pre-grasp pose (else none).
@@ -170,7 +173,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   switch (step.skill) {
     case task::SkillKind::Reach:
       p.skills.push_back(jaws_open());
-      if (step.purpose != "slide") add_route(p, arm, step);
+      if (step.purpose != task::StepPurpose::Slide) add_route(p, arm, step);
       // From the arm's start pose, twice as far back first: the motion straight to the far
       // point swept the gripper through the other arm holding the cube at the turning site.
       if (!last_step_[index(arm)]) try {
@@ -190,14 +193,15 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
       p.skills.push_back(
           {arm,
            {0, "close",
-            skills::close_jaws(*io_, arm, options_.grip_force_n, options_.min_pad_force_n), 5.0}});
+            skill::library::close_jaws(*io_, arm, options_.grip_force_n, options_.min_pad_force_n),
+            5.0}});
       break;
     case task::SkillKind::Release:
       p.skills.push_back(jaws_open());
       p.skills.push_back(motion(arm, backed_off(step, stage), "retract"));
       // Out of the way: the other arm may carry the cube next, and the open jaws 6 cm off it
       // would be in the cube's path (a slide comes straight back instead).
-      if (step.purpose != "slide") far_point("retract far");
+      if (step.purpose != task::StepPurpose::Slide) far_point("retract far");
       break;
     case task::SkillKind::Transfer:
       add_transfer(p, arm, step);
@@ -225,7 +229,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
 void PlanExecution::sample(const effector::CellHardware& hw) {
   if (!in_turn_) return;
   TurnRecord& r = turns_.back();
-  const double tz = std::abs(hw.read(r.turner == 0 ? Arm::A1 : Arm::A2).wrist.torque.z());
+  const double tz = std::abs(hw.read(r.turner).wrist.torque.z());
   r.peak_torque_nm = std::max(r.peak_torque_nm, tz);
 }
 
@@ -233,7 +237,7 @@ void PlanExecution::check_turn(double t_s) {
   in_turn_ = false;
   TurnRecord& r = turns_.back();
   r.t_end_s = t_s;
-  const effector::ArmSensors& s = io_->hardware().read(r.turner == 0 ? Arm::A1 : Arm::A2);
+  const effector::ArmSensors& s = io_->hardware().read(r.turner);
   r.measured_rad = s.joints.position[5] - q6_start_;
   r.width_change_m = s.gripper.width_m - width_start_;
   const bool held = std::abs(r.width_change_m) <= options_.turn_max_width_change_m;
@@ -244,19 +248,19 @@ void PlanExecution::check_turn(double t_s) {
   if (on_turn_) on_turn_(r);
   if (!angle_ok)
     throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "turn_angle",
-                      fmt::format("arm{} joint 6 turned {:.3f} rad, planned {:.3f} rad",
-                                  r.turner + 1, r.measured_rad, r.planned_rad));
+                      fmt::format("{} joint 6 turned {:.3f} rad, planned {:.3f} rad",
+                                  effector::name(r.turner), r.measured_rad, r.planned_rad));
   if (!held)
     throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "jaws_held",
-                      fmt::format("arm{} jaw width changed by {:.1f} mm during the turn: the jaws "
+                      fmt::format("{} jaw width changed by {:.1f} mm during the turn: the jaws "
                                   "slid over the cube",
-                                  r.turner + 1, 1000 * r.width_change_m));
+                                  effector::name(r.turner), 1000 * r.width_change_m));
   if (!felt)
-    throw TaskFailure(fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move),
-                      "layer_resisted",
-                      fmt::format("arm{} wrist torque peaked at {:.3f} N m (< {:g}): no layer "
-                                  "was turned",
-                                  r.turner + 1, r.peak_torque_nm, options_.turn_min_torque_nm));
+    throw TaskFailure(
+        fmt::format("turn {}/{} {}", r.index, turns_planned_, r.move), "layer_resisted",
+        fmt::format("{} wrist torque peaked at {:.3f} N m (< {:g}): no layer "
+                    "was turned",
+                    effector::name(r.turner), r.peak_torque_nm, options_.turn_min_torque_nm));
 }
 
 std::optional<Phase> PlanExecution::next(const PhaseOutcome* last) {

@@ -113,7 +113,7 @@ nlohmann::json turns_json(const agents::PlanExecution* e) {
   for (const auto& t : e->turns())
     a.push_back({{"index", t.index},
                  {"move", t.move},
-                 {"turner", t.turner + 1},
+                 {"turner", index(t.turner) + 1},
                  {"planned_rad", t.planned_rad},
                  {"measured_rad", t.measured_rad},
                  {"peak_torque_nm", t.peak_torque_nm},
@@ -208,7 +208,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       << '\n';
 
   TruthCsv truth_log(dir / "truth.csv", cell, 10 * std::max(1, o.wrench_every));
-  skills::CellIo io(cell, model);
+  skill::library::CellIo io(cell, model);
   io.initialize();
   agents::CubeTaskConfig tc;
   int views = 0;

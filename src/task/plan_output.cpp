@@ -27,9 +27,8 @@ std::string details(const SkillStep& s) {
   switch (s.skill) {
     case SkillKind::Grasp:
       return fmt::format("{} on face {} roll {} approach ({:+.2f} {:+.2f} {:+.2f})",
-                         s.grasp_type == GraspType::F1 ? "f1" : "f2",
-                         cube::face_letter(s.cube_face), s.roll, s.approach_world.x(),
-                         s.approach_world.y(), s.approach_world.z());
+                         robot::to_string(s.grasp_type), cube::face_letter(s.cube_face), s.roll,
+                         s.approach_world.x(), s.approach_world.y(), s.approach_world.z());
     case SkillKind::Turn:
       return fmt::format("{}: {:+.0f} deg about ({:+.2f} {:+.2f} {:+.2f})", turn_text(s.move),
                          s.angle_rad * 180.0 / M_PI, s.axis_world.x(), s.axis_world.y(),
@@ -72,14 +71,14 @@ nlohmann::json plan_to_json(const PlanningCell& cell, const ManipulationPlan& pl
     const SkillStep& s = steps[i];
     nlohmann::json step{{"index", i},
                         {"skill", skill_name(s.skill)},
-                        {"arm", s.arm + 1},
-                        {"purpose", s.purpose},
+                        {"arm", index(s.arm) + 1},
+                        {"purpose", purpose_name(s.purpose)},
                         {"start_s", s.start_s},
                         {"duration_s", s.duration_s},
                         {"q_target", vec(s.q_target)},
                         {"T_world_tool", pose(s.T_world_tool)}};
     if (s.skill == SkillKind::Grasp)
-      step["grasp"] = {{"type", s.grasp_type == GraspType::F1 ? "f1" : "f2"},
+      step["grasp"] = {{"type", std::string(robot::to_string(s.grasp_type))},
                        {"face", std::string(1, cube::face_letter(s.cube_face))},
                        {"roll", s.roll},
                        {"approach_world", vec(s.approach_world)}};
@@ -109,8 +108,8 @@ std::string plan_table(const PlanningCell& cell, const ManipulationPlan& plan,
                      "parameters");
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const SkillStep& s = steps[i];
-    out += fmt::format("{:>4} {:>8.2f} {:>4} {:<9} {:<22} {}\n", i + 1, s.start_s, s.arm + 1,
-                       skill_name(s.skill), s.purpose, details(s));
+    out += fmt::format("{:>4} {:>8.2f} {:>4} {:<9} {:<22} {}\n", i + 1, s.start_s, index(s.arm) + 1,
+                       skill_name(s.skill), purpose_name(s.purpose), details(s));
   }
   return out;
 }

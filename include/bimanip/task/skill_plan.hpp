@@ -15,20 +15,34 @@ namespace bimanip::task {
 enum class SkillKind { Reach, Grasp, Turn, Release, Transfer };
 std::string_view skill_name(SkillKind kind);
 
+// The part of the plan a step belongs to (the executor treats a slide's steps differently).
+enum class StepPurpose {
+  FirstGrasp,
+  FirstGraspDuringCarry,  // the free arm reaches while the holder carries the cube
+  Slide,
+  FullRegrasp,
+  Transfer,
+  TransferDuringCarry,  // the other arm reaches while the holder carries the cube
+  Turn,
+  Release,
+};
+// "first grasp", "first grasp (during the carry)", "slide", "full re-grasp", ...
+std::string_view purpose_name(StepPurpose purpose);
+
 struct SkillStep {
   SkillKind skill = SkillKind::Reach;
-  int arm = 0;              // 0 or 1 (arm1, arm2)
+  Arm arm = Arm::A1;
   double duration_s = 0.0;  // estimated by the motion-time model
   // When the step may start in the two-arm schedule (from the first step): steps of the two arms
   // overlap where they can (both arms reach at the start, the free arm moves while the other
   // carries, a split turn's two wrists, both release at the end). The list order is a valid
   // order too; the plan's estimated_time_s is the latest start_s + duration_s.
   double start_s = 0.0;
-  std::string purpose;  // "first grasp", "slide", "full re-grasp", "transfer", "turn", "release"
+  StepPurpose purpose = StepPurpose::FirstGrasp;
   JointVector q_target = JointVector::Zero();  // joint goal (Release: where it opens)
   Eigen::Isometry3d T_world_tool = Eigen::Isometry3d::Identity();  // tool pose at q_target
   // Grasp: what is held and from where.
-  GraspType grasp_type = GraspType::F1;
+  robot::GraspType grasp_type = robot::GraspType::F1;
   cube::Face cube_face = cube::Face::U;  // the face the gripper approaches (cube frame)
   int roll = 0;
   Eigen::Vector3d approach_world = Eigen::Vector3d::Zero();  // unit, towards the cube

@@ -2,7 +2,7 @@
 
 #include "bimanip/skill/library/signal_names.hpp"
 
-namespace bimanip::skills {
+namespace bimanip::skill::library {
 
 using skill::SignalOrigin;
 namespace names = signal_names;
@@ -105,4 +105,4 @@ skill::Guard within_time(const std::string& name, double seconds) {
   return (!skill::Guard::after(name, seconds)).named(name);
 }
 
-}  // namespace bimanip::skills
+}  // namespace bimanip::skill::library

@@ -16,7 +16,7 @@
 
 using namespace bimanip;
 using effector::Arm;
-namespace names = bimanip::skills::signal_names;
+namespace names = bimanip::skill::library::signal_names;
 
 namespace {
 
@@ -89,7 +89,7 @@ TEST(SignalNames, TheDocsTableNamesExactlyTheListedSignalsWithTheirUnits) {
 TEST(SignalNames, CellIoDeclaresExactlyTheListedSignalsAsDocumented) {
   const robot::CellModel cell = robot::load_cell_model(robot::default_cell_path());
   plant::PlantCell plant(cell);
-  const skills::CellIo io(plant, cell);
+  const skill::library::CellIo io(plant, cell);
   const auto documented = documented_signals();
 
   std::map<std::string, std::string> expected;  // full name -> table name

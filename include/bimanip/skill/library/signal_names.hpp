@@ -11,7 +11,7 @@
 
 #include "bimanip/effector/cell_hardware.hpp"
 
-namespace bimanip::skills::signal_names {
+namespace bimanip::skill::library::signal_names {
 
 // A signal of one arm: its full name is "<arm>/<suffix>" with <arm> = effector::name(arm)
 // ("arm1", "arm2"), e.g. "arm1/wrist/force". Unit "" for poses, booleans and ratios.
@@ -53,4 +53,4 @@ inline std::string full_name(effector::Arm arm, const ArmSignalName& signal) {
   return s;
 }
 
-}  // namespace bimanip::skills::signal_names
+}  // namespace bimanip::skill::library::signal_names
