@@ -22,6 +22,7 @@ bimanip_layer(cube
   PRIVATE_DEPS
     spdlog::spdlog
     fmt::fmt
+    Threads::Threads  # optimal_solver.cpp's search threads
   PUBLIC_DEPS
     nlohmann_json::nlohmann_json
 )

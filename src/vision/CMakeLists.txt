@@ -17,4 +17,3 @@ bimanip_layer(vision
   PUBLIC_DEPS bimanip::cube Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp
 )
-target_include_directories(bimanip_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
