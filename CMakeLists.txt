@@ -37,6 +37,7 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 # Layers, bottom first: each may link only to the ones above it in this list.
+add_subdirectory(src/effector)  # header-only
 add_subdirectory(src/cube)
 add_subdirectory(src/robot)
 add_subdirectory(src/control)

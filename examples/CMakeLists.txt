@@ -13,4 +13,4 @@ endfunction()
 bimanip_add_example(cube_group_order SOURCES cube_group_order.cpp LIBS bimanip::cube)
 bimanip_add_example(cube_apply_moves SOURCES cube_apply_moves.cpp LIBS bimanip::cube)
 
-bimanip_add_example(two_arm_turn SOURCES two_arm_turn.cpp LIBS bimanip::skill_library bimanip::plant)
+bimanip_add_example(two_arm_turn SOURCES two_arm_turn.cpp LIBS bimanip::effector bimanip::skill_library bimanip::plant)

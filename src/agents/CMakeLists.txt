@@ -9,6 +9,6 @@ bimanip_layer(agents
     mp.cpp
     plan_execution.cpp
     vsp.cpp
-  PUBLIC_DEPS bimanip::skill_library bimanip::task nlohmann_json::nlohmann_json
+  PUBLIC_DEPS bimanip::effector bimanip::skill_library bimanip::task nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt
 )

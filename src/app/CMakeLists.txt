@@ -20,6 +20,7 @@ add_executable(bimanip_cli
 set_target_properties(bimanip_cli PROPERTIES OUTPUT_NAME bimanip UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_include_directories(bimanip_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bimanip_cli PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(bimanip_cli PRIVATE bimanip::effector)
 target_link_libraries(bimanip_cli PRIVATE bimanip::cube)
 target_link_libraries(bimanip_cli PRIVATE bimanip::robot)
 target_link_libraries(bimanip_cli PRIVATE bimanip_bench_kinematics)

@@ -7,6 +7,6 @@ bimanip_layer(control
     position_force_controller.cpp
     gripper_controller.cpp
     arm_controller.cpp
-  PUBLIC_DEPS bimanip::robot Eigen3::Eigen
+  PUBLIC_DEPS bimanip::effector bimanip::robot Eigen3::Eigen
   PRIVATE_DEPS fmt::fmt
 )

@@ -2,6 +2,6 @@
 bimanip_layer(plant
   SOURCES
     plant_cell.cpp
-  PUBLIC_DEPS bimanip::robot Eigen3::Eigen
+  PUBLIC_DEPS bimanip::effector bimanip::robot Eigen3::Eigen
   PRIVATE_DEPS fmt::fmt
 )

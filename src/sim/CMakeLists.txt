@@ -12,6 +12,6 @@ bimanip_layer(sim
     sim_config.cpp
     sticker_cube.cpp
     two_hand_turn.cpp
-  PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen
+  PUBLIC_DEPS bimanip::effector bimanip::cube bimanip::robot Eigen3::Eigen
   PRIVATE_DEPS mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
 )

@@ -14,6 +14,6 @@ bimanip_layer(vision
     image_conversion.cpp
     posed_views_reader.cpp
     sticker_sampler.cpp
-  PUBLIC_DEPS bimanip::cube Eigen3::Eigen ${OpenCV_LIBS}
+  PUBLIC_DEPS bimanip::effector bimanip::cube Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp
 )

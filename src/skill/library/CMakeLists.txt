@@ -13,6 +13,6 @@ bimanip_layer(skill_library
     skill_library.cpp
     grasp_type.cpp
     face_turn.cpp
-  PUBLIC_DEPS bimanip::skill bimanip::control
+  PUBLIC_DEPS bimanip::effector bimanip::skill bimanip::control
   PRIVATE_DEPS fmt::fmt
 )
