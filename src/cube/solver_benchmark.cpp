@@ -8,14 +8,14 @@
 #include <numeric>
 #include <random>
 
-#include "bimanip/cube/coordinates.hpp"
+#include "bimanip/common/clock.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
-#include "bimanip/cube/optimal_table.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/search_budget.hpp"
-#include "bimanip/cube/solver_tables.hpp"
-#include "bimanip/cube/table_cache.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/optimal_table.hpp"
+#include "cube/solver_tables.hpp"
+#include "cube/table_cache.hpp"
 
 namespace bimanip::cube {
 namespace {
@@ -37,6 +37,7 @@ double mean(const std::vector<double>& v) {
 std::vector<CubieCube> random_states(int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<CubieCube> states;
+  states.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) states.push_back(random_cube(rng));
   return states;
 }
@@ -70,9 +71,9 @@ std::string read_load_average() {
 }  // namespace
 
 OptimalTableUse parse_optimal_table_use(const std::string& text) {
-  if (text == "auto") return OptimalTableUse::kIfCached;
-  if (text == "build") return OptimalTableUse::kBuild;
-  if (text == "off") return OptimalTableUse::kOff;
+  if (text == "auto") return OptimalTableUse::IfCached;
+  if (text == "build") return OptimalTableUse::Build;
+  if (text == "off") return OptimalTableUse::Off;
   throw std::invalid_argument("optimal table: '" + text + "' is not one of auto, build, off");
 }
 
@@ -82,30 +83,30 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
   const SolverTables& tables = solver_tables();  // built or loaded before any clock starts
   r.table_bytes = tables.total_bytes();
   auto t = std::chrono::steady_clock::now();
-  double cpu = thread_cpu_ms();
+  double cpu = common::thread_cpu_ms();
   std::string problem;
   const bool loaded = read_table_file(table_cache_file(), &problem).has_value();
   r.load_ms = loaded ? ms_since(t) : -1;
-  r.load_cpu_ms = loaded ? thread_cpu_ms() - cpu : -1;
+  r.load_cpu_ms = loaded ? common::thread_cpu_ms() - cpu : -1;
   if (config.measure_build) {
     t = std::chrono::steady_clock::now();
-    cpu = thread_cpu_ms();
+    cpu = common::thread_cpu_ms();
     const SolverTables fresh = SolverTables::build();
     r.build_ms = ms_since(t);
-    r.build_cpu_ms = thread_cpu_ms() - cpu;
+    r.build_cpu_ms = common::thread_cpu_ms() - cpu;
   }
 
   const std::vector<CubieCube> states = random_states(config.states, config.seed);
   TwoPhaseSolver solver(tables);
   std::vector<double> times, cpu_times, lengths;
   for (const CubieCube& c : states) {
-    const double cpu0 = thread_cpu_ms();
+    const double cpu0 = common::thread_cpu_ms();
     SolveOptions o;
     o.max_length = config.first_max_length;
     o.target_length = config.first_max_length;
     o.time_limit_ms = 60000;
     const Solution s = solver.solve(c, o);  // verified inside; throws if not
-    cpu_times.push_back(thread_cpu_ms() - cpu0);
+    cpu_times.push_back(common::thread_cpu_ms() - cpu0);
     ++r.verified;
     times.push_back(s.elapsed_ms);
     lengths.push_back(static_cast<double>(s.turns.size()));
@@ -128,12 +129,12 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
     for (std::size_t i = 0; i < n; ++i) {
       SolveOptions o;
       o.time_limit_ms = budget;
-      o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
+      o.budget_clock = config.cpu_budget ? BudgetClock::ThreadCpu : BudgetClock::Wall;
       ++p.states;
-      const double cpu0 = thread_cpu_ms();
+      const double cpu0 = common::thread_cpu_ms();
       try {
         const Solution s = solver.solve(states[i], o);
-        const double used_cpu = thread_cpu_ms() - cpu0;
+        const double used_cpu = common::thread_cpu_ms() - cpu0;
         ++r.verified;
         ls.push_back(static_cast<double>(s.turns.size()));
         ts.push_back(s.elapsed_ms);
@@ -142,7 +143,7 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       } catch (const SolveError&) {
         ++p.unsolved;
       }
-      cpu += thread_cpu_ms() - cpu0;
+      cpu += common::thread_cpu_ms() - cpu0;
     }
     p.mean_cpu_ms = cpu / p.states;
     p.mean_length = mean(ls);
@@ -169,9 +170,9 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       o.optimal = true;
       o.max_length = 20;
       o.time_limit_ms = config.optimal_time_limit_ms;
-      o.budget_clock = config.cpu_budget ? BudgetClock::kThreadCpu : BudgetClock::kWall;
+      o.budget_clock = config.cpu_budget ? BudgetClock::ThreadCpu : BudgetClock::Wall;
       o.threads = config.optimal_threads;
-      const double cpu0 = process_cpu_ms();
+      const double cpu0 = common::process_cpu_ms();
       SolverBenchmarkResult::OptimalRun run;
       try {
         const Solution s = optimal.solve(c, o);
@@ -186,7 +187,7 @@ SolverBenchmarkResult run_solver_benchmark(const SolverBenchmarkConfig& config) 
       } catch (const SolveError&) {
         ++r.optimal_timed_out;
       }
-      run.cpu_ms = process_cpu_ms() - cpu0;
+      run.cpu_ms = common::process_cpu_ms() - cpu0;
       if (run.length >= 0) cpus.push_back(run.cpu_ms);
       r.optimal_runs.push_back(run);
       // Progress on stderr: a random state can take minutes.

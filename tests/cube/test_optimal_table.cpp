@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <vector>
 
-#include "bimanip/cube/coordinates.hpp"
 #include "bimanip/cube/optimal_solver.hpp"
-#include "bimanip/cube/optimal_table.hpp"
 #include "bimanip/cube/random_cube.hpp"
-#include "bimanip/cube/solver_tables.hpp"
-#include "bimanip/cube/symmetry.hpp"
+#include "cube/coordinates.hpp"
+#include "cube/optimal_table.hpp"
+#include "cube/solver_tables.hpp"
+#include "cube/symmetry.hpp"
 #include "solver_test_support.hpp"
 
 namespace bimanip::cube {
@@ -64,7 +64,7 @@ TEST(OptimalTable, ACubeAndItsConjugatesShareTheirCornerCombinationEntry) {
 // built by the tests (minutes, 2.5 GB).
 TEST(OptimalTable, TheLargeTableGivesTheSameOptimalLengths) {
   if (!std::filesystem::exists(optimal_table_file())) GTEST_SKIP() << "no large table file";
-  const OptimalTable* large = optimal_table(OptimalTableUse::kIfCached);
+  const OptimalTable* large = optimal_table(OptimalTableUse::IfCached);
   ASSERT_NE(large, nullptr);
   OptimalSolver with(solver_tables(), large);
   OptimalSolver without(solver_tables());

@@ -39,23 +39,23 @@ template <class T>
 struct SignalTraits;
 template <>
 struct SignalTraits<double> {
-  static constexpr SignalType type = SignalType::Real;
-  static constexpr int width = 1;
+  static constexpr SignalType kType = SignalType::Real;
+  static constexpr int kWidth = 1;
 };
 template <>
 struct SignalTraits<bool> {
-  static constexpr SignalType type = SignalType::Bool;
-  static constexpr int width = 1;
+  static constexpr SignalType kType = SignalType::Bool;
+  static constexpr int kWidth = 1;
 };
 template <>
 struct SignalTraits<Eigen::Vector3d> {
-  static constexpr SignalType type = SignalType::Vec3;
-  static constexpr int width = 3;
+  static constexpr SignalType kType = SignalType::Vec3;
+  static constexpr int kWidth = 3;
 };
 template <>
 struct SignalTraits<Eigen::Isometry3d> {
-  static constexpr SignalType type = SignalType::Pose;
-  static constexpr int width = 7;  // x y z, then quaternion w x y z
+  static constexpr SignalType kType = SignalType::Pose;
+  static constexpr int kWidth = 7;  // x y z, then quaternion w x y z
 };
 
 // Untyped handle: enough to print a signal and to list what a guard reads or a flow writes.
@@ -79,7 +79,7 @@ class SignalSpace {
   Signal<T> declare(const std::string& name, const std::string& unit, SignalOrigin origin,
                     const std::string& description = {}) {
     Signal<T> s;
-    s.info = &declare_untyped(name, SignalTraits<T>::type, SignalTraits<T>::width, unit, origin,
+    s.info = &declare_untyped(name, SignalTraits<T>::kType, SignalTraits<T>::kWidth, unit, origin,
                               description);
     return s;
   }
@@ -87,7 +87,7 @@ class SignalSpace {
   template <class T>
   [[nodiscard]] Signal<T> find(std::string_view name) const {
     Signal<T> s;
-    s.info = &find_untyped(name, SignalTraits<T>::type);
+    s.info = &find_untyped(name, SignalTraits<T>::kType);
     return s;
   }
   [[nodiscard]] std::optional<SignalRef> lookup(std::string_view name) const;
@@ -98,7 +98,7 @@ class SignalSpace {
   const SignalInfo& declare_untyped(const std::string& name, SignalType type, int width,
                                     const std::string& unit, SignalOrigin origin,
                                     const std::string& description);
-  const SignalInfo& find_untyped(std::string_view name, SignalType type) const;
+  [[nodiscard]] const SignalInfo& find_untyped(std::string_view name, SignalType type) const;
 
   std::deque<SignalInfo> signals_;  // deque: handles keep pointers to the entries
   std::map<std::string, std::uint32_t, std::less<>> by_name_;
@@ -110,12 +110,12 @@ class State {
  public:
   explicit State(std::shared_ptr<const SignalSpace> space);
 
-  double get(Signal<double> s) const { return values_[s.info->offset]; }
-  bool get(Signal<bool> s) const { return values_[s.info->offset] != 0.0; }
-  Eigen::Vector3d get(Signal<Eigen::Vector3d> s) const {
+  [[nodiscard]] double get(Signal<double> s) const { return values_[s.info->offset]; }
+  [[nodiscard]] bool get(Signal<bool> s) const { return values_[s.info->offset] != 0.0; }
+  [[nodiscard]] Eigen::Vector3d get(Signal<Eigen::Vector3d> s) const {
     return Eigen::Vector3d::Map(&values_[s.info->offset]);
   }
-  Eigen::Isometry3d get(Signal<Eigen::Isometry3d> s) const;
+  [[nodiscard]] Eigen::Isometry3d get(Signal<Eigen::Isometry3d> s) const;
 
   void set(Signal<double> s, double v) { values_[s.info->offset] = v; }
   void set(Signal<bool> s, bool v) { values_[s.info->offset] = v ? 1.0 : 0.0; }
