@@ -23,6 +23,7 @@ bimanip_layer(cube
     bimanip::common
     spdlog::spdlog
     fmt::fmt
+    Threads::Threads  # optimal_solver.cpp's search threads
   PUBLIC_DEPS
     nlohmann_json::nlohmann_json
 )
