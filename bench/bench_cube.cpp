@@ -15,6 +15,7 @@ using namespace bimanip::cube;
 std::vector<std::string> random_facelets(int n) {
   std::mt19937_64 rng(1);
   std::vector<std::string> out;
+  out.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) out.push_back(to_facelets(random_cube(rng)));
   return out;
 }

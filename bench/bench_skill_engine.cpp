@@ -53,7 +53,7 @@ void BM_PlantAndControlMacroStep(benchmark::State& state) {
     for (int i = 0; i < 10; ++i) f.io.servo_step();
   }
   state.counters["sim_s_per_s"] =
-      benchmark::Counter(0.02 * state.iterations(), benchmark::Counter::kIsRate);
+      benchmark::Counter(0.02 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 }  // namespace
 

@@ -5,9 +5,9 @@ namespace bimanip::bench {
 KDL::Frame to_kdl(const Eigen::Isometry3d& T) {
   const Eigen::Matrix3d& R = T.linear();
   const Eigen::Vector3d& p = T.translation();
-  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                  R(2, 1), R(2, 2)),
-                    KDL::Vector(p.x(), p.y(), p.z()));
+  return {KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                        R(2, 2)),
+          KDL::Vector(p.x(), p.y(), p.z())};
 }
 
 KDL::JntArray to_kdl(const Eigen::Matrix<double, 6, 1>& q) {

@@ -16,7 +16,7 @@ namespace {
 std::pair<int, int> uniform_faces(const std::string& seen) {
   int faces = 0, uniform = 0;
   for (int f = 0; f < 6 && seen.size() == 54; ++f) {
-    const std::string face = seen.substr(static_cast<std::size_t>(9 * f), 9);
+    const std::string face = seen.substr(9 * static_cast<std::size_t>(f), 9);
     if (face.find_first_not_of('?') == std::string::npos) continue;
     ++faces;
     bool same = true;

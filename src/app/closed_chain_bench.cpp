@@ -88,7 +88,7 @@ std::string sweep_plot(const robot::CellModel& model, const sim::SimConfig& conf
   plot.series = {pos, pf};
   plot.level = 20.0;
   plot.level_label = "20 N target";
-  const std::string png = (dir / "calibration_sweep.png").string();
+  std::string png = (dir / "calibration_sweep.png").string();
   write_png(png, {plot});
   return png;
 }
@@ -159,7 +159,7 @@ std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config, Ba
   }
   files.push_back(csv);
   force.bands = torque.bands = phase_bands(samples);
-  const std::string png = (dir / "turn_wrench.png").string();
+  std::string png = (dir / "turn_wrench.png").string();
   write_png(png, {force, torque});
   return png;
 }

@@ -33,7 +33,9 @@ CLI::App* bench_command(CLI::App& app) {
 
 }  // namespace bimanip::app
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace bimanip::app;
   CLI::App app{"bimanip: skill-based two-arm manipulation (Rubik's cube showcase)"};
   app.set_version_flag("--version", "bimanip 0.1.0");
@@ -73,4 +75,18 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << '\n';
     return 1;
   }
+}
+
+}  // namespace
+
+// Nothing escapes main: an exception while the commands are set up (bad_alloc) is reported too.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+  } catch (...) {
+    std::cerr << "error: unknown exception\n";
+  }
+  return 1;
 }

@@ -16,7 +16,7 @@ bimanip_layer(robot
     bimanip::cube
     Eigen3::Eigen
   PRIVATE_DEPS
+    bimanip::common
     tinyxml2::tinyxml2
     yaml-cpp
 )
-target_compile_definitions(bimanip_robot PRIVATE BIMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

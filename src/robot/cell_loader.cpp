@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "bimanip/common/config_file.hpp"
 #include "bimanip/robot/pose.hpp"
 #include "bimanip/robot/urdf_chain.hpp"
 
@@ -223,10 +224,6 @@ CellModel load_cell_model(const std::string& path) {
   }
 }
 
-std::string default_cell_path() {
-  // Installed or moved binaries can point elsewhere with BIMANIP_CELL.
-  if (const char* env = std::getenv("BIMANIP_CELL")) return env;
-  return std::string(BIMANIP_SOURCE_DIR) + "/config/cell.yaml";
-}
+std::string default_cell_path() { return common::default_config_file("BIMANIP_CELL", "cell.yaml"); }
 
 }  // namespace bimanip::robot

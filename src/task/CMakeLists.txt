@@ -22,4 +22,3 @@ bimanip_layer(task
   PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt bimanip::common
 )
-target_compile_definitions(bimanip_task PRIVATE BIMANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bimanip/common/config_file.hpp"
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/robot/pose.hpp"
 
@@ -131,8 +132,7 @@ PlannerConfig load_planner_config(const std::string& path) {
 }
 
 std::string default_planner_config_path() {
-  if (const char* env = std::getenv("BIMANIP_PLANNER_CONFIG")) return env;
-  return std::string(BIMANIP_SOURCE_DIR) + "/config/task.yaml";
+  return common::default_config_file("BIMANIP_PLANNER_CONFIG", "task.yaml");
 }
 
 PlannerSetup::PlannerSetup(robot::CellModel model, const PlannerConfig& config) {

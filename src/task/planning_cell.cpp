@@ -86,8 +86,7 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
   conflict_.resize(kGrasps * kGrasps);
   for (int a = 0; a < kGrasps; ++a)
     for (int b = 0; b < kGrasps; ++b)
-      conflict_[static_cast<std::size_t>(a * kGrasps + b)] =
-          jaws_conflict(grasp_from_index(a), grasp_from_index(b));
+      conflict_[pair_index(a, b)] = jaws_conflict(grasp_from_index(a), grasp_from_index(b));
   clear_cache_.assign(static_cast<std::size_t>(arm_end_[Arm::A1]) *
                           static_cast<std::size_t>(arm_end_[Arm::A2] - arm_begin_[Arm::A2]),
                       0);
@@ -98,7 +97,7 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
         for (int go = 0; go < kGrasps; ++go)
           if (!states(holder, p, grasp_from_index(gh)).empty() &&
               !states(other(holder), p, grasp_from_index(go)).empty())
-            stations_[holder][static_cast<std::size_t>(gh * kGrasps + go)].push_back(p);
+            stations_[holder][pair_index(gh, go)].push_back(p);
   }
   turn_end_.resize(states_.size() * 4);
   turn_known_.resize(states_.size() * 4, false);

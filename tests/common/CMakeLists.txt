@@ -1,1 +1,1 @@
-bimanip_add_test(test_common SOURCES test_clock.cpp LIBS bimanip::common)
+bimanip_add_test(test_common SOURCES test_clock.cpp test_config_file.cpp LIBS bimanip::common)

@@ -52,6 +52,8 @@ struct StageRecord {
   std::string detail;
 };
 
+// NOLINTNEXTLINE(bugprone-exception-escape): clang-tidy 14 flags the implicit move constructor
+// without naming a member that can throw; every member's move is noexcept.
 struct CubeTaskReport {
   std::vector<StageRecord> stages;
   std::optional<Eigen::Isometry3d> localized;

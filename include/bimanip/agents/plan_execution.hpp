@@ -71,10 +71,10 @@ class PlanExecution final : public Task {
   void check_turn(double t_s);
   [[nodiscard]] std::string stage_of(const task::SkillStep& step) const;
   // IK of `T_world_tool` nearest `seed` for `arm`, or a TaskFailure naming `what`.
-  effector::JointVector solve(Arm arm, const Eigen::Isometry3d& T_world_tool,
+  [[nodiscard]] effector::JointVector solve(Arm arm, const Eigen::Isometry3d& T_world_tool,
                               const effector::JointVector& seed, const std::string& stage,
                               const std::string& what) const;
-  effector::JointVector backed_off(const task::SkillStep& step, const std::string& stage) const;
+  [[nodiscard]] effector::JointVector backed_off(const task::SkillStep& step, const std::string& stage) const;
   void add_transfer(Phase& p, Arm arm, const task::SkillStep& step);
   void add_route(Phase& p, Arm arm, const task::SkillStep& step);
   ArmSkill motion(Arm arm, const effector::JointVector& q, const std::string& what);

@@ -18,10 +18,10 @@ struct PerArm {
 
   constexpr T& operator[](Arm arm) { return values[static_cast<std::size_t>(arm)]; }
   constexpr const T& operator[](Arm arm) const { return values[static_cast<std::size_t>(arm)]; }
-  constexpr auto begin() { return values.begin(); }
-  constexpr auto end() { return values.end(); }
-  constexpr auto begin() const { return values.begin(); }
-  constexpr auto end() const { return values.end(); }
+  [[nodiscard]] constexpr auto begin() { return values.begin(); }
+  [[nodiscard]] constexpr auto end() { return values.end(); }
+  [[nodiscard]] constexpr auto begin() const { return values.begin(); }
+  [[nodiscard]] constexpr auto end() const { return values.end(); }
   bool operator==(const PerArm&) const = default;
 };
 

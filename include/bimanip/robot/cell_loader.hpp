@@ -21,7 +21,8 @@ class CellConfigError : public std::runtime_error {
 [[nodiscard]] CellModel parse_cell_model(const std::string& yaml_text,
                                          const std::string& source = "<yaml>");
 
-// The repository's default cell file (config/cell.yaml), located from the build's source dir.
+// The default cell file: $BIMANIP_CELL, else the source tree's config/cell.yaml, else the installed
+// copy under <CMAKE_INSTALL_PREFIX>/share/bimanip/config/ (common::default_config_file).
 [[nodiscard]] std::string default_cell_path();
 
 }  // namespace bimanip::robot

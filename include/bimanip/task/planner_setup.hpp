@@ -27,7 +27,7 @@ struct PlannerConfig {
 // must be positive, got -1") on bad input. `source` names the text in messages.
 PlannerConfig parse_planner_config(const std::string& yaml_text, const std::string& source);
 PlannerConfig load_planner_config(const std::string& path);
-// config/task.yaml of the source tree (BIMANIP_PLANNER_CONFIG overrides it).
+// $BIMANIP_PLANNER_CONFIG, else config/task.yaml of the source tree, else the installed copy.
 std::string default_planner_config_path();
 
 class PlannerSetup {

@@ -92,15 +92,14 @@ class PlanningCell {
   [[nodiscard]] double motion_s(int from, int to) const;
   // jaws_conflict of two states' grasps (tabulated).
   [[nodiscard]] bool conflict(int a, int b) const {
-    return conflict_[static_cast<std::size_t>(grasp_index(state(a).grasp) * kGrasps +
-                                              grasp_index(state(b).grasp))];
+    return conflict_[pair_index(grasp_index(state(a).grasp), grasp_index(state(b).grasp))];
   }
 
   // Placements where arm `holder` can hold grasp gh while the other arm holds go: where a
   // hand-over may stop to change the grasp across axes.
   [[nodiscard]] const std::vector<int>& stations(Arm holder, const Grasp& gh,
                                                  const Grasp& go) const {
-    return stations_[holder][static_cast<std::size_t>(grasp_index(gh) * kGrasps + grasp_index(go))];
+    return stations_[holder][pair_index(grasp_index(gh), grasp_index(go))];
   }
 
   // Whether both arms may hold the cube in these states at once: the jaws grip different
@@ -112,6 +111,10 @@ class PlanningCell {
   [[nodiscard]] const std::optional<JointVector>& wrist_turn_end(int id, int signed_quarters) const;
 
  private:
+  // The index of a pair of grasps in the kGrasps x kGrasps tables, widened before multiplying.
+  [[nodiscard]] static std::size_t pair_index(int a, int b) {
+    return static_cast<std::size_t>(a) * kGrasps + static_cast<std::size_t>(b);
+  }
   [[nodiscard]] std::size_t slot(Arm arm, int placement, const Grasp& g) const;
 
   const GraspOracle* oracle_;
