@@ -72,9 +72,9 @@ json faces_json(const CellKinematics& cell, const std::array<FaceTurnFeasibility
       const int turner = 1 - p.pair.holder_arm;
       pairs.push_back(
           {{"holder_arm", cell.arm(p.pair.holder_arm).model().name},
-           {"holder", p.pair.holder.name()},
+           {"holder", grasp_name(p.pair.holder.id)},
            {"turner_arm", cell.arm(turner).model().name},
-           {"turner", p.pair.turner.name()},
+           {"turner", grasp_name(p.pair.turner.id)},
            {"quarter_turns", p.quarter_turns},
            {"clearance_m", p.clearance_m},
            {"q_holder", std::vector<double>(p.q[std::size_t(p.pair.holder_arm)].data(),
@@ -108,9 +108,10 @@ std::string faces_text(const CellKinematics& cell,
     }
     s << '\n';
     for (const FeasibleTurnPair& p : f.feasible) {
-      s << "    holder " << cell.arm(p.pair.holder_arm).model().name << " " << p.pair.holder.name()
-        << ", turner " << cell.arm(1 - p.pair.holder_arm).model().name << " "
-        << p.pair.turner.name() << ", quarter turns";
+      s << "    holder " << cell.arm(p.pair.holder_arm).model().name << " "
+        << grasp_name(p.pair.holder.id) << ", turner "
+        << cell.arm(1 - p.pair.holder_arm).model().name << " " << grasp_name(p.pair.turner.id)
+        << ", quarter turns";
       for (int t : p.quarter_turns) s << ' ' << t;
       s << '\n';
     }

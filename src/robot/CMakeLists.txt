@@ -9,6 +9,8 @@ bimanip_layer(robot
     closed_form_ik.cpp
     cube_frames.cpp
     grasp.cpp
+    grasp_id.cpp
+    grasp_type.cpp
     grasp_feasibility.cpp
     pose.cpp
     urdf_chain.cpp

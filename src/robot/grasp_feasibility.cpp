@@ -86,7 +86,7 @@ GraspCheck GraspFeasibility::solve(const Eigen::Isometry3d& T_world_cube,
     const GripperModel& gripper = cell_.arm(i).model().gripper;
     if (g.jaw_opening_m < gripper.min_width_m || g.jaw_opening_m > gripper.max_width_m) {
       out.reason = GraspCheck::Reason::JawWidth;
-      out.message = arm_name(i) + " (" + g.name() + "): the jaws open " +
+      out.message = arm_name(i) + " (" + grasp_name(g.id) + "): the jaws open " +
                     fixed(gripper.min_width_m, 3) + ".." + fixed(gripper.max_width_m, 3) +
                     " m, the grasp needs " + fixed(g.jaw_opening_m, 4) + " m";
       return out;
@@ -97,7 +97,7 @@ GraspCheck GraspFeasibility::solve(const Eigen::Isometry3d& T_world_cube,
     if (solutions[std::size_t(i)].empty()) {
       out.reason = failure.reason == IkFailure::Reason::JointLimit ? GraspCheck::Reason::JointLimit
                                                                    : GraspCheck::Reason::OutOfReach;
-      out.message = arm_name(i) + " (" + g.name() + "): " + failure.message;
+      out.message = arm_name(i) + " (" + grasp_name(g.id) + "): " + failure.message;
       return out;
     }
     if (prefer != nullptr) {
@@ -145,7 +145,7 @@ GraspCheck GraspFeasibility::solve(const Eigen::Isometry3d& T_world_cube,
                                     cell_.arm(turner).T_base_joints(qt)[5].linear() *
                                     m.joints[5].axis;
       const Eigen::Vector3d n =
-          T_world_cube.linear() * face_normal(grasps[std::size_t(turner)]->face);
+          T_world_cube.linear() * face_normal(grasps[std::size_t(turner)]->id.face);
       const double c = axis6.dot(n);
       if (std::abs(c) < 1.0 - 1e-9) {
         out.reason = GraspCheck::Reason::TurnLimit;

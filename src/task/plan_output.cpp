@@ -27,8 +27,9 @@ std::string details(const SkillStep& s) {
   switch (s.skill) {
     case SkillKind::Grasp:
       return fmt::format("{} on face {} roll {} approach ({:+.2f} {:+.2f} {:+.2f})",
-                         robot::to_string(s.grasp_type), cube::face_letter(s.cube_face), s.roll,
-                         s.approach_world.x(), s.approach_world.y(), s.approach_world.z());
+                         robot::to_string(s.grasp.type), cube::face_letter(s.grasp.face),
+                         s.grasp.roll, s.approach_world.x(), s.approach_world.y(),
+                         s.approach_world.z());
     case SkillKind::Turn:
       return fmt::format("{}: {:+.0f} deg about ({:+.2f} {:+.2f} {:+.2f})", turn_text(s.move),
                          s.angle_rad * 180.0 / M_PI, s.axis_world.x(), s.axis_world.y(),
@@ -78,9 +79,9 @@ nlohmann::json plan_to_json(const PlanningCell& cell, const ManipulationPlan& pl
                         {"q_target", vec(s.q_target)},
                         {"T_world_tool", pose(s.T_world_tool)}};
     if (s.skill == SkillKind::Grasp)
-      step["grasp"] = {{"type", std::string(robot::to_string(s.grasp_type))},
-                       {"face", std::string(1, cube::face_letter(s.cube_face))},
-                       {"roll", s.roll},
+      step["grasp"] = {{"type", std::string(robot::to_string(s.grasp.type))},
+                       {"face", std::string(1, cube::face_letter(s.grasp.face))},
+                       {"roll", s.grasp.roll},
                        {"approach_world", vec(s.approach_world)}};
     if (s.skill == SkillKind::Turn)
       step["turn"] = {{"move", turn_text(s.move)},

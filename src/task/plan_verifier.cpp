@@ -18,7 +18,7 @@ bool same_pose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
 
 struct Hand {
   bool holding = false;
-  Grasp grasp;
+  GraspId grasp;
   JointVector q = JointVector::Zero();
   bool q_known = false;
 };
@@ -69,7 +69,7 @@ class Replay {
       case SkillKind::Grasp: {
         if (me.holding) fail("Grasp while already holding");
         if (!joint_goal_ok(s)) return;
-        const Grasp g{s.cube_face, s.grasp_type, s.roll};
+        const GraspId& g = s.grasp;
         if (!same_pose(oracle_.forward(s.arm, s.q_target), T_world_cube_ * T_cube_tool(g, a_)))
           fail("the gripper is not at grasp " + grasp_name(g) + " on the cube where it is");
         if (other.holding && jaws_conflict(g, other.grasp))
@@ -107,7 +107,7 @@ class Replay {
     const Hand& f1 = me.grasp.type == robot::GraspType::F1 ? me : other;
     const Hand& f2 = me.grasp.type == robot::GraspType::F1 ? other : me;
     if (f1.grasp.type != robot::GraspType::F1 || f2.grasp.type != robot::GraspType::F2 ||
-        f2.grasp.side != opposite(f1.grasp.side))
+        f2.grasp.face != opposite(f1.grasp.face))
       return fail("Turn without an f1 and an opposite f2 grasp");
     if (!joint_goal_ok(s)) return;
     // The wrist must sweep the claimed angle: check poses along the joint-space path.
@@ -123,7 +123,7 @@ class Replay {
     }
     const int quarters = static_cast<int>(std::lround(s.angle_rad / (M_PI / 2.0)));
     const int clockwise = ((quarters % 4) + 4) % 4;
-    const cube::Face face = f1.grasp.side;
+    const cube::Face face = f1.grasp.face;
     if (&me == &f2) {  // the f2 side turned: the whole cube turned with it
       const Eigen::Isometry3d T1 = oracle_.forward(s.arm, s.q_target);
       T_world_cube_ = T1 * T0.inverse() * T_world_cube_;

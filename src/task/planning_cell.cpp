@@ -47,7 +47,7 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
   for (const Arm arm : kArms) {
     for (int p = 0; p < placements(); ++p) {
       for (int gi = 0; gi < kGrasps; ++gi) {
-        const Grasp g = grasp_from_index(gi);
+        const GraspId g = grasp_from_index(gi);
         const std::size_t s = slot(arm, p, g);
         const Eigen::Isometry3d T = T_world_tool(p, g);
         std::string pre_failure;
@@ -110,8 +110,8 @@ PlanningCell::PlanningCell(const GraspOracle& oracle, MotionTimeModel motion, Ce
       for (const Arm f1_arm : kArms) {
         for (int r1 = 0; r1 < 4; ++r1) {
           for (int r2 = 0; r2 < 4; ++r2) {
-            const Grasp g1{face, robot::GraspType::F1, r1};
-            const Grasp g2{opposite(face), robot::GraspType::F2, r2};
+            const GraspId g1{.type = robot::GraspType::F1, .face = face, .roll = r1};
+            const GraspId g2{.type = robot::GraspType::F2, .face = opposite(face), .roll = r2};
             for (int s1 : states(f1_arm, p, g1)) {
               for (int s2 : states(other(f1_arm), p, g2)) {
                 if (!compatible(s1, s2)) continue;
@@ -135,7 +135,7 @@ const TurnGraph& PlanningCell::graph() const {
   return *graph_;
 }
 
-std::size_t PlanningCell::slot(Arm arm, int placement, const Grasp& g) const {
+std::size_t PlanningCell::slot(Arm arm, int placement, const GraspId& g) const {
   return static_cast<std::size_t>((index(arm) * placements() + placement) * kGrasps +
                                   grasp_index(g));
 }
@@ -154,15 +154,15 @@ Eigen::Isometry3d PlanningCell::T_world_cube(int placement) const {
   return T;
 }
 
-Eigen::Isometry3d PlanningCell::T_world_tool(int placement, const Grasp& g) const {
+Eigen::Isometry3d PlanningCell::T_world_tool(int placement, const GraspId& g) const {
   return T_world_cube(placement) * tool_frames_[static_cast<std::size_t>(grasp_index(g))];
 }
 
-const std::vector<int>& PlanningCell::states(Arm arm, int placement, const Grasp& g) const {
+const std::vector<int>& PlanningCell::states(Arm arm, int placement, const GraspId& g) const {
   return by_slot_.at(slot(arm, placement, g));
 }
 
-int PlanningCell::find_state(Arm arm, int placement, const Grasp& g, const JointVector& q) const {
+int PlanningCell::find_state(Arm arm, int placement, const GraspId& g, const JointVector& q) const {
   for (int id : states(arm, placement, g))
     if ((state(id).q - q).cwiseAbs().maxCoeff() < 1e-3) return id;
   return -1;
@@ -212,8 +212,9 @@ std::string PlanningCell::why_not_turnable(cube::Face face) const {
   std::map<std::string, int> reasons;
   for (const Arm arm : kArms)
     for (int r = 0; r < 4; ++r)
-      for (const Grasp g :
-           {Grasp{face, robot::GraspType::F1, r}, Grasp{opposite(face), robot::GraspType::F2, r}}) {
+      for (const GraspId g :
+           {GraspId{.type = robot::GraspType::F1, .face = face, .roll = r},
+            GraspId{.type = robot::GraspType::F2, .face = opposite(face), .roll = r}}) {
         const std::string& why = slot_failure_[slot(arm, start_placement(), g)];
         if (!why.empty())
           ++reasons[std::string(effector::name(arm)) + " " + grasp_name(g) + ": " + why];

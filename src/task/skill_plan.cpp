@@ -18,9 +18,7 @@ class SkillWriter {
   void grasp(Arm arm, int state, double duration, StepPurpose purpose) {
     SkillStep s = base(SkillKind::Grasp, arm, state, duration, purpose);
     const ArmState& a = cell_.state(state);
-    s.grasp_type = a.grasp.type;
-    s.cube_face = a.grasp.side;
-    s.roll = a.grasp.roll;
+    s.grasp = a.grasp;
     s.approach_world = s.T_world_tool.linear().col(2);
     emit(s);
   }

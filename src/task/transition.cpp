@@ -8,12 +8,12 @@
 namespace bimanip::task {
 namespace {
 
-const Grasp& grasp_of(const PlanningCell& cell, int state) { return cell.state(state).grasp; }
+const GraspId& grasp_of(const PlanningCell& cell, int state) { return cell.state(state).grasp; }
 
 bool can_slide(const PlanningCell& cell, int a, int b) {
-  const Grasp& ga = grasp_of(cell, a);
-  const Grasp& gb = grasp_of(cell, b);
-  return ga.side == gb.side && ga.roll == gb.roll && ga.type != gb.type;
+  const GraspId& ga = grasp_of(cell, a);
+  const GraspId& gb = grasp_of(cell, b);
+  return ga.face == gb.face && ga.roll == gb.roll && ga.type != gb.type;
 }
 
 double full_cost(const PlanningCell& cell, int a, int b) {
@@ -134,8 +134,8 @@ void through_stations(const PlanningCell& cell, const CellConfig& from, const Ce
   const double fixed = t.gripper_open_s + t.retract_s + t.approach_s + t.gripper_close_s;
   for (const Arm h : kArms) {
     const Arm o = other(h);
-    const Grasp& gh = grasp_of(cell, from.state[h]);
-    const Grasp& go = grasp_of(cell, to.state[o]);
+    const GraspId& gh = grasp_of(cell, from.state[h]);
+    const GraspId& go = grasp_of(cell, to.state[o]);
     for (int station : cell.stations(h, gh, go)) {
       if (station == from.placement || station == to.placement) continue;
       for (int mid : cell.states(h, station, gh)) {
@@ -280,7 +280,7 @@ void enumerate_initial(const PlanningCell& cell, const CellConfig& to,
       const double reach_other =
           cell.motion().joint_motion_s(o, cell.layout().home_q[o], cell.state(to.state[o]).q);
       for (int g = 0; g < kGrasps; ++g) {
-        const Grasp grasp = grasp_from_index(g);
+        const GraspId grasp = grasp_from_index(g);
         if (grasp == final_state.grasp) continue;
         for (int pick : cell.states(h, start, grasp)) {
           for (int mid : cell.states(h, to.placement, grasp)) {
@@ -349,7 +349,7 @@ std::optional<Transition> final_release(const PlanningCell& cell, const CellConf
 
 int closures(const Operation& op) {
   return op.kind == OpKind::Release ? 0
-                                     : (op.kind == OpKind::Transfer && op.other_to == kHome ? 0 : 1);
+                                    : (op.kind == OpKind::Transfer && op.other_to == kHome ? 0 : 1);
 }
 
 }  // namespace bimanip::task

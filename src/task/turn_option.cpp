@@ -43,7 +43,7 @@ std::optional<CellConfig> after_turn(const PlanningCell& cell, const CellConfig&
   // The f2 side's turn turns the whole cube about the f1 face's normal.
   const Placement p = Placement::from_index(before.placement);
   const int placement =
-      Placement{p.position, rotated_orientation(p.orientation, s1.grasp.side, a2)}.index();
+      Placement{p.position, rotated_orientation(p.orientation, s1.grasp.face, a2)}.index();
   const int id1 =
       cell.find_state(f1, placement, turned(s1.grasp, quarter_turns), q1_end ? *q1_end : s1.q);
   const int id2 = cell.find_state(f2, placement, s2.grasp, q2_end ? *q2_end : s2.q);

@@ -31,8 +31,8 @@ TEST(RobotCli, CellJsonListsArmsAndTurnableFaces) {
   const auto& pair = j["faces"]["R"]["pairs"][0];
   EXPECT_EQ(pair["holder_arm"], "arm1");
   EXPECT_EQ(pair["turner_arm"], "arm2");
-  EXPECT_THAT(pair["holder"].get<std::string>(), HasSubstr("f2 L"));
-  EXPECT_THAT(pair["turner"].get<std::string>(), HasSubstr("f1 R"));
+  EXPECT_THAT(pair["holder"].get<std::string>(), HasSubstr("f2@L/"));
+  EXPECT_THAT(pair["turner"].get<std::string>(), HasSubstr("f1@R/"));
   // Both arms, as config/cell.yaml has them: read here with yaml-cpp, not the library's loader.
   const YAML::Node yaml = YAML::LoadFile(std::string(BIMANIP_SOURCE_DIR) + "/config/cell.yaml");
   ASSERT_EQ(yaml["units"]["angle"].as<std::string>(), "deg");

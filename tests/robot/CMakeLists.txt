@@ -6,5 +6,6 @@ bimanip_add_test(test_robot
     test_cell_loader.cpp
     test_cube_frames.cpp
     test_grasp_feasibility.cpp
+    test_grasp_id.cpp
     test_urdf_chain.cpp
   LIBS bimanip::robot yaml-cpp)

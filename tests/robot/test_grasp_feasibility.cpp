@@ -29,24 +29,24 @@ TEST(Grasp, FortyEightDistinctGraspsOnTheEdges) {
     EXPECT_TRUE((T.linear().transpose() * T.linear()).isIdentity(1e-12));
     EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-12);
     // Approach into the cube along the face's inward normal; jaws close along a face diagonal.
-    EXPECT_TRUE(T.linear().col(2).isApprox(-face_normal(all[i].face)));
+    EXPECT_TRUE(T.linear().col(2).isApprox(-face_normal(all[i].id.face)));
     const Eigen::Vector3d y = T.linear().col(1);
     EXPECT_NEAR(y.cwiseAbs().maxCoeff(), std::sqrt(0.5), 1e-12);
     // The jaw pads touch the two edges at +-diagonal/2 from the axis.
     EXPECT_NEAR(all[i].jaw_opening_m, 0.057 * std::sqrt(2.0), 1e-12);
     for (std::size_t j = i + 1; j < all.size(); ++j)
-      EXPECT_FALSE(T.isApprox(all[j].T_cube_feature) && all[i].type == all[j].type)
+      EXPECT_FALSE(T.isApprox(all[j].T_cube_feature) && all[i].id.type == all[j].id.type)
           << i << " " << j;
   }
   // f1 reaches one layer deep, f2 two (minus the clearance): tips at s/6 - c and -s/6 - c
   // from the centre, measured along the face normal.
-  const Grasp f1 = make_grasp(GraspType::F1, Face::U, 0, 0, g);
-  const Grasp f2 = make_grasp(GraspType::F2, Face::U, 0, 0, g);
+  const Grasp f1 = make_grasp({.type = GraspType::F1, .face = Face::U, .roll = 0}, g);
+  const Grasp f2 = make_grasp({.type = GraspType::F2, .face = Face::U, .roll = 0}, g);
   const double tip1 = (f1.T_cube_feature * Eigen::Vector3d(0, 0, 0.5 * g.jaw_depth_m)).z();
   const double tip2 = (f2.T_cube_feature * Eigen::Vector3d(0, 0, 0.5 * g.jaw_depth_m)).z();
   EXPECT_NEAR(tip1, 0.057 / 6 + g.clearance_m, 1e-12);
   EXPECT_NEAR(tip2, 0.057 / 2 - g.jaw_depth_m, 1e-12);  // the 30 mm jaws fit in two layers
-  EXPECT_EQ(f1.name(), "f1 U d0 s0");
+  EXPECT_EQ(grasp_name(f1.id), "f1@U/r0");
 }
 
 TEST(GraspFeasibility, FacesAlongTheArmsAreTurnableAtHome) {
@@ -121,8 +121,8 @@ TEST(GraspFeasibility, StackedJawsLeaveTheHandComputedGap) {
   // the centre), holder tips 1.5 mm past the centre (30 mm jaws from the far face); capsule
   // ends lie one jaw radius (6 mm) inside the tips: gap 11.5 + 6 + 6 - 1.5 = 22 mm between the
   // segments, 22 - 12 = 10 mm between the surfaces.
-  const Grasp holder = make_grasp(GraspType::F2, Face::L, 0, 0, geometry());
-  const Grasp turner = make_grasp(GraspType::F1, Face::R, 0, 0, geometry());
+  const Grasp holder = make_grasp({.type = GraspType::F2, .face = Face::L, .roll = 3}, geometry());
+  const Grasp turner = make_grasp({.type = GraspType::F1, .face = Face::R, .roll = 0}, geometry());
   const GraspCheck r = GraspFeasibility(cell()).check(cube_at_home(0), {&holder, &turner});
   ASSERT_TRUE(r.feasible()) << r.message;
   EXPECT_NEAR(r.clearance_m, 0.010, 1e-9);
@@ -134,7 +134,7 @@ TEST(GraspFeasibility, StackedJawsLeaveTheHandComputedGap) {
   EXPECT_NE(strict.message.find("arm1 jaw"), std::string::npos) << strict.message;
   EXPECT_NE(strict.message.find("arm2 jaw"), std::string::npos) << strict.message;
   // On the other diagonal the jaws are a quarter turn apart: more room.
-  const Grasp other = make_grasp(GraspType::F2, Face::L, 1, 0, geometry());
+  const Grasp other = make_grasp({.type = GraspType::F2, .face = Face::L, .roll = 0}, geometry());
   const GraspCheck crossed = GraspFeasibility(cell()).check(cube_at_home(0), {&other, &turner});
   ASSERT_TRUE(crossed.feasible()) << crossed.message;
   EXPECT_GT(crossed.clearance_m, 0.03);

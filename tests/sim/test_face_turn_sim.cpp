@@ -36,8 +36,10 @@ skill::library::FaceTurnRequest r_turn(double angle = std::numbers::pi / 2) {
   const Eigen::Isometry3d T = model().T_world_cube_home;
   skill::library::FaceTurnRequest r;
   r.turner = Arm::A2;
-  r.holder = skill::library::diagonal_grasp(model(), T, GraspType::F2, cube::Face::L, 1);
-  r.turner_grasp = skill::library::diagonal_grasp(model(), T, GraspType::F1, cube::Face::R, 1);
+  r.holder = skill::library::diagonal_grasp(
+      model(), T, {.type = GraspType::F2, .face = cube::Face::L, .roll = 0});
+  r.turner_grasp = skill::library::diagonal_grasp(
+      model(), T, {.type = GraspType::F1, .face = cube::Face::R, .roll = 3});
   r.axis_world = T.linear() * Eigen::Vector3d::UnitX();  // R's outward normal
   r.angle_rad = -angle;                                  // clockwise seen from outside R
   return r;

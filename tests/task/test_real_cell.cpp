@@ -59,7 +59,7 @@ TEST(RealCell, ReplayCatchesAGraspThatIsNotWhereItClaims) {
   auto steps = to_skills(setup().cell(), plan);
   for (auto& s : steps)
     if (s.skill == SkillKind::Grasp) {
-      s.roll = (s.roll + 1) % 4;  // claims another roll than the joints reach
+      s.grasp.roll = (s.grasp.roll + 1) % 4;  // claims another roll than the joints reach
       break;
     }
   const Verification v =

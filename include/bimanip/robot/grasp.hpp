@@ -7,21 +7,14 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <string>
-#include <string_view>
 #include <vector>
 
 #include "bimanip/robot/arm_model.hpp"
 #include "bimanip/robot/cube_frames.hpp"
+#include "bimanip/robot/grasp_id.hpp"
+#include "bimanip/robot/grasp_type.hpp"
 
 namespace bimanip::robot {
-
-enum class GraspType : std::uint8_t { F1, F2 };  // one slice, two slices
-
-constexpr int layers_held(GraspType type) { return type == GraspType::F1 ? 1 : 2; }
-std::string_view to_string(GraspType type);  // "f1", "f2"
-// Throws std::invalid_argument naming the text if it is neither "f1" nor "f2".
-GraspType parse_grasp_type(std::string_view text);
 
 // What the grasp frames depend on.
 struct GraspGeometry {
@@ -34,22 +27,18 @@ struct GraspGeometry {
 };
 
 struct Grasp {
-  GraspType type = GraspType::F1;
-  Face face = Face::U;  // the jaws come from outside this face
-  int diagonal = 0;     // which of the face's two diagonals the jaws close along (0, 1)
-  int jaw_side = 0;     // which jaw sits on which edge (0, 1)
+  GraspId id;
   Eigen::Isometry3d T_cube_feature = Eigen::Isometry3d::Identity();
   double jaw_opening_m = 0.0;  // distance between the gripped edges (the face diagonal)
-
-  // "f1 U d0 s1": type, face, diagonal, jaw side.
-  [[nodiscard]] std::string name() const;
 };
 
-[[nodiscard]] Grasp make_grasp(GraspType type, Face face, int diagonal, int jaw_side,
-                               const GraspGeometry& geometry);
-// Every grasp the cube allows: 2 types x 6 faces x 2 diagonals x 2 jaw sides = 48.
+[[nodiscard]] Grasp make_grasp(const GraspId& id, const GraspGeometry& geometry);
+// Every grasp the cube allows (kGrasps): f1 then f2, faces in kAllFaces order, each face's four
+// as grasps_from lists them.
 [[nodiscard]] std::vector<Grasp> all_grasps(const GraspGeometry& geometry);
-// The 4 grasps of one type from one face.
+// The 4 grasps of one type from one face: the jaws along the face's first diagonal (e1 + e2 of
+// its axes in cyclic order x, y, z), both ways round, then along the second (e1 - e2). Callers
+// that take the first that fits rely on this order.
 [[nodiscard]] std::vector<Grasp> grasps_from(GraspType type, Face face,
                                              const GraspGeometry& geometry);
 

@@ -23,7 +23,7 @@ struct Placement {
 struct ArmState {
   Arm arm = Arm::A1;
   int placement = 0;
-  Grasp grasp;
+  GraspId grasp;
   JointVector q = JointVector::Zero();
 };
 

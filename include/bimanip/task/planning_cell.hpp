@@ -72,16 +72,17 @@ class PlanningCell {
   // The start placement (the first one allowed).
   [[nodiscard]] int start_placement() const { return std::max(0, layout_.start_orientation); }
   [[nodiscard]] Eigen::Isometry3d T_world_cube(int placement) const;
-  [[nodiscard]] Eigen::Isometry3d T_world_tool(int placement, const Grasp& g) const;
+  [[nodiscard]] Eigen::Isometry3d T_world_tool(int placement, const GraspId& g) const;
 
   [[nodiscard]] const ArmState& state(int id) const {
     return states_.at(static_cast<std::size_t>(id));
   }
   [[nodiscard]] int state_count() const { return static_cast<int>(states_.size()); }
   // Ids of the arm states of `arm` holding `g` at `placement` (one per joint solution).
-  [[nodiscard]] const std::vector<int>& states(Arm arm, int placement, const Grasp& g) const;
+  [[nodiscard]] const std::vector<int>& states(Arm arm, int placement, const GraspId& g) const;
   // The id of the state with joint vector q (within 1e-3 rad), or -1.
-  [[nodiscard]] int find_state(Arm arm, int placement, const Grasp& g, const JointVector& q) const;
+  [[nodiscard]] int find_state(Arm arm, int placement, const GraspId& g,
+                               const JointVector& q) const;
 
   // Configurations ready to turn `face` (f1 on it, f2 on the opposite side), all placements.
   [[nodiscard]] const std::vector<CellConfig>& turn_ready(cube::Face face) const;
@@ -98,8 +99,8 @@ class PlanningCell {
 
   // Placements where arm `holder` can hold grasp gh while the other arm holds go: where a
   // hand-over may stop to change the grasp across axes.
-  [[nodiscard]] const std::vector<int>& stations(Arm holder, const Grasp& gh,
-                                                 const Grasp& go) const {
+  [[nodiscard]] const std::vector<int>& stations(Arm holder, const GraspId& gh,
+                                                 const GraspId& go) const {
     return stations_[holder][static_cast<std::size_t>(grasp_index(gh) * kGrasps + grasp_index(go))];
   }
 
@@ -112,7 +113,7 @@ class PlanningCell {
   [[nodiscard]] const std::optional<JointVector>& wrist_turn_end(int id, int signed_quarters) const;
 
  private:
-  [[nodiscard]] std::size_t slot(Arm arm, int placement, const Grasp& g) const;
+  [[nodiscard]] std::size_t slot(Arm arm, int placement, const GraspId& g) const;
 
   const GraspOracle* oracle_;
   MotionTimeModel motion_;

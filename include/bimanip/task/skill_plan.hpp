@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bimanip/robot/grasp_id.hpp"
 #include "bimanip/task/manipulation_plan.hpp"
 
 namespace bimanip::task {
@@ -42,9 +43,7 @@ struct SkillStep {
   JointVector q_target = JointVector::Zero();  // joint goal (Release: where it opens)
   Eigen::Isometry3d T_world_tool = Eigen::Isometry3d::Identity();  // tool pose at q_target
   // Grasp: what is held and from where.
-  robot::GraspType grasp_type = robot::GraspType::F1;
-  cube::Face cube_face = cube::Face::U;  // the face the gripper approaches (cube frame)
-  int roll = 0;
+  robot::GraspId grasp;  // its face is the one the gripper approaches (cube frame)
   Eigen::Vector3d approach_world = Eigen::Vector3d::Zero();  // unit, towards the cube
   // Turn: the face turned, about which world axis (the turner's tool z) and by how much.
   cube::FaceTurn move;

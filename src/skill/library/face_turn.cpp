@@ -186,10 +186,9 @@ HandGrasp flat_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_wo
 }
 
 HandGrasp diagonal_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_world_cube,
-                         robot::GraspType type, cube::Face face, int diagonal) {
-  const robot::Grasp g =
-      robot::make_grasp(type, face, diagonal, 0, robot::GraspGeometry::from(cell));
-  return {T_world_cube * g.T_cube_feature, type};
+                         const robot::GraspId& id) {
+  const robot::Grasp g = robot::make_grasp(id, robot::GraspGeometry::from(cell));
+  return {T_world_cube * g.T_cube_feature, id.type};
 }
 
 std::shared_ptr<skill::Automaton> face_turn_task(CellIo& io, const FaceTurnRequest& r) {

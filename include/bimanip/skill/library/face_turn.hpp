@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bimanip/robot/grasp_id.hpp"
 #include "bimanip/skill/library/cell_io.hpp"
 #include "bimanip/skill/library/grasp_insertion.hpp"
 #include "bimanip/skill/parameters.hpp"
@@ -24,7 +25,7 @@ namespace bimanip::skill::library {
 
 // A hand's grasp of the cube as the skills take it: where its tool frame is in the world when it
 // holds (z: approach into the cube, y: jaw closing), and how many layers it immobilises. Not a
-// grasp identity (robot::Grasp, task::Grasp): flat_grasp poses are none of the 48.
+// grasp identity (robot::GraspId): flat_grasp poses are none of the 48.
 struct HandGrasp {
   Eigen::Isometry3d T_world_tool = Eigen::Isometry3d::Identity();
   robot::GraspType type = robot::GraspType::F1;
@@ -37,10 +38,9 @@ HandGrasp flat_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_wo
                      robot::GraspType type, const Eigen::Vector3d& approach_cube,
                      const Eigen::Vector3d& closing_cube);
 
-// robot/'s grasp (jaws across a face diagonal, the grooves on two edges): `diagonal` 0 or 1 of
-// `face`, jaw side 0.
+// robot/'s grasp `id` (jaws across a face diagonal, the grooves on two edges) on the cube there.
 HandGrasp diagonal_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_world_cube,
-                         robot::GraspType type, cube::Face face, int diagonal);
+                         const robot::GraspId& id);
 
 // PositionForce: the turner compliant in Fx, Fy, Fz with a torque set-point about z (MRROC++).
 // Position: the rigid baseline; after the same compliant grasp the turner tracks the planned turn
