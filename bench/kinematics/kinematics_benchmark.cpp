@@ -96,7 +96,7 @@ std::vector<Case> make_cases(const robot::ArmKinematics& arm, const KinematicsBe
 SolverFigures measure_feasibility(const robot::CellModel& model, const KinematicsBenchOptions& o) {
   const robot::CellKinematics cell(model);
   const robot::GraspFeasibility feasibility(cell);
-  const robot::GraspGeometry geometry = robot::GraspGeometry::from(model);
+  const robot::GraspGeometry geometry = robot::GraspGeometry(model);
   std::mt19937_64 rng(o.seed + 1);
   std::uniform_real_distribution<double> offset(-0.05, 0.05);
   std::uniform_int_distribution<int> pick_orientation(0, 23), pick_face(0, 5), pick_pair(0, 31);

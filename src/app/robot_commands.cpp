@@ -136,7 +136,7 @@ void add_cell(CLI::App& app) {
         cube_pose->empty() ? cell.model().T_world_cube_home : parse_pose(*cube_pose);
     const GraspFeasibility feasibility(cell);
     const auto faces =
-        face_turn_feasibility(feasibility, GraspGeometry::from(cell.model()), T_world_cube);
+        face_turn_feasibility(feasibility, GraspGeometry(cell.model()), T_world_cube);
     if (*json_out) {
       const json out = {
           {"config", *config},

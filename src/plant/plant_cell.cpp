@@ -44,7 +44,6 @@ PlantCell::PlantCell(robot::CellModel cell, PlantConfig config)
       config_.use_cell_home ? cell_.T_world_cube_home : config_.T_world_cube;
   cube_p_ = holder_p_ = T.translation();
   cube_R_ = T.rotation();
-  config_.cube_size_m = cell_.cube_size_m;
   for (int a = 0; a < 2; ++a) {
     arms_[a].width = cell_.arms[a].gripper.max_width_m;
     arms_[a].command.gripper_width_m = arms_[a].width;
@@ -114,7 +113,7 @@ void PlantCell::knock_out(Arm arm) {
   grips_[index(arm)].attached = false;
   // Torn away across the jaws' closing direction, far enough to leave them.
   const Eigen::Matrix3d R = T_world_tool(arm).rotation();
-  cube_p_ += R.col(0) * config_.cube_size_m;
+  cube_p_ += R.col(0) * cell_.cube_size_m;
   cube_v_.setZero();
   holder_p_ = cube_p_;
   holder_engaged_ = true;
@@ -129,7 +128,7 @@ void PlantCell::step() {
 }
 
 void PlantCell::substep(double h) {
-  const double half = 0.5 * config_.cube_size_m;
+  const double half = 0.5 * cell_.cube_size_m;
   Eigen::Vector3d f_cube = Eigen::Vector3d(0, 0, -kGravity * config_.cube_mass_kg);
   double tau_layer = 0.0;
   const Eigen::Vector3d axis_w = cube_R_ * config_.face_axis_cube;
@@ -149,7 +148,7 @@ void PlantCell::substep(double h) {
     // Pads: the cube is between the jaws when the jaw centre is inside it.
     const Eigen::Vector3d p_local = cube_R_.transpose() * (p_tool - cube_p_);
     const bool between = p_local.cwiseAbs().maxCoeff() < half - 0.002;
-    const double squeeze = between ? std::max(0.0, config_.cube_size_m - s.width) : 0.0;
+    const double squeeze = between ? std::max(0.0, cell_.cube_size_m - s.width) : 0.0;
     const double pad = squeeze > 0 ? std::max(0.0, config_.pad_stiffness * 0.5 * squeeze -
                                                        config_.pad_damping * s.width_rate)
                                    : 0.0;
@@ -174,7 +173,7 @@ void PlantCell::substep(double h) {
     // Grip: attach when the pads press, let go when they stop pressing or the cube has left.
     if (between && pad > 0.5 && !grip.attached) {
       grip.attached = true;
-      grip.on_face = p_local.dot(config_.face_axis_cube) > config_.cube_size_m / 6.0;
+      grip.on_face = p_local.dot(config_.face_axis_cube) > cell_.cube_size_m / 6.0;
       const Eigen::Matrix3d R_L = R_world_layer(grip.on_face);
       grip.anchor_cube = R_L.transpose() * (p_tool - cube_p_);
       grip.R_anchor_tool = R_L.transpose() * R_tool;
@@ -360,11 +359,11 @@ effector::Image PlantCell::capture(std::string_view camera, effector::CameraInfo
   img.height = info.intrinsics.height;
   img.rgb.assign(static_cast<std::size_t>(img.width) * img.height * 3, 60);
   const Eigen::Vector3d p =
-      info.T_world_camera.inverse() * (cube_p_ + cube_R_.col(2) * 0.5 * config_.cube_size_m);
+      info.T_world_camera.inverse() * (cube_p_ + cube_R_.col(2) * 0.5 * cell_.cube_size_m);
   if (!config_.cube_visible || p.z() <= 0.05) return img;
   const double u = info.intrinsics.fx * p.x() / p.z() + info.intrinsics.cx;
   const double v = info.intrinsics.fy * p.y() / p.z() + info.intrinsics.cy;
-  const double r = info.intrinsics.fx * 0.5 * config_.cube_size_m / p.z();
+  const double r = info.intrinsics.fx * 0.5 * cell_.cube_size_m / p.z();
   for (int y = std::max(0, static_cast<int>(v - r));
        y < std::min(img.height, static_cast<int>(v + r) + 1); ++y) {
     for (int x = std::max(0, static_cast<int>(u - r));

@@ -17,12 +17,8 @@ void face_axes(Face face, Eigen::Vector3i& e1, Eigen::Vector3i& e2) {
 
 }  // namespace
 
-GraspGeometry GraspGeometry::from(const CellModel& cell) {
-  GraspGeometry g;
-  g.cube_size_m = cell.cube_size_m;
-  g.jaw_depth_m = cell.arms[0].gripper.jaw_depth_m;
-  return g;
-}
+GraspGeometry::GraspGeometry(const CellModel& cell)
+    : cube_size_m(cell.cube_size_m), jaw_depth_m(cell.arms[0].gripper.jaw_depth_m) {}
 
 Grasp make_grasp(const GraspId& id, const GraspGeometry& geometry) {
   const double s = geometry.cube_size_m;

@@ -22,7 +22,7 @@ robot::JointVector solve(const robot::CellModel& model, Arm arm,
   std::optional<robot::JointVector> best;
   double best_room = -1e9;
   robot::IkFailure failure{};
-  for (const robot::Grasp& g : robot::grasps_from(type, face, robot::GraspGeometry::from(model))) {
+  for (const robot::Grasp& g : robot::grasps_from(type, face, robot::GraspGeometry(model))) {
     const Eigen::Isometry3d T = T_world_cube * g.T_cube_feature;
     const auto q = kin.inverse_nearest(model.T_world_base[index(arm)].inverse() * T,
                                        robot::JointVector::Zero(), &failure);

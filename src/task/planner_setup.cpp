@@ -143,8 +143,7 @@ PlannerSetup::PlannerSetup(robot::CellModel model, const PlannerConfig& config) 
           "infeasible cell: " + arm.name + "'s jaws open " +
           std::to_string(arm.gripper.min_width_m) + ".." + std::to_string(arm.gripper.max_width_m) +
           " m, a grasp across the cube's diagonal needs " + std::to_string(opening) + " m");
-  CellLayout layout;
-  layout.geometry = robot::GraspGeometry::from(model);
+  CellLayout layout{.geometry = robot::GraspGeometry(model)};
   layout.start_orientation = config.start_orientation;
   layout.pre_grasp_offset_m = config.pre_grasp_offset_m;
   layout.cube_sites = config.cube_sites;

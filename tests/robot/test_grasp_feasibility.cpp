@@ -12,7 +12,7 @@ const CellKinematics& cell() {
   static const CellKinematics c(test::repo_cell());
   return c;
 }
-GraspGeometry geometry() { return GraspGeometry::from(cell().model()); }
+GraspGeometry geometry() { return GraspGeometry(cell().model()); }
 
 Eigen::Isometry3d cube_at_home(int orientation) {
   Eigen::Isometry3d T = cell().model().T_world_cube_home;

@@ -38,7 +38,7 @@ TEST(GraspId, JawDiagonalLiesInTheFaceAndNamesItsRoll) {
 }
 
 TEST(GraspId, EveryGraspFrameClosesTheJawsAlongItsDiagonal) {
-  const GraspGeometry geometry = GraspGeometry::from(test::repo_cell());
+  const GraspGeometry geometry = GraspGeometry(test::repo_cell());
   const auto all = all_grasps(geometry);
   ASSERT_EQ(all.size(), std::size_t(kGrasps));
   std::set<int> indices;

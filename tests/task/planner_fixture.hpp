@@ -4,13 +4,21 @@
 #include <random>
 #include <vector>
 
+#include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/task/planning_cell.hpp"
 #include "toy_arm_oracle.hpp"
 
 namespace bimanip::test {
 
+// The toy arms hold the repository cell's cube with its jaws (config/cell.yaml).
+inline robot::GraspGeometry repo_grasp_geometry() {
+  static const robot::GraspGeometry g(
+      robot::load_cell_model(std::string(BIMANIP_SOURCE_DIR) + "/config/cell.yaml"));
+  return g;
+}
+
 inline task::PlanningCell toy_cell(const ToyArmOracle& oracle) {
-  task::CellLayout layout;
+  task::CellLayout layout{.geometry = repo_grasp_geometry()};
   layout.cube_sites = {task::CubeSite{}};
   return task::PlanningCell(oracle, task::MotionTimeModel(toy_arm_models(), {}), layout);
 }

@@ -19,7 +19,7 @@ TEST(ManipulationPlanner, MatchesExhaustiveSearchWithTransfersBetweenTwoSites) {
   // A second site, raised and rotated 30 degrees about the vertical: transfers between the sites
   // and the rotated placements are part of the search the brute force must agree with.
   const auto oracle = ToyArmOracle::facing(2.1, 120.0);
-  CellLayout layout;
+  CellLayout layout{.geometry = test::repo_grasp_geometry()};
   CubeSite raised;
   raised.position = Eigen::Vector3d(0, 0, 0.1);
   raised.rotation = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -48,8 +48,7 @@ struct PlantConfig {
   double grip_rot_stiffness = 100.0, grip_rot_damping = 0.05;  // N m/rad, N m s/rad
   double grip_torque_radius_m = 0.1;  // friction torque mu N r (jaws shaped to the cube corners)
   double tip_stiffness = 4000.0, tip_damping = 20.0;
-  // Cube, holder and table.
-  double cube_size_m = 0.057;
+  // Cube (its edge is the cell model's), holder and table.
   double cube_mass_kg = 0.1;
   Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();  // initial; default: cell home
   bool use_cell_home = true;

@@ -63,6 +63,8 @@ struct CellModel {
   std::array<ArmModel, 2> arms;
   std::array<Eigen::Isometry3d, 2> T_world_base{Eigen::Isometry3d::Identity(),
                                                 Eigen::Isometry3d::Identity()};
+  // The cube's edge: every layer takes it from here. load_cell_model requires cube.size; this
+  // default (the paper's 57 mm cube) is for cells built in code.
   double cube_size_m = 0.057;
   Eigen::Isometry3d T_world_cube_home = Eigen::Isometry3d::Identity();  // where the cube is handled
 };

@@ -16,14 +16,13 @@
 
 namespace bimanip::robot {
 
-// What the grasp frames depend on.
+// What the grasp frames depend on, taken from the cell: its cube and arm 0's gripper.
 struct GraspGeometry {
-  double cube_size_m = 0.057;
-  double jaw_depth_m = 0.03;
-  double clearance_m = 0.002;  // the jaw tips stop this far short of the next layer
+  explicit GraspGeometry(const CellModel& cell);
 
-  // From the cell: its cube and arm 0's gripper.
-  static GraspGeometry from(const CellModel& cell);
+  double cube_size_m;
+  double jaw_depth_m;
+  double clearance_m = 0.002;  // the jaw tips stop this far short of the next layer
 };
 
 struct Grasp {

@@ -32,7 +32,7 @@ struct CubeSite {
 };
 
 struct CellLayout {
-  robot::GraspGeometry geometry;  // cube size and jaw depth: where the grasp frames are
+  robot::GraspGeometry geometry;  // the cell's cube and jaws: where the grasp frames are
   // Where the holder may put the cube in the shared workspace ([0] = home, axis-aligned: the
   // cube's start pose).
   std::vector<CubeSite> cube_sites{CubeSite{}};

@@ -187,7 +187,7 @@ HandGrasp flat_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_wo
 
 HandGrasp diagonal_grasp(const robot::CellModel& cell, const Eigen::Isometry3d& T_world_cube,
                          const robot::GraspId& id) {
-  const robot::Grasp g = robot::make_grasp(id, robot::GraspGeometry::from(cell));
+  const robot::Grasp g = robot::make_grasp(id, robot::GraspGeometry(cell));
   return {T_world_cube * g.T_cube_feature, id.type};
 }
 
