@@ -30,8 +30,8 @@ Grasp make_grasp(const GraspId& id, const GraspGeometry& geometry) {
   const Eigen::Vector3d n = face_normal(id.face);
   Eigen::Vector3i e1, e2;
   face_axes(id.face, e1, e2);
-  // The jaw diagonal is side * (e1 + across * e2); the unit vector is formed in that order, as
-  // the frames always were (the sign of its zero component included).
+  // The jaw diagonal is side * (e1 + across * e2), normalised in this order so that its zero
+  // component carries side's sign (signed zeros show in printed poses and in atan2).
   const Eigen::Vector3i d = jaw_diagonal(id);
   const double side = d.dot(e1);
   const double across = d.dot(e2) * side;
