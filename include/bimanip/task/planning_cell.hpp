@@ -32,7 +32,7 @@ struct CubeSite {
 };
 
 struct CellLayout {
-  robot::GraspGeometry geometry;  // cube size and jaw depth: where the grasp frames are
+  robot::GraspGeometry geometry;  // the cell's cube and jaws: where the grasp frames are
   // Where the holder may put the cube in the shared workspace ([0] = home, axis-aligned: the
   // cube's start pose).
   std::vector<CubeSite> cube_sites{CubeSite{}};
@@ -72,16 +72,17 @@ class PlanningCell {
   // The start placement (the first one allowed).
   [[nodiscard]] int start_placement() const { return std::max(0, layout_.start_orientation); }
   [[nodiscard]] Eigen::Isometry3d T_world_cube(int placement) const;
-  [[nodiscard]] Eigen::Isometry3d T_world_tool(int placement, const Grasp& g) const;
+  [[nodiscard]] Eigen::Isometry3d T_world_tool(int placement, const GraspId& g) const;
 
   [[nodiscard]] const ArmState& state(int id) const {
     return states_.at(static_cast<std::size_t>(id));
   }
   [[nodiscard]] int state_count() const { return static_cast<int>(states_.size()); }
   // Ids of the arm states of `arm` holding `g` at `placement` (one per joint solution).
-  [[nodiscard]] const std::vector<int>& states(Arm arm, int placement, const Grasp& g) const;
+  [[nodiscard]] const std::vector<int>& states(Arm arm, int placement, const GraspId& g) const;
   // The id of the state with joint vector q (within 1e-3 rad), or -1.
-  [[nodiscard]] int find_state(Arm arm, int placement, const Grasp& g, const JointVector& q) const;
+  [[nodiscard]] int find_state(Arm arm, int placement, const GraspId& g,
+                               const JointVector& q) const;
 
   // Configurations ready to turn `face` (f1 on it, f2 on the opposite side), all placements.
   [[nodiscard]] const std::vector<CellConfig>& turn_ready(cube::Face face) const;
@@ -97,8 +98,8 @@ class PlanningCell {
 
   // Placements where arm `holder` can hold grasp gh while the other arm holds go: where a
   // hand-over may stop to change the grasp across axes.
-  [[nodiscard]] const std::vector<int>& stations(Arm holder, const Grasp& gh,
-                                                 const Grasp& go) const {
+  [[nodiscard]] const std::vector<int>& stations(Arm holder, const GraspId& gh,
+                                                 const GraspId& go) const {
     return stations_[holder][pair_index(grasp_index(gh), grasp_index(go))];
   }
 
@@ -115,7 +116,7 @@ class PlanningCell {
   [[nodiscard]] static std::size_t pair_index(int a, int b) {
     return static_cast<std::size_t>(a) * kGrasps + static_cast<std::size_t>(b);
   }
-  [[nodiscard]] std::size_t slot(Arm arm, int placement, const Grasp& g) const;
+  [[nodiscard]] std::size_t slot(Arm arm, int placement, const GraspId& g) const;
 
   const GraspOracle* oracle_;
   MotionTimeModel motion_;
