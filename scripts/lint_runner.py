@@ -9,7 +9,8 @@ preprocessed text (every header it includes, with their paths, the checkout's ro
 elsewhere on the machine reuses the keys. Only clean units are remembered: a unit with a
 finding is linted again each time.
 
-usage: lint_runner.py DB ROOT CACHE_DIR JOBS LOG TIDY [REGEX...]
+usage: lint_runner.py DB ROOT CACHE_DIR JOBS LOG TIDY CHECKS [REGEX...]
+CHECKS: a clang-tidy --checks value that narrows .clang-tidy's list, or '' for all of it.
 """
 import concurrent.futures as cf
 import hashlib
@@ -54,11 +55,11 @@ FINDING = re.compile(r'^(\S+:\d+:\d+: )?(warning|error): ', re.M)
 ANSI = re.compile(r'\x1b\[[0-9;]*m')
 
 
-def lint(entry, root, cache, salt, tidy_bin, db_dir):
+def lint(entry, root, cache, salt, tidy_args, db_dir):
     key = unit_key(entry, root, salt)
     if key and os.path.exists(os.path.join(cache, key)):
         return entry['file'], '', True
-    run = subprocess.run([tidy_bin, '-p', db_dir, '-quiet', entry['file']],
+    run = subprocess.run(tidy_args + ['-p', db_dir, '-quiet', entry['file']],
                          capture_output=True, text=True, check=False)
     output = ANSI.sub('', run.stdout + run.stderr)
     clean = run.returncode == 0 and not FINDING.search(output)
@@ -68,19 +69,20 @@ def lint(entry, root, cache, salt, tidy_bin, db_dir):
 
 
 def main():
-    db_path, root, cache, jobs, log, tidy_bin = sys.argv[1:7]
-    patterns = [re.compile(p) for p in sys.argv[7:]]
+    db_path, root, cache, jobs, log, tidy_bin, checks = sys.argv[1:8]
+    patterns = [re.compile(p) for p in sys.argv[8:]]
+    tidy_args = [tidy_bin] + ([f'--checks={checks}'] if checks else [])
     db_dir = os.path.dirname(db_path)
     os.makedirs(cache, exist_ok=True)
     version = subprocess.run([tidy_bin, '--version'], capture_output=True, text=True).stdout
-    salt = (version + open(os.path.join(root, '.clang-tidy')).read()).encode()
+    salt = (version + checks + open(os.path.join(root, '.clang-tidy')).read()).encode()
     entries = {e['file']: e for e in json.load(open(db_path))}
     units = [e for f, e in sorted(entries.items())
              if not patterns or any(p.search(f) for p in patterns)]
     cached = 0
     findings = set()
     with open(log, 'w') as out, cf.ThreadPoolExecutor(int(jobs)) as pool:
-        for f, output, hit in pool.map(lambda e: lint(e, root, cache, salt, tidy_bin, db_dir),
+        for f, output, hit in pool.map(lambda e: lint(e, root, cache, salt, tidy_args, db_dir),
                                        units):
             cached += hit
             if output:

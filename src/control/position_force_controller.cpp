@@ -107,10 +107,10 @@ void PositionForceController::update(const Wrench& applied_tool, double dt) {
   const Eigen::AngleAxisd rot(T_target.rotation() * T_cmd.rotation().transpose());
   twist.tail<3>() = w_ref_ + config_.ik_gain / dt * rot.angle() * rot.axis();
   const robot::Jacobian J = kin_->jacobian(q_cmd_);
-  const Eigen::Matrix<double, 6, 6> JJt =
+  const Eigen::Matrix<double, 6, 6> JJ_T =
       J * J.transpose() +
       config_.ik_damping * config_.ik_damping * Eigen::Matrix<double, 6, 6>::Identity();
-  JointVector qd = J.transpose() * JJt.ldlt().solve(twist);
+  JointVector qd = J.transpose() * JJ_T.ldlt().solve(twist);
   // Scale down uniformly if a joint would exceed its velocity limit (keeps the direction).
   double scale = 1.0;
   const auto& joints = kin_->model().joints;

@@ -6,7 +6,7 @@ namespace bimanip::vision {
 
 const FaceFrame& face_frame(int face) {
   using V = Eigen::Vector3d;
-  static const std::array<FaceFrame, 6> kFrames{{
+  static const std::array<FaceFrame, 6> frames{{
       {V::UnitZ(), V::UnitX(), -V::UnitY()},    // U: B at the top
       {V::UnitX(), V::UnitY(), -V::UnitZ()},    // R
       {-V::UnitY(), V::UnitX(), -V::UnitZ()},   // F
@@ -15,7 +15,7 @@ const FaceFrame& face_frame(int face) {
       {V::UnitY(), -V::UnitX(), -V::UnitZ()},   // B
   }};
   if (face < 0 || face >= 6) throw std::out_of_range("face_frame: face must be 0..5");
-  return kFrames[static_cast<std::size_t>(face)];
+  return frames[static_cast<std::size_t>(face)];
 }
 
 Eigen::Vector3d sticker_centre(const CubeGeometry& g, int face, int row, int col) {

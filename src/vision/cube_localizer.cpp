@@ -106,21 +106,21 @@ Hypothesis complete(const std::vector<IdentifiedGrid>& grids, int t0, const cv::
 }
 
 double rotation_angle(const cv::Vec3d& a, const cv::Vec3d& b) {
-  cv::Matx33d Ra, Rb;
-  cv::Rodrigues(a, Ra);
-  cv::Rodrigues(b, Rb);
+  cv::Matx33d R_a, R_b;
+  cv::Rodrigues(a, R_a);
+  cv::Rodrigues(b, R_b);
   cv::Vec3d r;
-  cv::Rodrigues(Ra.t() * Rb, r);
+  cv::Rodrigues(R_a.t() * R_b, r);
   return cv::norm(r);
 }
 
 Eigen::Isometry3d to_isometry(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
   cv::Matx33d R;
   cv::Rodrigues(rvec, R);
-  Eigen::Matrix3d Re;
-  cv::cv2eigen(R, Re);
+  Eigen::Matrix3d R_e;
+  cv::cv2eigen(R, R_e);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Re;
+  T.linear() = R_e;
   T.translation() = Eigen::Vector3d(tvec[0], tvec[1], tvec[2]);
   return T;
 }
