@@ -62,6 +62,9 @@ def lint(entry, root, cache, salt, tidy_args, db_dir):
     run = subprocess.run(tidy_args + ['-p', db_dir, '-quiet', entry['file']],
                          capture_output=True, text=True, check=False)
     output = ANSI.sub('', run.stdout + run.stderr)
+    if run.returncode != 0 and not FINDING.search(output):
+        # clang-tidy failed without a finding (a bad option, a crash): that is a failure too.
+        output += f'\n{entry["file"]}:1:1: error: clang-tidy exited with {run.returncode} [lint]\n'
     clean = run.returncode == 0 and not FINDING.search(output)
     if clean and key:
         open(os.path.join(cache, key), 'w').close()
