@@ -11,7 +11,8 @@
 namespace bimanip::app {
 namespace {
 
-cv::Scalar bgr(const Rgb& c) { return {c[2], c[1], c[0]}; }
+// NOLINTNEXTLINE(modernize-return-braced-init-list): braces would narrow the ints to double
+cv::Scalar bgr(const Rgb& c) { return cv::Scalar(c[2], c[1], c[0]); }
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();

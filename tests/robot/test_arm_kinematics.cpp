@@ -37,8 +37,8 @@ TEST(ArmKinematics, JacobianMatchesFiniteDifferences) {
       qh[i] += h;
       const Eigen::Isometry3d T1 = k.T_base_tool(qh);
       const Eigen::Vector3d v = (T1.translation() - T0.translation()) / h;
-      const Eigen::AngleAxisd dR(T1.linear() * T0.linear().transpose());
-      const Eigen::Vector3d w = dR.axis() * dR.angle() / h;
+      const Eigen::AngleAxisd d_R(T1.linear() * T0.linear().transpose());
+      const Eigen::Vector3d w = d_R.axis() * d_R.angle() / h;
       EXPECT_LT((v - J.col(i).head<3>()).norm(), 1e-5) << "joint " << i;
       EXPECT_LT((w - J.col(i).tail<3>()).norm(), 1e-5) << "joint " << i;
     }

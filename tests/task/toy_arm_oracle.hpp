@@ -66,10 +66,10 @@ class ToyArmOracle : public task::GraspOracle {
     q[1] = std::atan2(p.z(), std::hypot(p.x(), p.y()));
     q[2] = M_PI - std::acos((2 * a.link * a.link - d * d) / (2 * a.link * a.link));
     // Wrist in the yawed frame.
-    const Eigen::Matrix3d Ryaw =
+    const Eigen::Matrix3d R_yaw =
         Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const Eigen::Vector3d zl = Ryaw.transpose() * z;
-    const Eigen::Vector3d yl = Ryaw.transpose() * T.linear().col(1);
+    const Eigen::Vector3d zl = R_yaw.transpose() * z;
+    const Eigen::Vector3d yl = R_yaw.transpose() * T.linear().col(1);
     const double q5 = std::asin(std::clamp(zl.z(), -1.0, 1.0));
     const double q4 = std::hypot(zl.x(), zl.y()) < 1e-9 ? 0.0 : std::atan2(zl.y(), zl.x());
     for (int flip = 0; flip < 2; ++flip) {
@@ -100,15 +100,15 @@ class ToyArmOracle : public task::GraspOracle {
     const Eigen::Vector3d p(d * std::cos(q[1]) * std::cos(q[0]),
                             d * std::cos(q[1]) * std::sin(q[0]),
                             d * std::sin(q[1]) + a.shoulder_height);
-    const Eigen::Matrix3d Ryaw =
+    const Eigen::Matrix3d R_yaw =
         Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const Eigen::Vector3d zl(std::cos(q[4]) * std::cos(q[3]), std::cos(q[4]) * std::sin(q[3]),
                              std::sin(q[4]));
     const auto [rx, ry] = roll_frame(q[3], q[4]);
     const Eigen::Vector3d yl = std::cos(q[5]) * rx + std::sin(q[5]) * ry;
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear().col(1) = Ryaw * yl;
-    T.linear().col(2) = Ryaw * zl;
+    T.linear().col(1) = R_yaw * yl;
+    T.linear().col(2) = R_yaw * zl;
     T.linear().col(0) = T.linear().col(1).cross(T.linear().col(2));
     T.translation() = p;
     return a.T_world_base * T;
