@@ -69,17 +69,13 @@ int run(int argc, char** argv) {
     std::cerr << "error: no action for the chosen command\n";
     return 2;
   }
-  try {
-    return it->second();
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 1;
-  }
+  return it->second();  // an exception reaches main, which names it
 }
 
 }  // namespace
 
-// Nothing escapes main: an exception while the commands are set up (bad_alloc) is reported too.
+// Nothing escapes main: a command's exception, or one while the commands are set up, is reported
+// as "error: <what>" with exit code 1.
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
