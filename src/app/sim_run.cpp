@@ -44,8 +44,8 @@ agents::VisionResult localize(const effector::Image& image, const effector::Came
   r.facelets.assign(54, '?');
   for (const vision::SeenFace& f : p.faces)
     for (int i = 0; i < 9; ++i)
-      r.facelets[9 * static_cast<std::size_t>(f.face) + static_cast<std::size_t>(i)] =
-          f.facelets[static_cast<std::size_t>(i)];
+      r.facelets[9 * static_cast<std::size_t>(cube::face_ordinal(f.face)) +
+                 static_cast<std::size_t>(i)] = f.facelets[static_cast<std::size_t>(i)];
   r.detail = fmt::format("{} sticker centres, rms {:.2f} px, confidence {:.2f}", p.points, p.rms_px,
                          p.confidence);
   return r;

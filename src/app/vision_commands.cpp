@@ -91,7 +91,7 @@ nlohmann::json pose_json(const vision::CubePose& p) {
   j["faces_seen"] = nlohmann::json::array();
   j["facelets_seen"] = nlohmann::json::object();
   for (const auto& f : p.faces) {
-    const std::string name(1, "URFDLB"[f.face]);
+    const std::string name(1, cube::face_letter(f.face));
     j["faces_seen"].push_back(name);
     j["facelets_seen"][name] = f.facelets;
   }

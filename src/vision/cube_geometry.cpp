@@ -1,10 +1,8 @@
 #include "bimanip/vision/cube_geometry.hpp"
 
-#include <stdexcept>
-
 namespace bimanip::vision {
 
-const FaceFrame& face_frame(int face) {
+const FaceFrame& face_frame(cube::Face face) {
   using V = Eigen::Vector3d;
   static const std::array<FaceFrame, 6> kFrames{{
       {V::UnitZ(), V::UnitX(), -V::UnitY()},    // U: B at the top
@@ -14,16 +12,16 @@ const FaceFrame& face_frame(int face) {
       {-V::UnitX(), -V::UnitY(), -V::UnitZ()},  // L
       {V::UnitY(), -V::UnitX(), -V::UnitZ()},   // B
   }};
-  if (face < 0 || face >= 6) throw std::out_of_range("face_frame: face must be 0..5");
-  return kFrames[static_cast<std::size_t>(face)];
+  return kFrames.at(static_cast<std::size_t>(cube::face_ordinal(face)));
 }
 
-Eigen::Vector3d sticker_centre(const CubeGeometry& g, int face, int row, int col) {
+Eigen::Vector3d sticker_centre(const CubeGeometry& g, cube::Face face, int row, int col) {
   const FaceFrame& f = face_frame(face);
   return 0.5 * g.edge * f.normal + (col - 1) * g.pitch() * f.right + (row - 1) * g.pitch() * f.down;
 }
 
-std::array<Eigen::Vector3d, 4> sticker_corners(const CubeGeometry& g, int face, int row, int col) {
+std::array<Eigen::Vector3d, 4> sticker_corners(const CubeGeometry& g, cube::Face face, int row,
+                                               int col) {
   const FaceFrame& f = face_frame(face);
   const Eigen::Vector3d c = sticker_centre(g, face, row, col);
   const double h = 0.5 * g.sticker;

@@ -15,8 +15,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct IdentifiedGrid {
   FaceGrid grid;  // as detected
-  int face = 0;
-  std::array<int, 9> labels{};
+  cube::Face face = cube::Face::U;
+  std::array<cube::Face, 9> labels{};
   std::array<bool, 9> certain{};  // the colour is clearly that label's (else not read)
 };
 
@@ -50,7 +50,8 @@ double rms(const std::vector<cv::Point3d>& obj, const std::vector<cv::Point2d>& 
   return std::sqrt(s / static_cast<double>(obj.size()));
 }
 
-bool faces_camera(int face, const cv::Vec3d& rvec, const cv::Vec3d& tvec, const CubeGeometry& geo) {
+bool faces_camera(cube::Face face, const cv::Vec3d& rvec, const cv::Vec3d& tvec,
+                  const CubeGeometry& geo) {
   cv::Matx33d R;
   cv::Rodrigues(rvec, R);
   const Eigen::Vector3d n = face_frame(face).normal;
@@ -163,7 +164,7 @@ std::vector<IdentifiedGrid> identify(const std::vector<FaceGrid>& grids,
   const std::vector<StickerLabel> labels = classify_stickers(rgb, weights, groups, scheme);
   std::vector<IdentifiedGrid> out;
   for (std::size_t g = 0; g < grids.size(); ++g) {
-    IdentifiedGrid ig{grids[g], 0, {}, {}};
+    IdentifiedGrid ig{grids[g], cube::Face::U, {}, {}};
     for (int i = 0; i < 9; ++i) {
       const StickerLabel& l = labels[g * 9 + static_cast<std::size_t>(i)];
       ig.labels[i] = l.face;
@@ -250,11 +251,11 @@ CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
     const FaceGrid t = rotate_grid(grids[g].grid, best.turns[g]);
     pose.points += t.detected_count();
     SeenFace f{grids[g].face, std::string(9, '?'), t.detected};
-    const std::array<int, 9> labels = rotate_cells(grids[g].labels, best.turns[g]);
+    const std::array<cube::Face, 9> labels = rotate_cells(grids[g].labels, best.turns[g]);
     const std::array<bool, 9> certain = rotate_cells(grids[g].certain, best.turns[g]);
     // A sticker not seen whole (a finger over it, glare) or of an uncertain colour is not read.
     for (int i = 0; i < 9; ++i)
-      f.facelets[i] = t.detected[i] && certain[i] ? "URFDLB"[labels[i]] : '?';
+      f.facelets[i] = t.detected[i] && certain[i] ? cube::face_letter(labels[i]) : '?';
     pose.faces.push_back(f);
   }
   // Confidence: how well the grid fits (a fraction of a pixel is normal), how many stickers

@@ -87,10 +87,10 @@ RenderOptions RenderOptions::random(std::uint64_t seed) {
   return o;
 }
 
-std::vector<int> visible_faces(const Eigen::Isometry3d& T_camera_cube, const CubeGeometry& g,
-                               double min_cos) {
-  std::vector<int> faces;
-  for (int f = 0; f < 6; ++f) {
+std::vector<cube::Face> visible_faces(const Eigen::Isometry3d& T_camera_cube, const CubeGeometry& g,
+                                      double min_cos) {
+  std::vector<cube::Face> faces;
+  for (const cube::Face f : cube::kAllFaces) {
     const Eigen::Vector3d n = T_camera_cube.linear() * face_frame(f).normal;
     const Eigen::Vector3d c = T_camera_cube * (0.5 * g.edge * face_frame(f).normal);
     if (-n.dot(c.normalized()) > min_cos) faces.push_back(f);
@@ -119,7 +119,7 @@ cv::Mat render_cube(const CubeScene& scene, const RenderOptions& o) {
 
   const Eigen::Vector3d light = o.light_from_camera.normalized();
   std::vector<cv::Point2d> cube_pts;
-  for (int f : visible_faces(scene.T_camera_cube, g)) {
+  for (const cube::Face f : visible_faces(scene.T_camera_cube, g)) {
     const FaceFrame& ff = face_frame(f);
     const Eigen::Vector3d n = scene.T_camera_cube.linear() * ff.normal;
     const double shade = o.ambient + o.diffuse * std::max(0.0, n.dot(light));
@@ -135,7 +135,8 @@ cv::Mat render_cube(const CubeScene& scene, const RenderOptions& o) {
         std::vector<cv::Point2d> poly;
         for (const auto& p : sticker_corners(g, f, r, c))
           poly.push_back(project(k, scene.T_camera_cube * p));
-        const int colour = scene.facelet_faces[static_cast<std::size_t>(f * 9 + r * 3 + c)];
+        const int colour =
+            scene.facelet_faces[static_cast<std::size_t>(cube::face_ordinal(f) * 9 + r * 3 + c)];
         fill(img, poly,
              shaded_bgr(scene.scheme.rgb[static_cast<std::size_t>(colour)], shade, o.cast));
       }

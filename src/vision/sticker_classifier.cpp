@@ -64,11 +64,12 @@ Fit label_all(const std::vector<Measured>& ms, const std::vector<int>& groups,
               const std::map<int, double>& group_brightness, const ClassifierOptions& o) {
   Fit fit;
   for (std::size_t i = 0; i < ms.size(); ++i) {
-    StickerLabel best{0, kInf, kInf, false};
+    StickerLabel best{cube::Face::U, kInf, kInf, false};
     double best_s = 0;
-    for (int f = 0; f < 6; ++f) {
+    for (const cube::Face f : cube::kAllFaces) {
       Rgb p{};
-      for (int c = 0; c < 3; ++c) p[c] = gain[c] * ref[static_cast<std::size_t>(f)][c];
+      for (int c = 0; c < 3; ++c)
+        p[c] = gain[c] * ref[static_cast<std::size_t>(cube::face_ordinal(f))][c];
       double s = fit_brightness(ms[i], p);
       if (const auto g = group_brightness.find(groups[i]); g != group_brightness.end())
         s = std::clamp(s, g->second / o.shading_band, g->second * o.shading_band);
@@ -114,7 +115,8 @@ Rgb fit_gains(const std::vector<Measured>& ms, const std::vector<double>& weight
     double num = 0, den = 0;
     for (std::size_t i = 0; i < ms.size(); ++i) {
       if (ms[i].clipped[c] || !fit.labels[i].certain) continue;
-      const double q = fit.brightness[i] * ref[static_cast<std::size_t>(fit.labels[i].face)][c];
+      const double q = fit.brightness[i] *
+                       ref[static_cast<std::size_t>(cube::face_ordinal(fit.labels[i].face))][c];
       // A channel near black carries the sensor's and the paint's quirks, not the light's.
       if (q < kSignalFloor || ms[i].linear[c] < kSignalFloor) continue;
       num += weights[i] * q * ms[i].linear[c];

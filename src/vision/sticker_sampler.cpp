@@ -165,7 +165,8 @@ StickerSample sample_one(const cv::Mat& bgr, const Projector& project,
                          const Eigen::Isometry3d& T_world_cube, const Vec3& camera, int index,
                          const SamplerOptions& o) {
   StickerSample s;
-  const int face = index / 9, row = (index % 9) / 3, col = index % 3;
+  const auto face = static_cast<cube::Face>(index / 9);
+  const int row = (index % 9) / 3, col = index % 3;
   const FaceFrame& f = face_frame(face);
   const Vec3 c = sticker_centre(o.geometry, face, row, col);
   const Vec3 c_cam = project.T_camera_cube * c;
@@ -270,8 +271,9 @@ cv::Mat draw_sticker_samples(const cv::Mat& bgr, const effector::CameraInfo& cam
     if (s.visibility == StickerVisibility::BackFacing ||
         s.visibility == StickerVisibility::OutOfImage)
       continue;
-    const FaceFrame& f = face_frame(i / 9);
-    const Vec3 c = sticker_centre(o.geometry, i / 9, (i % 9) / 3, i % 3);
+    const auto face = static_cast<cube::Face>(i / 9);
+    const FaceFrame& f = face_frame(face);
+    const Vec3 c = sticker_centre(o.geometry, face, (i % 9) / 3, i % 3);
     std::vector<cv::Point> poly;
     for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
       if (const auto q = project(c + half * (a * f.right + b * f.down)))

@@ -50,7 +50,8 @@ inline LocalizeTally run_localize_trials(int trials, std::uint64_t seed, bool ve
           continue;
         }
         ++t.facelets_read;
-        misread += f.facelets[k] != "URFDLB"[s.scene.facelet_faces[f.face * 9 + k]] ? 1 : 0;
+        const auto shown = s.scene.facelet_faces[cube::face_ordinal(f.face) * 9 + k];
+        misread += f.facelets[k] != "URFDLB"[shown] ? 1 : 0;
       }
     }
     t.facelets_wrong += misread;

@@ -26,7 +26,7 @@ inline Eigen::Matrix3d small_rotation(std::mt19937_64& rng, double max_angle) {
 
 // A camera in front of `face`, held upright (image down along the face's down axis), tilted and
 // rolled a little, at `distance` metres from the cube's centre.
-inline Eigen::Isometry3d photo_of_face(int face, double distance, std::mt19937_64& rng) {
+inline Eigen::Isometry3d photo_of_face(cube::Face face, double distance, std::mt19937_64& rng) {
   const FaceFrame& f = face_frame(face);
   Eigen::Matrix3d R_cube_camera;
   R_cube_camera.col(0) = f.right;

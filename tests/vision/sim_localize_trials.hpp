@@ -73,7 +73,8 @@ inline SimLocalizeTally run_sim_localize_trials(int trials, std::uint64_t seed, 
       for (int k = 0; k < 9; ++k) {
         if (f.facelets[k] == '?') continue;
         ++t.facelets_read;
-        misread += f.facelets[k] != v.truth.shown_facelets[f.face * 9 + k] ? 1 : 0;
+        misread +=
+            f.facelets[k] != v.truth.shown_facelets[cube::face_ordinal(f.face) * 9 + k] ? 1 : 0;
       }
     t.facelets_wrong += misread;
     t.max_position_mm = std::max(t.max_position_mm, dp);

@@ -27,7 +27,7 @@ TEST(CubeLocalizer, OneFaceSeenIsAmbiguous) {
   CubeScene scene;
   scene.facelet_faces = test::random_facelets(rng);
   scene.intrinsics = test::intrinsics(640, 480, 600);
-  scene.T_camera_cube = test::photo_of_face(2, 0.4, rng);
+  scene.T_camera_cube = test::photo_of_face(cube::Face::F, 0.4, rng);
   effector::CameraInfo camera;
   camera.intrinsics = scene.intrinsics;
   RenderOptions o;

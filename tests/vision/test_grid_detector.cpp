@@ -18,7 +18,7 @@ TEST(GridDetector, FindsTheFaceInUprightPhotos) {
   for (int trial = 0; trial < total; ++trial) {
     CubeScene scene;
     scene.facelet_faces = test::random_facelets(rng);
-    const int face = trial % 6;
+    const auto face = static_cast<cube::Face>(trial % 6);
     const bool hd = trial % 10 == 0;  // a few full-HD photos, most VGA
     scene.intrinsics = hd ? test::intrinsics(1920, 1080, 1500) : test::intrinsics(640, 480, 550);
     scene.T_camera_cube = test::photo_of_face(face, hd ? 0.18 : 0.16, rng);
@@ -61,8 +61,9 @@ TEST(FaceReader, ReadsScrambledCubesFromSixPhotos) {
     std::array<cv::Mat, 6> photos;
     // One camera: its colour cast is common to the six photos; light, clutter and noise are not.
     const auto cast = RenderOptions::random(100 + trial).cast;
-    for (int f = 0; f < 6; ++f) {
-      scene.T_camera_cube = test::photo_of_face(f, 0.2, rng);
+    for (const cube::Face face : cube::kAllFaces) {
+      const int f = cube::face_ordinal(face);
+      scene.T_camera_cube = test::photo_of_face(face, 0.2, rng);
       RenderOptions o = RenderOptions::random(200 + trial * 6 + f);
       o.cast = cast;
       o.gripper = false;  // the face being read is shown whole (the gripper holds other faces)

@@ -26,7 +26,7 @@ std::vector<StickerLabel> classify(const std::vector<Sticker>& s) {
 void expect_certain_faces(const std::vector<StickerLabel>& l, const std::string& faces) {
   ASSERT_EQ(l.size(), faces.size());
   for (std::size_t i = 0; i < l.size(); ++i) {
-    EXPECT_EQ("URFDLB"[l[i].face], faces[i]) << "sticker " << i;
+    EXPECT_EQ(cube::face_letter(l[i].face), faces[i]) << "sticker " << i;
     EXPECT_TRUE(l[i].certain) << "sticker " << i;
   }
 }

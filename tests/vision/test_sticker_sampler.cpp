@@ -105,8 +105,8 @@ TEST(StickerSampler, APoseOffByTwoMillimetresAndADegreeStillReadsRight) {
 }
 
 // Paints a quadrilateral over the projection of a cube-frame rectangle on face `face`.
-void paint_over(cv::Mat& bgr, const test::SimView& v, int face, double u0, double u1, double v0,
-                double v1, const cv::Scalar& colour) {
+void paint_over(cv::Mat& bgr, const test::SimView& v, cube::Face face, double u0, double u1,
+                double v0, double v1, const cv::Scalar& colour) {
   const FaceFrame& f = face_frame(face);
   const CubeGeometry g;
   const Eigen::Isometry3d T = v.camera.T_world_camera.inverse() * v.truth.T_world_cube;
@@ -122,12 +122,13 @@ void paint_over(cv::Mat& bgr, const test::SimView& v, int face, double u0, doubl
 TEST(StickerSampler, APadOverHalfASticker_FarAway_MakesItOccluded) {
   const test::SimView& v = four_views().sim[0];  // U, F, L seen, stickers ~8 px
   cv::Mat bgr = to_bgr(v.image);
-  const int F = 2;
+  const auto F = cube::Face::F;
   paint_over(bgr, v, F, -0.0095, 0.0, -0.0095, 0.0095, cv::Scalar(25, 25, 25));  // F5's left half
   const StickerSamples s = sample_stickers(bgr, v.camera, v.truth.T_world_cube);
   if (getenv("BIMANIP_VISION_DEBUG")) debug_crop(v, s, 9, bgr);
-  EXPECT_EQ(s[F * 9 + 4].visibility, StickerVisibility::Occluded);
-  for (int i : {F * 9 + 3, F * 9 + 5}) EXPECT_TRUE(s[static_cast<std::size_t>(i)].seen());
+  EXPECT_EQ(s[cube::facelet_index(F, 5)].visibility, StickerVisibility::Occluded);
+  for (int i : {cube::facelet_index(F, 4), cube::facelet_index(F, 6)})
+    EXPECT_TRUE(s[static_cast<std::size_t>(i)].seen());
 }
 
 // The cube 0.35 m in front of the global camera (stickers ~25 px): covers of whole stickers too.
@@ -138,14 +139,14 @@ TEST(StickerSampler, AJawOrPadCoveringStickersNearby_MakesThemOccluded) {
   std::mt19937_64 rng(7);
   const test::SimView v = test::render_sim_view(T, test::random_turns(rng));
   cv::Mat bgr = to_bgr(v.image);
-  const int U = 0, F = 2;
+  const auto U = cube::Face::U, F = cube::Face::F;
   // A grey jaw over U's whole back row (not quite up to the next row's gap); a black pad over
   // the whole of F5 and its gaps.
   paint_over(bgr, v, U, -0.0285, 0.0285, -0.0285, -0.012, cv::Scalar(160, 150, 150));
   paint_over(bgr, v, F, -0.012, 0.012, -0.012, 0.012, cv::Scalar(25, 25, 25));
   const StickerSamples s = sample_stickers(bgr, v.camera, v.truth.T_world_cube);
   if (getenv("BIMANIP_VISION_DEBUG")) debug_crop(v, s, 8, bgr);
-  for (int i : {0, 1, 2, F * 9 + 4})
+  for (int i : {0, 1, 2, cube::facelet_index(F, 5)})
     EXPECT_EQ(s[static_cast<std::size_t>(i)].visibility, StickerVisibility::Occluded)
         << cube::facelet_name(i) << ": " << to_string(s[static_cast<std::size_t>(i)].visibility);
   EXPECT_EQ(std::count_if(s.begin(), s.end(), [](const StickerSample& x) { return x.seen(); }),
@@ -156,7 +157,7 @@ TEST(StickerSampler, AJawOrPadCoveringStickersNearby_MakesThemOccluded) {
 // as a known box between the camera and the cube: its stickers are occluded, the others not.
 TEST(StickerSampler, AKnownJawBoxHidesTheStickersBehindIt) {
   const test::SimView& v = four_views().sim[0];
-  const int U = 0;
+  const auto U = cube::Face::U;
   const FaceFrame& f = face_frame(U);
   SamplerOptions o;
   OccluderBox jaw;  // 6 mm thick, lying 2 mm over U's back row (B at the top), 70 mm long

@@ -54,9 +54,9 @@ TEST(ReadFacesCli, ReadsSixRenderedPhotosAndWritesTheGrids) {
   const std::string dir = testing::TempDir() + "/read-faces";
   std::filesystem::create_directories(dir);
   std::string args;
-  for (int f = 0; f < 6; ++f) {
+  for (const cube::Face f : cube::kAllFaces) {
     scene.T_camera_cube = vision::test::photo_of_face(f, 0.2, rng);
-    const std::string path = dir + "/" + "URFDLB"[f] + ".png";
+    const std::string path = dir + "/" + cube::face_letter(f) + ".png";
     cv::imwrite(path, vision::render_cube(scene, vision::RenderOptions{}));
     args += " " + path;
   }

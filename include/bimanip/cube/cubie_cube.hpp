@@ -11,6 +11,11 @@ namespace bimanip::cube {
 
 enum class Face : std::uint8_t { U, R, F, D, L, B };
 inline constexpr int kFaces = 6;
+// The six faces in URFDLB order (Face's own order), for loops over faces.
+inline constexpr std::array<Face, kFaces> kAllFaces{Face::U, Face::R, Face::F,
+                                                    Face::D, Face::L, Face::B};
+// A face as an index 0..5 (URFDLB), for arrays indexed by face and facelet index 9 * face + i.
+constexpr int face_ordinal(Face face) { return static_cast<int>(face); }
 
 // Corner and edge slots, in Kociemba's order.
 enum Corner : std::uint8_t { URF, UFL, ULB, UBR, DFR, DLF, DBL, DRB };

@@ -14,8 +14,7 @@ namespace bimanip::robot {
 
 using cube::Face;
 
-inline constexpr std::array<Face, 6> kAllFaces{Face::U, Face::R, Face::F,
-                                               Face::D, Face::L, Face::B};
+using cube::kAllFaces;
 
 // Outward unit normal of `face` in F_o.
 [[nodiscard]] Eigen::Vector3d face_normal(Face face);

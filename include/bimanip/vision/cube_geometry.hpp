@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "bimanip/cube/cubie_cube.hpp"
+
 namespace bimanip::vision {
 
 struct CubeGeometry {
@@ -22,12 +24,13 @@ struct CubeGeometry {
 struct FaceFrame {
   Eigen::Vector3d normal, right, down;
 };
-const FaceFrame& face_frame(int face);  // face 0..5 in URFDLB order
+const FaceFrame& face_frame(cube::Face face);
 
 // Centre of sticker (row, col) of `face` in F_o.
-Eigen::Vector3d sticker_centre(const CubeGeometry& g, int face, int row, int col);
+Eigen::Vector3d sticker_centre(const CubeGeometry& g, cube::Face face, int row, int col);
 
 // The four corners of a sticker in F_o, clockwise as seen from outside (top-left first).
-std::array<Eigen::Vector3d, 4> sticker_corners(const CubeGeometry& g, int face, int row, int col);
+std::array<Eigen::Vector3d, 4> sticker_corners(const CubeGeometry& g, cube::Face face, int row,
+                                               int col);
 
 }  // namespace bimanip::vision

@@ -44,7 +44,7 @@ struct LocalizeOptions {
 };
 
 struct SeenFace {
-  int face = 0;          // URFDLB
+  cube::Face face = cube::Face::U;
   std::string facelets;  // its 9 stickers' colours as face letters, net order; '?' not read
                          // (not seen whole, or its colour not clearly one face's)
   std::array<bool, 9> detected{};

@@ -44,7 +44,7 @@ struct CubeScene {
 cv::Mat render_cube(const CubeScene& scene, const RenderOptions& options);
 
 // Faces whose outside the camera sees (at a grazing angle below min_cos they count as unseen).
-std::vector<int> visible_faces(const Eigen::Isometry3d& T_camera_cube, const CubeGeometry& g,
-                               double min_cos = 0.0);
+std::vector<cube::Face> visible_faces(const Eigen::Isometry3d& T_camera_cube, const CubeGeometry& g,
+                                      double min_cos = 0.0);
 
 }  // namespace bimanip::vision

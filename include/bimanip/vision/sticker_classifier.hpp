@@ -13,6 +13,7 @@
 
 #include <vector>
 
+#include "bimanip/cube/cubie_cube.hpp"
 #include "bimanip/vision/colour_scheme.hpp"
 
 namespace bimanip::vision {
@@ -27,7 +28,7 @@ struct ClassifierOptions {
 };
 
 struct StickerLabel {
-  int face = 0;          // URFDLB: the face whose colour the sticker shows
+  cube::Face face = cube::Face::U;  // the face whose colour the sticker shows
   double distance = 0;   // to that colour as predicted in this image (CIELAB)
   double runner_up = 0;  // to the next-nearest colour
   bool certain = false;
