@@ -52,7 +52,7 @@ void BM_Localize640x480(benchmark::State& state) {
   const Scenes& s = scenes();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(localize_cube(s.images[i], s.cameras[i]));
+    benchmark::DoNotOptimize(localize_cube(s.images[i], s.cameras[i], test::kTestCube));
     i = (i + 1) % s.images.size();
   }
 }
@@ -78,7 +78,7 @@ void BM_LocalizeMuJoCo640x480(benchmark::State& state) {
   std::size_t i = 0;
   int found = 0, runs = 0;
   for (auto _ : state) {
-    found += localize_cube(s.images[i], s.cameras[i]).found ? 1 : 0;
+    found += localize_cube(s.images[i], s.cameras[i], test::sim_cube()).found ? 1 : 0;
     ++runs;
     i = (i + 1) % s.images.size();
   }
@@ -100,7 +100,8 @@ void BM_SampleStickers640x480(benchmark::State& state) {
   const Scenes& s = scenes();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(sample_stickers(s.images[i], s.cameras[i], s.cubes[i]));
+    benchmark::DoNotOptimize(
+        sample_stickers(s.images[i], s.cameras[i], test::kTestCube, s.cubes[i]));
     i = (i + 1) % s.images.size();
   }
 }

@@ -30,9 +30,11 @@
 namespace bimanip::app {
 namespace {
 
-// A camera image -> the cube's pose and the facelets it shows ('?' where not seen whole).
-agents::VisionResult localize(const effector::Image& image, const effector::CameraInfo& camera) {
-  const vision::CubePose p = vision::localize_cube(vision::to_bgr(image), camera);
+// A camera image -> the pose of the cube (`cube`, the cell's) and the facelets it shows ('?' where
+// not seen whole).
+agents::VisionResult localize(const effector::Image& image, const effector::CameraInfo& camera,
+                              const vision::CubeGeometry& cube) {
+  const vision::CubePose p = vision::localize_cube(vision::to_bgr(image), camera, cube);
   agents::VisionResult r;
   r.ok = p.found;
   r.confidence = p.confidence;
@@ -55,8 +57,9 @@ agents::VisionResult localize(const effector::Image& image, const effector::Came
 // uniform, so Localize cannot tell its turns apart), each labelled with the face whose centre
 // colour is nearest. A cube the plan turned as a whole still shows its faces there.
 agents::VisionResult look_at(const effector::Image& image, const effector::CameraInfo& camera,
+                             const vision::CubeGeometry& cube,
                              const Eigen::Isometry3d& T_world_cube) {
-  const vision::StickerSamples s = vision::sample_stickers(image, camera, T_world_cube);
+  const vision::StickerSamples s = vision::sample_stickers(image, camera, cube, T_world_cube);
   agents::VisionResult r;
   r.T_world_cube = T_world_cube;
   r.facelets.assign(54, '?');
@@ -213,18 +216,19 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   agents::CubeTaskConfig tc;
   int views = 0;
   std::optional<Eigen::Isometry3d> localized;
-  tc.localize = [&views, &localized, dir](const effector::Image& image,
-                                          const effector::CameraInfo& camera) {
+  const vision::CubeGeometry cube(model.cube_size_m);  // vision sees the cell's cube
+  tc.localize = [&views, &localized, dir, cube](const effector::Image& image,
+                                                const effector::CameraInfo& camera) {
     write_ppm(dir / fmt::format("view-{}.ppm", ++views), image);  // what the VSP saw
-    agents::VisionResult r = localize(image, camera);
+    agents::VisionResult r = localize(image, camera, cube);
     if (r.T_world_cube) localized = r.T_world_cube;
     return r;
   };
-  tc.look = [&views, &localized, dir](const effector::Image& image,
-                                      const effector::CameraInfo& camera) {
+  tc.look = [&views, &localized, dir, cube](const effector::Image& image,
+                                            const effector::CameraInfo& camera) {
     write_ppm(dir / fmt::format("view-{}.ppm", ++views), image);
-    if (!localized) return localize(image, camera);
-    return look_at(image, camera, *localized);
+    if (!localized) return localize(image, camera, cube);
+    return look_at(image, camera, cube, *localized);
   };
   tc.view = eye_view(model);
   tc.assume_home = o.no_localize;

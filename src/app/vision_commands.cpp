@@ -1,4 +1,5 @@
-// vision/ sub-commands: read-colours (measured RGB -> facelets).
+// vision/ sub-commands: read-colours (measured RGB -> facelets), read-faces, localize and
+// bench vision. Those that need the cube's size take it from the cell file's cube.size.
 
 #include <chrono>
 #include <ctime>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/vision/camera_config.hpp"
 #include "bimanip/vision/colour_resolver.hpp"
 #include "bimanip/vision/cube_localizer.hpp"
@@ -41,6 +43,19 @@ void add_read_colours(CLI::App& app) {
   on_run(sub, [file] {
     return print_reading(vision::resolve_colours(vision::load_sticker_colours(*file)));
   });
+}
+
+// `--cell`: the cell file whose cube.size is the cube's edge ($BIMANIP_CELL or config/cell.yaml
+// unless given); returns where the path is kept.
+std::shared_ptr<std::string> add_cube_size_option(CLI::App* sub) {
+  auto path = std::make_shared<std::string>(robot::default_cell_path());
+  sub->add_option("--cell", *path,
+                  "cell YAML whose cube.size is the cube's edge (default: config/cell.yaml)");
+  return path;
+}
+
+vision::CubeGeometry cube_of_cell(const std::string& cell_path) {
+  return vision::CubeGeometry(robot::load_cell_model(cell_path).cube_size_m);
 }
 
 cv::Mat read_image(const std::string& path) {
@@ -107,10 +122,12 @@ void add_localize(CLI::App& app) {
   sub->add_option("--camera", *camera,
                   "camera YAML: intrinsics (width height fx fy cx cy), T_world_camera")
       ->required();
-  on_run(sub, [image, camera] {
+  auto cell = add_cube_size_option(sub);
+  on_run(sub, [image, camera, cell] {
     cv::setNumThreads(1);
     const effector::CameraInfo info = vision::load_camera_info(*camera);
-    const vision::CubePose pose = vision::localize_cube(read_image(*image), info);
+    const vision::CubePose pose =
+        vision::localize_cube(read_image(*image), info, cube_of_cell(*cell));
     std::cout << pose_json(pose).dump(2) << '\n';
     if (!pose.found) std::cerr << "error: " << pose.failure << '\n';
     return pose.found ? 0 : 3;
@@ -129,15 +146,16 @@ std::pair<double, double> time_ms(int n, F run) {
   return {cpu, wall};
 }
 
-// A solved cube seen obliquely by a 640x480 camera, and its sticker colours.
+// A solved cube (the cell's size) seen obliquely by a 640x480 camera, and its sticker colours.
 void add_bench(CLI::App& app) {
   auto* sub = bench_command(app)->add_subcommand(
       "vision", "Time colour resolution, Localize and the sticker sampler (one core)");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print JSON");
-  on_run(sub, [json] {
+  auto cell = add_cube_size_option(sub);
+  on_run(sub, [json, cell] {
     cv::setNumThreads(1);
-    vision::CubeScene scene;
+    vision::CubeScene scene{.geometry = cube_of_cell(*cell)};
     for (int i = 0; i < 54; ++i) scene.facelet_faces[i] = i / 9;
     scene.intrinsics = {640, 480, 600, 600, 319.5, 239.5};
     const Eigen::Vector3d eye = 0.4 * Eigen::Vector3d(0.6, -0.7, 0.8).normalized();
@@ -156,11 +174,12 @@ void add_bench(CLI::App& app) {
         colours[i][c] = scene.scheme.rgb[scene.facelet_faces[i]][c] * shade;
     }
     const auto resolve = time_ms(200, [&] { (void)vision::resolve_colours(colours); });
-    const auto localize = time_ms(50, [&] { (void)vision::localize_cube(image, camera); });
-    const bool found = vision::localize_cube(image, camera).found;
+    const vision::CubeGeometry& cube = scene.geometry;
+    const auto localize = time_ms(50, [&] { (void)vision::localize_cube(image, camera, cube); });
+    const bool found = vision::localize_cube(image, camera, cube).found;
     // The camera frame is the world frame here, so the scene's pose is T_world_cube.
-    const auto sample =
-        time_ms(200, [&] { (void)vision::sample_stickers(image, camera, scene.T_camera_cube); });
+    const auto sample = time_ms(
+        200, [&] { (void)vision::sample_stickers(image, camera, cube, scene.T_camera_cube); });
     if (*json) {
       nlohmann::json j{{"resolve_colours_cpu_ms", resolve.first},
                        {"resolve_colours_wall_ms", resolve.second},

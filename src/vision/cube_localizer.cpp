@@ -56,8 +56,7 @@ bool faces_camera(cube::Face face, const cv::Vec3d& rvec, const cv::Vec3d& tvec,
   cv::Rodrigues(rvec, R);
   const Eigen::Vector3d n = face_frame(face).normal;
   const cv::Vec3d nc = R * cv::Vec3d(n.x(), n.y(), n.z());
-  const cv::Vec3d c =
-      R * cv::Vec3d(0.5 * geo.edge * n.x(), 0.5 * geo.edge * n.y(), 0.5 * geo.edge * n.z()) + tvec;
+  const cv::Vec3d c = 0.5 * geo.edge() * nc + tvec;  // the face's centre
   return nc.dot(c) < 0;
 }
 
@@ -190,7 +189,7 @@ std::vector<IdentifiedGrid> identify(const std::vector<FaceGrid>& grids,
 }  // namespace
 
 CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
-                       const LocalizeOptions& o) {
+                       const CubeGeometry& geometry, const LocalizeOptions& o) {
   CubePose pose;
   const auto& k = camera.intrinsics;
   if (bgr.cols != k.width || bgr.rows != k.height)
@@ -207,12 +206,12 @@ CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
   for (int t0 = 0; t0 < 4; ++t0) {
     std::vector<cv::Point3d> obj;
     std::vector<cv::Point2d> img;
-    add_points(grids[0], t0, o.geometry, obj, img);
+    add_points(grids[0], t0, geometry, obj, img);
     if (obj.size() < 4) continue;
     std::vector<cv::Mat> rvecs, tvecs;
     cv::solvePnPGeneric(obj, img, K, cv::noArray(), rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
     for (std::size_t s = 0; s < rvecs.size(); ++s)
-      hyps.push_back(complete(grids, t0, cv::Vec3d(rvecs[s]), cv::Vec3d(tvecs[s]), K, o.geometry));
+      hyps.push_back(complete(grids, t0, cv::Vec3d(rvecs[s]), cv::Vec3d(tvecs[s]), K, geometry));
   }
   std::sort(hyps.begin(), hyps.end(),
             [](const Hypothesis& a, const Hypothesis& b) { return a.rms < b.rms; });

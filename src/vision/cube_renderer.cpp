@@ -92,7 +92,7 @@ std::vector<cube::Face> visible_faces(const Eigen::Isometry3d& T_camera_cube, co
   std::vector<cube::Face> faces;
   for (const cube::Face f : cube::kAllFaces) {
     const Eigen::Vector3d n = T_camera_cube.linear() * face_frame(f).normal;
-    const Eigen::Vector3d c = T_camera_cube * (0.5 * g.edge * face_frame(f).normal);
+    const Eigen::Vector3d c = T_camera_cube * (0.5 * g.edge() * face_frame(f).normal);
     if (-n.dot(c.normalized()) > min_cos) faces.push_back(f);
   }
   return faces;
@@ -124,7 +124,7 @@ cv::Mat render_cube(const CubeScene& scene, const RenderOptions& o) {
     const Eigen::Vector3d n = scene.T_camera_cube.linear() * ff.normal;
     const double shade = o.ambient + o.diffuse * std::max(0.0, n.dot(light));
     std::vector<cv::Point2d> body;
-    const double h = 0.5 * g.edge;
+    const double h = 0.5 * g.edge();
     for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
       body.push_back(
           project(k, scene.T_camera_cube * (h * ff.normal + a * h * ff.right + b * h * ff.down)));
@@ -145,7 +145,7 @@ cv::Mat render_cube(const CubeScene& scene, const RenderOptions& o) {
           project(k, scene.T_camera_cube * sticker_centre(g, f, static_cast<int>(u(rng) * 3),
                                                           static_cast<int>(u(rng) * 3)));
       const double r =
-          0.15 * g.sticker * k.fx / (scene.T_camera_cube * Eigen::Vector3d::Zero()).z();
+          0.15 * g.sticker() * k.fx / (scene.T_camera_cube * Eigen::Vector3d::Zero()).z();
       const cv::RotatedRect box(cv::Point2f(spot), cv::Size2f(float(2 * r), float(1.2 * r)),
                                 float(360 * u(rng)));
       cv::ellipse(img, box, cv::Scalar(250, 250, 250), cv::FILLED, cv::LINE_8);

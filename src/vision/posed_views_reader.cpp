@@ -5,7 +5,8 @@
 
 namespace bimanip::vision {
 
-MergedColours read_posed_views(std::span<const PosedView> views, const PosedViewsOptions& o) {
+MergedColours read_posed_views(std::span<const PosedView> views, const CubeGeometry& geometry,
+                               const PosedViewsOptions& o) {
   if (views.empty()) throw std::invalid_argument("read_posed_views: no views");
   std::vector<StickerSamples> samples;
   for (std::size_t i = 0; i < views.size(); ++i) {
@@ -13,7 +14,7 @@ MergedColours read_posed_views(std::span<const PosedView> views, const PosedView
     SamplerOptions so = o.sampler;
     so.occluders.insert(so.occluders.end(), v.occluders.begin(), v.occluders.end());
     try {
-      samples.push_back(sample_stickers(v.image, v.camera, v.T_world_cube, so));
+      samples.push_back(sample_stickers(v.image, v.camera, geometry, v.T_world_cube, so));
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("read_posed_views: view " + std::to_string(i) + ": " + e.what());
     }

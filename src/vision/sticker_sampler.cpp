@@ -115,11 +115,10 @@ void measure_patch(const std::vector<cv::Vec3b>& px, double max_delta_e, Sticker
 // sticker to past the gap (so a pose off by a few millimetres still crosses it); the darkest
 // pixel on them is that side's gap (rasterized or blurred, a thin gap shows dark in some lines
 // only). The result is the brightest side: a gap that something covers.
-std::optional<double> gap_brightness(const cv::Mat& bgr, const Projector& project, const Vec3& c,
-                                     const FaceFrame& f, int row, int col,
-                                     const SamplerOptions& o) {
-  const CubeGeometry& g = o.geometry;
-  const double h = 0.5 * g.sticker;
+std::optional<double> gap_brightness(const cv::Mat& bgr, const Projector& project,
+                                     const CubeGeometry& g, const Vec3& c, const FaceFrame& f,
+                                     int row, int col, const SamplerOptions& o) {
+  const double h = 0.5 * g.sticker();
   const Vec3 dirs[4] = {-f.down, f.right, f.down, -f.right};  // top, right, bottom, left
   const int neighbour_row[4] = {row - 1, row, row + 1, row};
   const int neighbour_col[4] = {col, col + 1, col, col - 1};
@@ -130,7 +129,7 @@ std::optional<double> gap_brightness(const cv::Mat& bgr, const Projector& projec
     const bool interior = neighbour_row[side] >= 0 && neighbour_row[side] <= 2 &&
                           neighbour_col[side] >= 0 && neighbour_col[side] <= 2;
     // Body between this sticker and the next (interior) or the cube's edge (rim).
-    const double gap = interior ? g.pitch() - g.sticker : 0.5 * (g.pitch() - g.sticker);
+    const double gap = interior ? g.pitch() - g.sticker() : 0.5 * (g.pitch() - g.sticker());
     const auto a = project(c + h * out), b = project(c + (h + gap) * out);
     if (!a || !b || cv::norm(*a - *b) < o.min_gap_px) continue;
     const double reach = interior ? h + gap + 0.4 * h : h + gap;
@@ -161,19 +160,19 @@ bool hidden_by_occluders(const std::array<Vec3, 4>& corners, const Vec3& centre,
   return false;
 }
 
-StickerSample sample_one(const cv::Mat& bgr, const Projector& project,
+StickerSample sample_one(const cv::Mat& bgr, const Projector& project, const CubeGeometry& g,
                          const Eigen::Isometry3d& T_world_cube, const Vec3& camera, int index,
                          const SamplerOptions& o) {
   StickerSample s;
   const auto face = static_cast<cube::Face>(index / 9);
   const int row = (index % 9) / 3, col = index % 3;
   const FaceFrame& f = face_frame(face);
-  const Vec3 c = sticker_centre(o.geometry, face, row, col);
+  const Vec3 c = sticker_centre(g, face, row, col);
   const Vec3 c_cam = project.T_camera_cube * c;
   const Vec3 n_cam = project.T_camera_cube.linear() * f.normal;
   s.cos_view = -n_cam.dot(c_cam.normalized());
   if (s.cos_view <= 0) return s;  // BackFacing
-  const double half = 0.5 * o.patch_fraction * o.geometry.sticker;
+  const double half = 0.5 * o.patch_fraction * g.sticker();
   const std::array<Vec3, 4> corners{
       c - half * f.right - half * f.down, c + half * f.right - half * f.down,
       c + half * f.right + half * f.down, c - half * f.right + half * f.down};
@@ -198,7 +197,7 @@ StickerSample sample_one(const cv::Mat& bgr, const Projector& project,
   }
   const int n = std::clamp(static_cast<int>(std::ceil(s.patch_px)), 3, 24);
   measure_patch(patch_pixels(bgr, project, c, f, half, n), o.max_patch_delta_e, s);
-  const std::optional<double> gap = gap_brightness(bgr, project, c, f, row, col, o);
+  const std::optional<double> gap = gap_brightness(bgr, project, g, c, f, row, col, o);
   const double inside = std::max({s.rgb[0], s.rgb[1], s.rgb[2]});
   s.gap_contrast = gap ? inside / std::max(*gap, 1.0) : 0.0;
   if (s.uniformity < o.min_uniformity || (gap && s.gap_contrast < o.min_gap_contrast)) {
@@ -237,7 +236,8 @@ const char* to_string(StickerVisibility v) {
 }
 
 StickerSamples sample_stickers(const cv::Mat& bgr, const effector::CameraInfo& camera,
-                               const Eigen::Isometry3d& T_world_cube, const SamplerOptions& o) {
+                               const CubeGeometry& geometry, const Eigen::Isometry3d& T_world_cube,
+                               const SamplerOptions& o) {
   const auto& k = camera.intrinsics;
   if (bgr.type() != CV_8UC3 || bgr.cols != k.width || bgr.rows != k.height)
     throw std::invalid_argument("sample_stickers: image is " + std::to_string(bgr.cols) + "x" +
@@ -251,21 +251,22 @@ StickerSamples sample_stickers(const cv::Mat& bgr, const effector::CameraInfo& c
   StickerSamples out;
   for (int i = 0; i < cube::kFacelets; ++i)
     out[static_cast<std::size_t>(i)] =
-        sample_one(bgr, project, T_world_cube, camera.T_world_camera.translation(), i, o);
+        sample_one(bgr, project, geometry, T_world_cube, camera.T_world_camera.translation(), i, o);
   return out;
 }
 
 StickerSamples sample_stickers(const effector::Image& image, const effector::CameraInfo& camera,
-                               const Eigen::Isometry3d& T_world_cube, const SamplerOptions& o) {
-  return sample_stickers(to_bgr(image), camera, T_world_cube, o);
+                               const CubeGeometry& geometry, const Eigen::Isometry3d& T_world_cube,
+                               const SamplerOptions& o) {
+  return sample_stickers(to_bgr(image), camera, geometry, T_world_cube, o);
 }
 
 cv::Mat draw_sticker_samples(const cv::Mat& bgr, const effector::CameraInfo& camera,
-                             const Eigen::Isometry3d& T_world_cube, const StickerSamples& samples,
-                             const SamplerOptions& o) {
+                             const CubeGeometry& geometry, const Eigen::Isometry3d& T_world_cube,
+                             const StickerSamples& samples, const SamplerOptions& o) {
   cv::Mat out = bgr.clone();
   const Projector project{camera.intrinsics, camera.T_world_camera.inverse() * T_world_cube};
-  const double half = 0.5 * o.patch_fraction * o.geometry.sticker;
+  const double half = 0.5 * o.patch_fraction * geometry.sticker();
   for (int i = 0; i < cube::kFacelets; ++i) {
     const StickerSample& s = samples[static_cast<std::size_t>(i)];
     if (s.visibility == StickerVisibility::BackFacing ||
@@ -273,7 +274,7 @@ cv::Mat draw_sticker_samples(const cv::Mat& bgr, const effector::CameraInfo& cam
       continue;
     const auto face = static_cast<cube::Face>(i / 9);
     const FaceFrame& f = face_frame(face);
-    const Vec3 c = sticker_centre(o.geometry, face, (i % 9) / 3, i % 3);
+    const Vec3 c = sticker_centre(geometry, face, (i % 9) / 3, i % 3);
     std::vector<cv::Point> poly;
     for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
       if (const auto q = project(c + half * (a * f.right + b * f.down)))

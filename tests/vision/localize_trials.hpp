@@ -23,7 +23,7 @@ inline LocalizeTally run_localize_trials(int trials, std::uint64_t seed, bool ve
     const LocalizeScene s = random_localize_scene(rng);
     const cv::Mat img =
         render_cube(s.scene, RenderOptions::random(seed * 1000 + static_cast<std::uint64_t>(i)));
-    const CubePose p = localize_cube(img, s.camera);
+    const CubePose p = localize_cube(img, s.camera, s.scene.geometry);
     if (verbose && getenv("BIMANIP_VISION_DEBUG"))
       cv::imwrite("/tmp/loc" + std::to_string(i) + ".png",
                   draw_face_grids(img, detect_face_grids(img)));

@@ -10,6 +10,10 @@
 
 namespace bimanip::vision::test {
 
+// The cube of the rendered test scenes: a standard 57 mm cube, the size of the cubes in the test
+// data (and of config/cell.yaml's cube, which the CLI commands use).
+inline constexpr CubeGeometry kTestCube{0.057};
+
 inline std::array<int, 54> random_facelets(std::mt19937_64& rng) {
   cube::CubieCube c;
   std::uniform_int_distribution<int> face(0, 5), turns(1, 3);
@@ -57,18 +61,17 @@ namespace bimanip::vision::test {
 // a 640x480 global camera from 0.3-0.5 m, 25-65° above the table, not necessarily centred.
 struct LocalizeScene {
   CubeScene scene;
-  effector::CameraInfo camera;
-  Eigen::Isometry3d T_world_cube;
+  effector::CameraInfo camera{};
+  Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
 };
 
 inline LocalizeScene random_localize_scene(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  LocalizeScene s;
+  LocalizeScene s{.scene{.geometry = kTestCube}};
   s.scene.facelet_faces = random_facelets(rng);
   s.scene.intrinsics = intrinsics(640, 480, 600);
   s.camera.name = "global";
   s.camera.intrinsics = s.scene.intrinsics;
-  s.T_world_cube = Eigen::Isometry3d::Identity();
   // Face-down choice: a quarter or half turn about x or y, then any heading about z.
   std::uniform_int_distribution<int> down(0, 5);
   const int d = down(rng);

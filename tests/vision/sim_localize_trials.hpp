@@ -49,7 +49,7 @@ inline SimLocalizeTally run_sim_localize_trials(int trials, std::uint64_t seed, 
   for (int i = 0; i < trials; ++i) {
     const SimView v = random_sim_view(seed * 100000 + static_cast<std::uint64_t>(i), eye_in_hand);
     const cv::Mat bgr = to_bgr(v.image);
-    const CubePose p = localize_cube(bgr, v.camera);
+    const CubePose p = localize_cube(bgr, v.camera, sim_cube());
     if (getenv("BIMANIP_VISION_DEBUG"))
       cv::imwrite("/tmp/vis/simloc" + std::to_string(i) + ".png",
                   crop_to_cube(draw_face_grids(bgr, detect_face_grids(bgr)), v));

@@ -12,6 +12,7 @@
 #include "bimanip/robot/camera_view.hpp"
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/sim/sim_cell.hpp"
+#include "bimanip/vision/cube_geometry.hpp"
 
 namespace bimanip::vision::test {
 
@@ -33,6 +34,12 @@ inline std::vector<cube::FaceTurn> random_turns(std::mt19937_64& rng, int count 
 inline const robot::CellModel& cell_model() {
   static const robot::CellModel model = robot::load_cell_model(robot::default_cell_path());
   return model;
+}
+
+// The cube the MuJoCo cell renders: the cell model's (config/cell.yaml's cube.size).
+inline const CubeGeometry& sim_cube() {
+  static const CubeGeometry cube(cell_model().cube_size_m);
+  return cube;
 }
 
 // The cube's home position turned by R (cube frame axes in the world).
@@ -77,7 +84,7 @@ inline cv::Mat crop_to_cube(const cv::Mat& img, const SimView& v) {
   const Eigen::Vector3d p = v.camera.T_world_camera.inverse() * v.truth.T_world_cube.translation();
   const auto& k = v.camera.intrinsics;
   const int u = cvRound(k.fx * p.x() / p.z() + k.cx), w = cvRound(k.fy * p.y() / p.z() + k.cy);
-  const int r = cvRound(1.5 * k.fx * 0.057 / p.z());
+  const int r = cvRound(1.5 * k.fx * sim_cube().edge() / p.z());
   const cv::Rect roi = cv::Rect(u - r, w - r, 2 * r, 2 * r) & cv::Rect(0, 0, img.cols, img.rows);
   cv::Mat big;
   cv::resize(img(roi), big, cv::Size(480, 480), 0, 0, cv::INTER_NEAREST);

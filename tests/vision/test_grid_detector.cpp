@@ -16,7 +16,7 @@ TEST(GridDetector, FindsTheFaceInUprightPhotos) {
   int found = 0, right = 0;
   const int total = 30;
   for (int trial = 0; trial < total; ++trial) {
-    CubeScene scene;
+    CubeScene scene{.geometry = test::kTestCube};
     scene.facelet_faces = test::random_facelets(rng);
     const auto face = static_cast<cube::Face>(trial % 6);
     const bool hd = trial % 10 == 0;  // a few full-HD photos, most VGA
@@ -55,7 +55,7 @@ TEST(FaceReader, ReadsScrambledCubesFromSixPhotos) {
   int right = 0, reported = 0;
   const int total = 6;
   for (int trial = 0; trial < total; ++trial) {
-    CubeScene scene;
+    CubeScene scene{.geometry = test::kTestCube};
     scene.facelet_faces = test::random_facelets(rng);
     scene.intrinsics = test::intrinsics(640, 480, 600);
     std::array<cv::Mat, 6> photos;

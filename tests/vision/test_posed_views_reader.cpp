@@ -38,7 +38,7 @@ const Shots& shots() {
       const sim::CameraFault fault{};
       const test::SimView v =
           test::render_sim_view(test::cube_at_home(presented(k)), turns, fault, 1, true);
-      const CubePose p = localize_cube(to_bgr(v.image), v.camera);
+      const CubePose p = localize_cube(to_bgr(v.image), v.camera, test::sim_cube());
       if (!p.found) throw std::runtime_error("view " + std::to_string(k) + ": " + p.failure);
       out.views.push_back({v.image, v.camera, p.T_world_cube, {}});
       out.truth = v.truth.shown_facelets;
@@ -49,7 +49,7 @@ const Shots& shots() {
 }
 
 TEST(PosedViewsReader, FourEyeInHandViewsReadAll54) {
-  const MergedColours m = read_posed_views(shots().views);
+  const MergedColours m = read_posed_views(shots().views, test::sim_cube());
   EXPECT_EQ(m.reading.status, ReadingStatus::Ok);
   EXPECT_EQ(m.reading.facelets, shots().truth);
   EXPECT_TRUE(m.unseen.empty());
@@ -60,7 +60,7 @@ TEST(PosedViewsReader, AFaceNeverShownIsNamed) {
   // The first two views show U, R, F, L, B but never D.
   const std::span<const PosedView> two(shots().views.data(), 2);
   try {
-    read_posed_views(two);
+    read_posed_views(two, test::sim_cube());
     FAIL() << "read 54 colours without seeing D";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
@@ -70,10 +70,10 @@ TEST(PosedViewsReader, AFaceNeverShownIsNamed) {
 }
 
 TEST(PosedViewsReader, NoViewsOrAWrongSizedImageIsAnError) {
-  EXPECT_THROW(read_posed_views({}), std::invalid_argument);
+  EXPECT_THROW(read_posed_views({}, test::sim_cube()), std::invalid_argument);
   std::vector<PosedView> bad{shots().views[0]};
   bad[0].image.width /= 2;
-  EXPECT_THROW(read_posed_views(bad), std::invalid_argument);
+  EXPECT_THROW(read_posed_views(bad, test::sim_cube()), std::invalid_argument);
 }
 
 }  // namespace

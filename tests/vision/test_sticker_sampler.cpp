@@ -28,17 +28,10 @@ Eigen::Matrix3d view_rotation(int k) {
 // The region around the cube, samples drawn, scaled up 6x (BIMANIP_VISION_DEBUG).
 void debug_crop(const test::SimView& v, const StickerSamples& s, int k, cv::Mat img = {}) {
   if (img.empty()) img = to_bgr(v.image);
-  const cv::Mat all = draw_sticker_samples(img, v.camera, v.truth.T_world_cube, s);
-  const Vector3d p = v.camera.T_world_camera.inverse() * v.truth.T_world_cube.translation();
-  const int u = cvRound(v.camera.intrinsics.fx * p.x() / p.z() + v.camera.intrinsics.cx);
-  const int w = cvRound(v.camera.intrinsics.fy * p.y() / p.z() + v.camera.intrinsics.cy);
-  const int r = cvRound(1.5 * v.camera.intrinsics.fx * 0.057 / p.z());
-  const cv::Rect roi = cv::Rect(u - r, w - r, 2 * r, 2 * r) & cv::Rect(0, 0, all.cols, all.rows);
-  cv::Mat big;
-  cv::resize(all(roi), big, cv::Size(480, 480), 0, 0, cv::INTER_NEAREST);
-  cv::imwrite("/tmp/vis/sampler" + std::to_string(k) + ".png", big);
-  cv::resize(img(roi), big, cv::Size(480, 480), 0, 0, cv::INTER_NEAREST);
-  cv::imwrite("/tmp/vis/raw" + std::to_string(k) + ".png", big);
+  const cv::Mat all =
+      draw_sticker_samples(img, v.camera, test::sim_cube(), v.truth.T_world_cube, s);
+  cv::imwrite("/tmp/vis/sampler" + std::to_string(k) + ".png", test::crop_to_cube(all, v));
+  cv::imwrite("/tmp/vis/raw" + std::to_string(k) + ".png", test::crop_to_cube(img, v));
   for (int i = 0; i < 54; ++i)
     if (s[i].visibility != StickerVisibility::BackFacing)
       std::printf("view %d %s %s cos %.2f px %.1f uniform %.2f gap %.2f rgb %.0f %.0f %.0f\n", k,
@@ -59,7 +52,7 @@ const Views& four_views() {
     Views v;
     for (int k = 0; k < 4; ++k) {
       v.sim.push_back(test::render_sim_view(test::cube_at_home(view_rotation(k)), turns));
-      v.samples.push_back(sample_stickers(v.sim.back().image, v.sim.back().camera,
+      v.samples.push_back(sample_stickers(v.sim.back().image, v.sim.back().camera, test::sim_cube(),
                                           v.sim.back().truth.T_world_cube));
       if (getenv("BIMANIP_VISION_DEBUG")) debug_crop(v.sim.back(), v.samples.back(), k);
     }
@@ -95,7 +88,7 @@ TEST(StickerSampler, APoseOffByTwoMillimetresAndADegreeStillReadsRight) {
     Eigen::Isometry3d T = v.sim[k].truth.T_world_cube;
     T.translation() += Vector3d(0.0012, -0.0012, 0.0012) * (k % 2 ? 1.0 : -1.0);
     T.linear() = T.linear() * AngleAxisd(M_PI / 180, Vector3d(1, 1, 0).normalized());
-    samples.push_back(sample_stickers(v.sim[k].image, v.sim[k].camera, T));
+    samples.push_back(sample_stickers(v.sim[k].image, v.sim[k].camera, test::sim_cube(), T));
     if (getenv("BIMANIP_VISION_DEBUG"))
       debug_crop(v.sim[k], samples.back(), 10 + static_cast<int>(k));
     EXPECT_EQ(count(samples.back(), StickerVisibility::Seen), 27) << "view " << k;
@@ -108,11 +101,11 @@ TEST(StickerSampler, APoseOffByTwoMillimetresAndADegreeStillReadsRight) {
 void paint_over(cv::Mat& bgr, const test::SimView& v, cube::Face face, double u0, double u1,
                 double v0, double v1, const cv::Scalar& colour) {
   const FaceFrame& f = face_frame(face);
-  const CubeGeometry g;
+  const CubeGeometry& g = test::sim_cube();
   const Eigen::Isometry3d T = v.camera.T_world_camera.inverse() * v.truth.T_world_cube;
   std::vector<cv::Point> poly;
   for (const auto& [a, b] : {std::pair{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}}) {
-    const Vector3d p = T * (0.5 * g.edge * f.normal + a * f.right + b * f.down);
+    const Vector3d p = T * (0.5 * g.edge() * f.normal + a * f.right + b * f.down);
     const auto& k = v.camera.intrinsics;
     poly.emplace_back(cvRound(k.fx * p.x() / p.z() + k.cx), cvRound(k.fy * p.y() / p.z() + k.cy));
   }
@@ -124,7 +117,7 @@ TEST(StickerSampler, APadOverHalfASticker_FarAway_MakesItOccluded) {
   cv::Mat bgr = to_bgr(v.image);
   const auto F = cube::Face::F;
   paint_over(bgr, v, F, -0.0095, 0.0, -0.0095, 0.0095, cv::Scalar(25, 25, 25));  // F5's left half
-  const StickerSamples s = sample_stickers(bgr, v.camera, v.truth.T_world_cube);
+  const StickerSamples s = sample_stickers(bgr, v.camera, test::sim_cube(), v.truth.T_world_cube);
   if (getenv("BIMANIP_VISION_DEBUG")) debug_crop(v, s, 9, bgr);
   EXPECT_EQ(s[cube::facelet_index(F, 5)].visibility, StickerVisibility::Occluded);
   for (int i : {cube::facelet_index(F, 4), cube::facelet_index(F, 6)})
@@ -144,7 +137,7 @@ TEST(StickerSampler, AJawOrPadCoveringStickersNearby_MakesThemOccluded) {
   // the whole of F5 and its gaps.
   paint_over(bgr, v, U, -0.0285, 0.0285, -0.0285, -0.012, cv::Scalar(160, 150, 150));
   paint_over(bgr, v, F, -0.012, 0.012, -0.012, 0.012, cv::Scalar(25, 25, 25));
-  const StickerSamples s = sample_stickers(bgr, v.camera, v.truth.T_world_cube);
+  const StickerSamples s = sample_stickers(bgr, v.camera, test::sim_cube(), v.truth.T_world_cube);
   if (getenv("BIMANIP_VISION_DEBUG")) debug_crop(v, s, 8, bgr);
   for (int i : {0, 1, 2, cube::facelet_index(F, 5)})
     EXPECT_EQ(s[static_cast<std::size_t>(i)].visibility, StickerVisibility::Occluded)
@@ -166,7 +159,8 @@ TEST(StickerSampler, AKnownJawBoxHidesTheStickersBehindIt) {
   jaw.T_world_box.translation() =
       v.truth.T_world_cube * Vector3d(0.0335 * f.normal - 0.019 * f.down);
   o.occluders.push_back(jaw);
-  const StickerSamples s = sample_stickers(v.image, v.camera, v.truth.T_world_cube, o);
+  const StickerSamples s =
+      sample_stickers(v.image, v.camera, test::sim_cube(), v.truth.T_world_cube, o);
   for (int i : {0, 1, 2})
     EXPECT_EQ(s[static_cast<std::size_t>(i)].visibility, StickerVisibility::Occluded)
         << cube::facelet_name(i);
@@ -200,10 +194,11 @@ TEST(StickerSampler, MissingCentresAndStickersAreNamed) {
 TEST(StickerSampler, AnImageOfTheWrongSizeOrANonFinitePoseIsAnError) {
   const test::SimView& v = four_views().sim[0];
   const cv::Mat small(240, 320, CV_8UC3, cv::Scalar(0, 0, 0));
-  EXPECT_THROW(sample_stickers(small, v.camera, v.truth.T_world_cube), std::invalid_argument);
+  EXPECT_THROW(sample_stickers(small, v.camera, test::sim_cube(), v.truth.T_world_cube),
+               std::invalid_argument);
   Eigen::Isometry3d bad = v.truth.T_world_cube;
   bad.translation().x() = std::nan("");
-  EXPECT_THROW(sample_stickers(v.image, v.camera, bad), std::invalid_argument);
+  EXPECT_THROW(sample_stickers(v.image, v.camera, test::sim_cube(), bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -48,7 +49,7 @@ TEST(ReadColoursCli, ImpossibleReadingExitsNonZero) {
 
 TEST(ReadFacesCli, ReadsSixRenderedPhotosAndWritesTheGrids) {
   std::mt19937_64 rng(21);
-  vision::CubeScene scene;
+  vision::CubeScene scene{.geometry = vision::test::kTestCube};
   scene.facelet_faces = vision::test::random_facelets(rng);
   scene.intrinsics = vision::test::intrinsics(640, 480, 600);
   const std::string dir = testing::TempDir() + "/read-faces";
@@ -121,6 +122,39 @@ TEST(LocalizeCli, PrintsThePoseAsJson) {
   EXPECT_LT(qe.angularDistance(Eigen::Quaterniond(s.T_world_cube.linear())), 1.0 * M_PI / 180)
       << r.out;
   EXPECT_GE(j["faces_seen"].size(), 2u);
+}
+
+// A 70 mm cube: found right with a cell whose cube.size says so, placed wrong (its distance scaled
+// by 57/70) or not found with the default cell's 57 mm.
+TEST(LocalizeCli, TakesTheCubeSizeFromTheCell) {
+  std::mt19937_64 rng(8);
+  vision::test::LocalizeScene s = vision::test::random_localize_scene(rng);
+  s.scene.geometry = vision::CubeGeometry(0.07);
+  const std::string dir = testing::TempDir() + "/cube70";
+  std::filesystem::create_directories(dir);
+  cv::imwrite(dir + "/scene.png", vision::render_cube(s.scene, vision::RenderOptions{}));
+  std::ofstream(dir + "/camera.yaml") << camera_yaml(s.camera);
+  std::ifstream in(std::string(BIMANIP_SOURCE_DIR) + "/config/cell.yaml");
+  std::string cell((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string size = "size: 0.057";
+  ASSERT_NE(cell.find(size), std::string::npos);
+  std::ofstream(dir + "/cell.yaml") << cell.replace(cell.find(size), size.size(), "size: 0.07");
+  const auto position_error = [&](const std::string& options) {
+    const CliResult r =
+        run_cli("localize " + dir + "/scene.png --camera " + dir + "/camera.yaml" + options);
+    // The JSON on stdout; a failure's "error: ..." line on stderr may come before or after it.
+    const std::size_t begin = r.out.find('{'), end = r.out.rfind('}');
+    if (begin == std::string::npos || end == std::string::npos) {
+      ADD_FAILURE() << options << ": no JSON\n" << r.out;
+      return HUGE_VAL;
+    }
+    const auto j = nlohmann::json::parse(r.out.substr(begin, end - begin + 1));
+    if (!j["found"].get<bool>()) return HUGE_VAL;
+    const Eigen::Vector3d p(j["position"][0], j["position"][1], j["position"][2]);
+    return (p - s.T_world_cube.translation()).norm();
+  };
+  EXPECT_LT(position_error(" --cell " + dir + "/cell.yaml"), 0.002);
+  EXPECT_GT(position_error(""), 0.05);
 }
 
 TEST(LocalizeCli, CameraFileErrorsNameTheKey) {

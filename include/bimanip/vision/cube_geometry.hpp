@@ -8,15 +8,37 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 
 #include "bimanip/cube/cubie_cube.hpp"
 
 namespace bimanip::vision {
 
-struct CubeGeometry {
-  double edge = 0.057;     // m, side of the cube
-  double sticker = 0.016;  // m, side of one (square) sticker; the rest of the 19 mm pitch is body
-  [[nodiscard]] double pitch() const { return edge / 3.0; }
+namespace detail {
+[[noreturn]] void throw_invalid_cube_edge(double edge_m);
+}
+
+// The cube's size: there is no default, the edge comes from the cell (robot::CellModel::
+// cube_size_m, config/cell.yaml's cube.size) or, in tests, from the cube the test data shows.
+class CubeGeometry {
+ public:
+  // The share of the pitch a (square) sticker covers, the rest being black body: 16 mm of the
+  // 19 mm pitch on a standard 57 mm cube; the MuJoCo cube (src/sim/mjcf_generator.cpp) draws its
+  // stickers 0.84 pitch wide too.
+  static constexpr double kStickerShare = 0.84;
+
+  // Throws std::invalid_argument naming edge_m unless it is finite and > 0 (metres).
+  constexpr explicit CubeGeometry(double edge_m) : edge_(edge_m) {
+    if (!(edge_m > 0.0 && edge_m <= std::numeric_limits<double>::max()))
+      detail::throw_invalid_cube_edge(edge_m);
+  }
+
+  [[nodiscard]] constexpr double edge() const { return edge_; }         // m, side of the cube
+  [[nodiscard]] constexpr double pitch() const { return edge_ / 3.0; }  // m, sticker to sticker
+  [[nodiscard]] constexpr double sticker() const { return kStickerShare * pitch(); }  // m, side
+
+ private:
+  double edge_;
 };
 
 // A face's outward normal and its image-like axes seen from outside: `right` runs along a row

@@ -25,7 +25,6 @@
 namespace bimanip::vision {
 
 struct LocalizeOptions {
-  CubeGeometry geometry;
   ColourScheme scheme;
   GridDetectorOptions detector;
   double max_rms_px = 1.5;          // a fit worse than this is no cube
@@ -64,7 +63,9 @@ struct CubePose {
   std::vector<SeenFace> faces;
 };
 
+// `geometry` is the cube's (its edge from the cell: robot::CellModel::cube_size_m): a wrong edge
+// scales the pose's distance from the camera.
 CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
-                       const LocalizeOptions& options = {});
+                       const CubeGeometry& geometry, const LocalizeOptions& options = {});
 
 }  // namespace bimanip::vision

@@ -32,11 +32,12 @@ struct RenderOptions {
   static RenderOptions random(std::uint64_t seed);
 };
 
+// A scene describes its cube, size included (there is no default): CubeScene{.geometry = ...}.
 struct CubeScene {
   std::array<int, 54> facelet_faces{};  // the face colour (URFDLB index) each facelet shows
   Eigen::Isometry3d T_camera_cube = Eigen::Isometry3d::Identity();
-  effector::CameraIntrinsics intrinsics;
-  ColourScheme scheme;
+  effector::CameraIntrinsics intrinsics{};
+  ColourScheme scheme{};
   CubeGeometry geometry;
 };
 

@@ -23,10 +23,11 @@ struct PosedViewsOptions {
   MergeOptions merge;
 };
 
-// The resolver's verdict on all 54 (check reading.status: ok, ambiguous or impossible) with the
-// sample used for each facelet. Throws std::invalid_argument for no views or a view whose image
-// does not match its camera, std::runtime_error naming the facelets (U1..B9) no view saw.
-MergedColours read_posed_views(std::span<const PosedView> views,
+// The resolver's verdict on all 54 stickers of the cube `geometry` (check reading.status: ok,
+// ambiguous or impossible) with the sample used for each facelet. Throws std::invalid_argument for
+// no views or a view whose image does not match its camera, std::runtime_error naming the facelets
+// (U1..B9) no view saw.
+MergedColours read_posed_views(std::span<const PosedView> views, const CubeGeometry& geometry,
                                const PosedViewsOptions& options = {});
 
 }  // namespace bimanip::vision

@@ -54,7 +54,6 @@ struct OccluderBox {
 };
 
 struct SamplerOptions {
-  CubeGeometry geometry;
   // Stickers whose patch a known box hides from the camera (a ray from the camera to its centre
   // or a corner passes through the box) are Occluded whatever the image shows: the reliable
   // check for a jaw covering whole stickers of a far-away cube.
@@ -72,19 +71,20 @@ struct SamplerOptions {
   double min_gap_px = 2.5;
 };
 
-// Samples every sticker the camera can see. `bgr` is the camera's image (CV_8UC3, the size of its
-// intrinsics; throws std::invalid_argument otherwise, or for a non-finite pose).
+// Samples every sticker of the cube (`geometry`, at T_world_cube) the camera can see. `bgr` is the
+// camera's image (CV_8UC3, the size of its intrinsics; throws std::invalid_argument otherwise, or
+// for a non-finite pose).
 StickerSamples sample_stickers(const cv::Mat& bgr, const effector::CameraInfo& camera,
-                               const Eigen::Isometry3d& T_world_cube,
+                               const CubeGeometry& geometry, const Eigen::Isometry3d& T_world_cube,
                                const SamplerOptions& options = {});
 StickerSamples sample_stickers(const effector::Image& image, const effector::CameraInfo& camera,
-                               const Eigen::Isometry3d& T_world_cube,
+                               const CubeGeometry& geometry, const Eigen::Isometry3d& T_world_cube,
                                const SamplerOptions& options = {});
 
 // Draws each sampled patch's outline on a copy: green seen, red occluded, yellow oblique.
 cv::Mat draw_sticker_samples(const cv::Mat& bgr, const effector::CameraInfo& camera,
-                             const Eigen::Isometry3d& T_world_cube, const StickerSamples& samples,
-                             const SamplerOptions& options = {});
+                             const CubeGeometry& geometry, const Eigen::Isometry3d& T_world_cube,
+                             const StickerSamples& samples, const SamplerOptions& options = {});
 
 struct MergeOptions {
   ResolverOptions resolver;
