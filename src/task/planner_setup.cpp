@@ -9,7 +9,9 @@
 
 #include "bimanip/common/config_file.hpp"
 #include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/robot/cube_frames.hpp"
 #include "bimanip/robot/pose.hpp"
+#include "bimanip/task/cube_orientation.hpp"
 
 namespace bimanip::task {
 namespace {
@@ -62,8 +64,10 @@ CubeSite parse_site(const YAML::Node& node, std::size_t i) {
     } else if (name == "supported") {
       site.supported = parse_bool(entry.second, key + ".supported");
     } else {
-      throw std::invalid_argument(key + "." + name +
-                                  ": unknown key (offset, rpy_deg, turns, supported)");
+      std::string what = key + ".";
+      what += name;
+      what += ": unknown key (offset, rpy_deg, turns, supported)";
+      throw std::invalid_argument(what);
     }
   }
   if (i == 0 && !site.rotation.isIdentity(1e-12))
@@ -80,6 +84,25 @@ std::vector<CubeSite> parse_sites(const YAML::Node& node) {
 }
 
 }  // namespace
+
+Eigen::Isometry3d SnappedStart::T_world_cube() const {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+               orientation_matrix(orientation);
+  T.translation() = position;
+  return T;
+}
+
+SnappedStart snap_start_pose(const Eigen::Isometry3d& T_world_cube) {
+  SnappedStart s;
+  const Eigen::Matrix3d R = T_world_cube.linear();
+  s.orientation = robot::nearest_orientation(R);
+  s.position = T_world_cube.translation();
+  const Eigen::Matrix3d residual = R * orientation_matrix(s.orientation).transpose();  // in world
+  s.yaw_rad = std::atan2(residual(1, 0), residual(0, 0));
+  s.residual_rad = Eigen::AngleAxisd(residual).angle();
+  return s;
+}
 
 PlannerConfig parse_planner_config(const std::string& yaml_text, const std::string& source) {
   YAML::Node root;
@@ -101,12 +124,12 @@ PlannerConfig parse_planner_config(const std::string& yaml_text, const std::stri
       } else if (key == "cube_positions") {
         config.cube_sites = parse_sites(entry.second);
       } else if (key == "start_orientation") {
-        const int o = entry.second.as<int>();
+        const auto o = entry.second.as<int>();
         if (o < -1 || o >= 24)
           throw std::invalid_argument("planner.start_orientation: must be 0..23 or -1 (any)");
         config.start_orientation = o;
       } else if (key == "pre_grasp_offset") {
-        const double d = entry.second.as<double>();
+        const auto d = entry.second.as<double>();
         if (!(d >= 0.0 && d < 0.5))
           throw std::invalid_argument("planner.pre_grasp_offset: must be 0..0.5 m");
         config.pre_grasp_offset_m = d;
@@ -147,6 +170,13 @@ PlannerSetup::PlannerSetup(robot::CellModel model, const PlannerConfig& config) 
   layout.pre_grasp_offset_m = config.pre_grasp_offset_m;
   layout.cube_sites = config.cube_sites;
   for (auto& site : layout.cube_sites) site.position += model.T_world_cube_home.translation();
+  if (config.start_T_world_cube) {
+    const SnappedStart start = snap_start_pose(*config.start_T_world_cube);
+    layout.start_orientation = start.orientation;
+    layout.cube_sites.front().position = start.position;
+    layout.cube_sites.front().rotation =
+        Eigen::AngleAxisd(start.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  }
   // The home orientation of the cell's cube frame is folded into orientation 0 = identity: the
   // planner's placements are axis-aligned with the world.
   MotionTimeModel motion(model.arms, config.times);

@@ -72,6 +72,7 @@ TEST(RealCell, ReplayCatchesAGraspThatIsNotWhereItClaims) {
 TEST(RealCell, WristStaysInsideItsRangeEvenForRepeatedTurnsOneWay) {
   // R R R R ... would wind joint 6 past its range if one arm always turned the same way.
   std::vector<cube::FaceTurn> moves;
+  moves.reserve(6);
   for (int i = 0; i < 6; ++i) moves.push_back({i % 2 ? cube::Face::L : cube::Face::R, 1});
   const ManipulationPlan plan = plan_optimal(setup().cell(), moves);
   ASSERT_TRUE(plan.feasible) << plan.reason;
@@ -275,6 +276,73 @@ TEST(RealCell, EveryGraspItUsesHasItsPreGraspPoseOnTheSameJointSolution) {
   EXPECT_GT(all.cell().state_count(), cell.state_count());
 }
 
+TEST(RealCell, AMeasuredStartPoseSnapsToItsOrientationKeepingPositionAndYaw) {
+  // Orientation 7, turned -3 degrees about the world z, with roll/pitch noise of the measurement.
+  const Eigen::Matrix3d noise =
+      Eigen::AngleAxisd(0.004, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  Eigen::Isometry3d measured = Eigen::Isometry3d::Identity();
+  measured.linear() =
+      Eigen::AngleAxisd(-3 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * noise *
+      orientation_matrix(7);
+  measured.translation() = Eigen::Vector3d(0.0035, -0.0035, 1.2003);
+  const SnappedStart s = snap_start_pose(measured);
+  EXPECT_EQ(s.orientation, 7);
+  EXPECT_NEAR(s.yaw_rad, -3 * M_PI / 180, 1e-4);
+  EXPECT_NEAR(s.residual_rad, 3 * M_PI / 180, 2e-3);
+  EXPECT_TRUE(s.position.isApprox(measured.translation(), 1e-12));
+  // The planner's pose keeps the position and yaw and drops the roll/pitch noise.
+  const Eigen::Isometry3d T = s.T_world_cube();
+  EXPECT_TRUE(T.translation().isApprox(measured.translation(), 1e-12));
+  EXPECT_LT(Eigen::AngleAxisd(T.linear().transpose() * measured.linear()).angle(), 0.0041);
+  EXPECT_TRUE((T.linear() * orientation_matrix(7).transpose() * Eigen::Vector3d::UnitZ())
+                  .isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+}
+
+TEST(RealCell, FirstGraspsArePlannedOnTheMeasuredStartPose) {
+  // The run localizes the cube 5 mm / 3 degrees off its handling pose: the first grasps' tool
+  // poses and joint goals must hold it there, not at the model's home.
+  const robot::CellModel model = robot::load_cell_model(robot::default_cell_path());
+  PlannerConfig config = load_planner_config(default_planner_config_path());
+  Eigen::Isometry3d measured = Eigen::Isometry3d::Identity();
+  measured.linear() =
+      Eigen::AngleAxisd(-3 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  measured.translation() =
+      model.T_world_cube_home.translation() + Eigen::Vector3d(0.0035, -0.0035, -0.0002);
+  config.start_T_world_cube = measured;
+  const PlannerSetup shifted(model, config);
+  EXPECT_EQ(shifted.cell().start_placement(), 0);
+  EXPECT_TRUE(shifted.start_T_world_cube().isApprox(measured, 1e-12));
+
+  const std::vector<cube::FaceTurn> moves = cube::to_face_turns(cube::parse_moves("R L'"));
+  const ManipulationPlan plan = plan_optimal(shifted.cell(), moves);
+  ASSERT_TRUE(plan.feasible) << plan.reason;
+  const auto steps = to_skills(shifted.cell(), plan);
+  int first_grasps = 0;
+  for (const SkillStep& s : steps) {
+    if (s.purpose != StepPurpose::FirstGrasp || s.skill != SkillKind::Grasp) continue;
+    ++first_grasps;
+    const Eigen::Isometry3d expected =
+        measured * T_cube_tool(s.grasp, shifted.cell().layout().geometry);
+    EXPECT_LT((s.T_world_tool.translation() - expected.translation()).norm(), 1e-9)
+        << grasp_name(s.grasp);
+    EXPECT_LT(Eigen::AngleAxisd(s.T_world_tool.linear().transpose() * expected.linear()).angle(),
+              1e-9)
+        << grasp_name(s.grasp);
+    const Eigen::Isometry3d reached = shifted.oracle().forward(s.arm, s.q_target);
+    EXPECT_LT((reached.translation() - expected.translation()).norm(), 1e-6) << grasp_name(s.grasp);
+    // The same grasp at the model's home is 5 mm away: the shift is not lost on the way.
+    const Eigen::Isometry3d nominal =
+        setup().cell().T_world_tool(setup().cell().start_placement(), s.grasp);
+    EXPECT_GT((nominal.translation() - expected.translation()).norm(), 0.004);
+  }
+  EXPECT_EQ(first_grasps, 2);  // R and L are turned at home: both arms take the cube there
+  // The whole plan replays from the measured pose (the cube tracked through every step).
+  const Verification v = verify_plan(shifted.oracle(), shifted.cell().layout().geometry, measured,
+                                     scrambled_for(moves), steps);
+  EXPECT_TRUE(v.ok) << v.error;
+  EXPECT_TRUE(v.final_cube.is_solved());
+}
+
 TEST(RealCell, CellTheJawsCannotHoldIsRejected) {
   auto model = robot::load_cell_model(robot::default_cell_path());
   model.cube_size_m = 0.09;  // its diagonal is wider than the jaws open
@@ -360,14 +428,14 @@ class CollidingOracle : public GraspOracle {
                                      std::string* why) const override {
     return real_.solutions(arm, T, why);
   }
-  std::optional<JointVector> nearest(Arm arm, const Eigen::Isometry3d& T,
-                                     const JointVector& seed) const override {
+  [[nodiscard]] std::optional<JointVector> nearest(Arm arm, const Eigen::Isometry3d& T,
+                                                   const JointVector& seed) const override {
     return real_.nearest(arm, T, seed);
   }
-  Eigen::Isometry3d forward(Arm arm, const JointVector& q) const override {
+  [[nodiscard]] Eigen::Isometry3d forward(Arm arm, const JointVector& q) const override {
     return real_.forward(arm, q);
   }
-  bool within_limits(Arm arm, const JointVector& q) const override {
+  [[nodiscard]] bool within_limits(Arm arm, const JointVector& q) const override {
     return real_.within_limits(arm, q);
   }
   bool arms_clear(const JointVector&, const JointVector&, std::string*) const override {

@@ -3,7 +3,9 @@
 // positions), builds robot/'s cell kinematics from config/cell.yaml, the oracle on them and the
 // planning cell. Owns all of them (they refer to each other), so it is neither copied nor moved.
 
+#include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,10 +16,30 @@
 
 namespace bimanip::task {
 
+// A measured pose of the cube at home (e.g. the localized one) as the planner takes it: the
+// nearest of the 24 orientations indexes the plan; the position and the rotation about the world
+// z axis left over place the home site. Roll and pitch left over are dropped: the cube rests on
+// its post, so they are measurement error.
+struct SnappedStart {
+  int orientation = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;       // about world z, applied after orientation_matrix(orientation)
+  double residual_rad = 0.0;  // the whole angle from orientation_matrix(orientation) to the pose
+  // Rz(yaw) * orientation_matrix(orientation) at `position`: where the planner has the cube.
+  [[nodiscard]] Eigen::Isometry3d T_world_cube() const;
+};
+SnappedStart snap_start_pose(const Eigen::Isometry3d& T_world_cube);
+
 struct PlannerConfig {
   MotionTimes times;
   std::vector<CubeSite> cube_sites{CubeSite{}};  // positions relative to the cell's cube home
   int start_orientation = -1;
+  // The cube's pose before the first grasp as measured (the localized one). When set, the home
+  // site (cube_sites[0]) stands at its position turned by its yaw and start_orientation is its
+  // nearest orientation (snap_start_pose): the first grasps are planned on it, and every
+  // placement at home puts the cube back there, on its post. Unset: the cell's cube home,
+  // axis-aligned, in start_orientation.
+  std::optional<Eigen::Isometry3d> start_T_world_cube;
   // The executor's approach/retract distance along the tool z; the planner keeps only grasps
   // whose pre-grasp pose is reachable (CellLayout::pre_grasp_offset_m).
   double pre_grasp_offset_m = 0.06;
