@@ -5,7 +5,6 @@
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
 #include "bimanip/skill/library/joint_motion.hpp"
-#include "bimanip/task/cube_orientation.hpp"
 #include "bimanip/task/plan_output.hpp"
 #include "bimanip/task/plan_request.hpp"
 
@@ -70,36 +69,34 @@ void CubeTask::after_localize(const PhaseOutcome& last) {
   if (!v.ok || !v.T_world_cube)
     throw TaskFailure("localize", "cube_found", config_.view.camera + " camera: " + v.detail);
   report_.localized = *v.T_world_cube;
-  const Eigen::Matrix3d R = v.T_world_cube->linear();
-  report_.localize_error_rad = 1e9;
-  for (int o = 0; o < task::kOrientations; ++o) {
-    const double a = Eigen::AngleAxisd(task::orientation_matrix(o).transpose() * R).angle();
-    if (a < report_.localize_error_rad) {
-      report_.localize_error_rad = a;
-      report_.orientation = o;
-    }
-  }
-  set_up_planner(report_.orientation);
-  const Eigen::Isometry3d home = setup_->start_T_world_cube();
-  report_.localize_error_m = (v.T_world_cube->translation() - home.translation()).norm();
-  const Eigen::Vector3d p = v.T_world_cube->translation();
+  // The planner takes the cube where it was seen: the nearest of the 24 orientations, the measured
+  // position and yaw (task::snap_start_pose).
+  const task::SnappedStart start = task::snap_start_pose(*v.T_world_cube);
+  report_.orientation = start.orientation;
+  report_.localize_error_rad = start.residual_rad;
+  report_.localize_error_m = (start.position - io_->cell().T_world_cube_home.translation()).norm();
+  const Eigen::Vector3d& p = start.position;
   stage({"localize", last.t_start_s, last.t_end_s, true,
-         fmt::format("cube at ({:.4f} {:.4f} {:.4f}) m, orientation {}, {:.1f} mm / {:.2f} deg "
-                     "from the handling pose, {}",
-                     p.x(), p.y(), p.z(), report_.orientation, 1000 * report_.localize_error_m,
-                     report_.localize_error_rad * 180 / M_PI, v.detail)});
+         fmt::format("cube at ({:.4f} {:.4f} {:.4f}) m, orientation {}, yaw {:+.2f} deg, "
+                     "{:.1f} mm / {:.2f} deg from the handling pose, {}",
+                     p.x(), p.y(), p.z(), report_.orientation, start.yaw_rad * 180 / M_PI,
+                     1000 * report_.localize_error_m, report_.localize_error_rad * 180 / M_PI,
+                     v.detail)});
   if (report_.localize_error_m > config_.home_tolerance_m ||
       report_.localize_error_rad > config_.home_tolerance_rad)
     throw TaskFailure(
         "localize", "at_handling_pose",
-        fmt::format("the cube is {:.1f} mm / {:.2f} deg from the handling pose; "
-                    "picking it up from elsewhere is not built",
-                    1000 * report_.localize_error_m, report_.localize_error_rad * 180 / M_PI));
+        fmt::format("the cube is {:.1f} mm / {:.2f} deg from the handling pose, beyond the "
+                    "{:.1f} mm / {:.2f} deg the cell takes it from (home_tolerance)",
+                    1000 * report_.localize_error_m, report_.localize_error_rad * 180 / M_PI,
+                    1000 * config_.home_tolerance_m, config_.home_tolerance_rad * 180 / M_PI));
+  set_up_planner(*v.T_world_cube);
   identify_and_plan(last.t_end_s, v.facelets);
 }
 
-void CubeTask::set_up_planner(int orientation) {
-  planner_.start_orientation = orientation;
+void CubeTask::set_up_planner(const std::optional<Eigen::Isometry3d>& start_T_world_cube) {
+  planner_.start_T_world_cube = start_T_world_cube;
+  if (!start_T_world_cube) planner_.start_orientation = 0;
   setup_ = std::make_unique<task::PlannerSetup>(io_->cell(), planner_);
 }
 
@@ -199,7 +196,7 @@ std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
       if (config_.assume_home) {
         stage({"localize", 0.0, 0.0, false,
                "skipped (--no-localize): the cube taken at the handling pose, orientation 0"});
-        set_up_planner(0);
+        set_up_planner(std::nullopt);
         identify_and_plan(0.0, "");
         step_ = Step::Executing;
         return next(nullptr);

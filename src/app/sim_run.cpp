@@ -206,6 +206,16 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   cell.scramble(scramble);
   out << "world:     seed " << o.seed << ", cube scrambled by " << cube::format_moves(scramble)
       << '\n';
+  if (config.cube.T_world_cube) {  // the world's set-up, as the config gives it (never the run's)
+    const Eigen::Isometry3d& T = *config.cube.T_world_cube;
+    const Eigen::Vector3d d = T.translation() - model.T_world_cube_home.translation();
+    out << fmt::format(
+        "world:     cube placed at ({:.4f} {:.4f} {:.4f}) m, {:.1f} mm and {:.2f} deg from the "
+        "handling pose\n",
+        T.translation().x(), T.translation().y(), T.translation().z(), 1000 * d.norm(),
+        Eigen::AngleAxisd(model.T_world_cube_home.linear().transpose() * T.linear()).angle() * 180 /
+            M_PI);
+  }
 
   TruthCsv truth_log(dir / "truth.csv", cell, 10 * std::max(1, o.wrench_every));
   skill::library::CellIo io(cell, model);

@@ -1,5 +1,5 @@
 bimanip_add_test(test_agents
-  SOURCES test_lock_step.cpp
+  SOURCES test_lock_step.cpp test_cube_task.cpp
   LIBS bimanip::agents bimanip::plant nlohmann_json::nlohmann_json)
 bimanip_add_test(test_agents_sim
   SOURCES test_plan_execution.cpp

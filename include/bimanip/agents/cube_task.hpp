@@ -39,7 +39,10 @@ struct CubeTaskConfig {
   std::function<cube::CubieCube()> identify;
   std::string identify_source;
   bool identify_sensed = false;
-  double home_tolerance_m = 0.01;  // the localized cube must be this near the handling pose
+  // How far from the handling pose (the cell model's cube home) the cell takes the cube: the
+  // planner plans the first grasps on the localized pose and puts the cube back there, on its
+  // post; a cube localized farther is refused. The run is tested up to 5 mm / 3 degrees.
+  double home_tolerance_m = 0.01;
   double home_tolerance_rad = 0.1;
   PlanExecutionOptions execution;
   std::function<void(const std::string&)> print;  // one line per stage and per turn
@@ -52,12 +55,14 @@ struct StageRecord {
   std::string detail;
 };
 
-// NOLINTNEXTLINE(bugprone-exception-escape): clang-tidy 14 flags the implicit move constructor
-// without naming a member that can throw; every member's move is noexcept.
+// clang-tidy 14 flags the implicit move constructor without naming a member that can throw;
+// every member's move is noexcept.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct CubeTaskReport {
   std::vector<StageRecord> stages;
   std::optional<Eigen::Isometry3d> localized;
   int orientation = -1;  // of the 24, nearest to the localized one
+  // From the handling pose: the position, and the rotation from the nearest orientation.
   double localize_error_m = 0.0, localize_error_rad = 0.0;
   std::string identified;  // facelets the solver got
   int visible_checked = 0, visible_agreed = 0;
@@ -72,7 +77,7 @@ struct CubeTaskReport {
 
 class CubeTask final : public Task {
  public:
-  // The planner is set up once the cube is localized: its start orientation is the one seen.
+  // The planner is set up once the cube is localized: its start pose is the one seen.
   CubeTask(skill::library::CellIo& io, task::PlannerConfig planner, cube::TwoPhaseSolver& solver,
            CubeTaskConfig config);
   ~CubeTask() override;
@@ -90,7 +95,8 @@ class CubeTask final : public Task {
   Phase view_phase(const std::string& stage);
   Phase look_phase(const std::string& stage, const std::string& job);
   void after_localize(const PhaseOutcome& last);
-  void set_up_planner(int orientation);
+  // The planner from the cube's localized pose (nullopt: at the handling pose, orientation 0).
+  void set_up_planner(const std::optional<Eigen::Isometry3d>& start_T_world_cube);
   void identify_and_plan(double t_s, const std::string& seen);
   void after_look(const PhaseOutcome& last);
   void stage(StageRecord r);
