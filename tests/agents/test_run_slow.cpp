@@ -1,8 +1,11 @@
 // `bimanip run --seed 1` end to end (about 450 s of sim time, ~35 s of wall time): localize,
 // solve (20 moves), plan (32 transfers), execute every skill on the MuJoCo cell and end with the
-// cube solved by the simulator's ground truth, back on its post.
+// cube solved by the simulator's ground truth, back on its post. The same with the cube (and its
+// post) 5 mm / 3 degrees off the handling pose: the first grasps are planned on the localized
+// pose.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -26,6 +29,58 @@ TEST(RunSlow, SeedOneEndsSolvedOnThePost) {
   EXPECT_NEAR(p[0].get<double>(), 0.0, 0.005);
   EXPECT_NEAR(p[1].get<double>(), 0.0, 0.005);
   EXPECT_NEAR(p[2].get<double>(), 1.2, 0.003);
+}
+
+TEST(RunSlow, CubeOffItsHandlingPoseIsLocalizedAndEndsSolvedOnItsPost) {
+  const auto dir = std::filesystem::temp_directory_path() / "bimanip-run-test-cube-off";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // 4.9 mm and -3 degrees from the handling pose (0, 0, 1.2) m: the world pose of the cube.
+  const auto config = dir / "cube-off.yaml";
+  std::ofstream(config) << "cube: {position_m: [0.0035, -0.0035, 1.2], rpy_rad: [0, 0, "
+                        << -3 * M_PI / 180 << "]}\n";
+  const auto out = dir / "out";
+  const auto r = run_cli("run --seed 11 --config " + config.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_TRUE(s["solved_truth"].get<bool>());
+  for (const auto& t : s["turns"]) EXPECT_TRUE(t["confirmed"].get<bool>()) << t.dump();
+  // Localized where it stands, not snapped to the handling pose ...
+  EXPECT_NEAR(s["localize_error_m"].get<double>(), 0.0049, 0.001);
+  EXPECT_NEAR(s["localize_error_rad"].get<double>(), 3 * M_PI / 180, 0.005);
+  const auto& p = s["localized_position_m"];
+  EXPECT_NEAR(p[0].get<double>(), 0.0035, 0.001);
+  EXPECT_NEAR(p[1].get<double>(), -0.0035, 0.001);
+  // ... the first grasp planned there: its jaw centre on the localized cube's face axis (turned
+  // by the yaw), 3.3 mm off the same axis through the handling pose.
+  std::ifstream plan_in(out / "plan.json");
+  const nlohmann::json plan = nlohmann::json::parse(plan_in);
+  const nlohmann::json* grasp = nullptr;
+  for (const auto& step : plan["steps"])
+    if (step["skill"] == "Grasp") {
+      grasp = &step;
+      break;
+    }
+  ASSERT_NE(grasp, nullptr);
+  ASSERT_EQ((*grasp)["purpose"], "first grasp") << grasp->dump();
+  const auto& a = (*grasp)["grasp"]["approach_world"];
+  const auto& tool = (*grasp)["T_world_tool"]["position"];
+  const double ax = a[0].get<double>(), ay = a[1].get<double>();
+  const double yaw = std::remainder(std::atan2(ay, ax), M_PI / 2);
+  EXPECT_NEAR(yaw, -3 * M_PI / 180, 0.005) << grasp->dump();
+  // Distance of the tool point from the line through (cx, cy) along the approach.
+  const auto off_axis = [&](double cx, double cy) {
+    return std::abs((tool[0].get<double>() - cx) * ay - (tool[1].get<double>() - cy) * ax);
+  };
+  EXPECT_LT(off_axis(p[0].get<double>(), p[1].get<double>()), 1e-6) << grasp->dump();
+  EXPECT_GT(off_axis(0.0, 0.0), 0.002) << grasp->dump();
+  // ... and back on its post at the end (the post stands under the cube's start pose).
+  const auto& q = s["cube_position_truth_m"];
+  EXPECT_NEAR(q[0].get<double>(), 0.0035, 0.005);
+  EXPECT_NEAR(q[1].get<double>(), -0.0035, 0.005);
+  EXPECT_NEAR(q[2].get<double>(), 1.2, 0.003);
+  EXPECT_EQ(s["final_look"], "3 of 3 visible faces one colour each");
 }
 
 }  // namespace
