@@ -52,6 +52,8 @@ arms:
       max_force: 60.0
       jaw_depth: 0.03
       groove_face: 0.014        # each jaw a 90-degree V-groove taking a cube edge; face width from the apex
+      mass: 1.4                 # below the F/T sensor: housing 1.2 kg and two 0.1 kg jaws
+      com: [0, 0, 0.124]        # its centre of mass in the sensor frame (housing halfway, jaws at the tool)
   - name: arm2
     base: {xyz: [1.05, 0.0, 0.0], rpy: [0, 0, 180]}
     joints: *irp6_joints

@@ -4,7 +4,6 @@
 
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
-#include "bimanip/skill/library/joint_motion.hpp"
 #include "bimanip/task/plan_output.hpp"
 #include "bimanip/task/plan_request.hpp"
 
@@ -32,6 +31,7 @@ CubeTask::CubeTask(skill::library::CellIo& io, task::PlannerConfig planner,
     : io_(&io), planner_(std::move(planner)), solver_(&solver), config_(std::move(config)) {
   // The planner kept only grasps whose pre-grasp pose at this distance is reachable.
   config_.execution.pre_grasp_offset_m = planner_.pre_grasp_offset_m;
+  config_.via.pre_grasp_offset_m = planner_.pre_grasp_offset_m;
 }
 
 CubeTask::~CubeTask() = default;
@@ -47,13 +47,10 @@ Phase CubeTask::view_phase(const std::string& stage) {
   const ViewPoint& v = config_.view;
   // The jaws narrowed first: wide open they sweep the cube off its post on the way.
   const double narrow = io_->cell().arms[index(v.arm)].gripper.min_width_m + 0.003;
-  return Phase{
-      stage,
-      fmt::format("{} to its viewing pose", effector::name(v.arm)),
-      {{v.arm, {0, "narrow", skill::library::open_jaws(*io_, v.arm, narrow), 5.0}},
-       {v.arm,
-        {0, "view", skill::library::joint_motion(*io_, v.arm, *v.q, 20.0, 0.0, "view"), 21.0}}},
-      {}};
+  SkillCommand move{0, "move", "to the viewing pose", {}, 30.0};
+  move.parameters.set("path", skill::ConfigPath{*v.q}).set("jaw_width_m", narrow);
+  return Phase{stage, fmt::format("{} to its viewing pose", effector::name(v.arm)),
+               {{v.arm, move}}, {}};
 }
 
 Phase CubeTask::look_phase(const std::string& stage, const std::string& job) {
@@ -160,6 +157,11 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
                        "alternative {} of {}: {} ({} moves)",
                        plan.chosen + 1, plan.candidates, cube::format_moves(report_.solution),
                        report_.solution.size())});
+  try {
+    task::add_via_points(io_->cell(), plan.steps, config_.via);
+  } catch (const task::ViaPointError& e) {
+    throw TaskFailure("plan", e.check(), e.what());
+  }
   report_.plan_estimated_s = plan.plan.estimated_time_s;
   report_.plan = task::plan_to_json(setup_->cell(), plan.plan, plan.steps);
   const auto counts = plan.plan.regrasps(setup_->cell());
@@ -172,10 +174,14 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   execution_->on_turn([this](const TurnRecord& r) {
     if (config_.print)
       config_.print(fmt::format(
-          "[{:8.3f} s] turn {:>2}   {:<3} {} joint6 {:+.1f} deg "
-          "(planned {:+.1f}), peak wrist torque {:.2f} N m{}",
+          "[{:8.3f} s] turn {:>2}   {:<3} {} joint6 {:+.1f} deg (planned {:+.1f}), peak turn "
+          "torque {:.2f} N m, internal force {:.1f} N{}{}",
           r.t_end_s, r.index, r.move, effector::name(r.turner), r.measured_rad * 180 / M_PI,
-          r.planned_rad * 180 / M_PI, r.peak_torque_nm, r.confirmed ? "" : "  NOT CONFIRMED"));
+          r.planned_rad * 180 / M_PI, r.peak_turn_torque_nm, r.peak_internal_force_n,
+          r.jams_detected > 0 ? fmt::format(", {} jams, {} recovered", r.jams_detected,
+                                            r.jams_recovered)
+                              : "",
+          r.confirmed ? "" : "  NOT CONFIRMED"));
   });
   t_execute_start_ = t_s;
 }

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bimanip/skill/library/skill_definition.hpp"
+
 namespace bimanip::agents {
 namespace {
 
@@ -20,18 +22,30 @@ class EcpEnvironment final : public skill::Environment {
   skill::library::CellIo* io_;
 };
 
-// Forwards the executor's automaton events to the run's log in sim time.
+// Forwards the executor's automaton events to the run's log in sim time, and counts the edges
+// that fired by name.
 class LogTrace final : public skill::TraceSink {
  public:
   LogTrace(EventLog& log, std::string process, double t0)
       : log_(&log), process_(std::move(process)), t0_(t0) {}
-  void record(const skill::TraceEvent& e) override { log_->record_skill_event(process_, t0_, e); }
+  void record(const skill::TraceEvent& e) override {
+    if (e.kind == skill::TraceEvent::Kind::Edge) ++edges_fired[e.edge];
+    log_->record_skill_event(process_, t0_, e);
+  }
+  std::map<std::string, int> edges_fired;
 
  private:
   EventLog* log_;
   std::string process_;
   double t0_;
 };
+
+// The command's automaton from the skill library; bad parameters throw ParameterError naming
+// them (reported as the skill's failure).
+std::shared_ptr<const skill::Automaton> build(skill::library::CellIo& io, Arm arm,
+                                              const SkillCommand& c) {
+  return skill::library::find_skill(c.skill).build(io, arm, c.parameters);
+}
 
 }  // namespace
 
@@ -42,13 +56,13 @@ struct Ecp::Running {
   LogTrace trace;
   skill::Executor executor;
   std::string halt_reason;
-  Running(SkillCommand c, double t, skill::library::CellIo& io, EventLog& log,
-          const std::string& process, int servo_steps)
+  Running(SkillCommand c, std::shared_ptr<const skill::Automaton> automaton, double t,
+          skill::library::CellIo& io, EventLog& log, const std::string& process, int servo_steps)
       : command(std::move(c)),
         t_start(t),
         env(io),
         trace(log, process, t),
-        executor(command.automaton, &env, options(servo_steps, io, &trace)) {}
+        executor(std::move(automaton), &env, options(servo_steps, io, &trace)) {}
   static skill::ExecutorOptions options(int servo_steps, const skill::library::CellIo& io,
                                         skill::TraceSink* trace) {
     skill::ExecutorOptions o;
@@ -68,9 +82,24 @@ Ecp::Ecp(Arm arm, skill::library::CellIo& io, EventLog& log, int servo_steps_per
 
 Ecp::~Ecp() = default;
 
-void Ecp::start(SkillCommand command, double t_s) {
-  log_->record(t_s, name_, "skill_start", {{"id", command.id}, {"skill", command.skill}});
-  running_ = std::make_unique<Running>(std::move(command), t_s, *io_, *log_, name_, servo_steps_);
+bool Ecp::start(SkillCommand command, double t_s, Mailbox<SkillReport>& reports) {
+  log_->record(t_s, name_, "skill_start",
+               {{"id", command.id}, {"skill", command.skill}, {"label", command.label}});
+  std::shared_ptr<const skill::Automaton> automaton;
+  try {
+    automaton = build(*io_, arm_, command);
+  } catch (const std::invalid_argument& e) {  // an unknown skill, a bad parameter
+    SkillReport r{command.id, arm_,  command.skill, command.label, skill::Status::Failed,
+                  t_s,        t_s,   "parameters",  e.what(),      {}};
+    log_->record(t_s, name_, "skill_end",
+                 {{"id", r.id}, {"skill", r.skill}, {"status", "failed"}, {"guard", r.guard},
+                  {"failure", r.failure}});
+    reports.post(std::move(r));
+    return false;
+  }
+  running_ = std::make_unique<Running>(std::move(command), std::move(automaton), t_s, *io_,
+                                       *log_, name_, servo_steps_);
+  return true;
 }
 
 void Ecp::tick(double t_s, Mailbox<SkillReport>& reports) {
@@ -81,14 +110,13 @@ void Ecp::tick(double t_s, Mailbox<SkillReport>& reports) {
     }
     // Skills not yet started end as halted without running.
     while (auto c = commands.take()) {
-      reports.post({c->id, arm_, c->skill, skill::Status::Halted, t_s, t_s, h->reason,
-                    "halted before it started: " + h->reason});
+      reports.post({c->id, arm_, c->skill, c->label, skill::Status::Halted, t_s, t_s, h->reason,
+                    "halted before it started: " + h->reason, {}});
     }
   }
   if (!running_) {
     auto c = commands.take();
-    if (!c) return;
-    start(std::move(*c), t_s);
+    if (!c || !start(std::move(*c), t_s, reports)) return;
   }
   if (running_->halt_reason.empty() && t_s - running_->t_start > running_->command.timeout_s) {
     running_->halt_reason = fmt::format("ecp timeout after {:g} s", running_->command.timeout_s);
@@ -105,6 +133,8 @@ void Ecp::finish(double t_s, Mailbox<SkillReport>& reports) {
   r.id = running_->command.id;
   r.arm = arm_;
   r.skill = running_->command.skill;
+  r.label = running_->command.label;
+  r.edges_fired = running_->trace.edges_fired;
   r.status = ex.status();
   r.t_start_s = running_->t_start;
   r.t_end_s = t_s;
@@ -118,6 +148,7 @@ void Ecp::finish(double t_s, Mailbox<SkillReport>& reports) {
   log_->record(t_s, name_, "skill_end",
                {{"id", r.id},
                 {"skill", r.skill},
+                {"label", r.label},
                 {"status", std::string(skill::to_string(r.status))},
                 {"guard", r.guard},
                 {"failure", r.failure}});

@@ -77,7 +77,8 @@ void Mp::collect(double t_s, std::array<Ecp*, 2> ecps) {
                                     current_->phase.stage,
                                     current_->phase.name,
                                     fmt::format("ecp{}", index(r->arm) + 1),
-                                    r->skill,
+                                    r->label.empty() ? r->skill
+                                                     : fmt::format("{} ({})", r->skill, r->label),
                                     r->guard,
                                     r->failure};
       // The other arm lets go through its halting path before the run ends.

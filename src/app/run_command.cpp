@@ -53,6 +53,11 @@ void add_run_command(CLI::App& app) {
   sub->add_option("--moves", o->moves,
                   "Execute these face turns instead of solving (the cube starts scrambled by "
                   "their inverse)");
+  sub->add_option("--turn-control", o->turn_control,
+                  "Turns: position_force (compliant, torque-limited, the paper's) or position "
+                  "(rigid baseline)")
+      ->check(CLI::IsMember({"position_force", "position"}))
+      ->capture_default_str();
   sub->add_flag("--no-localize", o->no_localize,
                 "Development: skip localize, take the cube at the handling pose (not physical)");
   sub->add_flag("--symbolic", *symbolic,

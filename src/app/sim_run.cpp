@@ -119,11 +119,32 @@ nlohmann::json turns_json(const agents::PlanExecution* e) {
                  {"turner", index(t.turner) + 1},
                  {"planned_rad", t.planned_rad},
                  {"measured_rad", t.measured_rad},
-                 {"peak_torque_nm", t.peak_torque_nm},
+                 {"peak_turn_torque_nm", t.peak_turn_torque_nm},
+                 {"peak_internal_force_n", t.peak_internal_force_n},
+                 {"width_change_m", t.width_change_m},
+                 {"jams_detected", t.jams_detected},
+                 {"jams_recovered", t.jams_recovered},
                  {"t_start_s", t.t_start_s},
                  {"t_end_s", t.t_end_s},
                  {"confirmed", t.confirmed}});
   return a;
+}
+
+// The worst of the turns and the jams, as the limits read them.
+nlohmann::json turn_limits_json(const agents::PlanExecution* e) {
+  double force = 0, torque = 0;
+  int detected = 0, recovered = 0;
+  if (e != nullptr)
+    for (const auto& t : e->turns()) {
+      force = std::max(force, t.peak_internal_force_n);
+      torque = std::max(torque, t.peak_turn_torque_nm);
+      detected += t.jams_detected;
+      recovered += t.jams_recovered;
+    }
+  return {{"peak_internal_force_n", force},
+          {"peak_turn_torque_nm", torque},
+          {"jams_detected", detected},
+          {"jams_recovered", recovered}};
 }
 
 class WrenchCsv {
@@ -131,18 +152,24 @@ class WrenchCsv {
   WrenchCsv(const std::filesystem::path& path, int every) : out_(path), every_(every) {
     if (!out_) throw std::runtime_error("cannot write '" + path.string() + "'");
     out_ << "t_s";
-    for (const char* arm : {"arm1", "arm2"})
-      for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"}) out_ << ',' << arm << '_' << c;
-    out_ << '\n';
+    for (const char* kind : {"", "applied_"})
+      for (const char* arm : {"arm1", "arm2"})
+        for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"})
+          out_ << ',' << arm << '_' << kind << c;
+    out_ << ",arm1_width_m,arm2_width_m\n";
   }
-  void sample(const effector::CellHardware& hw) {
+  // The raw readings (F_s), then what the controllers make of them: the wrench each arm applies,
+  // in its tool frame, bias and payload removed (what the guards read).
+  void sample(const effector::CellHardware& hw, skill::library::CellIo& io) {
     if (n_++ % every_ != 0) return;
     out_ << fmt::format("{:.3f}", hw.time_s());
-    for (effector::Arm a : effector::kArms) {
-      const effector::Wrench& w = hw.read(a).wrist;
+    const auto row = [this](const effector::Wrench& w) {
       out_ << fmt::format(",{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f}", w.force.x(), w.force.y(),
                           w.force.z(), w.torque.x(), w.torque.y(), w.torque.z());
-    }
+    };
+    for (effector::Arm a : effector::kArms) row(hw.read(a).wrist);
+    for (effector::Arm a : effector::kArms) row(io.controller(a).applied_wrench_tool());
+    for (effector::Arm a : effector::kArms) out_ << fmt::format(",{:.5f}", hw.read(a).gripper.width_m);
     out_ << '\n';
   }
   void flush() { out_.flush(); }
@@ -247,6 +274,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   tc.identify_source = "the scramble this run applied (colour reading is not built yet)";
   tc.identify_sensed = false;
   tc.print = [&out](const std::string& line) { out << line << '\n' << std::flush; };
+  tc.execution.turn_control = o.turn_control;
   agents::CubeTask task(io, task::load_planner_config(task::default_planner_config_path()), solver,
                         tc);
   agents::LockStepOptions lo;
@@ -254,7 +282,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   agents::LockStep system(io, task, lo);
   system.log().stream_to(&events);
   system.edp().set_sampler([&](const effector::CellHardware& hw) {
-    wrench.sample(hw);
+    wrench.sample(hw, io);
     truth_log.sample();
     task.sample(hw);
   });
@@ -293,6 +321,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"plan_estimated_s", r.plan_estimated_s},
       {"turns", turns_json(task.execution())},
       {"turns_done", task.execution() ? task.execution()->turns().size() : 0},
+      {"turn_limits", turn_limits_json(task.execution())},
       {"final_look", r.final_look},
       {"final_state_truth", truth.shown_facelets},
       {"quarter_turns_truth", truth.completed_quarter_turns},

@@ -19,6 +19,7 @@ struct SimRunOptions {
   int wrench_every = 5;      // servo steps between wrench.csv rows
   std::string moves;         // given: the cube is scrambled by their inverse and they are executed
   bool no_localize = false;  // development: skip localize (reported as not physical)
+  std::string turn_control = "position_force";  // the Turn skill's: or "position" (rigid)
 };
 
 // Returns the exit code: 0 only if the cube ends solved (by the independent final check).

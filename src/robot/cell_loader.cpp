@@ -122,6 +122,8 @@ void gripper(const At& at, GripperModel& g) {
   g.max_force_n = at["max_force"].positive();
   g.jaw_depth_m = at["jaw_depth"].positive();
   if (at.has("groove_face")) g.groove_face_m = at["groove_face"].positive();
+  if (at.has("mass")) g.mass_kg = at["mass"].positive();
+  if (at.has("com")) g.com_sensor_m = at["com"].vec3();
 }
 
 // `urdf: {file, base_link, tip_link}` instead of `joints`: the chain comes from the URDF

@@ -21,6 +21,8 @@ std::string_view to_string(ParamType type) {
       return "vector3";
     case ParamType::Pose:
       return "pose";
+    case ParamType::Path:
+      return "path";
   }
   return "?";
 }
@@ -38,8 +40,10 @@ ParamType type_of(const ParamValue& v) {
       return ParamType::Choice;
     case 4:
       return ParamType::Vector3;
-    default:
+    case 5:
       return ParamType::Pose;
+    default:
+      return ParamType::Path;
   }
 }
 }  // namespace
@@ -58,6 +62,8 @@ std::string format_value(const ParamValue& value) {
       const auto& v = std::get<Eigen::Vector3d>(value);
       return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z());
     }
+    case 6:
+      return fmt::format("{} points", std::get<ConfigPath>(value).size());
     default: {
       const auto& T = std::get<Eigen::Isometry3d>(value);
       const Eigen::Quaterniond q(T.rotation());
@@ -86,6 +92,9 @@ Eigen::Vector3d ParameterSet::vector3(const std::string& name) const {
 }
 Eigen::Isometry3d ParameterSet::pose(const std::string& name) const {
   return get<Eigen::Isometry3d>(name, "pose");
+}
+const ConfigPath& ParameterSet::path(const std::string& name) const {
+  return get<ConfigPath>(name, "path");
 }
 
 namespace {
@@ -160,6 +169,28 @@ ParameterSchema& ParameterSchema::pose(std::string name,
   return add(std::move(s));
 }
 
+ParameterSchema& ParameterSchema::path(std::string name, std::string unit, long size,
+                                       std::optional<ConfigPath> default_value,
+                                       std::string description) {
+  ParameterSpec s =
+      spec_of(std::move(name), ParamType::Path, std::move(unit), std::move(description));
+  s.size = size;
+  if (default_value) s.default_value = std::move(*default_value);
+  return add(std::move(s));
+}
+
+void ParameterSchema::check_path(const ParameterSpec& spec, const ConfigPath& path) const {
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i].size() != spec.size) {
+      throw ParameterError(fmt::format("{}: parameter '{}' point {} has {} values, expected {}",
+                                       owner_, spec.name, i, path[i].size(), spec.size));
+    }
+    if (!path[i].allFinite())
+      throw ParameterError(
+          fmt::format("{}: parameter '{}' point {} is not finite", owner_, spec.name, i));
+  }
+}
+
 ParameterSet ParameterSchema::validate(const ParameterSet& given) const {
   for (const auto& entry : given.values()) {
     const std::string& name = entry.first;  // not a structured binding: clang 14 cannot capture one
@@ -210,6 +241,7 @@ ParameterSet ParameterSchema::validate(const ParameterSet& given) const {
     if (spec.type == ParamType::Pose && !std::get<Eigen::Isometry3d>(value).matrix().allFinite()) {
       throw ParameterError(fmt::format("{}: parameter '{}' is not finite", owner_, spec.name));
     }
+    if (spec.type == ParamType::Path) check_path(spec, std::get<ConfigPath>(value));
     if (spec.type == ParamType::Choice) {
       const auto& v = std::get<std::string>(value);
       if (std::find(spec.choices.begin(), spec.choices.end(), v) == spec.choices.end()) {

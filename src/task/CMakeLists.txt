@@ -19,6 +19,7 @@ bimanip_layer(task
     plan_request.cpp
     plan_benchmark.cpp
     time_split.cpp
+    via_points.cpp
   PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt bimanip::common
 )

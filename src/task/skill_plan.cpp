@@ -17,8 +17,6 @@ class SkillWriter {
   }
   void grasp(Arm arm, int state, double duration, StepPurpose purpose) {
     SkillStep s = base(SkillKind::Grasp, arm, state, duration, purpose);
-    const ArmState& a = cell_.state(state);
-    s.grasp = a.grasp;
     s.approach_world = s.T_world_tool.linear().col(2);
     emit(s);
   }
@@ -145,6 +143,7 @@ class SkillWriter {
     s.purpose = purpose;
     s.q_target = cell_.state(state).q;
     s.T_world_tool = cell_.oracle().forward(arm, s.q_target);
+    s.grasp = cell_.state(state).grasp;  // what Reach and Release approach and leave
     return s;
   }
 

@@ -8,6 +8,10 @@ bimanip_add_test(test_run_cli
   SOURCES test_run_cli.cpp
   LIBS bimanip::cube nlohmann_json::nlohmann_json
   LABELS cli RUNS_CLI)
+bimanip_add_test(test_run_solve
+  SOURCES test_run_solve.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli heavy RUNS_CLI)
 bimanip_add_test(test_run_slow
   SOURCES test_run_slow.cpp
   LIBS nlohmann_json::nlohmann_json

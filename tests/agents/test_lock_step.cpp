@@ -7,7 +7,6 @@
 #include "bimanip/agents/lock_step.hpp"
 #include "bimanip/plant/plant_cell.hpp"
 #include "bimanip/robot/cell_loader.hpp"
-#include "bimanip/skill/library/joint_motion.hpp"
 
 namespace bimanip::agents {
 namespace {
@@ -36,8 +35,10 @@ struct Rig {
     c.ft_noise_force_n = 0.5;  // seeded noise: the run must still be reproducible
     return c;
   }
-  ArmSkill move(Arm arm, const effector::JointVector& q, double timeout_s = 20.0) {
-    return {arm, {0, "move", skill::library::joint_motion(io, arm, q, timeout_s), 60.0}};
+  static ArmSkill move(Arm arm, const effector::JointVector& q, double timeout_s = 20.0) {
+    SkillCommand c{0, "move", "test move", {}, 60.0};
+    c.parameters.set("path", skill::ConfigPath{q}).set("timeout_s", timeout_s);
+    return {arm, c};
   }
 };
 
@@ -136,14 +137,36 @@ TEST(LockStep, TaskCheckFailureNamesTheStage) {
   EXPECT_EQ(r.failure->process, "mp");
 }
 
+// A command is data: the ECP builds the named library skill; a name or a parameter it cannot
+// build from is that skill's failure, named, not a crash.
+TEST(LockStep, ASkillCommandTheLibraryCannotBuildFailsNamingWhy) {
+  Rig rig(1);
+  SkillCommand unknown{0, "fly", "to the moon", {}, 10.0};
+  SkillCommand bad{0, "move", "short path", {}, 10.0};
+  bad.parameters.set("path", skill::ConfigPath{Eigen::VectorXd::Zero(5)});  // 5 joints, not 6
+  for (const auto& [command, what] :
+       {std::pair{unknown, std::string("no skill named 'fly'")},
+        std::pair{bad, std::string("'path' point 0 has 5 values, expected 6")}}) {
+    PhaseList task({Phase{"test", "build", {{Arm::A1, command}}, {}}});
+    LockStep run(rig.io, task);
+    const MpResult& r = run.run();
+    ASSERT_TRUE(r.failure.has_value());
+    EXPECT_EQ(r.failure->guard, "parameters");
+    EXPECT_EQ(r.failure->process, "ecp1");
+    EXPECT_NE(r.failure->cause.find(what), std::string::npos) << r.failure->cause;
+    EXPECT_NE(r.failure->skill.find(command.label), std::string::npos) << r.failure->skill;
+  }
+}
+
 TEST(LockStep, SimTimeBudgetEndsTheRun) {
   Rig rig(1);
+  const double t0 = rig.plant.time_s();  // after CellIo::initialize's settling
   PhaseList task({Phase{"test", "long", {rig.move(Arm::A2, pose(-1.2, 0.5))}, {}}});
   LockStep run(rig.io, task, {10, 0.1});
   const MpResult& r = run.run();
   ASSERT_TRUE(r.failure.has_value());
   EXPECT_EQ(r.failure->guard, "budget");
-  EXPECT_LE(rig.plant.time_s(), 0.15);
+  EXPECT_LE(rig.plant.time_s() - t0, 0.15);
 }
 
 }  // namespace

@@ -82,11 +82,11 @@ TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
   }
 }
 
-// A jammed layer (the sim's jam fault, far beyond the wrist's torque): the turner's joint 6 still
-// turns, but its jaws slide over the layer's edges and spread. The turn check must see it from
-// the sensors (the jaw width) and stop the run; the sim's ground truth confirms no layer turned.
-// (A slip from weak, slippery jaws no longer happens since the V-grooves hold the edges.)
-TEST(PlanExecution, JawsSlidingOverAJammedLayerAreCaughtBySensors) {
+// A jammed layer (the sim's jam fault, far beyond the turn's torque limit): the Turn sees the jam
+// in the torque, wiggles and re-seats its grip a bounded number of times without forcing it, then
+// ends the run naming the jam; the jaws never slid, and the sim's ground truth confirms no layer
+// turned.
+TEST(PlanExecution, AJamThatWillNotFreeEndsTheRunNamedWithinTheTorqueLimit) {
   const task::PlanResult plan = plan_for("R");
   ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
   sim::SimConfig config = run_config();
@@ -100,10 +100,12 @@ TEST(PlanExecution, JawsSlidingOverAJammedLayerAreCaughtBySensors) {
   system.edp().set_sampler([&](const effector::CellHardware& hw) { execution.sample(hw); });
   const MpResult& r = system.run();
   ASSERT_TRUE(r.failure.has_value());
-  EXPECT_EQ(r.failure->guard, "jaws_held") << r.failure->to_string();
+  EXPECT_EQ(r.failure->guard, "jam_persists") << r.failure->to_string();
   EXPECT_EQ(r.failure->stage, "turn 1/1 R");
   ASSERT_EQ(execution.turns().size(), 1u);
-  EXPECT_FALSE(execution.turns()[0].confirmed);
+  const TurnRecord& t = execution.turns()[0];
+  EXPECT_FALSE(t.confirmed);
+  EXPECT_LT(std::abs(t.width_change_m), 0.003) << "the jaws slid over the layer";
   EXPECT_EQ(cell.cube_truth().completed_quarter_turns, 0);
 }
 

@@ -66,7 +66,8 @@ TEST(RunCli, GivenTurnsEndSolvedWithAllOutputs) {
     starts += e["event"] == "skill_start" ? 1 : 0;
     ends += e["event"] == "skill_end" ? 1 : 0;
   }
-  EXPECT_GT(starts, 20);
+  // One skill per plan step (a one-wrist half turn is two Turns), and the viewing moves.
+  EXPECT_GE(starts, s["plan_steps"].get<int>() + 2);
   EXPECT_EQ(starts, ends);
   // 10 ms rows over the whole run, header first.
   EXPECT_GT(count_lines(dir / "wrench.csv"), static_cast<int>(s["sim_time_s"].get<double>() * 90));
@@ -95,7 +96,8 @@ TEST(RunCli, TransfersThroughTheTurningSiteEndSolvedBackOnThePost) {
 }
 
 TEST(RunCli, FailedStageIsNamedAndOutputsKept) {
-  // Every layer jams far beyond the wrist's torque: the first turn's jaws slide over the layer.
+  // Every layer jams far beyond the turn's torque limit: the Turn sees the jam, wiggles and
+  // re-seats its grip a bounded number of times, then ends the run naming the jam.
   const auto dir = fresh_dir("jammed");
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "jam.yaml") << "cube: {jam_probability: 1.0, jam_breakaway_factor: 1000}\n";
@@ -108,7 +110,7 @@ TEST(RunCli, FailedStageIsNamedAndOutputsKept) {
   EXPECT_FALSE(s["success"].get<bool>());
   ASSERT_TRUE(s.contains("failure"));
   EXPECT_EQ(s["failure"]["stage"], "turn 1/1 R");
-  EXPECT_EQ(s["failure"]["guard"], "jaws_held");
+  EXPECT_EQ(s["failure"]["guard"], "jam_persists");
   EXPECT_EQ(s["quarter_turns_truth"], 0);
   EXPECT_GT(count_lines(dir / "events.jsonl"), 0);
   // The kept event log is JSON line by line, and records the one failure the summary names.

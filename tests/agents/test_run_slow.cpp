@@ -83,5 +83,38 @@ TEST(RunSlow, CubeOffItsHandlingPoseIsLocalizedAndEndsSolvedOnItsPost) {
   EXPECT_EQ(s["final_look"], "3 of 3 visible faces one colour each");
 }
 
+// The run with a faults file, from the test's own directory: ends solved by ground truth.
+nlohmann::json solved_with(const std::string& name, const std::string& yaml, int seed) {
+  const auto dir = std::filesystem::temp_directory_path() / ("bimanip-run-test-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "faults.yaml") << yaml;
+  const auto out = dir / "out";
+  const auto r = run_cli("run --seed " + std::to_string(seed) + " --config " +
+                         (dir / "faults.yaml").string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_TRUE(s["solved_truth"].get<bool>());
+  for (const auto& t : s["turns"]) EXPECT_TRUE(t["confirmed"].get<bool>()) << t.dump();
+  return s;
+}
+
+TEST(RunSlow, JamsAreSeenInTheTorqueAndRecovered) {
+  // Three turns in ten jam; a jammed layer needs 6 times the break-away torque, more than the
+  // Turn's 2.5 N m: only a recovery frees it.
+  const nlohmann::json s = solved_with("jams", "cube: {jam_probability: 0.3}\n", 2);
+  EXPECT_GE(s["turn_limits"]["jams_recovered"].get<int>(), 1);
+  EXPECT_EQ(s["turn_limits"]["jams_recovered"], s["turn_limits"]["jams_detected"]);
+}
+
+TEST(RunSlow, Arm2BaseOff2mmAndHalfADegreeEndsSolved) {
+  // 1.97 mm and 0.50 degrees: the calibration no real cell beats, on the arm without the camera.
+  (void)solved_with("base-arm2",
+                    "faults: {base_error: {arm: arm2, position_m: [0.0012, -0.0012, 0.0010], "
+                    "rpy_rad: [0.005, -0.004, 0.006]}}\n",
+                    2);
+}
+
 }  // namespace
 }  // namespace bimanip::test

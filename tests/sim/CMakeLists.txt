@@ -12,5 +12,5 @@ bimanip_add_test(test_sim_cli SOURCES test_sim_cli.cpp
   LIBS bimanip::sim nlohmann_json::nlohmann_json LABELS cli RUNS_CLI)
 bimanip_add_test(test_closed_chain_bench_cli SOURCES test_closed_chain_bench_cli.cpp
   LIBS nlohmann_json::nlohmann_json LABELS cli bench RUNS_CLI)
-bimanip_add_test(test_sim_skills SOURCES test_face_turn_sim.cpp
+bimanip_add_test(test_sim_skills SOURCES test_face_turn_sim.cpp test_cell_io_camera.cpp
   LIBS bimanip::sim bimanip::skill_library)

@@ -15,6 +15,7 @@
 #include "bimanip/agents/plan_execution.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
 #include "bimanip/task/planner_setup.hpp"
+#include "bimanip/task/via_points.hpp"
 
 namespace bimanip::agents {
 
@@ -45,6 +46,7 @@ struct CubeTaskConfig {
   double home_tolerance_m = 0.01;
   double home_tolerance_rad = 0.1;
   PlanExecutionOptions execution;
+  task::ViaPointOptions via;  // its pre_grasp_offset_m is the planner's
   std::function<void(const std::string&)> print;  // one line per stage and per turn
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// ECP, the effector control process of one arm: runs the skills the MP sends it, one at a time,
+// ECP, the effector control process of one arm: builds the library skills the MP names (with
+// their parameters) and runs them, one at a time,
 // through skill::Executor over the arm's signals (skill::library::CellIo), one macro-step per tick,
 // and reports how each ended. It never steps the hardware: in lock-step the EDP does that after
 // every ECP has run its macro-step.
@@ -34,7 +35,8 @@ class Ecp {
 
  private:
   struct Running;
-  void start(SkillCommand command, double t_s);
+  // Builds the command's skill and starts it; false (and a failure report) if it cannot be built.
+  bool start(SkillCommand command, double t_s, Mailbox<SkillReport>& reports);
   void finish(double t_s, Mailbox<SkillReport>& reports);
 
   Arm arm_;

@@ -20,7 +20,7 @@ class Edp {
   // Runs the control programs and the cell for `servo_steps` servo periods.
   void advance(int servo_steps);
   effector::Image capture(std::string_view camera, effector::CameraInfo* info) {
-    return io_->hardware().capture(camera, info);
+    return io_->capture(camera, info);
   }
   void set_sampler(Sampler sampler) { sampler_ = std::move(sampler); }
 

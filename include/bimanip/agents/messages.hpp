@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,16 +13,20 @@
 #include "bimanip/effector/cell_hardware.hpp"
 #include "bimanip/skill/automaton.hpp"
 #include "bimanip/skill/guard.hpp"
+#include "bimanip/skill/parameters.hpp"
 
 namespace bimanip::agents {
 
 using effector::Arm;
 
-// MP -> ECP: run this skill on your arm.
+// MP -> ECP: run this skill of the library on your arm. Plain data (a name and its typed
+// parameters, no code): the ECP builds the automaton, so the same message could travel between
+// processes.
 struct SkillCommand {
   int id = 0;
-  std::string skill;  // "reach", "grasp", "turn R", ... (for logs and failures)
-  std::shared_ptr<const skill::Automaton> automaton;
+  std::string skill;  // the library's name: "reach", "grasp", "turn", "release", "move", ...
+  std::string label;  // what it does in the task: "route to f1@R/r2", "turn R", ... (for logs)
+  skill::ParameterSet parameters;
   double timeout_s = 60.0;  // the ECP halts the skill after this much sim time
 };
 
@@ -34,11 +39,14 @@ struct HaltCommand {
 struct SkillReport {
   int id = 0;
   Arm arm = Arm::A1;
-  std::string skill;
+  std::string skill, label;
   skill::Status status = skill::Status::Idle;
   double t_start_s = 0.0, t_end_s = 0.0;
   std::string guard;    // failure: the innermost guard or invariant that ended it
   std::string failure;  // failure: the whole cause chain in words
+  // How often each edge of the skill fired, by its guard's name ("jam_retry": 2): what the task
+  // counts (jams detected and recovered).
+  std::map<std::string, int> edges_fired;
 };
 
 // What a vision job makes of one image: a pose, facelets, or why not.

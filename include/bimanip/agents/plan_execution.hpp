@@ -1,53 +1,59 @@
 #pragma once
-// The MP's task for a manipulation plan (task::SkillStep list, docs/plan-schema.md): each step
-// becomes a phase of joint motions and jaw actions on its arm. Reach opens the jaws and goes to a
-// pre-grasp pose backed off along the approach; Grasp approaches to q_target and closes; Release
-// opens and retracts along the approach; Transfer carries the cube to its placement; Turn moves
-// the turner's joints to q_target while the other arm holds. After each Turn the turn is
-// confirmed from sensors only: the turner's measured joint 6 moved by the planned angle, and its
-// wrist torque about the approach rose past the layer's resistance (a gripper that slipped or a
-// layer that did not move shows neither).
+// The MP's task for a manipulation plan (task::SkillStep list with its via-points,
+// docs/plan-schema.md): each step is one phase running one skill of the library on its arm, sent
+// as the skill's name and parameters. Reach opens the jaws, goes through the step's route and
+// approaches to the jaw tips at the face; Grasp inserts and closes (compliant in x y z when the
+// other hand holds the cube, so closing the chain does not load it); Turn turns the layer under
+// position-force control, torque-limited, the other hand holding (its jam recovery and its
+// sensor confirmation are the Turn automaton's); Release opens compliant, retreats and leaves
+// through the step's via-points; Transfer is a Move of the held cube along its carry path.
 
-#include <array>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "bimanip/agents/task.hpp"
+#include "bimanip/effector/per_arm.hpp"
 #include "bimanip/skill/library/cell_io.hpp"
 #include "bimanip/task/skill_plan.hpp"
 
 namespace bimanip::agents {
 
 struct PlanExecutionOptions {
-  // Reach first goes this far back along the approach (> 0): from far poses (home, the viewing
-  // pose) a joint motion straight to the pre-grasp swings the open jaws through the cube. Release
-  // (but for a slide) ends there too, out of the way of a carry by the other arm.
-  double reach_far_m = 0.15;
-  // Reach stops this far back along the approach (CubeTask: the planner's pre_grasp_offset).
-  double pre_grasp_offset_m = 0.06;
-  double carry_lift_m = 0.03;    // a Transfer leaves and arrives this much higher (clears supports)
-  double grip_force_n = 40.0;    // the jaws' force limit while closing
-  double min_pad_force_n = 4.0;  // each pad must press this hard before the grasp counts
-  double open_width_m = 0.105;   // 12 mm wider than the face diagonal the jaws close on
-  double motion_timeout_s = 20.0;
-  double turn_angle_tolerance_rad = 0.05;  // measured joint 6 against the plan's angle
-  double turn_min_torque_nm = 0.3;         // the turner must have felt the layer resist
-  double turn_max_width_change_m = 0.003;  // more: the jaws slid over the cube
+  double pre_grasp_offset_m = 0.06;  // where the step's route ends (task::ViaPointOptions)
+  double grip_force_n = 40.0;        // the jaws' force set-point
+  double open_width_m = 0.105;       // 12 mm wider than the face diagonal the jaws close on
+  // Wrist force that means an unexpected contact in a motion (free motions and carries measured
+  // at most 4.9 N with the payload compensated, seeds 1 nominal and jammed).
+  double max_contact_force_n = 15.0;
+  double turn_torque_nm = 2.5;        // the Turn's torque set-point about the turn axis
+  double jam_torque_nm = 2.2;         // a stalled turn at this torque is a jam
+  // Below the layers' break-away torque, so backing off frees a jam without turning the layer
+  // back (cube.breakaway_torque_nm is 0.6 N m in config/cell.yaml's cube).
+  double wiggle_torque_nm = 0.4;
+  int jam_retries = 4;  // wiggle-and-retry attempts, then a re-seat of the grip...
+  int jam_reseats = 3;  // ...this many times, before a jam ends the run
+  // The Turn skill's control: "position_force" (the paper's: compliant in x y z, torque set-point
+  // about the turn axis) or "position" (every axis position-controlled, the rigid baseline).
+  std::string turn_control = "position_force";
+  bool turn_align_axis = true;  // the Turn's wrist also compliant about x and y
+  double skill_timeout_s = 60.0;    // the ECP halts a skill after this much sim time
 };
 
-// What the sensors showed for one face turn.
+// What the sensors showed for one face turn (the controller's gravity-compensated wrenches).
 struct TurnRecord {
   int index = 0;  // 1-based
   std::string move;
   Arm turner = Arm::A1;
   double planned_rad = 0.0;
-  double measured_rad = 0.0;    // joint 6, end minus start
-  double peak_torque_nm = 0.0;  // largest |wrist torque z| in F_s during the turn
-  double width_change_m = 0.0;  // the turner's jaw width, end minus start
+  double measured_rad = 0.0;           // joint 6, end minus start
+  double peak_turn_torque_nm = 0.0;    // largest |torque about the turn axis| at the turner
+  double peak_internal_force_n = 0.0;  // largest |f1 - f2| / 2 (world), the squeeze of the chain
+  double width_change_m = 0.0;         // the turner's jaw width, end minus start
+  int jams_detected = 0, jams_recovered = 0;
   double t_start_s = 0.0, t_end_s = 0.0;
-  bool confirmed = false;
+  bool confirmed = false;  // the Turn skill ended turned (its sensor guards held)
 };
 
 class PlanExecution final : public Task {
@@ -56,7 +62,7 @@ class PlanExecution final : public Task {
                 PlanExecutionOptions options = {});
 
   std::optional<Phase> next(const PhaseOutcome* last) override;
-  // Feed every servo step (Edp::set_sampler): the turner's torque profile.
+  // Feed every servo step (Edp::set_sampler): the turn's wrench peaks.
   void sample(const effector::CellHardware& hw);
 
   [[nodiscard]] const std::vector<TurnRecord>& turns() const { return turns_; }
@@ -68,16 +74,9 @@ class PlanExecution final : public Task {
 
  private:
   Phase phase_for(const task::SkillStep& step);
-  void check_turn(double t_s);
+  [[nodiscard]] SkillCommand command_for(const task::SkillStep& step) const;
+  void end_turn(const PhaseOutcome& last);
   [[nodiscard]] std::string stage_of(const task::SkillStep& step) const;
-  // IK of `T_world_tool` nearest `seed` for `arm`, or a TaskFailure naming `what`.
-  [[nodiscard]] effector::JointVector solve(Arm arm, const Eigen::Isometry3d& T_world_tool,
-                              const effector::JointVector& seed, const std::string& stage,
-                              const std::string& what) const;
-  [[nodiscard]] effector::JointVector backed_off(const task::SkillStep& step, const std::string& stage) const;
-  void add_transfer(Phase& p, Arm arm, const task::SkillStep& step);
-  void add_route(Phase& p, Arm arm, const task::SkillStep& step);
-  ArmSkill motion(Arm arm, const effector::JointVector& q, const std::string& what);
 
   skill::library::CellIo* io_;
   std::vector<task::SkillStep> steps_;
@@ -88,7 +87,7 @@ class PlanExecution final : public Task {
   std::vector<TurnRecord> turns_;
   bool in_turn_ = false;
   double q6_start_ = 0.0, width_start_ = 0.0;
-  std::array<std::optional<task::SkillStep>, 2> last_step_;  // per arm, its previous step
+  effector::PerArm<bool> holding_{{false, false}};  // by the plan: the arm's jaws hold the cube
   std::function<void(const TurnRecord&)> on_turn_;
 };
 

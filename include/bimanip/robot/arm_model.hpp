@@ -44,6 +44,10 @@ struct GripperModel {
   double jaw_depth_m = 0.03;     // how far the jaws reach along the approach direction
   double groove_face_m = 0.014;  // width of each of the groove's two faces, from the apex
                                  // (0: flat pads, the closed-chain bench's jaws for face grasps)
+  // What hangs below the wrist F/T sensor (housing and jaws), for the controller's gravity
+  // compensation: its mass and its centre of mass in the sensor frame F_s (0 kg: none known).
+  double mass_kg = 0.0;
+  Eigen::Vector3d com_sensor_m = Eigen::Vector3d::Zero();
 };
 
 struct ArmModel {

@@ -15,11 +15,14 @@
 
 namespace bimanip::skill {
 
-enum class ParamType { Real, Integer, Boolean, Choice, Vector3, Pose };
+enum class ParamType { Real, Integer, Boolean, Choice, Vector3, Pose, Path };
 std::string_view to_string(ParamType type);
 
+// Configurations visited in order (a joint path: one vector per via-point, all of one size).
+using ConfigPath = std::vector<Eigen::VectorXd>;
+
 using ParamValue =
-    std::variant<double, long, bool, std::string, Eigen::Vector3d, Eigen::Isometry3d>;
+    std::variant<double, long, bool, std::string, Eigen::Vector3d, Eigen::Isometry3d, ConfigPath>;
 
 struct ParameterSpec {
   std::string name;
@@ -30,6 +33,7 @@ struct ParameterSpec {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   std::vector<std::string> choices;  // for Choice
+  long size = 0;                     // for Path: each point's dimension
 };
 
 class ParameterError : public std::invalid_argument {
@@ -51,6 +55,7 @@ class ParameterSet {
   [[nodiscard]] const std::string& choice(const std::string& name) const;
   [[nodiscard]] Eigen::Vector3d vector3(const std::string& name) const;
   [[nodiscard]] Eigen::Isometry3d pose(const std::string& name) const;
+  [[nodiscard]] const ConfigPath& path(const std::string& name) const;
   [[nodiscard]] const std::map<std::string, ParamValue>& values() const { return values_; }
 
  private:
@@ -75,6 +80,9 @@ class ParameterSchema {
                            std::optional<Eigen::Vector3d> default_value, std::string description);
   ParameterSchema& pose(std::string name, std::optional<Eigen::Isometry3d> default_value,
                         std::string description);
+  // A path of `size`-vectors (unit: of each element); it may be empty unless required.
+  ParameterSchema& path(std::string name, std::string unit, long size,
+                        std::optional<ConfigPath> default_value, std::string description);
 
   // The given values checked (unknown, missing, wrong type, out of range, not a choice, not
   // finite) and completed with defaults. Throws ParameterError naming the parameter.
@@ -85,6 +93,7 @@ class ParameterSchema {
 
  private:
   ParameterSchema& add(ParameterSpec spec);
+  void check_path(const ParameterSpec& spec, const ConfigPath& path) const;
   std::string owner_;
   std::vector<ParameterSpec> specs_;
 };

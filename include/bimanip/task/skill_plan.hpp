@@ -55,6 +55,8 @@ struct SkillStep {
   bool with_previous = false;
   // Transfer: where the holder puts the cube.
   Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
+  // Joint via-points of the step's motion (via_points.hpp; empty until add_via_points).
+  std::vector<JointVector> via;
 };
 
 std::vector<SkillStep> to_skills(const PlanningCell& cell, const ManipulationPlan& plan);

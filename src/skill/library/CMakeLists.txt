@@ -1,4 +1,4 @@
-# The skill library (Localize, Reach, Grasp, Turn, Release) over the control programs; the
+# The skill library (Localize, Reach, Grasp, Turn, Release, Move) over the control programs; the
 # engine (bimanip::skill) itself knows nothing of arms or cubes.
 bimanip_layer(skill_library
   SOURCES
@@ -9,7 +9,8 @@ bimanip_layer(skill_library
     grasp.cpp
     turn.cpp
     release.cpp
-    joint_motion.cpp
+    move.cpp
+    joint_path.cpp
     skill_library.cpp
     grasp_insertion.cpp
     face_turn.cpp

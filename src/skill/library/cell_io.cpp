@@ -1,5 +1,7 @@
 #include "bimanip/skill/library/cell_io.hpp"
 
+#include <cmath>
+
 #include "bimanip/skill/library/signal_names.hpp"
 
 namespace bimanip::skill::library {
@@ -8,6 +10,8 @@ using skill::SignalOrigin;
 namespace names = signal_names;
 
 namespace {
+
+constexpr double kTareSettleS = 0.2;  // holding before the F/T bias is taken
 
 // The sensor signal of `arm` that `n` names, in `n`'s unit.
 template <class T>
@@ -24,7 +28,11 @@ CellIo::CellIo(effector::CellHardware& hardware, const robot::CellModel& cell, C
   for (Arm arm : effector::kArms) {
     const int a = index(arm);
     kin_[a] = std::make_unique<robot::ArmKinematics>(cell_.arms[a]);
-    controllers_[a] = std::make_unique<control::ArmController>(*kin_[a], config_.controller);
+    // The payload's weight is compensated with the model's gripper, unless the config names one.
+    control::ArmControllerConfig controller = config_.controller;
+    const robot::GripperModel& g = cell_.arms[a].gripper;
+    if (controller.payload.mass_kg <= 0) controller.payload = {g.mass_kg, g.com_sensor_m};
+    controllers_[a] = std::make_unique<control::ArmController>(*kin_[a], controller);
     auto& s = signals_[a];
     auto& sp = *space_;
     s.tool_pose = declare<Eigen::Isometry3d>(sp, arm, names::kToolPose, "measured T_world_tool");
@@ -49,10 +57,12 @@ CellIo::CellIo(effector::CellHardware& hardware, const robot::CellModel& cell, C
 }
 
 void CellIo::initialize() {
-  for (Arm arm : effector::kArms) {
-    controllers_[index(arm)]->reset(hw_->read(arm));
-    controllers_[index(arm)]->tare(hw_->read(arm));
-  }
+  for (Arm arm : effector::kArms) controllers_[index(arm)]->reset(hw_->read(arm));
+  // The bias is taken at rest: the servos hold the arms first. (A simulated arm starts with no
+  // servo torque, falling for its first step, and its sensor then reads no payload at all.)
+  const int steps = static_cast<int>(std::ceil(kTareSettleS / hw_->servo_period_s()));
+  for (int i = 0; i < steps; ++i) servo_step();
+  for (Arm arm : effector::kArms) controllers_[index(arm)]->tare(hw_->read(arm));
 }
 
 void CellIo::sense(skill::State& x) {
@@ -80,6 +90,19 @@ void CellIo::sense(skill::State& x) {
     x.set(s.any_contact, raw.gripper.jaw_contact[0] || raw.gripper.jaw_contact[1]);
     x.set(s.motion_done, ctl.motion_done());
   }
+}
+
+effector::Image CellIo::capture(std::string_view camera, effector::CameraInfo* info) {
+  effector::Image image = hw_->capture(camera, info);
+  if (info == nullptr) return image;
+  for (Arm arm : effector::kArms) {
+    if (camera != std::string(effector::name(arm)) + "_eye") continue;
+    const int a = index(arm);
+    info->T_world_camera = cell_.T_world_base[a] *
+                           kin_[a]->T_base_flange(hw_->read(arm).joints.position) *
+                           cell_.arms[a].T_flange_camera;
+  }
+  return image;
 }
 
 void CellIo::servo_step() {

@@ -93,7 +93,9 @@ SkillDefinition grasp_skill() {
                                iop->cell().T_world_base[index(arm)] *
                                iop->controller(arm).T_base_tool_commanded() *
                                Eigen::Translation3d(0, 0, insertion);
-                           iop->move_tool_world(arm, T, {0.05, 0.2, 0.5, 1.0}, axes);
+                           // Position-controlled even for a compliant grasp: the open jaws touch
+                           // nothing yet, and a zero-force axis would not move at all.
+                           iop->move_tool_world(arm, T, {0.05, 0.2, 0.5, 1.0});
                          }});
     }
     if (lift > 0) {
@@ -127,7 +129,12 @@ SkillDefinition grasp_skill() {
              Guard::is_false("no_pad", s.any_contact))
                 .named("nothing_between_jaws"));
     a->edge("squeeze", "lost_contact", lost);
-    a->edge("squeeze", lift > 0 ? "lift" : "held", Guard::after("settled", p.real("settle_s")));
+    // Held: the arm stiffens where the grip has settled it. A compliant hand closed the chain
+    // without loading it; left compliant, it would drift under the object's weight once the other
+    // hand lets go.
+    a->edge("squeeze", lift > 0 ? "lift" : "held", Guard::after("settled", p.real("settle_s")),
+            skill::Reset{"hold: all axes position where the grip settled", {},
+                         [iop, arm](skill::State&) { iop->controller(arm).hold(); }});
     if (lift > 0) {
       a->edge("lift", "lost_contact", lost);
       a->edge("lift", "slip", slip);

@@ -49,7 +49,7 @@ SkillDefinition localize_skill() {
                           if (!iop->localizer())
                             throw std::logic_error("localize: the cell has no cube localizer");
                           effector::CameraInfo info;
-                          const effector::Image img = iop->hardware().capture(camera, &info);
+                          const effector::Image img = iop->capture(camera, &info);
                           const auto det = iop->localizer()->locate(img, info);
                           c.x.set(found, det.has_value());
                           c.x.set(confidence, det ? det->confidence : 0.0);

@@ -1,9 +1,11 @@
-// Reach: move the hand to the vicinity of the object (transit), then along the approach line to
-// the goal. Failure edges: unexpected contact (any time contact is not expected) and no contact
+// Reach: open the jaws if asked, go through the plan's joint via-points if any (a route around
+// the cube), move the hand to the vicinity of the object (transit), then along the approach line
+// to the goal. Failure edges: unexpected contact (any time contact is not expected) and no contact
 // (the approach ended without the contact it expected).
 #include <fmt/format.h>
 
 #include "bimanip/skill/library/skill_definition.hpp"
+#include "joint_path.hpp"
 
 namespace bimanip::skill::library {
 
@@ -33,6 +35,10 @@ SkillDefinition reach_skill() {
         .real("contact_force_n", "N", 5.0, 0.5, 200.0, "contact threshold on the wrist force")
         .real("max_speed_mps", "m/s", 0.15, 0.01, 1.0,
               "transit speed (the approach goes at a third of it)")
+        .real("open_width_m", "m", -1.0, -1.0, 1.0,
+              "open the jaws to this width first (negative: leave them)")
+        .path("path", "rad", effector::kArmDof, skill::ConfigPath{},
+              "joint via-points before the transit (a route around obstacles); may be empty")
         .real("timeout_s", "s", 10.0, 0.05, 120.0, "longest time in each mode");
     return s;
   };
@@ -48,8 +54,16 @@ SkillDefinition reach_skill() {
     const double back = p.real("approach_distance_m");
     const double speed = p.real("max_speed_mps");
     const auto cube = io.cube_pose();
+    const double width = p.real("open_width_m");
+    if (width >= 0) check_jaw_width(io.cell().arms[index(arm)].gripper, "reach", "open_width_m", width);
+    const JointPath route(io, arm, p.path("path"),
+                          io.space()->declare<double>(prefix + "/reach/point", "",
+                                                      SignalOrigin::Internal,
+                                                      "route via-points commanded so far"));
     auto a = std::make_shared<Automaton>(fmt::format("{}.reach", prefix), io.space(),
                                          "reach the object");
+    if (width >= 0) a->mode("open", "open the jaws");
+    if (!route.empty()) a->mode("route", "joint motions through the via-points");
     a->mode("transit", "position-controlled move to the pre-approach pose")
         .mode("approach", "straight line along the approach axis to the goal")
         .mode("stop", "halting: hold where the command is")
@@ -79,6 +93,27 @@ SkillDefinition reach_skill() {
                        if (c.entered) iop->controller(arm).hold();
                      }});
     const Guard contact = Guard::above("contact", s.force_norm, p.real("contact_force_n"));
+    const char* first_motion = route.empty() ? "transit" : "route";
+    if (width >= 0) {
+      a->flow("open", {fmt::format("gripper width -> {:g} m", width), {},
+                       [=](skill::FlowContext& c) {
+                         if (c.entered) iop->controller(arm).gripper().open(width);
+                       }});
+      a->edge("open", first_motion,
+              (Guard::above("opened", s.width, width - 0.003) &&
+               Guard::is_false("pads_free", s.any_contact))
+                  .named("jaws_open"));
+      a->invariant("open", within_time("in_time", 5.0));
+      a->halt_path("open", "stop");
+    }
+    if (!route.empty()) {
+      a->flow("route", route.flow());
+      a->edge("route", "unexpected_contact", contact.named("unexpected_contact"),
+              stop_arm(io, arm));
+      a->edge("route", "transit", route.arrived("at_route_end", {}));
+      a->invariant("route", within_time("in_time", p.real("timeout_s")));
+      a->halt_path("route", "stop");
+    }
     a->edge("transit", "unexpected_contact", contact.named("unexpected_contact"),
             stop_arm(io, arm));
     a->edge("transit", "approach", motion_finished(io, arm, "at_pre_approach"));
@@ -95,7 +130,7 @@ SkillDefinition reach_skill() {
       a->invariant(m, within_time("in_time", p.real("timeout_s")));
       a->halt_path(m, "stop");
     }
-    a->initial("transit");
+    a->initial(width >= 0 ? "open" : first_motion);
     return a;
   };
   d.example = [](const robot::CellModel& cell, Arm arm) {

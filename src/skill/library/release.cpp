@@ -1,13 +1,18 @@
 // Release: the opposite of Grasp. Open the jaws (compliant, so letting go does not yank the
-// object), then retreat along the approach axis. Failure edge: the object is still attached.
+// object), then retreat along the approach axis, then leave through the plan's joint via-points if
+// any (out of the other arm's way). Failure edges: the object is still attached (a pad touches
+// when the jaws should be open; the wrist is loaded while retreating), unexpected contact on the
+// way out.
 #include <fmt/format.h>
 
 #include "bimanip/skill/library/skill_definition.hpp"
+#include "joint_path.hpp"
 
 namespace bimanip::skill::library {
 
 using skill::Guard;
 using skill::ModeKind;
+using skill::SignalOrigin;
 
 SkillDefinition release_skill() {
   SkillDefinition d;
@@ -21,6 +26,10 @@ SkillDefinition release_skill() {
         .real("attached_force_n", "N", 5.0, 0.5, 200.0,
               "wrist force during the retreat that means dragging")
         .real("timeout_s", "s", 10.0, 0.1, 120.0, "longest retreat");
+    s.path("path", "rad", effector::kArmDof, skill::ConfigPath{},
+           "joint via-points after the retreat (out of the way); may be empty")
+        .real("max_force_n", "N", 15.0, 0.5, 500.0,
+              "wrist force on the way out that means an unexpected contact");
     return s;
   };
   d.build = [schema = d.schema](CellIo& io, Arm arm, const ParameterSet& given) {
@@ -31,12 +40,20 @@ SkillDefinition release_skill() {
     const ArmSignals& s = io.signals(arm);
     const std::string prefix(effector::name(arm));
     const double retreat = p.real("retreat_m");
+    const JointPath leave(io, arm, p.path("path"),
+                          io.space()->declare<double>(prefix + "/release/point", "",
+                                                      SignalOrigin::Internal,
+                                                      "way-out via-points commanded so far"));
     auto a = std::make_shared<Automaton>(fmt::format("{}.release", prefix), io.space(),
                                          "release the object");
     a->mode("open", "open the jaws, compliant in x y z")
         .mode("retreat", "move back along the approach axis")
         .terminal("released", ModeKind::Success)
         .terminal("still_attached", ModeKind::Failure);
+    if (!leave.empty()) {
+      a->mode("leave", "joint motions through the via-points")
+          .terminal("unexpected_contact", ModeKind::Failure);
+    }
     CellIo* iop = &io;
     a->flow("open", {fmt::format("gripper width -> {:g} m; admittance Fx = Fy = Fz = 0", width),
                      {},
@@ -59,12 +76,21 @@ SkillDefinition release_skill() {
     a->edge("open", "retreat",
             (Guard::above("opened", s.width, width - 0.002) &&
              Guard::is_false("pads_free", s.any_contact))
-                .named("let_go"));
+                .named("let_go"),
+            skill::Reset{"hold: all axes position", {},
+                         [iop, arm](skill::State&) { iop->controller(arm).hold(); }});
     a->edge("open", "still_attached",
             (Guard::after("open_timeout", p.real("open_timeout_s")) &&
              Guard::is_true("pad_contact", s.any_contact))
                 .named("still_attached"));
-    a->edge("retreat", "released", motion_finished(io, arm, "retreated"));
+    a->edge("retreat", leave.empty() ? "released" : "leave", motion_finished(io, arm, "retreated"));
+    if (!leave.empty()) {
+      a->flow("leave", leave.flow());
+      a->edge("leave", "unexpected_contact",
+              Guard::above("unexpected_contact", s.force_norm, p.real("max_force_n")));
+      a->edge("leave", "released", leave.arrived("out_of_the_way", {}));
+      a->invariant("leave", within_time("in_time", p.real("timeout_s")));
+    }
     a->invariant("open", within_time("in_time", p.real("open_timeout_s") + 0.5));
     a->invariant("retreat", within_time("in_time", p.real("timeout_s")));
     a->invariant("retreat", Guard::below("not_dragging", s.force_norm, p.real("attached_force_n")));

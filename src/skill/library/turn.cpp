@@ -1,8 +1,9 @@
 // Turn (the paper's Reach with the gripped layer as the end effector): rotate the gripped face
 // layer about the approach axis under position-force control, compliant in Fx, Fy, Fz and Tz
 // with a torque set-point (as MRROC++ did), then settle it in position at the goal angle. A jam
-// (torque at the set-point, no progress) is recovered by wiggle-and-retry: push back briefly,
-// then try again.
+// (torque at the set-point, no progress, or the holder feeling it) is recovered by
+// wiggle-and-retry: push back briefly, then try again; when the wiggles do not free it, by
+// re-seating the grip (loosen the jaws, which unloads the cube, and close them again).
 #include <fmt/format.h>
 
 #include <cmath>
@@ -34,6 +35,11 @@ SkillDefinition turn_skill() {
         .real("wiggle_torque_nm", "N m", 1.0, 0.05, 20.0, "reverse torque of the wiggle")
         .real("wiggle_time_s", "s", 0.4, 0.02, 10.0, "how long the wiggle pushes back")
         .integer("max_retries", 2, 0, 10, "wiggle-and-retry attempts before the jam is a failure")
+        .integer("reseats", 0, 0, 10,
+                 "after the wiggles: loosen the jaws and grip again (unloading the cube), then "
+                 "wiggle again; this many times before the jam is a failure")
+        .real("reseat_open_m", "m", 0.006, 0.001, 0.03, "how far the jaws open to re-seat")
+        .real("grip_force_n", "N", 40.0, 1.0, 200.0, "grip force of the re-seated grasp")
         .real("tolerance_rad", "rad", 0.08, 0.001, 0.5,
               "angle short of the goal at which settling starts")
         .real("timeout_s", "s", 20.0, 0.1, 300.0, "longest time in each mode")
@@ -41,6 +47,9 @@ SkillDefinition turn_skill() {
                 "position_force: compliant in Fx Fy Fz, torque set-point about z (the paper's); "
                 "position: every axis position-controlled (the rigid baseline)")
         .real("speed_radps", "rad/s", 1.5, 0.05, 6.0, "turn rate of the position-controlled turn")
+        .boolean("align_axis", false,
+                 "position_force: compliant (zero torque) about x and y as well, so the wrist's "
+                 "axis aligns with the layer's")
         .choice("holder", {"none", "arm1", "arm2"}, std::string("none"),
                 "the arm holding the object; its reaction torque at jam_torque_nm also means a "
                 "jam")
@@ -48,7 +57,14 @@ SkillDefinition turn_skill() {
                  "position control turns from planned_start (the plan's grasp pose), not from "
                  "where the hand is: the rigid arm tracks the planned trajectory")
         .pose("planned_start", Eigen::Isometry3d::Identity(),
-              "the planned tool pose at the start of the turn (world), for follow_plan");
+              "the planned tool pose at the start of the turn (world), for follow_plan")
+        .real("angle_tolerance_rad", "rad", 0.05, 0.001, 0.5,
+              "the turner's tool must end turned this near the goal angle")
+        .real("min_resistance_nm", "N m", 0.0, 0.0, 10.0,
+              "the turner must have felt the layer resist this much (else no layer turned); 0: "
+              "not checked (the break-away peak lasts a few ms, between macro-steps)")
+        .real("max_width_change_m", "m", 0.003, 0.0005, 0.05,
+              "a jaw width change beyond this means the jaws slid over the cube");
     return s;
   };
   d.build = [schema = d.schema](CellIo& io, Arm arm, const ParameterSet& given) {
@@ -68,39 +84,57 @@ SkillDefinition turn_skill() {
     const ArmSignals& s = io.signals(arm);
     const std::string prefix(effector::name(arm));
     auto& sp = *io.space();
-    const auto start_roll =
-        sp.declare<double>(prefix + "/turn/start_roll", "rad", SignalOrigin::Internal);
     const auto start_pose =
         sp.declare<Eigen::Isometry3d>(prefix + "/turn/start_pose", "", SignalOrigin::Internal);
     const auto retries = sp.declare<double>(prefix + "/turn/retries", "", SignalOrigin::Internal);
+    const auto reseats = sp.declare<double>(prefix + "/turn/reseats", "", SignalOrigin::Internal);
+    const auto start_width =
+        sp.declare<double>(prefix + "/turn/start_width", "m", SignalOrigin::Internal);
+    const auto felt = sp.declare<double>(prefix + "/turn/peak_torque", "N m",
+                                         SignalOrigin::Internal,
+                                         "largest torque the turner applied in the turn's sense");
     const double sign = angle > 0 ? 1.0 : -1.0;
     const double torque = p.real("torque_nm");
     const double wiggle = p.real("wiggle_torque_nm");
     const bool rigid = p.choice("control") == "position";
     const double speed = p.real("speed_radps");
+    const bool align = p.boolean("align_axis");
     auto a = std::make_shared<Automaton>(fmt::format("{}.turn", prefix), io.space(),
                                          "turn the gripped layer");
     a->mode("begin", "remember where the turn starts")
         .mode("rotate", "compliant in Fx Fy Fz, torque set-point about z")
         .mode("wiggle", "push back briefly to free a jammed layer")
+        .mode("loosen", "unload the torque and open the jaws a little (the cube stays held)")
+        .mode("regrip", "close the jaws again with the grip force")
         .mode("settle",
               "position-controlled about z to the exact goal angle, still compliant in x y z")
         .mode("unload", "halting: drop the torque, stay compliant")
         .terminal("turned", ModeKind::Success)
         .terminal("jammed", ModeKind::Failure)
         .terminal("lost_grip", ModeKind::Failure)
+        .terminal("wrong_angle", ModeKind::Failure)
         .terminal("halted", ModeKind::Halted);
     CellIo* iop = &io;
+    // Every turning mode keeps the peak of the torque the layer resisted with.
+    const auto record_felt = [=](skill::FlowContext& c) {
+      c.x.set(felt, std::max(c.x.get(felt), sign * c.x.get(s.applied_tz)));
+    };
     const auto torque_mode = [=](double setpoint) {
       return [=](skill::FlowContext& c) {
+        record_felt(c);
         if (!c.entered) return;
         iop->controller(arm).hold();
-        iop->controller(arm).set_axes(control::compliant_turn(setpoint));
+        control::AxisSettings axes = control::compliant_turn(setpoint);
+        // Zero torque about x and y too: the wrist's axis follows the layer's instead of binding
+        // it when the two are not quite parallel (a base off by half a degree).
+        if (align) axes[3] = axes[4] = control::AxisSetting{control::AxisMode::Force, 0.0, 0.0, 4.0, 0.02};
+        iop->controller(arm).set_axes(axes);
       };
     };
     const bool follow_plan = p.boolean("follow_plan");
     const Eigen::Isometry3d planned = p.pose("planned_start");
     const auto rigid_turn = [=](skill::FlowContext& c) {
+      record_felt(c);
       if (!c.entered) return;
       iop->controller(arm).hold();
       const Eigen::Isometry3d from = follow_plan ? planned : c.x.get(start_pose);
@@ -111,16 +145,16 @@ SkillDefinition turn_skill() {
       a->flow("rotate",
               {fmt::format("Cartesian move to start * Rz({:g}) at {:g} rad/s, all axes position",
                            angle, speed),
-               {},
+               {felt},
                rigid_turn});
     } else {
       a->flow("rotate",
               {fmt::format("admittance: Fx = Fy = Fz = 0 N, Tz = {:g} N m", sign * torque),
-               {},
+               {felt},
                torque_mode(sign * torque)});
     }
     a->flow("wiggle", {fmt::format("admittance: Fx = Fy = Fz = 0 N, Tz = {:g} N m", -sign * wiggle),
-                       {},
+                       {felt},
                        torque_mode(-sign * wiggle)});
     a->flow("unload", {"admittance: Fx = Fy = Fz = 0 N, Tz = 0 N m", {}, torque_mode(0.0)});
     a->flow("settle",
@@ -128,8 +162,9 @@ SkillDefinition turn_skill() {
                    : fmt::format("Cartesian move to the orientation start * Rz({:g}) where the "
                                  "hand is, compliant in x y z",
                                  angle),
-             {},
+             {felt},
              [=](skill::FlowContext& c) {
+               record_felt(c);
                if (!c.entered) return;
                const control::AxisSettings axes =
                    rigid ? control::all_position() : control::compliant_translation();
@@ -143,20 +178,33 @@ SkillDefinition turn_skill() {
                iop->move_tool_world(arm, goal, {0.05, 0.1, 0.5, 1.0}, axes);
              }});
     a->edge("begin", "rotate", Guard::always("start"),
-            skill::Reset{"start_roll := roll, start_pose := tool pose, retries := 0",
-                         {start_roll, start_pose, retries},
+            skill::Reset{"start_pose := tool pose, start_width := width, "
+                         "retries := 0, peak_torque := 0",
+                         {start_pose, start_width, retries, reseats, felt},
                          [=](skill::State& x) {
-                           x.set(start_roll, x.get(s.roll));
                            x.set(start_pose, x.get(s.tool_pose));
+                           x.set(start_width, x.get(s.width));
                            x.set(retries, 0.0);
+                           x.set(reseats, 0.0);
+                           x.set(felt, 0.0);
                          }});
     const double goal_progress = std::abs(angle) - p.real("tolerance_rad");
+    // Progress is the measured tool's rotation about its z at the start, not joint 6 alone: the
+    // compliant wrist turns the tool through the whole arm's kinematics, and near some poses other
+    // joints take part of it.
+    const auto turned_by = [=](const skill::State& x) {
+      const Eigen::Matrix3d R = x.get(start_pose).linear().transpose() * x.get(s.tool_pose).linear();
+      double a = std::atan2(R(1, 0), R(0, 0));
+      if (sign * a < -std::numbers::pi / 2) a += sign * 2 * std::numbers::pi;  // past +-pi
+      return a;
+    };
+    const std::string progress_text = fmt::format("rot_z({}^-1 {})", start_pose.name(),
+                                                  s.tool_pose.name());
     const Guard near_goal =
         Guard::custom("near_goal",
-                      fmt::format("{:+g} * ({} - {}) >= {:g} rad", sign, s.roll.name(),
-                                  start_roll.name(), goal_progress),
-                      {s.roll, start_roll}, [=](const skill::GuardContext& c) {
-                        return sign * (c.x.get(s.roll) - c.x.get(start_roll)) >= goal_progress;
+                      fmt::format("{:+g} * {} >= {:g} rad", sign, progress_text, goal_progress),
+                      {s.tool_pose, start_pose}, [=](const skill::GuardContext& c) {
+                        return sign * turned_by(c.x) >= goal_progress;
                       });
     const double stall = p.real("stall_angle_rad"), jam_torque = p.real("jam_torque_nm"),
                  jam_time = p.real("jam_time_s");
@@ -164,9 +212,9 @@ SkillDefinition turn_skill() {
         Guard::custom("jam",
                       fmt::format("{:+g} * {} >= {:g} N m and progress < {:g} rad", sign,
                                   s.applied_tz.name(), jam_torque, stall),
-                      {s.applied_tz, s.roll, start_roll}, [=](const skill::GuardContext& c) {
+                      {s.applied_tz, s.tool_pose, start_pose}, [=](const skill::GuardContext& c) {
                         return sign * c.x.get(s.applied_tz) >= jam_torque &&
-                               sign * (c.x.get(s.roll) - c.x.get(start_roll)) < stall;
+                               sign * turned_by(c.x) < stall;
                       });
     if (p.choice("holder") != "none") {
       // The torque reaching the other hand: the gripped layer does not turn on the part it
@@ -188,15 +236,86 @@ SkillDefinition turn_skill() {
             skill::Reset{"retries += 1", {retries}, [=](skill::State& x) {
                            x.set(retries, x.get(retries) + 1);
                          }});
+    const long max_reseats = p.integer("reseats");
+    const Guard reseats_left = Guard::below("reseats_left", reseats, max_reseats - 0.5);
+    a->edge("rotate", "loosen", (jam && reseats_left).named("jam_reseat"),
+            skill::Reset{"reseats += 1, retries := 0", {reseats, retries}, [=](skill::State& x) {
+                           x.set(reseats, x.get(reseats) + 1);
+                           x.set(retries, 0.0);
+                         }});
     a->edge("rotate", "jammed", jam.named("jam_persists"));
+    const double reseat_open = p.real("reseat_open_m"), grip = p.real("grip_force_n");
+    a->flow("loosen", {fmt::format("admittance Tz = 0; gripper width -> grip width + {:g} m",
+                                   reseat_open),
+                       {},
+                       [=](skill::FlowContext& c) {
+                         torque_mode(0.0)(c);
+                         if (c.entered)
+                           iop->controller(arm).gripper().open(c.x.get(start_width) + reseat_open);
+                       }});
+    a->flow("regrip", {fmt::format("gripper close at {:g} N", grip), {},
+                       [=](skill::FlowContext& c) {
+                         if (c.entered) iop->controller(arm).gripper().close(grip);
+                       }});
+    a->edge("loosen", "regrip",
+            (Guard::custom("loosened",
+                           fmt::format("{} >= {} + {:g} m", s.width.name(), start_width.name(),
+                                       reseat_open - 0.002),
+                           {s.width, start_width},
+                           [=](const skill::GuardContext& c) {
+                             return c.x.get(s.width) >= c.x.get(start_width) + reseat_open - 0.002;
+                           }) ||
+             Guard::after("loosen_time", 0.5))
+                .named("loosened"));
+    a->edge("regrip", "rotate",
+            (Guard::is_true("both_pads", s.both_contacts) &&
+             Guard::above("pressing", s.normal_force, 0.5 * grip) &&
+             Guard::after("regrip_settle", 0.3))
+                .named("regripped"));
+    for (const char* m : {"loosen", "regrip"}) {
+      a->invariant(m, within_time("in_time", 3.0));
+      a->halt_path(m, "unload");
+    }
     a->edge("wiggle", "rotate", Guard::after("wiggled", p.real("wiggle_time_s")));
-    a->edge("settle", "turned", motion_finished(io, arm, "settled"));
+    // Confirmed by the sensors: the tool turned by the goal angle, and the layer resisted (a hand that
+    // slipped round the cube, or turned nothing, shows neither).
+    const double angle_tol = p.real("angle_tolerance_rad");
+    const Guard at_angle = Guard::custom(
+        "at_angle",
+        fmt::format("|{} - {:g}| <= {:g} rad", progress_text, angle, angle_tol),
+        {s.tool_pose, start_pose}, [=](const skill::GuardContext& c) {
+          return std::abs(turned_by(c.x) - angle) <= angle_tol;
+        });
+    const double min_resistance = p.real("min_resistance_nm");
+    const Guard settled = motion_finished(io, arm, "settled");
+    Guard confirmed = settled && at_angle;
+    if (min_resistance > 0) {
+      const Guard resisted = Guard::above("layer_resisted", felt, min_resistance - 1e-9);
+      a->terminal("nothing_turned", ModeKind::Failure);
+      a->edge("settle", "nothing_turned", (settled && at_angle && !resisted).named("nothing_turned"));
+      confirmed = confirmed && resisted;
+    }
+    // Turned: the hand stiffens where it is (left compliant, it would drift under the cube's weight
+    // once the other hand lets go).
+    a->edge("settle", "turned", confirmed.named("turn_confirmed"),
+            skill::Reset{"hold: all axes position", {},
+                         [iop, arm](skill::State&) { iop->controller(arm).hold(); }});
+    a->edge("settle", "wrong_angle", (settled && !at_angle).named("wrong_angle"));
     a->edge("unload", "halted", Guard::after("unloaded", 0.3));
     const double timeout = p.real("timeout_s");
     a->invariant("rotate", within_time("in_time", timeout));
     a->invariant("wiggle", Guard::is_true("grip_kept", s.both_contacts));
     a->invariant("settle", within_time("in_time", timeout));
     a->invariant("settle", Guard::is_true("grip_kept", s.both_contacts));
+    // The jaws sliding over the cube open or close them as they go.
+    const double max_dw = p.real("max_width_change_m");
+    const Guard jaws_held = Guard::custom(
+        "jaws_held",
+        fmt::format("|{} - {}| <= {:g} m", s.width.name(), start_width.name(), max_dw),
+        {s.width, start_width}, [=](const skill::GuardContext& c) {
+          return std::abs(c.x.get(s.width) - c.x.get(start_width)) <= max_dw;
+        });
+    for (const char* m : {"rotate", "wiggle", "settle"}) a->invariant(m, jaws_held);
     for (const char* m : {"rotate", "wiggle", "settle"}) a->halt_path(m, "unload");
     a->initial("begin");
     return a;

@@ -277,6 +277,24 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
     cfg.jam_permanent = true;
     return two_arm(cfg, ParameterSet().set("max_retries", 1L), 15.0);
   });
+  s.emplace_back("turn_jam_reseat", [] {
+    // Wiggles cannot free this jam: the Turn re-seats its grip (loosen, regrip) and tries again.
+    plant::PlantConfig cfg;
+    cfg.jammed_turns = 1;
+    cfg.jam_permanent = true;
+    return two_arm(cfg, ParameterSet().set("max_retries", 0L).set("reseats", 1L), 20.0);
+  });
+  s.emplace_back("turn_wrong_angle", [] {
+    // The rigid turn follows a plan whose start is 0.2 rad off the hand's: it ends 0.2 rad past
+    // the goal, and the angle check (on the measured tool) says so.
+    const Eigen::Isometry3d planned = grasp(Arm::A2) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ());
+    return two_arm({},
+                   ParameterSet()
+                       .set("control", std::string("position"))
+                       .set("follow_plan", true)
+                       .set("planned_start", planned),
+                   15.0);
+  });
   s.emplace_back("turn_loses_grip", [] {
     bool done = false;
     return two_arm({}, {}, 15.0, [&](Rig& rig, skill::Executor& ex) {

@@ -33,7 +33,8 @@ struct ArmSignals {
 };
 
 struct CellIoConfig {
-  control::ArmControllerConfig controller;  // payload, admittance bounds, speeds
+  // Admittance bounds, speeds; a payload of 0 kg (the default) means the cell model's gripper.
+  control::ArmControllerConfig controller;
   double friction_estimate = 0.8;           // mu assumed by the slip ratio
 };
 
@@ -46,7 +47,8 @@ class CellIo final : public skill::Environment {
   void servo_step() override;
   [[nodiscard]] double servo_period_s() const override { return hw_->servo_period_s(); }
 
-  // Hold every arm where it is and take the F/T bias (no contact assumed). Call before a run.
+  // Hold every arm where it is for 0.2 s (servo steps of the hardware), then take the F/T bias
+  // at rest (no contact assumed). Call before a run.
   void initialize();
 
   [[nodiscard]] const std::shared_ptr<skill::SignalSpace>& space() const { return space_; }
@@ -57,6 +59,10 @@ class CellIo final : public skill::Environment {
     return cell_.T_world_base[index(arm)];
   }
   effector::CellHardware& hardware() { return *hw_; }
+  // An image as the controller knows it: an eye-in-hand camera's pose ("arm1_eye", "arm2_eye")
+  // comes from the measured joints and the model's base and flange-to-camera transforms, not
+  // from the hardware; other cameras keep the extrinsics the hardware reports (calibrated).
+  effector::Image capture(std::string_view camera, effector::CameraInfo* info);
   [[nodiscard]] const robot::CellModel& cell() const { return cell_; }
 
   void set_localizer(CubeLocalizer* localizer) { localizer_ = localizer; }

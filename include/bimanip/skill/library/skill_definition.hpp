@@ -31,8 +31,9 @@ SkillDefinition reach_skill();
 SkillDefinition grasp_skill();
 SkillDefinition turn_skill();
 SkillDefinition release_skill();
+SkillDefinition move_skill();
 
-// Localize, Reach, Grasp, Turn, Release.
+// Localize, Reach, Grasp, Turn, Release, Move.
 const std::vector<SkillDefinition>& skill_library();
 // Throws std::invalid_argument listing the known skills if `name` is not one.
 const SkillDefinition& find_skill(const std::string& name);

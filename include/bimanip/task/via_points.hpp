@@ -1,0 +1,52 @@
+#pragma once
+// The joint via-points of a plan's motions, from the cell model's kinematics alone (no simulator):
+// the routes that keep open jaws out of the cube and the way a held cube is carried. Each
+// SkillStep's `via` is filled in; the skills that run the steps go through them in order:
+// - Reach: from the arm's previous grasp round to the far point of the new one (waypoints at
+//   reach_far_m from a centre moving between the two grasp points, about every 30 degrees of
+//   tool rotation), then the far point, then the pre-grasp pose (pre_grasp_offset_m back along
+//   the approach) last. A single joint motion between two grasps of different sides swings the
+//   open jaws through the cube.
+// - Release: after the retreat to the pre-grasp pose, the far point (out of the way of a carry
+//   by the other arm); none for a slide, which comes straight back.
+// - Transfer: up from where the cube is (carry_lift_m), across by waypoints on the straight
+//   line between the lifted poses (every 3 cm or 20 degrees), and down onto the placement
+//   (q_target last): a cube slid across its support would be dragged out of the jaws.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bimanip/robot/arm_model.hpp"
+#include "bimanip/task/skill_plan.hpp"
+
+namespace bimanip::task {
+
+struct ViaPointOptions {
+  // From far poses (home, the viewing pose) a joint motion straight to the pre-grasp swings the
+  // open jaws through the cube: Reach goes this far back along the approach first (> 0).
+  double reach_far_m = 0.15;
+  double pre_grasp_offset_m = 0.06;  // the planner's pre_grasp_offset (task.yaml)
+  double carry_lift_m = 0.03;        // a Transfer leaves and arrives this much higher
+};
+
+// A pose a step needs is out of the arm's reach: which step, which pose, and the IK's reason.
+class ViaPointError : public std::runtime_error {
+ public:
+  ViaPointError(std::size_t step, std::string check, const std::string& what)
+      : std::runtime_error(what), step_(step), check_(std::move(check)) {}
+  [[nodiscard]] std::size_t step() const { return step_; }
+  [[nodiscard]] const std::string& check() const { return check_; }  // "pre_grasp_reachable", ...
+
+ private:
+  std::size_t step_;
+  std::string check_;
+};
+
+// Fills every step's `via`. Throws ViaPointError where a pose the step cannot do without is out
+// of reach (a pre-grasp pose, a carry's lifted pose); optional waypoints out of reach are left
+// out (the motion then goes straight).
+void add_via_points(const robot::CellModel& cell, std::vector<SkillStep>& steps,
+                    const ViaPointOptions& options = {});
+
+}  // namespace bimanip::task

@@ -1,0 +1,170 @@
+#include "bimanip/task/via_points.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "bimanip/robot/arm_kinematics.hpp"
+
+namespace bimanip::task {
+namespace {
+
+using effector::PerArm;
+
+class ViaPlanner {
+ public:
+  ViaPlanner(const robot::CellModel& cell, const ViaPointOptions& o)
+      : cell_(&cell),
+        o_(o),
+        kin_{{robot::ArmKinematics(cell.arms[0]), robot::ArmKinematics(cell.arms[1])}} {}
+
+  void fill(std::vector<SkillStep>& steps) {
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      SkillStep& s = steps[i];
+      step_ = i;
+      const std::optional<SkillStep>& last = last_[s.arm];
+      s.via.clear();
+      switch (s.skill) {
+        case SkillKind::Reach:
+          if (s.purpose != StepPurpose::Slide) add_route(s, last);
+          // From the arm's start pose, twice as far back first: the motion straight to the far
+          // point swept the gripper through the other arm holding the cube at the turning site.
+          if (!last) add_if_reachable(s, 2 * o_.reach_far_m);
+          add_far_point(s);
+          s.via.push_back(require(s.arm, back_off(s, o_.pre_grasp_offset_m), s.q_target,
+                                  "pre_grasp_reachable"));
+          break;
+        case SkillKind::Release:
+          if (s.purpose != StepPurpose::Slide) add_far_point(s);
+          break;
+        case SkillKind::Transfer:
+          add_carry(s, last);
+          break;
+        case SkillKind::Grasp:
+        case SkillKind::Turn:
+          break;
+      }
+      last_[s.arm] = s;
+    }
+  }
+
+ private:
+  [[nodiscard]] static Eigen::Isometry3d back_off(const SkillStep& s, double d) {
+    return s.T_world_tool * Eigen::Translation3d(0, 0, -d);
+  }
+
+  [[nodiscard]] std::optional<JointVector> ik(Arm arm, const Eigen::Isometry3d& T_world_tool,
+                                              const JointVector& seed,
+                                              robot::IkFailure* failure = nullptr) const {
+    return kin_[arm].inverse_nearest(cell_->T_world_base[index(arm)].inverse() * T_world_tool,
+                                     seed, failure);
+  }
+
+  [[nodiscard]] JointVector require(Arm arm, const Eigen::Isometry3d& T, const JointVector& seed,
+                                    const std::string& check) const {
+    robot::IkFailure failure{};
+    const auto q = ik(arm, T, seed, &failure);
+    if (!q)
+      throw ViaPointError(step_, check,
+                          fmt::format("step {}: {}: {}: {}", step_, check, effector::name(arm),
+                                      failure.message));
+    return *q;
+  }
+
+  bool add_if_reachable(SkillStep& s, double d) {
+    const auto q = ik(s.arm, back_off(s, d), s.q_target);
+    if (q) s.via.push_back(*q);
+    return q.has_value();
+  }
+
+  // reach_far_m back along the approach or, where a joint limit forbids it, halfway between
+  // there and the pre-grasp pose (else none).
+  void add_far_point(SkillStep& s) {
+    if (o_.reach_far_m <= o_.pre_grasp_offset_m) return;
+    if (!add_if_reachable(s, o_.reach_far_m))
+      (void)add_if_reachable(s, (o_.reach_far_m + o_.pre_grasp_offset_m) / 2);
+  }
+
+  // The jaws' axis swings along the great circle from the old approach to the new one; the roll
+  // about it is free (the one nearest the previous waypoint's joints). Nothing where a waypoint
+  // is out of reach at every roll (the motion then goes straight).
+  void add_route(SkillStep& s, const std::optional<SkillStep>& from) {
+    if (!from || from->skill != SkillKind::Release || o_.reach_far_m <= 0) return;
+    const Eigen::Matrix3d R0 = from->T_world_tool.linear();
+    const Eigen::Vector3d z0 = R0.col(2), z1 = s.T_world_tool.linear().col(2);
+    const Eigen::AngleAxisd swing(Eigen::Quaterniond::FromTwoVectors(z0, z1));
+    const int n = static_cast<int>(std::ceil(swing.angle() / (M_PI / 6)));
+    std::vector<JointVector> route;
+    JointVector q = from->q_target;
+    for (int k = 1; k < n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(t * swing.angle(), swing.axis()) * R0;
+      const Eigen::Vector3d centre =
+          (1 - t) * from->T_world_tool.translation() + t * s.T_world_tool.translation();
+      std::optional<JointVector> best;
+      for (int roll = -5; roll <= 6; ++roll) {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = R * Eigen::AngleAxisd(roll * M_PI / 6, Eigen::Vector3d::UnitZ());
+        T.translation() = centre - o_.reach_far_m * R.col(2);
+        const auto next = ik(s.arm, T, q);
+        if (next && (!best || (*next - q).cwiseAbs().maxCoeff() < (*best - q).cwiseAbs().maxCoeff()))
+          best = next;
+      }
+      if (!best) return;
+      q = *best;
+      route.push_back(q);
+    }
+    s.via.insert(s.via.end(), route.begin(), route.end());
+  }
+
+  // Lift, across on the straight line (and the shortest rotation) between the two lifted tool
+  // poses, carry above the placement, place. Straight where a waypoint is out of reach.
+  void add_carry(SkillStep& s, const std::optional<SkillStep>& from) {
+    const Eigen::Translation3d up(0, 0, o_.carry_lift_m);
+    if (from) {
+      const Eigen::Isometry3d T0 = up * from->T_world_tool;
+      const JointVector q0 = require(s.arm, T0, from->q_target, "lift_reachable");
+      s.via.push_back(q0);
+      const Eigen::Isometry3d T1 = up * s.T_world_tool;
+      const Eigen::Quaterniond r0(T0.linear()), r1(T1.linear());
+      const int n = static_cast<int>(
+          std::max(std::ceil(r0.angularDistance(r1) / (M_PI / 9)),
+                   std::ceil((T1.translation() - T0.translation()).norm() / 0.03)));
+      std::vector<JointVector> path;
+      JointVector q = q0;
+      for (int k = 1; k < n; ++k) {
+        const double t = static_cast<double>(k) / n;
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = r0.slerp(t, r1).toRotationMatrix();
+        T.translation() = (1 - t) * T0.translation() + t * T1.translation();
+        const auto next = ik(s.arm, T, q);
+        if (!next || (*next - q).cwiseAbs().maxCoeff() > 0.5) {
+          path.clear();
+          break;
+        }
+        q = *next;
+        path.push_back(q);
+      }
+      s.via.insert(s.via.end(), path.begin(), path.end());
+    }
+    s.via.push_back(require(s.arm, up * s.T_world_tool, s.q_target, "carry_reachable"));
+    s.via.push_back(s.q_target);
+  }
+
+  const robot::CellModel* cell_;
+  ViaPointOptions o_;
+  PerArm<robot::ArmKinematics> kin_;
+  PerArm<std::optional<SkillStep>> last_;
+  std::size_t step_ = 0;
+};
+
+}  // namespace
+
+void add_via_points(const robot::CellModel& cell, std::vector<SkillStep>& steps,
+                    const ViaPointOptions& options) {
+  ViaPlanner(cell, options).fill(steps);
+}
+
+}  // namespace bimanip::task
