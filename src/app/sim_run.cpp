@@ -147,6 +147,32 @@ nlohmann::json turn_limits_json(const agents::PlanExecution* e) {
           {"jams_recovered", recovered}};
 }
 
+// The independent final check, from the simulator's ground truth (and the run's own look): solved,
+// every layer locked within 2 degrees of its quarter, the cube back on its post (resting at most
+// 10 mm from where it started, the post 16 mm wide under a 57 mm cube), and the last look seeing
+// each visible face in one colour. The exit code takes the first three; the look is reported
+// beside them (it samples three faces only, and misses a sticker now and then: issue 15).
+struct FinalChecks {
+  bool solved = false, layers_aligned = false, on_post = false, final_look_agrees = false;
+  double worst_layer_deg = 0.0, post_distance_m = 0.0;
+  [[nodiscard]] bool passed() const { return solved && layers_aligned && on_post; }
+};
+
+FinalChecks final_checks(const sim::CubeTruth& truth, const Eigen::Isometry3d& start,
+                         const agents::CubeTaskReport& report) {
+  FinalChecks c;
+  c.solved = truth.state == cube::CubieCube();
+  for (double a : truth.layer_angle_rad)
+    c.worst_layer_deg = std::max(c.worst_layer_deg, std::abs(a) * 180 / M_PI);
+  c.layers_aligned = truth.turning_face < 0 && c.worst_layer_deg <= 2.0;
+  const Eigen::Vector3d d = truth.T_world_cube.translation() - start.translation();
+  c.post_distance_m = d.norm();
+  c.on_post = d.head<2>().norm() <= 0.010 && std::abs(d.z()) <= 0.002;
+  c.final_look_agrees = report.final_faces_seen > 0 &&
+                        report.final_faces_uniform == report.final_faces_seen;
+  return c;
+}
+
 class WrenchCsv {
  public:
   WrenchCsv(const std::filesystem::path& path, int every) : out_(path), every_(every) {
@@ -294,7 +320,9 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
 
   // The independent final check: the simulator's ground truth, never used by the run itself.
   const sim::CubeTruth truth = cell.cube_truth();
-  const bool solved = truth.state == cube::CubieCube();
+  const FinalChecks checks = final_checks(truth, config.cube.T_world_cube.value_or(model.T_world_cube_home),
+                                          task.report());
+  const bool solved = checks.solved;
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double cpu_s = common::process_cpu_s() - cpu0;
@@ -302,6 +330,12 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   out << "check:     ground truth (independent of the run): " << truth.shown_facelets << " — "
       << (solved ? "solved" : "NOT solved") << ", " << truth.completed_quarter_turns
       << " quarter turns done\n";
+  out << fmt::format(
+      "check:     layers {} (worst {:.2f} deg), cube {} ({:.1f} mm from where it started), final "
+      "look {}\n",
+      checks.layers_aligned ? "locked and aligned" : "NOT locked and aligned",
+      checks.worst_layer_deg, checks.on_post ? "on its post" : "NOT on its post",
+      1000 * checks.post_distance_m, checks.final_look_agrees ? "agrees" : "does not agree");
   out << fmt::format(
       "time:      sim {:.2f} s, wall {:.2f} s, CPU {:.2f} s, real-time factor "
       "{:.2f} (wall) / {:.2f} (CPU)\n",
@@ -329,7 +363,14 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
        {truth.T_world_cube.translation().x(), truth.T_world_cube.translation().y(),
         truth.T_world_cube.translation().z()}},
       {"solved_truth", solved},
-      {"success", result.success && solved},
+      {"final_checks",
+       {{"solved", checks.solved},
+        {"layers_aligned", checks.layers_aligned},
+        {"worst_layer_deg", checks.worst_layer_deg},
+        {"on_post", checks.on_post},
+        {"post_distance_m", checks.post_distance_m},
+        {"final_look_agrees", checks.final_look_agrees}}},
+      {"success", result.success && checks.passed()},
       {"sim_time_s", sim_s},
       {"wall_time_s", wall_s},
       {"cpu_time_s", cpu_s},
@@ -350,7 +391,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   }
   std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
   if (!r.plan.is_null()) std::ofstream(dir / "plan.json") << r.plan.dump(2) << '\n';
-  return result.success && solved ? 0 : 3;
+  return result.success && checks.passed() ? 0 : 3;
 }
 
 }  // namespace bimanip::app

@@ -23,6 +23,11 @@ TEST(RunSolve, Seed11EndsSolvedWithTheLibrarySkillsAndTheTurnsMeasured) {
   std::ifstream in(dir / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_TRUE(s["solved_truth"].get<bool>());
+  // The stricter final check, one member each.
+  for (const char* k : {"solved", "layers_aligned", "on_post"})
+    EXPECT_TRUE(s["final_checks"][k].get<bool>()) << k << ": " << s["final_checks"].dump();
+  EXPECT_LE(s["final_checks"]["worst_layer_deg"].get<double>(), 2.0);
+  EXPECT_TRUE(s["final_checks"].contains("final_look_agrees"));
   ASSERT_GE(s["turns"].size(), 20U);
   for (const auto& t : s["turns"]) {
     EXPECT_TRUE(t["confirmed"].get<bool>()) << t.dump();
