@@ -125,6 +125,13 @@ Eigen::Isometry3d to_isometry(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
   return T;
 }
 
+bool near_expected(const Eigen::Isometry3d& T_world_cube, const LocalizeOptions& o) {
+  const Eigen::Isometry3d& e = *o.expected_T_world_cube;
+  const double angle = Eigen::AngleAxisd(e.linear().transpose() * T_world_cube.linear()).angle();
+  return (T_world_cube.translation() - e.translation()).norm() <= o.expected_gate_m &&
+         angle <= o.expected_gate_rad;
+}
+
 // Standard deviations of the fitted pose (largest principal axis): position of the cube's centre
 // (m) and rotation (rad), from the reprojection Jacobian and the residual noise.
 std::pair<double, double> pose_sigma(const Hypothesis& h, const cv::Matx33d& K,
@@ -215,6 +222,15 @@ CubePose localize_cube(const cv::Mat& bgr, const effector::CameraInfo& camera,
   }
   std::sort(hyps.begin(), hyps.end(),
             [](const Hypothesis& a, const Hypothesis& b) { return a.rms < b.rms; });
+  if (o.expected_T_world_cube && !hyps.empty()) {
+    std::erase_if(hyps, [&](const Hypothesis& h) {
+      return !near_expected(camera.T_world_camera * to_isometry(h.rvec, h.tvec), o);
+    });
+    if (hyps.empty()) {
+      pose.failure = "no cube pose near the expected one (within the gates)";
+      return pose;
+    }
+  }
   if (hyps.empty() || !(hyps[0].rms <= o.max_rms_px)) {
     pose.failure = "no cube found (no pose fits the sticker grids)";
     return pose;

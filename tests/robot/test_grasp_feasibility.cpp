@@ -117,15 +117,15 @@ TEST(GraspFeasibility, FaceAwayFromTheArmsIsOutOfReach) {
 
 TEST(GraspFeasibility, StackedJawsLeaveTheHandComputedGap) {
   // Holder f2 from L (arm1) and turner f1 from R (arm2) on the same diagonal: their jaws sit on
-  // the same two edges. Turner tips 2 mm short of the middle layer (s/6 + 2 mm = 11.5 mm from
+  // the same two edges. Turner tips 5 mm short of the middle layer (s/6 + 5 mm = 14.5 mm from
   // the centre), holder tips 1.5 mm past the centre (30 mm jaws from the far face); capsule
-  // ends lie one jaw radius (6 mm) inside the tips: gap 11.5 + 6 + 6 - 1.5 = 22 mm between the
-  // segments, 22 - 12 = 10 mm between the surfaces.
+  // ends lie one jaw radius (6 mm) inside the tips: gap 14.5 + 6 + 6 - 1.5 = 25 mm between the
+  // segments, 25 - 12 = 13 mm between the surfaces.
   const Grasp holder = make_grasp({.type = GraspType::F2, .face = Face::L, .roll = 3}, geometry());
   const Grasp turner = make_grasp({.type = GraspType::F1, .face = Face::R, .roll = 0}, geometry());
   const GraspCheck r = GraspFeasibility(cell()).check(cube_at_home(0), {&holder, &turner});
   ASSERT_TRUE(r.feasible()) << r.message;
-  EXPECT_NEAR(r.clearance_m, 0.010, 1e-9);
+  EXPECT_NEAR(r.clearance_m, 0.013, 1e-9);
   // Demand 20 mm and the same pair collides, jaw against jaw.
   const GraspCheck strict = GraspFeasibility(cell(), {.min_clearance_m = 0.02})
                                 .check(cube_at_home(0), {&holder, &turner});

@@ -118,7 +118,7 @@ TEST(FaceTurnSim, GraspTypeSetsTheInsertionDepth) {
   const auto& gm = model().arms[0].gripper;
   const double f1 = skill::library::grasp_insertion_m(GraspType::F1, model().cube_size_m, gm);
   const double f2 = skill::library::grasp_insertion_m(GraspType::F2, model().cube_size_m, gm);
-  EXPECT_NEAR(f1, 0.057 / 3 - 0.002, 1e-12);
+  EXPECT_NEAR(f1, 0.057 / 3 - robot::kLayerClearanceM, 1e-12);
   EXPECT_NEAR(f2, 0.030, 1e-12);  // two layers less the clearance exceed the jaws' depth
   const Eigen::Isometry3d T = model().T_world_cube_home;
   const auto h1 = skill::library::flat_grasp(model(), T, GraspType::F1, Eigen::Vector3d::UnitX(),

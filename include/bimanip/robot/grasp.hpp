@@ -17,12 +17,17 @@
 namespace bimanip::robot {
 
 // What the grasp frames depend on, taken from the cell: its cube and arm 0's gripper.
+// The jaw tips stop this far short of the next layer. Jaws touching it clamp the two layers
+// together and the cube locks them (a turn stalls, or a turning layer snaps back into its lock:
+// 16-20 N m spikes at 2 mm on seed 11, 7 N m at 5 mm); 5 mm covers a grasp's millimetres.
+inline constexpr double kLayerClearanceM = 0.005;
+
 struct GraspGeometry {
   explicit GraspGeometry(const CellModel& cell);
 
   double cube_size_m;
   double jaw_depth_m;
-  double clearance_m = 0.002;  // the jaw tips stop this far short of the next layer
+  double clearance_m = kLayerClearanceM;
 };
 
 struct Grasp {

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "bimanip/effector/cell_hardware.hpp"
 #include "bimanip/vision/colour_scheme.hpp"
 #include "bimanip/vision/cube_geometry.hpp"
@@ -40,6 +42,12 @@ struct LocalizeOptions {
   double max_position_error_m = 0.002;
   double max_angle_error_rad = 1.0 * M_PI / 180.0;
   double min_noise_px = 0.1;  // floor of the centre noise (a near-perfect fit is not exact)
+  // Where the cube is expected (world), e.g. where a hand's kinematics put it: only poses within
+  // the gates are candidates. One face seen fits four rotations about its normal equally well;
+  // a prior a few degrees off picks the one it is near, which a single view cannot.
+  std::optional<Eigen::Isometry3d> expected_T_world_cube;
+  double expected_gate_m = 0.03;
+  double expected_gate_rad = 20.0 * M_PI / 180.0;
 };
 
 struct SeenFace {

@@ -30,7 +30,8 @@ SkillDefinition grasp_skill() {
                 "layers the jaws immobilise: f1 one, f2 two (sets the insertion depth)")
         .boolean("insert", false,
                  "start with the jaw tips at the face and advance them to the grasp type's depth")
-        .real("clearance_m", "m", 0.002, 0.0, 0.01, "insertion stops this short of the next layer")
+        .real("clearance_m", "m", robot::kLayerClearanceM, 0.0, 0.01,
+              "insertion stops this short of the next layer")
         .real("timeout_s", "s", 3.0, 0.05, 60.0, "longest time in each mode");
     return s;
   };

@@ -10,6 +10,7 @@ namespace bimanip::skill::library {
 // How far the jaw tips go past the approached face: the type's layers less a clearance to the
 // next layer, at most the jaws' depth (as robot::make_grasp places the grasp frames).
 double grasp_insertion_m(robot::GraspType type, double cube_size_m,
-                         const robot::GripperModel& gripper, double clearance_m = 0.002);
+                         const robot::GripperModel& gripper,
+                         double clearance_m = robot::kLayerClearanceM);
 
 }  // namespace bimanip::skill::library
