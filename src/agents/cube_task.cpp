@@ -221,8 +221,12 @@ std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
     case Step::Executing:
       if (auto p = execution_->next(last)) return p;
       stage({"execute", t_execute_start_, last ? last->t_end_s : t_execute_start_, true,
-             fmt::format("{} skills, {} turns confirmed from sensors", execution_->steps_planned(),
-                         execution_->turns().size())});
+             fmt::format("{} skills, {} turns confirmed from sensors; reaches: {} sighted the "
+                         "cube, {} unsighted ({} looks again)",
+                         execution_->steps_planned(), execution_->turns().size(),
+                         execution_->looks().sighted,
+                         execution_->looks().not_sighted + execution_->looks().out_of_reach,
+                         execution_->looks().looked_again)});
       step_ = Step::ToLook;
       if (config_.assume_home) return std::nullopt;
       if (config_.view.q) return view_phase("look");

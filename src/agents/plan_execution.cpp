@@ -52,7 +52,16 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
           .set("approach_distance_m", options_.pre_grasp_offset_m - insertion)
           .set("open_width_m", options_.open_width_m)
           .set("path", config_path(step.via))
-          .set("contact_force_n", options_.max_contact_force_n);
+          .set("contact_force_n", options_.max_contact_force_n)
+          .set("look", options_.look_before_grasp && io_->localizer() != nullptr)
+          .set("cube_planned", step.T_world_cube);
+      // The holder has not moved since its last step: its planned tool pose there and this
+      // step's cube pose give its grip.
+      if (holding_[other(step.arm)]) {
+        c.parameters.set("holder", std::string(effector::name(other(step.arm))))
+            .set("holder_T_tool_cube",
+                 planned_tool_[other(step.arm)].inverse() * step.T_world_cube);
+      }
       break;
     case task::SkillKind::Grasp:
       c.skill = "grasp";
@@ -127,6 +136,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   }
   if (step.skill == task::SkillKind::Grasp) holding_[step.arm] = true;
   if (step.skill == task::SkillKind::Release) holding_[step.arm] = false;
+  planned_tool_[step.arm] = step.T_world_tool;
   return p;
 }
 
@@ -172,7 +182,22 @@ void PlanExecution::end_turn(const PhaseOutcome& last) {
   if (on_turn_) on_turn_(r);
 }
 
+void PlanExecution::count_looks(const PhaseOutcome& last) {
+  for (const SkillReport& k : last.skills) {
+    if (k.skill != "reach") continue;
+    const auto fired = [&](const char* edge) {
+      const auto it = k.edges_fired.find(edge);
+      return it == k.edges_fired.end() ? 0 : it->second;
+    };
+    looks_.sighted += fired("sighted");
+    looks_.looked_again += fired("look_again");
+    looks_.not_sighted += fired("not_sighted");
+    looks_.out_of_reach += fired("look_out_of_reach");
+  }
+}
+
 std::optional<Phase> PlanExecution::next(const PhaseOutcome* last) {
+  if (last != nullptr) count_looks(*last);
   if (last != nullptr && in_turn_) end_turn(*last);
   if (next_step_ >= steps_.size()) return std::nullopt;
   return phase_for(steps_[next_step_++]);

@@ -7,6 +7,7 @@ add_executable(bimanip_cli
   plan_commands.cpp
   run_command.cpp
   sim_run.cpp
+  sticker_grid_localizer.cpp
   sim_config_loading.cpp
   ppm_image.cpp
   skill_commands.cpp

@@ -13,6 +13,7 @@
 
 #include "app/ppm_image.hpp"
 #include "app/sim_config_loading.hpp"
+#include "app/sticker_grid_localizer.hpp"
 #include "bimanip/agents/cube_task.hpp"
 #include "bimanip/agents/lock_step.hpp"
 #include "bimanip/common/clock.hpp"
@@ -147,6 +148,14 @@ nlohmann::json turn_limits_json(const agents::PlanExecution* e) {
           {"jams_recovered", recovered}};
 }
 
+nlohmann::json looks_json(const agents::PlanExecution* e) {
+  const agents::LookCounts l = e != nullptr ? e->looks() : agents::LookCounts{};
+  return {{"sighted", l.sighted},
+          {"looked_again", l.looked_again},
+          {"not_sighted", l.not_sighted},
+          {"out_of_reach", l.out_of_reach}};
+}
+
 // The independent final check, from the simulator's ground truth (and the run's own look): solved,
 // every layer locked within 2 degrees of its quarter, the cube back on its post (resting at most
 // 10 mm from where it started, the post 16 mm wide under a 57 mm cube), and the last look seeing
@@ -275,6 +284,16 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
 
   TruthCsv truth_log(dir / "truth.csv", cell, 10 * std::max(1, o.wrench_every));
   skill::library::CellIo io(cell, model);
+  // Reach's look corrects millimetres (half a degree of base error is 11 mm at the cube) with the
+  // sighted centre only: a face seen face-on from 0.3 m gives it to about 1 mm, its tilt to about
+  // 2 degrees, which must not refuse the sighting. The hand knows the cube's pose to about a
+  // degree, which tells the planar fit's mirror solution (tens of degrees off) apart.
+  vision::LocalizeOptions look_options;
+  look_options.max_position_error_m = 0.0035;
+  look_options.max_angle_error_rad = 8.0 * M_PI / 180.0;
+  look_options.expected_gate_rad = 8.0 * M_PI / 180.0;
+  StickerGridLocalizer eye_localizer{vision::CubeGeometry(model.cube_size_m), look_options};
+  io.set_localizer(&eye_localizer);  // Reach's look before each approach
   io.initialize();
   agents::CubeTaskConfig tc;
   int views = 0;
@@ -291,7 +310,14 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
                                             const effector::CameraInfo& camera) {
     write_ppm(dir / fmt::format("view-{}.ppm", ++views), image);
     if (!localized) return localize(image, camera, cube);
-    return look_at(image, camera, cube, *localized);
+    // Where the cube stands now, near where it was localized (put back by a hand that took it
+    // where the cameras saw it, a few millimetres from the start, in any of the 24 orientations:
+    // the gate is on the position), and the stickers are sampled there.
+    vision::LocalizeOptions near;
+    near.expected_T_world_cube = *localized;
+    near.expected_gate_rad = M_PI;
+    const vision::CubePose now = vision::localize_cube(vision::to_bgr(image), camera, cube, near);
+    return look_at(image, camera, cube, now.found ? now.T_world_cube : *localized);
   };
   tc.view = eye_view(model);
   tc.assume_home = o.no_localize;
@@ -356,6 +382,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"turns", turns_json(task.execution())},
       {"turns_done", task.execution() ? task.execution()->turns().size() : 0},
       {"turn_limits", turn_limits_json(task.execution())},
+      {"reach_looks", looks_json(task.execution())},
       {"final_look", r.final_look},
       {"final_state_truth", truth.shown_facelets},
       {"quarter_turns_truth", truth.completed_quarter_turns},

@@ -343,7 +343,17 @@ std::vector<effector::CameraInfo> PlantCell::cameras() const {
   R << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // looking straight down, image x along world x
   global.T_world_camera.linear() = R;
   global.T_world_camera.translation() = Eigen::Vector3d(0.0, 0.0, 2.2);
-  return {global};
+  std::vector<effector::CameraInfo> all{global};
+  // The eye-in-hand cameras where the arms really are (true bases, as the hardware sees them).
+  for (int a = 0; a < 2; ++a) {
+    effector::CameraInfo eye;
+    eye.name = std::string(effector::name(effector::kArms[static_cast<std::size_t>(a)])) + "_eye";
+    eye.intrinsics = global.intrinsics;
+    eye.T_world_camera = T_world_base_true(a) * kin_[a].T_base_flange(arms_[a].q) *
+                         cell_.arms[a].T_flange_camera;
+    all.push_back(eye);
+  }
+  return all;
 }
 
 effector::Image PlantCell::capture(std::string_view camera, effector::CameraInfo* info_out) {

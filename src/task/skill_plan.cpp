@@ -24,9 +24,7 @@ class SkillWriter {
     emit(base(SkillKind::Release, arm, state, duration, purpose), concurrent);
   }
   void transfer(Arm arm, int state, double duration, StepPurpose purpose) {
-    SkillStep s = base(SkillKind::Transfer, arm, state, duration, purpose);
-    s.T_world_cube = cell_.T_world_cube(cell_.state(state).placement);
-    emit(s);
+    emit(base(SkillKind::Transfer, arm, state, duration, purpose));
   }
   void turn(const PlannedTurn& t) {
     const TurnOption& o = t.option;
@@ -144,6 +142,7 @@ class SkillWriter {
     s.q_target = cell_.state(state).q;
     s.T_world_tool = cell_.oracle().forward(arm, s.q_target);
     s.grasp = cell_.state(state).grasp;  // what Reach and Release approach and leave
+    s.T_world_cube = cell_.T_world_cube(cell_.state(state).placement);
     return s;
   }
 

@@ -104,15 +104,15 @@ TEST(CubeTask, RefusesACubeBeyondTheHomeToleranceNamingTheBound) {
   Rig rig;
   const auto look = rig.task.next(nullptr);
   ASSERT_TRUE(look.has_value());
-  const PhaseOutcome o = seen(*look, cube_at(0.012, 0.0, 0.0));
+  const PhaseOutcome o = seen(*look, cube_at(0.024, 0.0, 0.0));
   try {
     (void)rig.task.next(&o);
-    FAIL() << "a cube 12 mm off was taken";
+    FAIL() << "a cube 24 mm off was taken";
   } catch (const TaskFailure& e) {
     EXPECT_EQ(e.stage(), "localize");
     EXPECT_EQ(e.check(), "at_handling_pose");
-    EXPECT_NE(std::string(e.what()).find("12.0 mm / 0.00 deg from the handling pose, beyond the "
-                                         "10.0 mm / 5.73 deg"),
+    EXPECT_NE(std::string(e.what()).find("24.0 mm / 0.00 deg from the handling pose, beyond the "
+                                         "20.0 mm / 5.73 deg"),
               std::string::npos)
         << e.what();
   }

@@ -116,5 +116,23 @@ TEST(RunSlow, Arm2BaseOff2mmAndHalfADegreeEndsSolved) {
                     2);
 }
 
+// Half a degree of base error is 11 mm at the cube (1.3 m above the base): the hands sight the cube
+// with their eye cameras before each approach and reach it where it is, in four directions on the
+// arm without the localizing camera and one on the arm with it (which sees the cube 14.7 mm off).
+TEST(RunSlow, EitherArmsBaseOffInAnyDirectionEndsSolved) {
+  const char* errors[] = {
+      "arm2, position_m: [0.002, 0, 0], rpy_rad: [0, 0, 0.0087]",
+      "arm2, position_m: [0, 0.002, 0], rpy_rad: [0, 0.0087, 0]",
+      "arm2, position_m: [0, 0, 0.002], rpy_rad: [0.0087, 0, 0]",
+      "arm2, position_m: [-0.002, 0, 0], rpy_rad: [0, 0, -0.0087]",
+      "arm1, position_m: [-0.0012, 0.0012, -0.0010], rpy_rad: [-0.005, 0.004, 0.006]"};
+  int n = 0;
+  for (const char* e : errors) {
+    const nlohmann::json s = solved_with("base-" + std::to_string(++n),
+                                         std::string("faults: {base_error: {arm: ") + e + "}}\n", 11);
+    EXPECT_TRUE(s["final_checks"]["on_post"].get<bool>()) << e;
+  }
+}
+
 }  // namespace
 }  // namespace bimanip::test

@@ -42,8 +42,10 @@ struct CubeTaskConfig {
   bool identify_sensed = false;
   // How far from the handling pose (the cell model's cube home) the cell takes the cube: the
   // planner plans the first grasps on the localized pose and puts the cube back there, on its
-  // post; a cube localized farther is refused. The run is tested up to 5 mm / 3 degrees.
-  double home_tolerance_m = 0.01;
+  // post; a cube localized farther is refused. The run is tested up to 5 mm / 3 degrees, seen
+  // through the localizing arm's kinematics: its base off by 2 mm / 0.5 degree moves the cube
+  // it sees by up to 13 mm (0.5 degree over the 1.3 m from its base), hence 20 mm.
+  double home_tolerance_m = 0.02;
   double home_tolerance_rad = 0.1;
   PlanExecutionOptions execution;
   task::ViaPointOptions via;  // its pre_grasp_offset_m is the planner's

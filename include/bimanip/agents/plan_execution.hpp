@@ -38,7 +38,17 @@ struct PlanExecutionOptions {
   // about the turn axis) or "position" (every axis position-controlled, the rigid baseline).
   std::string turn_control = "position_force";
   bool turn_align_axis = true;  // the Turn's wrist also compliant about x and y
+  // Reach sights the cube with the hand's eye camera before each approach (needs the CellIo's
+  // localizer): half a degree of base error puts the hand 11 mm off at the cube.
+  bool look_before_grasp = true;
   double skill_timeout_s = 60.0;    // the ECP halts a skill after this much sim time
+};
+
+// How the Reaches' looks went over the run (edges of the Reach skill, counted): sighted; looked
+// again from the next look pose after a capture found nothing; not found from any; no look pose
+// in reach. The last two approach with the hand's last sighted correction.
+struct LookCounts {
+  int sighted = 0, looked_again = 0, not_sighted = 0, out_of_reach = 0;
 };
 
 // What the sensors showed for one face turn (the controller's gravity-compensated wrenches).
@@ -66,6 +76,7 @@ class PlanExecution final : public Task {
   void sample(const effector::CellHardware& hw);
 
   [[nodiscard]] const std::vector<TurnRecord>& turns() const { return turns_; }
+  [[nodiscard]] const LookCounts& looks() const { return looks_; }
   [[nodiscard]] int turns_planned() const { return turns_planned_; }
   [[nodiscard]] int steps_started() const { return static_cast<int>(next_step_); }
   [[nodiscard]] int steps_planned() const { return static_cast<int>(steps_.size()); }
@@ -75,6 +86,7 @@ class PlanExecution final : public Task {
  private:
   Phase phase_for(const task::SkillStep& step);
   [[nodiscard]] SkillCommand command_for(const task::SkillStep& step) const;
+  void count_looks(const PhaseOutcome& last);
   void end_turn(const PhaseOutcome& last);
   [[nodiscard]] std::string stage_of(const task::SkillStep& step) const;
 
@@ -88,7 +100,11 @@ class PlanExecution final : public Task {
   bool in_turn_ = false;
   double q6_start_ = 0.0, width_start_ = 0.0;
   effector::PerArm<bool> holding_{{false, false}};  // by the plan: the arm's jaws hold the cube
+  // By the plan: each arm's tool pose at the end of its last step.
+  effector::PerArm<Eigen::Isometry3d> planned_tool_{
+      {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}};
   std::function<void(const TurnRecord&)> on_turn_;
+  LookCounts looks_;
 };
 
 }  // namespace bimanip::agents

@@ -50,7 +50,7 @@ SkillDefinition localize_skill() {
                             throw std::logic_error("localize: the cell has no cube localizer");
                           effector::CameraInfo info;
                           const effector::Image img = iop->capture(camera, &info);
-                          const auto det = iop->localizer()->locate(img, info);
+                          const auto det = iop->localizer()->locate(img, info, std::nullopt);
                           c.x.set(found, det.has_value());
                           c.x.set(confidence, det ? det->confidence : 0.0);
                           if (det) c.x.set(cube, det->T_world_cube);

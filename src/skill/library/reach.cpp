@@ -1,11 +1,13 @@
 // Reach: open the jaws if asked, go through the plan's joint via-points if any (a route around
-// the cube), move the hand to the vicinity of the object (transit), then along the approach line
-// to the goal. Failure edges: unexpected contact (any time contact is not expected) and no contact
+// the cube), move the hand to the vicinity of the object (transit), optionally sight the cube
+// with the hand's eye camera and move the goal with it (look), then along the approach line to
+// the goal. Failure edges: unexpected contact (any time contact is not expected) and no contact
 // (the approach ended without the contact it expected).
 #include <fmt/format.h>
 
 #include "bimanip/skill/library/skill_definition.hpp"
 #include "joint_path.hpp"
+#include "reach_look.hpp"
 
 namespace bimanip::skill::library {
 
@@ -39,6 +41,17 @@ SkillDefinition reach_skill() {
               "open the jaws to this width first (negative: leave them)")
         .path("path", "rad", effector::kArmDof, skill::ConfigPath{},
               "joint via-points before the transit (a route around obstacles); may be empty")
+        .boolean("look", false,
+                 "at the pre-approach pose, sight the cube with this hand's eye camera and move "
+                 "the goal as far as the cube's centre is from where expected (the hand's own "
+                 "base error and the other hand's grip error cancel)")
+        .pose("cube_planned", Eigen::Isometry3d::Identity(),
+              "look: where the plan has the cube for this goal (world)")
+        .choice("holder", {"none", "arm1", "arm2"}, std::string("none"),
+                "look: the other hand holding the cube; it is expected where that hand's "
+                "measured pose and holder_T_tool_cube put it")
+        .pose("holder_T_tool_cube", Eigen::Isometry3d::Identity(),
+              "look: the cube in the holder's tool frame (the plan's grip)")
         .real("timeout_s", "s", 10.0, 0.05, 120.0, "longest time in each mode");
     return s;
   };
@@ -64,7 +77,16 @@ SkillDefinition reach_skill() {
                                          "reach the object");
     if (width >= 0) a->mode("open", "open the jaws");
     if (!route.empty()) a->mode("route", "joint motions through the via-points");
-    a->mode("transit", "position-controlled move to the pre-approach pose")
+    const bool look = p.boolean("look");
+    std::optional<ReachLook> looker;
+    if (look) {
+      std::optional<CubeHolder> holder;
+      if (p.choice("holder") != "none")
+        holder = CubeHolder{p.choice("holder") == "arm1" ? Arm::A1 : Arm::A2,
+                            p.pose("holder_T_tool_cube")};
+      looker.emplace(io, arm, goal_sig, p.pose("cube_planned"), holder, back, speed);
+    }
+    a->mode("transit", "position-controlled move to the pre-approach pose (looking: a look pose)")
         .mode("approach", "straight line along the approach axis to the goal")
         .mode("stop", "halting: hold where the command is")
         .terminal(expect ? "in_contact" : "reached", ModeKind::Success)
@@ -72,12 +94,20 @@ SkillDefinition reach_skill() {
         .terminal("halted", ModeKind::Halted);
     if (expect) a->terminal("unexpected_contact", ModeKind::Failure);
     CellIo* iop = &io;
+    const std::vector<skill::SignalRef> transit_writes =
+        looker ? looker->start_writes() : std::vector<skill::SignalRef>{goal_sig};
     a->flow("transit",
-            {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m), all axes position", back),
-             {goal_sig},
+            {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m){}, all axes position", back,
+                         look ? " (looking: to the first look pose in reach)" : ""),
+             transit_writes,
              [=](skill::FlowContext& c) {
                if (!c.entered) return;
                const Eigen::Isometry3d T_goal = relative ? c.x.get(cube) * goal : goal;
+               if (looker) {
+                 iop->move_tool_world(arm, looker->start(c.x, T_goal),
+                                      {speed, 2 * speed, 4 * speed, 8 * speed});
+                 return;
+               }
                c.x.set(goal_sig, T_goal);
                iop->move_tool_world(arm, T_goal * Eigen::Translation3d(0, 0, -back),
                                     {speed, 2 * speed, 4 * speed, 8 * speed});
@@ -116,7 +146,16 @@ SkillDefinition reach_skill() {
     }
     a->edge("transit", "unexpected_contact", contact.named("unexpected_contact"),
             stop_arm(io, arm));
-    a->edge("transit", "approach", motion_finished(io, arm, "at_pre_approach"));
+    if (looker) {
+      looker->add_modes(*a, "approach", contact, stop_arm(io, arm));
+      const Guard looking = Guard::above("look_pose", looker->index(), -0.5);
+      a->edge("transit", "look",
+              (motion_finished(io, arm, "at_look_pose") && looking).named("at_look_pose"));
+      a->edge("transit", "approach",
+              (motion_finished(io, arm, "at_pre_approach") && !looking).named("look_out_of_reach"));
+    } else {
+      a->edge("transit", "approach", motion_finished(io, arm, "at_pre_approach"));
+    }
     if (expect) {
       a->edge("approach", "in_contact", contact, stop_arm(io, arm));
       a->edge("approach", "no_contact", motion_finished(io, arm, "no_contact"));
@@ -126,7 +165,9 @@ SkillDefinition reach_skill() {
       a->edge("approach", "reached", motion_finished(io, arm, "at_goal"));
     }
     a->edge("stop", "halted", Guard::after("stopped", 0.1));
-    for (const char* m : {"transit", "approach"}) {
+    for (const char* m : {"transit", "look", "next_look", "align", "approach"}) {
+      const std::string_view v(m);
+      if (!look && (v == "look" || v == "next_look" || v == "align")) continue;
       a->invariant(m, within_time("in_time", p.real("timeout_s")));
       a->halt_path(m, "stop");
     }

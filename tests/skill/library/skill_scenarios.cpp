@@ -26,19 +26,23 @@ Eigen::Isometry3d back(const Eigen::Isometry3d& T, double d) {
   return T * Eigen::Translation3d(0, 0, -d);
 }
 
-// A localizer that finds nothing the first `misses` times, then asks the real one.
+// A localizer that finds nothing the first `misses` times, then asks the real one; `after_call`
+// (if any) runs after each call (to move the world while the hand looks).
 class FlakyLocalizer final : public CubeLocalizer {
  public:
-  FlakyLocalizer(CubeLocalizer& inner, int misses) : inner_(inner), misses_(misses) {}
-  std::optional<CubeDetection> locate(const effector::Image& img,
-                                      const effector::CameraInfo& cam) override {
-    if (misses_-- > 0) return std::nullopt;
-    return inner_.locate(img, cam);
+  FlakyLocalizer(CubeLocalizer& inner, int misses, std::function<void()> after_call = {})
+      : inner_(inner), misses_(misses), after_call_(std::move(after_call)) {}
+  std::optional<CubeDetection> locate(const effector::Image& img, const effector::CameraInfo& cam,
+                                      const std::optional<Eigen::Isometry3d>& expected) override {
+    const auto found = misses_-- > 0 ? std::nullopt : inner_.locate(img, cam, expected);
+    if (after_call_) after_call_();
+    return found;
   }
 
  private:
   CubeLocalizer& inner_;
   int misses_;
+  std::function<void()> after_call_;
 };
 
 struct Rig {
@@ -185,6 +189,48 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
          rig.skill("reach", Arm::A1, reach_goal(goal_cube).set("relative_to_cube", true))});
     return run(rig, task, 10.0);
   });
+  // The cube 5 mm from where the goal was planned, and (second) arm1's base off by 2 mm and half
+  // a degree too: Reach's look sights it with arm1's eye camera and moves the goal with it.
+  for (const bool base_error : {false, true}) {
+    s.emplace_back(base_error ? "reach_looks_with_base_error" : "reach_looks", [base_error] {
+      plant::PlantConfig cfg;
+      if (base_error)
+        cfg.base_error[0] = Eigen::Translation3d(0.0012, -0.0012, 0.0010) *
+                            Eigen::AngleAxisd(0.0087, Eigen::Vector3d(1, 2, -1).normalized());
+      Rig rig(cfg);
+      rig.plant.place_cube(model().T_world_cube_home.translation() +
+                           Eigen::Vector3d(0.004, -0.003, 0));
+      return run(rig, rig.skill("reach", Arm::A1,
+                                reach_goal(grasp(Arm::A1))
+                                    .set("look", true)
+                                    .set("cube_planned", model().T_world_cube_home)),
+                 10.0);
+    });
+  }
+  // The first look finds nothing: the hand looks again from its next look pose. Knocked: the cube
+  // is put in the hand's way while it looks, once on the way to the next look pose and once on the
+  // way back to the approach (align).
+  for (const char* name : {"reach_looks_again", "reach_look_knocked", "reach_align_knocked"}) {
+    s.emplace_back(name, [name] {
+      Rig rig;
+      const std::string n(name);
+      const int misses = n == "reach_align_knocked" ? 0 : 1;
+      // The plant's contacts are at the jaw tips: the cube goes where one of them is heading
+      // (back along the approach to the next look pose; sideways, +x, to align).
+      FlakyLocalizer flaky(rig.blob, misses, [&rig, n] {
+        const Eigen::Isometry3d T = rig.plant.T_world_tool(Arm::A1);
+        const double tip = 0.5 * rig.plant.read(Arm::A1).gripper.width_m + 0.003;
+        if (n == "reach_look_knocked") rig.plant.place_cube(T * Eigen::Vector3d(0, tip, -0.03));
+        if (n == "reach_align_knocked") rig.plant.place_cube(T * Eigen::Vector3d(0.04, tip, 0));
+      });
+      rig.io.set_localizer(&flaky);
+      return run(rig, rig.skill("reach", Arm::A1,
+                                reach_goal(grasp(Arm::A1))
+                                    .set("look", true)
+                                    .set("cube_planned", model().T_world_cube_home)),
+                 10.0);
+    });
+  }
   s.emplace_back("reach_free", [] {
     Rig rig;
     return run(rig, rig.skill("reach", Arm::A1, reach_goal(grasp(Arm::A1))), 10.0);

@@ -43,6 +43,42 @@ TEST(Reach, LocalizeThenReachRelativeToTheCube) {
   EXPECT_LT((r.arm1_tool.translation() - goal.translation()).norm(), 0.004);
 }
 
+// The goal stays where it is on the cube, wherever the cube is and whatever arm1's base error:
+// the eye camera sees the cube in the arm's own frame.
+TEST(Reach, ALookMovesTheGoalWithTheSightedCube) {
+  const auto& cell = robot::load_cell_model(robot::default_cell_path());
+  for (const char* name : {"reach_looks", "reach_looks_with_base_error"}) {
+    const auto r = run_scenario(name);
+    ASSERT_EQ(r.status, Status::Succeeded) << name << ": " << r.failure << r.summary;
+    EXPECT_TRUE(fired(r, "arm1.reach:look->align")) << name;
+    EXPECT_FALSE(fired(r, "arm1.reach:transit->approach")) << name << ": the look was skipped";
+    Eigen::Isometry3d cube = cell.T_world_cube_home;
+    cube.translation() = r.cube_position;
+    const Eigen::Isometry3d goal = grasp_pose(cell, effector::Arm::A1, cube, 0.0095);
+    EXPECT_LT((r.arm1_tool.translation() - goal.translation()).norm(), 0.0015) << name;
+  }
+}
+
+TEST(Reach, ALookThatFindsNothingLooksAgainFromTheNextLookPose) {
+  const auto r = run_scenario("reach_looks_again");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm1.reach:look->next_look"));
+  EXPECT_TRUE(fired(r, "arm1.reach:next_look->look"));
+  EXPECT_TRUE(fired(r, "arm1.reach:look->align"));
+}
+
+TEST(Reach, AContactWhileLookingIsAnUnexpectedContact) {
+  for (const char* name : {"reach_look_knocked", "reach_align_knocked"}) {
+    const auto r = run_scenario(name);
+    EXPECT_EQ(r.status, Status::Failed) << name;
+    EXPECT_EQ(r.failure_what, "unexpected_contact") << name << ": " << r.failure;
+    EXPECT_TRUE(fired(r, std::string("arm1.reach:") +
+                             (std::string(name) == "reach_look_knocked" ? "next_look" : "align") +
+                             "->unexpected_contact"))
+        << name << r.summary;
+  }
+}
+
 TEST(Reach, ReachesTheGraspPoseAroundTheCubeWithoutTouchingIt) {
   const auto r = run_scenario("reach_free");
   ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;

@@ -68,6 +68,14 @@ class CellIo final : public skill::Environment {
   void set_localizer(CubeLocalizer* localizer) { localizer_ = localizer; }
   [[nodiscard]] CubeLocalizer* localizer() const { return localizer_; }
 
+  // How far this hand's eye camera last found the cube from where the hand's kinematics expected
+  // it (world; zero before its first sighting). Kept from one skill to the next: Reach moves a
+  // goal it cannot sight by it (a base error moves the hand alike where the cube is handled).
+  [[nodiscard]] const Eigen::Vector3d& sighted_shift(Arm arm) const {
+    return sighted_shift_[index(arm)];
+  }
+  void set_sighted_shift(Arm arm, const Eigen::Vector3d& shift) { sighted_shift_[index(arm)] = shift; }
+
   // Convenience for flows: Cartesian goals in the world frame.
   void move_tool_world(Arm arm, const Eigen::Isometry3d& T_world_tool,
                        const control::CartesianLimits& limits,
@@ -83,6 +91,7 @@ class CellIo final : public skill::Environment {
   std::array<ArmSignals, 2> signals_;
   Signal<Eigen::Isometry3d> cube_pose_;
   CubeLocalizer* localizer_ = nullptr;
+  std::array<Eigen::Vector3d, 2> sighted_shift_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 };
 
 // Guard: the arm's motion has finished and the mode has run at least one macro-step (so a

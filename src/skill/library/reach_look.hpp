@@ -1,0 +1,73 @@
+#pragma once
+// Reach's look before the approach: the hand's eye camera sights the cube and the goal moves as
+// far as the cube's centre is from where it was expected. The sighting and the goal are both in
+// this arm's frame, so its own base error cancels.
+//
+// Where the cube is expected: held by the other hand, where that hand's measured pose and its
+// grip (the plan's hand-to-cube transform) put it, so the hand-overs' errors do not add up;
+// otherwise where the plan has it. The goal keeps its place on the expected cube.
+//
+// The camera sits beside the jaws (7 cm off the approach axis): from the jaws' pre-approach pose
+// the cube is at the image's edge behind a finger. The look poses put the camera on the approach
+// axis, from nearer to further back and less to the side; the hand takes the first it can reach
+// in a straight line within its joint limits (they are not planned), and the next when a capture
+// does not find the cube. None in reach or none finding it, the goal moves by this hand's last
+// sighted correction against the other hand's kinematics (CellIo::sighted_shift: the two bases'
+// relative error, about the same where the cube is handled), and the edge says so.
+
+#include <optional>
+#include <vector>
+
+#include "bimanip/skill/library/cell_io.hpp"
+
+namespace bimanip::skill::library {
+
+// Who holds the cube while a hand reaches for it, and how (the plan's hand-to-cube transform).
+struct CubeHolder {
+  Arm arm = Arm::A1;
+  Eigen::Isometry3d T_tool_cube = Eigen::Isometry3d::Identity();
+};
+
+class ReachLook {
+ public:
+  // `goal`: Reach's world tool goal (the look moves it); `cube_planned`: where the plan put the
+  // cube for that goal; `back_m`: the pre-approach distance.
+  ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
+            const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder, double back_m,
+            double speed_mps);
+
+  // On the transit's entry: sets the expected cube and the goal on it, and the look pose in use;
+  // returns where the transit goes (that look pose, or the pre-approach pose of the goal moved by
+  // the last sighted correction when no look pose is in reach).
+  [[nodiscard]] Eigen::Isometry3d start(skill::State& x, const Eigen::Isometry3d& planned_goal) const;
+  // What start() writes.
+  [[nodiscard]] std::vector<skill::SignalRef> start_writes() const;
+  // The look pose being used (-1: none reachable).
+  [[nodiscard]] skill::Signal<double> index() const { return index_; }
+
+  // Adds "look" (capture), "next_look" (move to the next look pose) and "align" (to the goal's
+  // pre-approach pose), which ends at `after` (Reach's approach); `contact` is Reach's
+  // unexpected-contact guard, `stop` its stop reset.
+  void add_modes(Automaton& a, const std::string& after, const skill::Guard& contact,
+                 const skill::Reset& stop) const;
+
+ private:
+  [[nodiscard]] int reachable_from(const Eigen::Isometry3d& T_world_goal, int from) const;
+  [[nodiscard]] Eigen::Isometry3d pose(const Eigen::Isometry3d& T_world_goal, int i) const;
+  // The goal moved by the last sighted correction (held cubes only: else unchanged).
+  [[nodiscard]] Eigen::Isometry3d unsighted(const Eigen::Isometry3d& T_world_goal) const;
+  void capture(skill::State& x) const;
+
+  CellIo* io_;
+  Arm arm_;
+  skill::Signal<Eigen::Isometry3d> goal_, expected_;
+  Eigen::Isometry3d cube_planned_;
+  std::optional<CubeHolder> holder_;
+  double back_m_, speed_mps_;
+  std::vector<Eigen::Vector3d> offsets_;  // look poses: tool-frame offsets from the goal
+  skill::Signal<double> index_, next_;
+  skill::Signal<bool> sighted_;
+  skill::Signal<double> shift_m_, tilt_rad_;
+};
+
+}  // namespace bimanip::skill::library
