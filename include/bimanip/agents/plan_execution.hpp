@@ -37,7 +37,10 @@ struct PlanExecutionOptions {
   // The Turn skill's control: "position_force" (the paper's: compliant in x y z, torque set-point
   // about the turn axis) or "position" (every axis position-controlled, the rigid baseline).
   std::string turn_control = "position_force";
-  bool turn_align_axis = true;  // the Turn's wrist also compliant about x and y
+  // The Turn's wrist also compliant about x and y. Off: with the grasps sighted, the axes agree
+  // well enough, and the free wrist made some turns chatter at 15 Hz with 140 N between the hands
+  // (seed 11: 143 N with it, 15 N without).
+  bool turn_align_axis = false;
   // Reach sights the cube with the hand's eye camera before each approach (needs the CellIo's
   // localizer): half a degree of base error puts the hand 11 mm off at the cube.
   bool look_before_grasp = true;
