@@ -11,6 +11,7 @@ bimanip_layer(skill_library
     release.cpp
     move.cpp
     joint_path.cpp
+    jaw_setting.cpp
     reach_look.cpp
     skill_library.cpp
     grasp_insertion.cpp

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "bimanip/skill/library/skill_definition.hpp"
+#include "jaw_setting.hpp"
 #include "joint_path.hpp"
 
 namespace bimanip::skill::library {
@@ -59,16 +60,11 @@ SkillDefinition move_skill() {
     if (place) a->terminal("placed", ModeKind::Success);
     CellIo* iop = &io;
     if (width >= 0) {
-      a->flow("jaws", {fmt::format("gripper width -> {:g} m", width), {},
-                       [=](skill::FlowContext& c) {
-                         if (c.entered) iop->controller(arm).gripper().open(width);
-                       }});
-      a->edge("jaws", "move",
-              (Guard::above("wide_enough", s.width, width - 0.003) &&
-               Guard::below("narrow_enough", s.width, width + 0.003))
-                  .named("jaws_set"));
-      a->invariant("jaws", within_time("in_time", 5.0));
-      a->halt_path("jaws", "stop");
+      add_jaw_setting(*a, io, arm, "jaws", width, "move",
+                      (Guard::above("wide_enough", s.width, width - 0.003) &&
+                       Guard::below("narrow_enough", s.width, width + 0.003))
+                          .named("jaws_set"),
+                      "stop");
     }
     a->flow("move", path.flow());
     a->flow("stop", {"hold", {}, [=](skill::FlowContext& c) {

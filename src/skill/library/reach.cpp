@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "bimanip/skill/library/skill_definition.hpp"
+#include "jaw_setting.hpp"
 #include "joint_path.hpp"
 #include "reach_look.hpp"
 
@@ -125,16 +126,11 @@ SkillDefinition reach_skill() {
     const Guard contact = Guard::above("contact", s.force_norm, p.real("contact_force_n"));
     const char* first_motion = route.empty() ? "transit" : "route";
     if (width >= 0) {
-      a->flow("open", {fmt::format("gripper width -> {:g} m", width), {},
-                       [=](skill::FlowContext& c) {
-                         if (c.entered) iop->controller(arm).gripper().open(width);
-                       }});
-      a->edge("open", first_motion,
-              (Guard::above("opened", s.width, width - 0.003) &&
-               Guard::is_false("pads_free", s.any_contact))
-                  .named("jaws_open"));
-      a->invariant("open", within_time("in_time", 5.0));
-      a->halt_path("open", "stop");
+      add_jaw_setting(*a, io, arm, "open", width, first_motion,
+                      (Guard::above("opened", s.width, width - 0.003) &&
+                       Guard::is_false("pads_free", s.any_contact))
+                          .named("jaws_open"),
+                      "stop");
     }
     if (!route.empty()) {
       a->flow("route", route.flow());
