@@ -9,8 +9,8 @@
 namespace bimanip::app {
 
 // The config in `config_path` (nominal when empty). A non-empty `faults_path` is a second sim
-// config whose `faults` and cube jam probability replace the first's (its other keys are
-// ignored), so that one fault file applies to any cell config.
+// config laid over the first key by key (sim::parse_sim_config): what it names replaces the
+// config's value, what it does not name stays, so that one fault file applies to any config.
 sim::SimConfig load_sim_config_with_faults(const std::string& config_path,
                                            const std::string& faults_path = {});
 

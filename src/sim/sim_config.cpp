@@ -149,7 +149,8 @@ void read_faults(const Reader& r, const YAML::Node& n, Faults& f) {
 
 }  // namespace
 
-SimConfig parse_sim_config(const std::string& yaml_text, const std::string& source) {
+SimConfig parse_sim_config(const std::string& yaml_text, const std::string& source,
+                           const SimConfig& base) {
   const Reader r(source);
   YAML::Node root;
   try {
@@ -157,7 +158,7 @@ SimConfig parse_sim_config(const std::string& yaml_text, const std::string& sour
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(source + ": not valid YAML: " + e.what());
   }
-  SimConfig c;
+  SimConfig c = base;
   if (root.IsNull()) return c;
   r.expect_keys(root, "",
                 {"seed", "servo_period_s", "image_width", "image_height", "camera_fovy_rad",
@@ -181,12 +182,12 @@ SimConfig parse_sim_config(const std::string& yaml_text, const std::string& sour
   return c;
 }
 
-SimConfig load_sim_config(const std::string& path) {
+SimConfig load_sim_config(const std::string& path, const SimConfig& base) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("sim config: cannot open '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_sim_config(ss.str(), path);
+  return parse_sim_config(ss.str(), path, base);
 }
 
 }  // namespace bimanip::sim

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+
 #include "bimanip/sim/sim_config.hpp"
 
 namespace bimanip::sim {
@@ -30,6 +33,39 @@ faults:
   EXPECT_DOUBLE_EQ(c.faults.ft.force_bias_n.z(), 3.0);
   EXPECT_DOUBLE_EQ(c.faults.camera.light_scale, 0.5);
   EXPECT_DOUBLE_EQ(c.faults.gripper.friction_scale, 0.3);
+}
+
+// A faults file laid over a config: what it names replaces, what it does not name stays (before,
+// `--faults` copied only `faults` and `cube.jam_probability`, dropping its jammed turns and
+// resetting the config's jam probability to 0).
+TEST(SimConfig, AFaultsFileLaidOverAConfigReplacesOnlyWhatItNames) {
+  const SimConfig config = parse_sim_config(R"(
+cube: {jam_probability: 0.3, mass_kg: 0.12}
+faults: {camera: {noise_std: 4}, base_error: {arm: arm2, position_m: [0.002, 0, 0]}}
+)");
+  const SimConfig c = parse_sim_config(R"(
+cube: {jammed_turns: 2, jam_breakaway_factor: 8}
+faults: {base_error: {rpy_rad: [0, 0, 0.0087]}, gripper: {friction_scale: 0.5}}
+)",
+                                       "faults", config);
+  EXPECT_DOUBLE_EQ(c.cube.jam_probability, 0.3);
+  EXPECT_DOUBLE_EQ(c.cube.mass_kg, 0.12);
+  EXPECT_EQ(c.cube.jammed_turns, 2);
+  EXPECT_DOUBLE_EQ(c.cube.jam_breakaway_factor, 8.0);
+  EXPECT_DOUBLE_EQ(c.faults.camera.noise_std, 4.0);
+  EXPECT_EQ(c.faults.base_error.arm, effector::Arm::A2);
+  EXPECT_DOUBLE_EQ(c.faults.base_error.position_m.x(), 0.002);
+  EXPECT_DOUBLE_EQ(c.faults.base_error.rpy_rad.z(), 0.0087);
+  EXPECT_DOUBLE_EQ(c.faults.gripper.friction_scale, 0.5);
+  // An empty overlay is the config; its errors name the overlay and the key.
+  EXPECT_DOUBLE_EQ(parse_sim_config("", "faults", config).cube.jam_probability, 0.3);
+  try {
+    (void)parse_sim_config("cube: {jam_probability: 2}", "faults.yaml", config);
+    FAIL() << "an out-of-range jam probability was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("faults.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cube.jam_probability"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SimConfig, ReadsTheJawServo) {

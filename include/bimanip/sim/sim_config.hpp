@@ -81,8 +81,11 @@ struct SimConfig {
   Faults faults;
 };
 
-// Parses YAML text; `source` names it in error messages.
-SimConfig parse_sim_config(const std::string& yaml_text, const std::string& source = "sim config");
-SimConfig load_sim_config(const std::string& path);
+// Parses YAML text onto `base`: each key the text names replaces base's value, every other value
+// stays base's (an empty text is `base`); `source` names the text in error messages. A config and
+// a faults file merge this way (`bimanip run --config C --faults F`).
+SimConfig parse_sim_config(const std::string& yaml_text, const std::string& source = "sim config",
+                           const SimConfig& base = {});
+SimConfig load_sim_config(const std::string& path, const SimConfig& base = {});
 
 }  // namespace bimanip::sim
