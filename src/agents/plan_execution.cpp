@@ -17,6 +17,12 @@ skill::ConfigPath config_path(const std::vector<task::JointVector>& via) {
   return {via.begin(), via.end()};
 }
 
+// How many times the skill took edges named `edge`.
+int fired(const SkillReport& k, const char* edge) {
+  const auto it = k.edges_fired.find(edge);
+  return it == k.edges_fired.end() ? 0 : it->second;
+}
+
 }  // namespace
 
 PlanExecution::PlanExecution(skill::library::CellIo& io, std::vector<task::SkillStep> steps,
@@ -170,13 +176,9 @@ void PlanExecution::end_turn(const PhaseOutcome& last) {
   r.confirmed = true;
   for (const SkillReport& k : last.skills) {
     if (k.skill != "turn") continue;
-    const auto fired = [&](const char* edge) {
-      const auto it = k.edges_fired.find(edge);
-      return it == k.edges_fired.end() ? 0 : it->second;
-    };
     // Each detection leads to a wiggle or a re-seat, or (the last) ends the turn as jammed.
-    r.jams_recovered += fired("jam_retry") + fired("jam_reseat");
-    r.jams_detected += fired("jam_retry") + fired("jam_reseat") + fired("jam_persists");
+    r.jams_recovered += fired(k, "jam_retry") + fired(k, "jam_reseat");
+    r.jams_detected += fired(k, "jam_retry") + fired(k, "jam_reseat") + fired(k, "jam_persists");
     r.confirmed = r.confirmed && k.status == skill::Status::Succeeded;
   }
   if (on_turn_) on_turn_(r);
@@ -185,14 +187,10 @@ void PlanExecution::end_turn(const PhaseOutcome& last) {
 void PlanExecution::count_looks(const PhaseOutcome& last) {
   for (const SkillReport& k : last.skills) {
     if (k.skill != "reach") continue;
-    const auto fired = [&](const char* edge) {
-      const auto it = k.edges_fired.find(edge);
-      return it == k.edges_fired.end() ? 0 : it->second;
-    };
-    looks_.sighted += fired("sighted");
-    looks_.looked_again += fired("look_again");
-    looks_.not_sighted += fired("not_sighted");
-    looks_.out_of_reach += fired("look_out_of_reach");
+    looks_.sighted += fired(k, "sighted");
+    looks_.looked_again += fired(k, "look_again");
+    looks_.not_sighted += fired(k, "not_sighted");
+    looks_.out_of_reach += fired(k, "look_out_of_reach");
   }
 }
 

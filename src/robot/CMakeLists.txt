@@ -13,6 +13,7 @@ bimanip_layer(robot
     grasp_type.cpp
     grasp_feasibility.cpp
     pose.cpp
+    straight_line_ik.cpp
     urdf_chain.cpp
   PUBLIC_DEPS
     bimanip::cube

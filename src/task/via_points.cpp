@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "bimanip/robot/arm_kinematics.hpp"
+#include "bimanip/robot/straight_line_ik.hpp"
 
 namespace bimanip::task {
 namespace {
@@ -132,22 +133,9 @@ class ViaPlanner {
       const int n = static_cast<int>(
           std::max(std::ceil(r0.angularDistance(r1) / (M_PI / 9)),
                    std::ceil((T1.translation() - T0.translation()).norm() / 0.03)));
-      std::vector<JointVector> path;
-      JointVector q = q0;
-      for (int k = 1; k < n; ++k) {
-        const double t = static_cast<double>(k) / n;
-        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.linear() = r0.slerp(t, r1).toRotationMatrix();
-        T.translation() = (1 - t) * T0.translation() + t * T1.translation();
-        const auto next = ik(s.arm, T, q);
-        if (!next || (*next - q).cwiseAbs().maxCoeff() > 0.5) {
-          path.clear();
-          break;
-        }
-        q = *next;
-        path.push_back(q);
-      }
-      s.via.insert(s.via.end(), path.begin(), path.end());
+      const auto path = robot::straight_line_ik(kin_[s.arm], cell_->T_world_base[index(s.arm)], T0,
+                                                T1, q0, n, false, 0.5);
+      if (path) s.via.insert(s.via.end(), path->begin(), path->end());
     }
     s.via.push_back(require(s.arm, up * s.T_world_tool, s.q_target, "carry_reachable"));
     s.via.push_back(s.q_target);

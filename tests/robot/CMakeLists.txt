@@ -7,5 +7,6 @@ bimanip_add_test(test_robot
     test_cube_frames.cpp
     test_grasp_feasibility.cpp
     test_grasp_id.cpp
+    test_straight_line_ik.cpp
     test_urdf_chain.cpp
   LIBS bimanip::robot yaml-cpp)

@@ -67,6 +67,7 @@ SkillDefinition reach_skill() {
     const bool expect = p.boolean("contact_expected");
     const double back = p.real("approach_distance_m");
     const double speed = p.real("max_speed_mps");
+    const control::CartesianLimits transit_limits{speed, 2 * speed, 4 * speed, 8 * speed};
     const auto cube = io.cube_pose();
     const double width = p.real("open_width_m");
     if (width >= 0) check_jaw_width(io.cell().arms[index(arm)].gripper, "reach", "open_width_m", width);
@@ -85,7 +86,7 @@ SkillDefinition reach_skill() {
       if (p.choice("holder") != "none")
         holder = CubeHolder{p.choice("holder") == "arm1" ? Arm::A1 : Arm::A2,
                             p.pose("holder_T_tool_cube")};
-      looker.emplace(io, arm, goal_sig, p.pose("cube_planned"), holder, back, speed);
+      looker.emplace(io, arm, goal_sig, p.pose("cube_planned"), holder, back, transit_limits);
     }
     a->mode("transit", "position-controlled move to the pre-approach pose (looking: a look pose)")
         .mode("approach", "straight line along the approach axis to the goal")
@@ -106,12 +107,12 @@ SkillDefinition reach_skill() {
                const Eigen::Isometry3d T_goal = relative ? c.x.get(cube) * goal : goal;
                if (looker) {
                  iop->move_tool_world(arm, looker->start(c.x, T_goal),
-                                      {speed, 2 * speed, 4 * speed, 8 * speed});
+                                      transit_limits);
                  return;
                }
                c.x.set(goal_sig, T_goal);
                iop->move_tool_world(arm, T_goal * Eigen::Translation3d(0, 0, -back),
-                                    {speed, 2 * speed, 4 * speed, 8 * speed});
+                                    transit_limits);
              }});
     a->flow("approach",
             {"Cartesian straight line to the goal at a third of the speed",

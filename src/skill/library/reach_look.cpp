@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "bimanip/robot/straight_line_ik.hpp"
 #include "bimanip/skill/library/skill_definition.hpp"
 
 namespace bimanip::skill::library {
@@ -12,26 +13,18 @@ namespace {
 // joint at its limit stops the arm with a jolt the wrist reads as a 16 N contact (arm2's joint 3
 // at a look pose on seed 11).
 bool line_in_reach(CellIo& io, Arm arm, const Eigen::Isometry3d& T_world_goal) {
-  constexpr int kSteps = 10;
-  constexpr double kMargin = 0.05, kMaxStep = 0.35;  // rad
+  constexpr double kMargin = 0.05;  // rad
   const robot::ArmKinematics& kin = io.controller(arm).kinematics();
-  effector::JointVector q = io.hardware().read(arm).joints.position;
-  const Eigen::Isometry3d from = kin.T_base_tool(q);
-  const Eigen::Isometry3d to = io.T_world_base(arm).inverse() * T_world_goal;
-  const Eigen::Quaterniond r0(from.linear()), r1(to.linear());
-  for (int i = 1; i <= kSteps; ++i) {
-    const double s = static_cast<double>(i) / kSteps;
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = r0.slerp(s, r1).toRotationMatrix();
-    T.translation() = (1 - s) * from.translation() + s * to.translation();
-    const auto next = kin.inverse_nearest(T, q);
-    if (!next || (*next - q).cwiseAbs().maxCoeff() > kMaxStep) return false;
+  const effector::JointVector q = io.hardware().read(arm).joints.position;
+  const auto line = robot::straight_line_ik(kin, io.T_world_base(arm),
+                                            io.T_world_base(arm) * kin.T_base_tool(q), T_world_goal,
+                                            q, 10, true, 0.35);
+  if (!line) return false;
+  for (const effector::JointVector& p : *line)
     for (int j = 0; j < effector::kArmDof; ++j) {
       const robot::JointModel& jm = kin.model().joints[static_cast<std::size_t>(j)];
-      if ((*next)[j] < jm.lower_rad + kMargin || (*next)[j] > jm.upper_rad - kMargin) return false;
+      if (p[j] < jm.lower_rad + kMargin || p[j] > jm.upper_rad - kMargin) return false;
     }
-    q = *next;
-  }
   return true;
 }
 
@@ -39,9 +32,9 @@ bool line_in_reach(CellIo& io, Arm arm, const Eigen::Isometry3d& T_world_goal) {
 
 ReachLook::ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
                      const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder,
-                     double back_m, double speed_mps)
+                     double back_m, const control::CartesianLimits& limits)
     : io_(&io), arm_(arm), goal_(goal), cube_planned_(cube_planned), holder_(holder),
-      back_m_(back_m), speed_mps_(speed_mps) {
+      back_m_(back_m), limits_(limits) {
   const robot::ArmModel& am = io.cell().arms[effector::index(arm)];
   const Eigen::Vector3d cam = (am.T_flange_tool.inverse() * am.T_flange_camera).translation();
   const Eigen::Vector3d side(-cam.x(), -cam.y(), 0.0);  // puts the camera on the axis
@@ -125,8 +118,6 @@ void ReachLook::add_modes(Automaton& a, const std::string& after, const skill::G
       .mode("next_look", "position-controlled move to the next look pose")
       .mode("align", "position-controlled move to the (sighted) goal's pre-approach pose");
   const ReachLook self = *this;
-  const control::CartesianLimits limits{speed_mps_, 2 * speed_mps_, 4 * speed_mps_,
-                                        8 * speed_mps_};
   a.flow("look",
          {fmt::format("capture '{}_eye' once on entry; found, the goal moves by seen - expected "
                       "centre; else next_look_pose := the next reachable look pose (none: the "
@@ -138,21 +129,21 @@ void ReachLook::add_modes(Automaton& a, const std::string& after, const skill::G
           }});
   a.flow("next_look", {"Cartesian trajectory to look pose next_look_pose, all axes position",
                        {index_},
-                       [self, limits](skill::FlowContext& c) {
+                       [self](skill::FlowContext& c) {
                          if (!c.entered) return;
                          const int i = static_cast<int>(c.x.get(self.next_));
                          c.x.set(self.index_, static_cast<double>(i));
                          self.io_->move_tool_world(self.arm_, self.pose(c.x.get(self.goal_), i),
-                                                   limits);
+                                                   self.limits_);
                        }});
   a.flow("align", {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m), all axes position",
                                back_m_),
                    {},
-                   [self, limits](skill::FlowContext& c) {
-                     if (c.entered)
-                       self.io_->move_tool_world(
-                           self.arm_, c.x.get(self.goal_) * Eigen::Translation3d(0, 0, -self.back_m_),
-                           limits);
+                   [self](skill::FlowContext& c) {
+                     if (!c.entered) return;
+                     const Eigen::Isometry3d pre =
+                         c.x.get(self.goal_) * Eigen::Translation3d(0, 0, -self.back_m_);
+                     self.io_->move_tool_world(self.arm_, pre, self.limits_);
                    }});
   const Guard captured = Guard::after("captured", 1e-6);
   const Guard another = Guard::above("another_look_pose", next_, -0.5);

@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "bimanip/control/cartesian_trajectory.hpp"
 #include "bimanip/skill/library/cell_io.hpp"
 
 namespace bimanip::skill::library {
@@ -31,10 +32,10 @@ struct CubeHolder {
 class ReachLook {
  public:
   // `goal`: Reach's world tool goal (the look moves it); `cube_planned`: where the plan put the
-  // cube for that goal; `back_m`: the pre-approach distance.
+  // cube for that goal; `back_m`: the pre-approach distance; `limits`: Reach's transit limits.
   ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
             const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder, double back_m,
-            double speed_mps);
+            const control::CartesianLimits& limits);
 
   // On the transit's entry: sets the expected cube and the goal on it, and the look pose in use;
   // returns where the transit goes (that look pose, or the pre-approach pose of the goal moved by
@@ -63,7 +64,8 @@ class ReachLook {
   skill::Signal<Eigen::Isometry3d> goal_, expected_;
   Eigen::Isometry3d cube_planned_;
   std::optional<CubeHolder> holder_;
-  double back_m_, speed_mps_;
+  double back_m_;
+  control::CartesianLimits limits_;
   std::vector<Eigen::Vector3d> offsets_;  // look poses: tool-frame offsets from the goal
   skill::Signal<double> index_, next_;
   skill::Signal<bool> sighted_;

@@ -1,0 +1,28 @@
+#include "bimanip/robot/straight_line_ik.hpp"
+
+namespace bimanip::robot {
+
+std::optional<std::vector<JointVector>> straight_line_ik(const ArmKinematics& kin,
+                                                         const Eigen::Isometry3d& T_world_base,
+                                                         const Eigen::Isometry3d& T_world_from,
+                                                         const Eigen::Isometry3d& T_world_to,
+                                                         const JointVector& q_from, int steps,
+                                                         bool include_end, double max_step_rad) {
+  const Eigen::Quaterniond r0(T_world_from.linear()), r1(T_world_to.linear());
+  const Eigen::Isometry3d T_base_world = T_world_base.inverse();
+  std::vector<JointVector> points;
+  JointVector q = q_from;
+  for (int k = 1; k < steps + (include_end ? 1 : 0); ++k) {
+    const double t = static_cast<double>(k) / steps;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = r0.slerp(t, r1).toRotationMatrix();
+    T.translation() = (1 - t) * T_world_from.translation() + t * T_world_to.translation();
+    const auto next = kin.inverse_nearest(T_base_world * T, q);
+    if (!next || (*next - q).cwiseAbs().maxCoeff() > max_step_rad) return std::nullopt;
+    q = *next;
+    points.push_back(q);
+  }
+  return points;
+}
+
+}  // namespace bimanip::robot
