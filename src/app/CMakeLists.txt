@@ -1,3 +1,9 @@
+# The fault campaign's bookkeeping, apart from the command, so that its tests link it alone.
+add_library(bimanip_campaign STATIC campaign.cpp)
+target_include_directories(bimanip_campaign PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bimanip_campaign PUBLIC bimanip::sim nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+bimanip_warnings(bimanip_campaign)
+
 # The `bimanip` command. Each layer contributes its sub-commands in <layer>_commands.cpp.
 # One source and one library per line, so that branches adding a layer merge cleanly.
 add_executable(bimanip_cli
@@ -16,6 +22,7 @@ add_executable(bimanip_cli
   closed_chain_bench.cpp
   line_plot.cpp
   vision_commands.cpp
+  campaign_command.cpp
 )
 # CLI11 2.1 is header-only with no precompiled mode: every source that includes it compiles all of
 # its parser again (6 s at -O0, 11.6 s at -O3 for a one-option program). One unity source for the
@@ -33,6 +40,7 @@ target_link_libraries(bimanip_cli PRIVATE bimanip::task fmt::fmt)
 target_link_libraries(bimanip_cli PRIVATE bimanip::sim)
 target_link_libraries(bimanip_cli PRIVATE bimanip::vision)
 target_link_libraries(bimanip_cli PRIVATE bimanip::agents)
+target_link_libraries(bimanip_cli PRIVATE bimanip_campaign)
 bimanip_warnings(bimanip_cli)
 # Under the sanitizers the CLI's sources (CLI11-heavy) compile 2.5x slower at -O1 than at -O0
 # (g++: 49 s against 20 s for plan_commands.cpp), and the CLI tests spend their time in the

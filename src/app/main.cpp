@@ -48,6 +48,7 @@ int run(int argc, char** argv) {
   add_plan_commands(app);
   add_sim_commands(app);
   add_vision_commands(app);
+  add_campaign_commands(app);
 
   try {
     app.parse(argc, argv);

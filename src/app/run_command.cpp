@@ -50,6 +50,9 @@ void add_run_command(CLI::App& app) {
   sub->add_option("--out", o->out_dir, "Output directory (default run-out)");
   sub->add_option("--max-sim-time", o->max_sim_time_s, "Sim-time budget in s (default 900)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--max-wall-time", o->max_wall_time_s,
+                  "Wall-time budget in s: the run fails, named, past it (default: none)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--moves", o->moves,
                   "Execute these face turns instead of solving (the cube starts scrambled by "
                   "their inverse)");

@@ -331,6 +331,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
                         tc);
   agents::LockStepOptions lo;
   lo.max_sim_time_s = o.max_sim_time_s;
+  lo.max_wall_time_s = o.max_wall_time_s;
   agents::LockStep system(io, task, lo);
   system.log().stream_to(&events);
   system.edp().set_sampler([&](const effector::CellHardware& hw) {

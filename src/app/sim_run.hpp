@@ -16,6 +16,7 @@ struct SimRunOptions {
   std::string faults_path;  // sim config YAML whose `faults` replace the config's
   std::string out_dir = "run-out";
   double max_sim_time_s = 900.0;
+  double max_wall_time_s = 0.0;  // a hang's guard when positive
   int wrench_every = 5;      // servo steps between wrench.csv rows
   std::string moves;         // given: the cube is scrambled by their inverse and they are executed
   bool no_localize = false;  // development: skip localize (reported as not physical)

@@ -3,6 +3,7 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)
 bimanip_layer(sim
   SOURCES
     cube_mechanism.cpp
+    fault_draw.cpp
     mjcf_generator.cpp
     mujoco_errors.cpp
     renderer.cpp
@@ -13,5 +14,5 @@ bimanip_layer(sim
     sticker_cube.cpp
     two_hand_turn.cpp
   PUBLIC_DEPS bimanip::effector bimanip::cube bimanip::robot Eigen3::Eigen
-  PRIVATE_DEPS bimanip::common mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
+  PRIVATE_DEPS bimanip::common mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json fmt::fmt
 )

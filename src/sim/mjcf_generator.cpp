@@ -146,7 +146,7 @@ class Writer {
         << names::kStaticBit << "\" conaffinity=\"" << names::kCubeBit << "\"/>\n";
     const Eigen::Isometry3d T_cube = cube_start();
     if (config_.cube.on_pedestal) {
-      const double top = T_cube.translation().z() - model_.cube_size_m / 2;
+      const double top = T_cube.translation().z() - cube_size() / 2;
       if (top > 0.01) {
         Eigen::Vector3d c = T_cube.translation();
         c.z() = top / 2;
@@ -178,6 +178,13 @@ class Writer {
         << vec(li.diagonal_inertia) << "\"/>\n";
   }
 
+  // Where the eye camera really sits on the flange: the model's mount with the hand-eye error.
+  [[nodiscard]] Eigen::Isometry3d real_flange_camera(Arm a) const {
+    const Eigen::Isometry3d& T = model_.arms[index(a)].T_flange_camera;
+    const HandEyeError& e = config_.faults.hand_eye;
+    return e.arm == a ? T * robot::pose_from_xyz_rpy(e.position_m, e.rpy_rad) : T;
+  }
+
   void arm(Arm a) {
     const robot::ArmModel& am = model_.arms[index(a)];
     os_ << "<body name=\"" << names::base(a) << "\" "
@@ -204,7 +211,7 @@ class Writer {
             << "\" rgba=\"0.9 0.45 0.1 1\"/>\n";
       }
     }
-    camera(names::eye_camera(a), am.T_flange_camera);
+    camera(names::eye_camera(a), real_flange_camera(a));
     gripper(a, am);
     for (int j = 0; j < effector::kArmDof; ++j) os_ << "</body>\n";
     os_ << "</body>\n";
@@ -291,8 +298,11 @@ class Writer {
     return config_.cube.T_world_cube.value_or(model_.T_world_cube_home);
   }
 
+  // The real cube's edge: the model's, off by the configured error.
+  [[nodiscard]] double cube_size() const { return model_.cube_size_m + config_.cube.size_error_m; }
+
   void cube() {
-    const double s = model_.cube_size_m;
+    const double s = cube_size();
     const double t = s / 3;
     const double m = config_.cube.mass_kg;
     const std::string collide = "contype=\"" + std::to_string(names::kCubeBit) +

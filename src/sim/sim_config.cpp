@@ -72,7 +72,7 @@ void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
   r.expect_keys(
       n, "cube",
       {"breakaway_torque_nm", "detent_torque_nm", "friction_torque_nm", "jam_probability",
-       "jammed_turns", "jam_breakaway_factor", "mass_kg", "on_pedestal", "position_m", "rpy_rad"});
+       "jammed_turns", "jam_breakaway_factor", "mass_kg", "size_error_m", "on_pedestal", "position_m", "rpy_rad"});
   if (!n) return;
   r.number(n["breakaway_torque_nm"], "cube.breakaway_torque_nm", c.breakaway_torque_nm, 1e-4, 100);
   r.number(n["detent_torque_nm"], "cube.detent_torque_nm", c.detent_torque_nm, 0, 100);
@@ -86,6 +86,7 @@ void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
   }
   r.number(n["jam_breakaway_factor"], "cube.jam_breakaway_factor", c.jam_breakaway_factor, 1, 1e3);
   r.number(n["mass_kg"], "cube.mass_kg", c.mass_kg, 1e-3, 10);
+  r.number(n["size_error_m"], "cube.size_error_m", c.size_error_m, -0.005, 0.005);
   if (n["on_pedestal"]) {
     try {
       c.on_pedestal = n["on_pedestal"].as<bool>();
@@ -108,24 +109,31 @@ void read_servo(const Reader& r, const YAML::Node& n, ServoConfig& c) {
   r.number(n["gripper_kd"], "servo.gripper_kd", c.gripper_kd, 0, 1e5);
 }
 
-void read_faults(const Reader& r, const YAML::Node& n, Faults& f) {
-  r.expect_keys(n, "faults", {"base_error", "ft", "camera", "gripper"});
+effector::Arm read_arm(const Reader& r, const YAML::Node& n, const std::string& path,
+                       effector::Arm fallback) {
+  if (!n) return fallback;
+  const std::string arm = n.as<std::string>();
+  if (arm == "arm1") return effector::Arm::A1;
+  if (arm == "arm2") return effector::Arm::A2;
+  r.fail(path, "expected arm1 or arm2, got '" + arm + "'");
+}
+
+// A pose error of one arm's part (its base, its eye camera): which arm, how far, how turned.
+template <class PoseError>
+void read_pose_error(const Reader& r, const YAML::Node& n, const std::string& path,
+                     double max_position_m, double max_rpy_rad, PoseError& e) {
+  r.expect_keys(n, path, {"arm", "position_m", "rpy_rad"});
   if (!n) return;
-  const YAML::Node be = n["base_error"];
-  r.expect_keys(be, "faults.base_error", {"arm", "position_m", "rpy_rad"});
-  if (be) {
-    if (be["arm"]) {
-      const std::string arm = be["arm"].as<std::string>();
-      if (arm == "arm1")
-        f.base_error.arm = effector::Arm::A1;
-      else if (arm == "arm2")
-        f.base_error.arm = effector::Arm::A2;
-      else
-        r.fail("faults.base_error.arm", "expected arm1 or arm2, got '" + arm + "'");
-    }
-    r.vector3(be["position_m"], "faults.base_error.position_m", f.base_error.position_m, 0.5);
-    r.vector3(be["rpy_rad"], "faults.base_error.rpy_rad", f.base_error.rpy_rad, 0.5);
-  }
+  e.arm = read_arm(r, n["arm"], path + ".arm", e.arm);
+  r.vector3(n["position_m"], path + ".position_m", e.position_m, max_position_m);
+  r.vector3(n["rpy_rad"], path + ".rpy_rad", e.rpy_rad, max_rpy_rad);
+}
+
+void read_faults(const Reader& r, const YAML::Node& n, Faults& f) {
+  r.expect_keys(n, "faults", {"base_error", "hand_eye", "ft", "camera", "gripper"});
+  if (!n) return;
+  read_pose_error(r, n["base_error"], "faults.base_error", 0.5, 0.5, f.base_error);
+  read_pose_error(r, n["hand_eye"], "faults.hand_eye", 0.05, 0.2, f.hand_eye);
   const YAML::Node ft = n["ft"];
   r.expect_keys(ft, "faults.ft",
                 {"force_noise_n", "torque_noise_nm", "force_bias_n", "torque_bias_nm"});

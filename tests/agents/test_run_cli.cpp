@@ -125,6 +125,18 @@ TEST(RunCli, FailedStageIsNamedAndOutputsKept) {
     EXPECT_EQ(failures[0][key], s["failure"][key]) << key;
 }
 
+// A run that would hang ends at its wall-time budget, named, with its outputs (a campaign gives
+// every run one).
+TEST(RunCli, AWallTimeBudgetEndsTheRunNamed) {
+  const auto dir = fresh_dir("wall");
+  const auto r = run_cli("run --moves R --max-wall-time 0.2 --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  const nlohmann::json s = read_json(dir / "summary.json");
+  ASSERT_TRUE(s.contains("failure"));
+  EXPECT_EQ(s["failure"]["guard"], "budget");
+  EXPECT_THAT(s["failure"]["cause"].get<std::string>(), HasSubstr("wall time budget of 0.2 s"));
+}
+
 TEST(RunCli, SymbolicJobStillVerifies) { expect_symbolic_run_verifies(5); }
 
 }  // namespace

@@ -2,6 +2,7 @@ bimanip_add_test(test_sim
   SOURCES
     test_cell_yaml.cpp
     test_cube_mechanism.cpp
+    test_fault_draw.cpp
     test_rendering.cpp
     test_sim_cell.cpp
     test_sim_config.cpp

@@ -177,6 +177,44 @@ TEST(SimCell, CalibrationErrorMovesTheRealBase) {
             1e-9);
 }
 
+// The hand-eye fault moves only the faulty arm's real camera, by the error in the camera frame.
+TEST(SimCell, HandEyeErrorMovesTheRealEyeCamera) {
+  const robot::CellModel model = test::irp6_like_cell();
+  SimConfig config;
+  config.faults.hand_eye.arm = Arm::A1;
+  config.faults.hand_eye.position_m = Eigen::Vector3d(0.001, 0, 0);
+  config.faults.hand_eye.rpy_rad = Eigen::Vector3d(0, 0.3 * M_PI / 180, 0);
+  const SimCell nominal(model, SimConfig{});
+  const SimCell faulty(model, config);
+  const auto camera = [](const SimCell& cell, const std::string& name) {
+    for (const effector::CameraInfo& c : cell.cameras())
+      if (c.name == name) return c.T_world_camera;
+    ADD_FAILURE() << "no camera " << name;
+    return Eigen::Isometry3d::Identity();
+  };
+  const Eigen::Isometry3d moved =
+      camera(nominal, "arm1_eye").inverse() * camera(faulty, "arm1_eye");
+  EXPECT_NEAR(moved.translation().x(), 0.001, 1e-6);
+  EXPECT_NEAR(moved.translation().tail<2>().norm(), 0.0, 1e-6);
+  EXPECT_NEAR(Eigen::AngleAxisd(moved.linear()).angle(), 0.3 * M_PI / 180, 1e-6);
+  EXPECT_LT(distance(camera(nominal, "arm2_eye"), camera(faulty, "arm2_eye")), 1e-9);
+}
+
+// The cube's real edge is the model's plus the configured error: its collision slabs grow.
+TEST(SimCell, CubeSizeErrorMakesTheRealCubeLarger) {
+  const auto slab = [](double error_m) {
+    SimConfig config;
+    config.cube.size_error_m = error_m;
+    const std::string xml = SimCell(test::irp6_like_cell(), config).mjcf();
+    const std::string key = "name=\"cube_mid_z\" type=\"box\" size=\"";
+    const std::size_t at = xml.find(key);
+    EXPECT_NE(at, std::string::npos);
+    return std::stod(xml.substr(at + key.size()));  // the slab's half edge across the axis
+  };
+  EXPECT_NEAR(slab(0.0005) - slab(0.0), 0.00025, 1e-9);
+  EXPECT_NEAR(slab(-0.0005) - slab(0.0), -0.00025, 1e-9);
+}
+
 TEST(SimCell, RejectsNonFiniteCommands) {
   SimCell cell(test::irp6_like_cell(), SimConfig{});
   effector::ArmCommand cmd;

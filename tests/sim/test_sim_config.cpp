@@ -24,8 +24,12 @@ faults:
   ft: {force_noise_n: 0.5, force_bias_n: [1, 2, 3]}
   camera: {noise_std: 4, light_scale: 0.5}
   gripper: {friction_scale: 0.3}
+  hand_eye: {arm: arm2, position_m: [0, 0.001, 0], rpy_rad: [0.005, 0, 0]}
 )");
   EXPECT_EQ(c.seed, 7u);
+  EXPECT_EQ(c.faults.hand_eye.arm, effector::Arm::A2);
+  EXPECT_DOUBLE_EQ(c.faults.hand_eye.position_m.y(), 0.001);
+  EXPECT_DOUBLE_EQ(c.faults.hand_eye.rpy_rad.x(), 0.005);
   EXPECT_DOUBLE_EQ(c.cube.jam_probability, 0.25);
   EXPECT_EQ(c.faults.base_error.arm, effector::Arm::A1);
   EXPECT_DOUBLE_EQ(c.faults.base_error.position_m.x(), 0.002);
@@ -93,6 +97,9 @@ TEST(SimConfig, ErrorsNameTheKey) {
   expect_error("seeed: 1", "seeed");
   expect_error("servo: {gripper_kp: -5}", "servo.gripper_kp");
   expect_error("servo: {kp: 1}", "servo.kp");
+  expect_error("faults: {hand_eye: {arm: left}}", "faults.hand_eye.arm");
+  expect_error("faults: {hand_eye: {rpy_rad: [0, 0, 1]}}", "faults.hand_eye.rpy_rad[2]");
+  expect_error("cube: {size_error_m: 0.01}", "cube.size_error_m");
   expect_error("[1, 2", "not valid YAML");
 }
 

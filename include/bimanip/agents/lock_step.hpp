@@ -2,7 +2,8 @@
 // The processes wired together and run in deterministic lock-step on sim time. Each macro-step:
 // the MP reads the replies of the last step and dispatches; each ECP runs one macro-step of its
 // skill; the VSP serves its sensing commands; the EDP advances the cell by the macro-step's servo
-// periods. One thread, a fixed order, no wall clock: a seed reproduces the run and its event log.
+// periods. One thread, a fixed order, no wall clock in the loop: a seed reproduces the run and its
+// event log (the optional wall-time budget only ends a run that would hang).
 
 #include <array>
 #include <memory>
@@ -18,6 +19,7 @@ namespace bimanip::agents {
 struct LockStepOptions {
   int servo_steps_per_macro = 10;  // 10 x 2 ms = the skills' 20 ms macro-step
   double max_sim_time_s = 600.0;   // the run fails past this
+  double max_wall_time_s = 0.0;    // and past this much wall time, if positive (a hang's guard)
 };
 
 class LockStep {

@@ -33,6 +33,7 @@ struct CubeConfig {
   int jammed_turns = 0;               // the first this many turn starts jam (deterministic)
   double jam_breakaway_factor = 6.0;  // a jammed layer needs this many times the break-away torque
   double mass_kg = 0.1;
+  double size_error_m = 0.0;  // the real cube is this much larger than the model's cube_size_m
   bool on_pedestal = true;  // a fixed post under the cube's start pose holds it
   std::optional<Eigen::Isometry3d> T_world_cube;  // start pose; the model's home pose if unset
 };
@@ -42,6 +43,14 @@ struct BaseCalibrationError {
   effector::Arm arm = effector::Arm::A2;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw about x, y, z
+};
+
+// The real eye-in-hand camera of `arm` sits at the model's flange-to-camera transform moved by
+// this error (in the camera frame): the hand-eye calibration is off.
+struct HandEyeError {
+  effector::Arm arm = effector::Arm::A1;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();
 };
 
 struct ForceTorqueFault {
@@ -62,6 +71,7 @@ struct GripperFault {
 
 struct Faults {
   BaseCalibrationError base_error;
+  HandEyeError hand_eye;
   ForceTorqueFault ft;
   CameraFault camera;
   GripperFault gripper;

@@ -1,0 +1,76 @@
+// `bimanip campaign` end to end, on runs cut short by a 2 s sim-time budget (each ends failed at
+// its first stage, named): a campaign's shards merged equal the campaign run whole, and a failed
+// run's own command reproduces it exactly.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <cstdlib>
+#include <sstream>
+
+#include "app/cli_runner.hpp"
+
+namespace bimanip::test {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("bimanip-campaign-test-" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string kCampaign = "campaign --runs 3 --seed 40 --max-sim-time 2 --jobs 2 ";
+
+TEST(CampaignCli, ShardsMergedEqualTheCampaignRunWhole) {
+  const fs::path whole = fresh_dir("whole"), a = fresh_dir("shard1"), b = fresh_dir("shard2");
+  const CliResult r = run_cli(kCampaign + "--out " + whole.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;  // failed runs, all named: none silent
+  EXPECT_THAT(r.out, HasSubstr("all                  3      0"));
+  EXPECT_EQ(run_cli(kCampaign + "--shard 1/2 --out " + a.string()).exit_code, 0);
+  EXPECT_EQ(run_cli(kCampaign + "--shard 2/2 --out " + b.string()).exit_code, 0);
+  const CliResult m = run_cli("campaign merge " + b.string() + " " + a.string() + " --json");
+  ASSERT_EQ(m.exit_code, 0) << m.out;
+  const nlohmann::json merged = nlohmann::json::parse(m.out);
+  const nlohmann::json unsharded = nlohmann::json::parse(read(whole / "campaign.json"));
+  EXPECT_EQ(merged, unsharded);
+  EXPECT_EQ(unsharded["totals"]["outcomes"]["failed"], 3);
+  EXPECT_EQ(unsharded["failures"][0]["guard"], "budget");
+  // A shard alone is not the campaign.
+  EXPECT_THAT(run_cli("campaign merge " + a.string()).out, HasSubstr("is missing"));
+}
+
+TEST(CampaignCli, AFailedRunIsReproducedByItsOwnCommand) {
+  const fs::path dir = fresh_dir("replay");
+  ASSERT_EQ(run_cli(kCampaign + "--fault-classes base_error --out " + dir.string()).exit_code, 0);
+  const nlohmann::json c = nlohmann::json::parse(read(dir / "campaign.json"));
+  const std::string command = c["failures"][1]["reproduce"];  // seed 41's
+  ASSERT_EQ(command.rfind("bimanip run ", 0), 0u) << command;
+  const fs::path run = dir / "runs/seed-41";
+  EXPECT_TRUE(fs::exists(run / "faults.yaml"));
+  EXPECT_THAT(read(run / "faults.yaml"), HasSubstr("base_error"));
+  const std::string events = read(run / "events.jsonl");
+  const std::string summary_failure =
+      nlohmann::json::parse(read(run / "summary.json"))["failure"].dump();
+  fs::remove(run / "events.jsonl");
+  // The command as printed, from the campaign's directory (it exits 3: the run fails again).
+  const std::string shell = "cd " + dir.string() + " && " + std::string(BIMANIP_CLI) +
+                            command.substr(std::string("bimanip").size()) + " > /dev/null 2>&1";
+  EXPECT_NE(std::system(shell.c_str()), 0);
+  EXPECT_EQ(read(run / "events.jsonl"), events);
+  EXPECT_EQ(nlohmann::json::parse(read(run / "summary.json"))["failure"].dump(), summary_failure);
+}
+
+}  // namespace
+}  // namespace bimanip::test
