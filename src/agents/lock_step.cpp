@@ -21,19 +21,26 @@ const MpResult& LockStep::run() {
   while (!mp_.finished()) {
     const double t = edp_.time_s();
     if (t >= t_end) {
-      mp_.abort(t, fmt::format("sim time budget of {:g} s spent", options_.max_sim_time_s));
+      mp_.abort(t, "budget", fmt::format("sim time budget of {:g} s spent", options_.max_sim_time_s));
       break;
     }
     if (options_.max_wall_time_s > 0 && macro_steps_ % kWallCheckEvery == 0 &&
         std::chrono::steady_clock::now() >= wall_end) {
-      mp_.abort(t, fmt::format("wall time budget of {:g} s spent", options_.max_wall_time_s));
+      mp_.abort(t, "budget", fmt::format("wall time budget of {:g} s spent", options_.max_wall_time_s));
       break;
     }
-    mp_.tick(t, ecps, vsp_);
-    if (mp_.finished()) break;
-    for (Ecp* e : ecps) e->tick(t, mp_.skill_reports);
-    vsp_.tick(t, mp_.sense_reports);
-    edp_.advance(options_.servo_steps_per_macro);
+    // An error no skill or task expected (the simulator's, a library's) ends the run named, so
+    // that its outputs are written like those of any failed run.
+    try {
+      mp_.tick(t, ecps, vsp_);
+      if (mp_.finished()) break;
+      for (Ecp* e : ecps) e->tick(t, mp_.skill_reports);
+      vsp_.tick(t, mp_.sense_reports);
+      edp_.advance(options_.servo_steps_per_macro);
+    } catch (const std::exception& e) {
+      mp_.abort(t, "exception", e.what());
+      break;
+    }
     ++macro_steps_;
   }
   return mp_.result();

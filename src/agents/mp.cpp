@@ -24,14 +24,14 @@ void Mp::fail(RunFailure f) {
   result_.success = false;
 }
 
-void Mp::abort(double t_s, const std::string& why) {
+void Mp::abort(double t_s, const std::string& guard, const std::string& why) {
   if (result_.finished) return;
   RunFailure f{t_s,
                current_ ? current_->phase.stage : "",
                current_ ? current_->phase.name : "",
                "mp",
                "",
-               "budget",
+               guard,
                why};
   fail(std::move(f));
 }

@@ -169,5 +169,23 @@ TEST(LockStep, SimTimeBudgetEndsTheRun) {
   EXPECT_LE(rig.plant.time_s() - t0, 0.15);
 }
 
+// An error nothing expected, thrown from inside the loop, ends the run named (guard "exception",
+// its message as the cause) instead of escaping it, so the run's outputs are still written.
+TEST(LockStep, AnUnexpectedErrorEndsTheRunNamed) {
+  struct Throwing final : Task {
+    std::optional<Phase> next(const PhaseOutcome* last) override {
+      if (last == nullptr) return Phase{"sensing", "look", {}, {}};
+      throw std::runtime_error("the simulator is unstable");
+    }
+  } task;
+  Rig rig(1);
+  LockStep run(rig.io, task);
+  const MpResult& r = run.run();
+  ASSERT_TRUE(r.failure.has_value());
+  EXPECT_EQ(r.failure->guard, "exception");
+  EXPECT_EQ(r.failure->stage, "sensing");
+  EXPECT_EQ(r.failure->cause, "the simulator is unstable");
+}
+
 }  // namespace
 }  // namespace bimanip::agents

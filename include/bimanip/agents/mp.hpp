@@ -41,8 +41,8 @@ class Mp {
   Mailbox<SenseReport> sense_reports;
 
   void tick(double t_s, std::array<Ecp*, 2> ecps, Vsp& vsp);
-  // Ends the run as failed from outside (the sim-time budget ran out).
-  void abort(double t_s, const std::string& why);
+  // Ends the run from outside the task: `guard` names why ("budget", "exception").
+  void abort(double t_s, const std::string& guard, const std::string& why);
 
   [[nodiscard]] const MpResult& result() const { return result_; }
   [[nodiscard]] bool finished() const { return result_.finished; }
