@@ -194,6 +194,12 @@ void CubeTask::after_look(const PhaseOutcome& last) {
   report_.final_look = v.ok ? fmt::format("{} of {} visible faces one colour each", uniform, faces)
                             : config_.view.camera + " camera: " + v.detail;
   stage({"look", last.t_start_s, last.t_end_s, true, report_.final_look});
+  // Not one face of the cube where the last release put it: it is not there (dropped, or it fell
+  // off its post), whatever the plan's steps reported.
+  if (faces == 0)
+    throw TaskFailure("look", "cube_seen",
+                      "the final look sees no face of the cube where it was put down (" +
+                          report_.final_look + ")");
 }
 
 std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {

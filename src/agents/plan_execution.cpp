@@ -67,6 +67,8 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
         c.parameters.set("holder", std::string(effector::name(other(step.arm))))
             .set("holder_T_tool_cube",
                  planned_tool_[other(step.arm)].inverse() * step.T_world_cube);
+      } else if (placed_by_) {
+        c.parameters.set("placed_by", std::string(effector::name(*placed_by_)));
       }
       break;
     case task::SkillKind::Grasp:
@@ -106,6 +108,7 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
       c.label = "carry the cube";
       c.parameters.set("path", config_path(step.via))
           .set("holding", true)
+          .set("frame_corrected", options_.look_before_grasp)
           .set("place", true)
           .set("place_force_n", 8.0)
           .set("max_force_n", options_.max_contact_force_n);
@@ -141,7 +144,10 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
     in_turn_ = true;
   }
   if (step.skill == task::SkillKind::Grasp) holding_[step.arm] = true;
-  if (step.skill == task::SkillKind::Release) holding_[step.arm] = false;
+  if (step.skill == task::SkillKind::Release) {
+    holding_[step.arm] = false;
+    if (!holding_[other(step.arm)]) placed_by_ = step.arm;  // it let go of a cube it put down
+  }
   planned_tool_[step.arm] = step.T_world_tool;
   return p;
 }

@@ -119,6 +119,15 @@ void PlantCell::knock_out(Arm arm) {
   holder_engaged_ = true;
 }
 
+void PlantCell::slip(Arm arm, double open_m, double for_s) {
+  ArmState& s = arms_[index(arm)];
+  s.width += open_m;
+  s.width_rate = 0.0;
+  grips_[index(arm)].attached = false;
+  slip_until_s_[index(arm)] = time_ + for_s;
+  update_sensors();
+}
+
 void PlantCell::step() {
   const double h = config_.servo_period_s / config_.substeps;
   for (int i = 0; i < config_.substeps; ++i) substep(h);
@@ -160,6 +169,7 @@ void PlantCell::substep(double h) {
                                   config_.jaw_servo_damping * s.width_rate,
                               -fmax, fmax);
     if (config_.gripper_stuck[a] && f_act > 0) f_act = 0.0;
+    if (time_ < slip_until_s_[a]) f_act = 0.0;  // slipped: the jaws are not driven yet
     s.actuator_force = std::abs(f_act);
     s.width_rate += h * (f_act + pad) / config_.jaw_moving_mass;
     if (config_.gripper_stuck[a] && s.width_rate > 0) s.width_rate = 0.0;  // blocked: cannot open

@@ -118,5 +118,31 @@ TEST(CubeTask, RefusesACubeBeyondTheHomeToleranceNamingTheBound) {
   }
 }
 
+// The plan's steps all reported done, yet the final look sees no face where the cube was put
+// down: the run fails naming the look, not "solved".
+TEST(CubeTask, AFinalLookThatSeesNoCubeFailsTheRun) {
+  Rig rig;
+  auto phase = rig.task.next(nullptr);
+  PhaseOutcome o = seen(*phase, cube_at(0, 0, 0));
+  double t = 3.1;
+  for (int i = 0; i < 1000 && (phase = rig.task.next(&o)); ++i) {
+    o = PhaseOutcome{*phase, {}, {}, t, t + 0.1};
+    t += 0.1;
+    if (phase->stage != "look") continue;
+    o = seen(*phase, cube_at(0, 0, 0));
+    o.senses.front().job = "look";
+    o.senses.front().result.detail = "0 stickers sampled";  // facelets all '?'
+    try {
+      (void)rig.task.next(&o);
+      FAIL() << "a look without the cube ended the task";
+    } catch (const TaskFailure& e) {
+      EXPECT_EQ(e.stage(), "look");
+      EXPECT_EQ(e.check(), "cube_seen");
+    }
+    return;
+  }
+  FAIL() << "the task never reached its final look";
+}
+
 }  // namespace
 }  // namespace bimanip::agents

@@ -96,6 +96,9 @@ class PlantCell final : public effector::CellHardware {
   void set_gripper_width(Arm arm, double width_m);
   void place_cube(const Eigen::Vector3d& p_world);  // the holder re-centres there
   void knock_out(Arm arm);                          // the cube is torn from this gripper
+  // The pads jump off the cube (a slip): the jaws open by `open_m` and their servo is off for
+  // `for_s`; the cube stays where it is (the other hand holds it).
+  void slip(Arm arm, double open_m, double for_s);
   [[nodiscard]] Eigen::Isometry3d T_world_cube() const;
   [[nodiscard]] double face_angle_rad() const { return theta_; }
   [[nodiscard]] int quarter_turns() const;
@@ -148,6 +151,7 @@ class PlantCell final : public effector::CellHardware {
   bool turn_in_progress_ = false;
   double time_ = 0.0;
   long long steps_ = 0;
+  std::array<double, 2> slip_until_s_{};  // the jaw servo is off until then (slip())
   std::mt19937 rng_;
 };
 

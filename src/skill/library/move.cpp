@@ -9,6 +9,27 @@
 #include "joint_path.hpp"
 
 namespace bimanip::skill::library {
+namespace {
+
+// The path with every via-point's tool moved by `shift_m` (world), each solved nearest the
+// point it replaces; the path as given if some point has no solution (it stays feasible).
+skill::ConfigPath shifted(CellIo& io, Arm arm, const skill::ConfigPath& path,
+                          const Eigen::Vector3d& shift_m) {
+  const robot::ArmKinematics& kin = io.controller(arm).kinematics();
+  const Eigen::Isometry3d& T_world_base = io.T_world_base(arm);
+  skill::ConfigPath out;
+  for (const Eigen::VectorXd& q : path) {
+    const effector::JointVector qj = q;
+    const Eigen::Isometry3d T = T_world_base.inverse() * Eigen::Translation3d(shift_m) *
+                                T_world_base * kin.T_base_tool(qj);
+    const std::optional<effector::JointVector> moved = kin.inverse_nearest(T, qj);
+    if (!moved) return path;
+    out.push_back(*moved);
+  }
+  return out;
+}
+
+}  // namespace
 
 using skill::Guard;
 using skill::ModeKind;
@@ -29,6 +50,15 @@ SkillDefinition move_skill() {
                  "the last point puts the held object down on a support: on the way there, a "
                  "wrist force over place_force_n means it has landed (stop, success)")
         .real("place_force_n", "N", 6.0, 0.5, 100.0, "the force that means the object landed")
+        .boolean("frame_corrected", false,
+                 "holding: every via-point's tool moves by this hand's frame offset "
+                 "(CellIo::frame_offset, as its eye camera measured it; none yet: unchanged), so that "
+                 "the object goes where the plan has it in the localize camera's frame, not the "
+                 "hand's (a put-down lands on its support; unchanged if a point has no IK)")
+        .real("min_frame_shift_m", "m", 0.004, 0.0, 0.05,
+              "frame_corrected: a smaller offset is not applied. A sighting's own error is 1-2 "
+              "mm (more with a hand-eye error, which no carry should follow); a put-down "
+              "off its post by less stands (the 57 mm cube on the 16 mm post tips at 8 mm)")
         .real("max_force_n", "N", 499.0, 0.5, 500.0, "wrist force that means an unexpected contact")
         .real("position_tolerance_m", "m", 0.002, 1e-5, 0.05, "arrival: tool position error")
         .real("angle_tolerance_rad", "rad", 0.02, 1e-5, 0.5, "arrival: tool rotation error")
@@ -43,7 +73,12 @@ SkillDefinition move_skill() {
     if (width >= 0) check_jaw_width(io.cell().arms[index(arm)].gripper, "move", "jaw_width_m", width);
     const ArmSignals& s = io.signals(arm);
     const std::string prefix(effector::name(arm));
-    const JointPath path(io, arm, p.path("path"),
+    const std::optional<Eigen::Vector3d>& offset = io.frame_offset(arm);
+    const bool correct = p.boolean("frame_corrected") && offset &&
+                         offset->norm() >= p.real("min_frame_shift_m");
+    const skill::ConfigPath points =
+        correct ? shifted(io, arm, p.path("path"), *offset) : p.path("path");
+    const JointPath path(io, arm, points,
                          io.space()->declare<double>(prefix + "/move/point", "",
                                                      SignalOrigin::Internal,
                                                      "via-points of Move commanded so far"));

@@ -32,9 +32,10 @@ bool line_in_reach(CellIo& io, Arm arm, const Eigen::Isometry3d& T_world_goal) {
 
 ReachLook::ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
                      const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder,
-                     double back_m, const control::CartesianLimits& limits)
+                     std::optional<Arm> placed_by, double back_m,
+                     const control::CartesianLimits& limits)
     : io_(&io), arm_(arm), goal_(goal), cube_planned_(cube_planned), holder_(holder),
-      back_m_(back_m), limits_(limits) {
+      placed_by_(holder ? std::nullopt : placed_by), back_m_(back_m), limits_(limits) {
   const robot::ArmModel& am = io.cell().arms[effector::index(arm)];
   const Eigen::Vector3d cam = (am.T_flange_tool.inverse() * am.T_flange_camera).translation();
   const Eigen::Vector3d side(-cam.x(), -cam.y(), 0.0);  // puts the camera on the axis
@@ -71,9 +72,22 @@ Eigen::Isometry3d ReachLook::start(skill::State& x, const Eigen::Isometry3d& pla
   return i >= 0 ? pose(goal, i) : x.get(goal_) * Eigen::Translation3d(0, 0, -back_m_);
 }
 
+std::optional<Arm> ReachLook::expected_by() const {
+  return holder_ ? std::optional<Arm>(holder_->arm) : placed_by_;
+}
+
 Eigen::Isometry3d ReachLook::unsighted(const Eigen::Isometry3d& T_world_goal) const {
-  if (!holder_) return T_world_goal;
-  return Eigen::Translation3d(io_->sighted_shift(arm_)) * T_world_goal;
+  const std::optional<Arm> by = expected_by();
+  if (!by || *by == arm_) return T_world_goal;
+  const auto& relative = io_->relative_offset(arm_);
+  const auto& mine = io_->frame_offset(arm_);
+  const auto& theirs = io_->frame_offset(*by);
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // nothing measured yet
+  if (relative)
+    shift = *relative;
+  else if (mine && theirs)
+    shift = *mine - *theirs;
+  return Eigen::Translation3d(shift) * T_world_goal;
 }
 
 Eigen::Isometry3d ReachLook::pose(const Eigen::Isometry3d& T_world_goal, int i) const {
@@ -106,7 +120,15 @@ void ReachLook::capture(skill::State& x) const {
   // error turns the hand (the tilt is reported).
   const Eigen::Vector3d shift = seen->T_world_cube.translation() - expected.translation();
   x.set(goal_, Eigen::Translation3d(shift) * x.get(goal_));
-  if (holder_) io.set_sighted_shift(arm_, shift);
+  // Expected where the localize camera saw it, the shift is this hand's frame offset; where the
+  // other hand's kinematics put it, this hand's offset from that hand's.
+  const std::optional<Arm> by = expected_by();
+  if (!by) io.set_frame_offset(arm_, shift);
+  if (by && *by != arm_) {
+    io.set_relative_offset(arm_, shift);
+    if (!io.frame_offset(arm_) && io.frame_offset(*by))
+      io.set_frame_offset(arm_, shift + *io.frame_offset(*by));
+  }
   x.set(shift_m_, shift.norm());
   x.set(tilt_rad_,
         Eigen::AngleAxisd(expected.linear().transpose() * seen->T_world_cube.linear()).angle());
@@ -121,7 +143,7 @@ void ReachLook::add_modes(Automaton& a, const std::string& after, const skill::G
   a.flow("look",
          {fmt::format("capture '{}_eye' once on entry; found, the goal moves by seen - expected "
                       "centre; else next_look_pose := the next reachable look pose (none: the "
-                      "goal moves by the last sighted correction)",
+                      "goal moves by the hands' last sighted frame offsets)",
                       effector::name(arm_)),
           {sighted_, shift_m_, tilt_rad_, goal_, next_},
           [self](skill::FlowContext& c) {
@@ -156,7 +178,7 @@ void ReachLook::add_modes(Automaton& a, const std::string& after, const skill::G
   a.edge("look", "align", (captured && found).named("sighted"));
   a.edge("look", "next_look",
          (captured && Guard::is_false("unseen", sighted_) && another).named("look_again"));
-  // Not found from any look pose in reach: the goal has moved by the last sighted correction.
+  // Not found from any look pose in reach: the goal has moved by the hands' frame offsets.
   a.edge("look", "align", (captured && Guard::is_false("unseen", sighted_)).named("not_sighted"));
   a.edge("next_look", "look", motion_finished(*io_, arm_, "at_look_pose"));
   for (const char* m : {"next_look", "align"})

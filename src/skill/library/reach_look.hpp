@@ -5,15 +5,16 @@
 //
 // Where the cube is expected: held by the other hand, where that hand's measured pose and its
 // grip (the plan's hand-to-cube transform) put it, so the hand-overs' errors do not add up;
-// otherwise where the plan has it. The goal keeps its place on the expected cube.
+// otherwise where the plan has it (where the localize camera saw it, or where a hand put it
+// down). The goal keeps its place on the expected cube.
 //
 // The camera sits beside the jaws (7 cm off the approach axis): from the jaws' pre-approach pose
 // the cube is at the image's edge behind a finger. The look poses put the camera on the approach
 // axis, from nearer to further back and less to the side; the hand takes the first it can reach
 // in a straight line within its joint limits (they are not planned), and the next when a capture
 // does not find the cube. None in reach or none finding it, the goal moves by this hand's last
-// sighted correction against the other hand's kinematics (CellIo::sighted_shift: the two bases'
-// relative error, about the same where the cube is handled), and the edge says so.
+// sighted offset from the other hand's kinematics (CellIo::relative_offset), or before the first
+// by the two hands' frame offsets (each sighted at the cube as localized), and the edge says so.
 
 #include <optional>
 #include <vector>
@@ -33,9 +34,11 @@ class ReachLook {
  public:
   // `goal`: Reach's world tool goal (the look moves it); `cube_planned`: where the plan put the
   // cube for that goal; `back_m`: the pre-approach distance; `limits`: Reach's transit limits.
+  // `placed_by`: with no holder, the hand that last put the cube down (none: it stands where
+  // the localize camera saw it).
   ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
-            const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder, double back_m,
-            const control::CartesianLimits& limits);
+            const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder,
+            std::optional<Arm> placed_by, double back_m, const control::CartesianLimits& limits);
 
   // On the transit's entry: sets the expected cube and the goal on it, and the look pose in use;
   // returns where the transit goes (that look pose, or the pre-approach pose of the goal moved by
@@ -55,7 +58,9 @@ class ReachLook {
  private:
   [[nodiscard]] int reachable_from(const Eigen::Isometry3d& T_world_goal, int from) const;
   [[nodiscard]] Eigen::Isometry3d pose(const Eigen::Isometry3d& T_world_goal, int i) const;
-  // The goal moved by the last sighted correction (held cubes only: else unchanged).
+  // The hand whose kinematics put the cube where it is expected (none: the localize camera).
+  [[nodiscard]] std::optional<Arm> expected_by() const;
+  // The goal moved by the hands' sighted offsets (unchanged for a cube as localized).
   [[nodiscard]] Eigen::Isometry3d unsighted(const Eigen::Isometry3d& T_world_goal) const;
   void capture(skill::State& x) const;
 
@@ -64,6 +69,7 @@ class ReachLook {
   skill::Signal<Eigen::Isometry3d> goal_, expected_;
   Eigen::Isometry3d cube_planned_;
   std::optional<CubeHolder> holder_;
+  std::optional<Arm> placed_by_;
   double back_m_;
   control::CartesianLimits limits_;
   std::vector<Eigen::Vector3d> offsets_;  // look poses: tool-frame offsets from the goal

@@ -37,7 +37,8 @@ SkillDefinition turn_skill() {
         .integer("max_retries", 2, 0, 10, "wiggle-and-retry attempts before the jam is a failure")
         .integer("reseats", 0, 0, 10,
                  "after the wiggles: loosen the jaws and grip again (unloading the cube), then "
-                 "wiggle again; this many times before the jam is a failure")
+                 "wiggle again; this many times before the jam is a failure. A pad slipping off "
+                 "the layer re-seats the grip the same way, from the same count")
         .real("reseat_open_m", "m", 0.006, 0.001, 0.03, "how far the jaws open to re-seat")
         .real("grip_force_n", "N", 40.0, 1.0, 200.0, "grip force of the re-seated grasp")
         .real("tolerance_rad", "rad", 0.08, 0.001, 0.5,
@@ -228,6 +229,17 @@ SkillDefinition turn_skill() {
     }
     jam = (jam && Guard::after("stalled", jam_time)).named("jam");
     const Guard lost = Guard::is_false("lost_grip", s.both_contacts);
+    const long max_reseats = p.integer("reseats");
+    const Guard reseats_left = Guard::below("reseats_left", reseats, max_reseats - 0.5);
+    // A pad that slipped off the layer (low friction, the lock's click) while the other hand holds
+    // the cube: re-seat the grip (open a little, close again) and go on; it counts as a re-seat.
+    const skill::Reset count_reseat{"reseats += 1, retries := 0", {reseats, retries},
+                                    [=](skill::State& x) {
+                                      x.set(reseats, x.get(reseats) + 1);
+                                      x.set(retries, 0.0);
+                                    }};
+    for (const char* m : {"rotate", "settle"})
+      a->edge(m, "loosen", (lost && reseats_left).named("slip_reseat"), count_reseat);
     a->edge("rotate", "lost_grip", lost);
     a->edge("rotate", "settle", near_goal);
     a->edge("rotate", "wiggle",
@@ -236,13 +248,7 @@ SkillDefinition turn_skill() {
             skill::Reset{"retries += 1", {retries}, [=](skill::State& x) {
                            x.set(retries, x.get(retries) + 1);
                          }});
-    const long max_reseats = p.integer("reseats");
-    const Guard reseats_left = Guard::below("reseats_left", reseats, max_reseats - 0.5);
-    a->edge("rotate", "loosen", (jam && reseats_left).named("jam_reseat"),
-            skill::Reset{"reseats += 1, retries := 0", {reseats, retries}, [=](skill::State& x) {
-                           x.set(reseats, x.get(reseats) + 1);
-                           x.set(retries, 0.0);
-                         }});
+    a->edge("rotate", "loosen", (jam && reseats_left).named("jam_reseat"), count_reseat);
     a->edge("rotate", "jammed", jam.named("jam_persists"));
     const double reseat_open = p.real("reseat_open_m"), grip = p.real("grip_force_n");
     a->flow("loosen", {fmt::format("admittance Tz = 0; gripper width -> grip width + {:g} m",
@@ -267,6 +273,18 @@ SkillDefinition turn_skill() {
                            }) ||
              Guard::after("loosen_time", 0.5))
                 .named("loosened"));
+    // Closed past where the layer was, or on one pad only: the layer is not between the jaws any
+    // more (a grip re-seats in about half a second).
+    a->edge("regrip", "lost_grip",
+            (Guard::custom("lost_grip",
+                           fmt::format("{} < {} - {:g} m", s.width.name(), start_width.name(),
+                                       reseat_open),
+                           {s.width, start_width},
+                           [=](const skill::GuardContext& c) {
+                             return c.x.get(s.width) < c.x.get(start_width) - reseat_open;
+                           }) ||
+             (Guard::is_false("no_pads", s.both_contacts) && Guard::after("regrip_time", 1.5)))
+                .named("lost_grip"));
     a->edge("regrip", "rotate",
             (Guard::is_true("both_pads", s.both_contacts) &&
              Guard::above("pressing", s.normal_force, 0.5 * grip) &&

@@ -118,6 +118,8 @@ ScenarioResult run(Rig& rig, const AutomatonPtr& task, double seconds,
   r.arm1_tool = rig.plant.T_world_tool(Arm::A1);
   r.arm2_tool = rig.plant.T_world_tool(Arm::A2);
   r.located = ex.state().get(rig.io.cube_pose());
+  r.arm1_frame_offset = rig.io.frame_offset(Arm::A1).value_or(Eigen::Vector3d::Zero());
+  r.arm1_relative_offset = rig.io.relative_offset(Arm::A1).value_or(Eigen::Vector3d::Zero());
   r.summary = skill::summarize(trace.events());
   return r;
 }
@@ -231,6 +233,28 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
                  10.0);
     });
   }
+  // The cube stands where arm2 put it down, off by arm2's frame against arm1's. Unsighted (every
+  // look misses), the goal moves by the hands' frame offsets as measured before (no relative
+  // offset yet); sighted, the look measures arm1's offset from arm2's, and its first frame
+  // offset from arm2's.
+  for (const char* name : {"reach_unsighted_by_frame_offsets", "reach_sights_a_placed_cube"}) {
+    s.emplace_back(name, [name] {
+      Rig rig;
+      rig.plant.place_cube(model().T_world_cube_home.translation() +
+                           Eigen::Vector3d(0.004, -0.003, 0));
+      const bool blind = std::string(name) == "reach_unsighted_by_frame_offsets";
+      if (blind) rig.io.set_frame_offset(Arm::A1, Eigen::Vector3d(0.001, 0, 0));
+      rig.io.set_frame_offset(Arm::A2, Eigen::Vector3d(-0.003, 0.003, 0));
+      FlakyLocalizer flaky(rig.blob, blind ? 100 : 0);
+      rig.io.set_localizer(&flaky);
+      return run(rig, rig.skill("reach", Arm::A1,
+                                reach_goal(grasp(Arm::A1))
+                                    .set("look", true)
+                                    .set("cube_planned", model().T_world_cube_home)
+                                    .set("placed_by", std::string("arm2"))),
+                 10.0);
+    });
+  }
   s.emplace_back("reach_free", [] {
     Rig rig;
     return run(rig, rig.skill("reach", Arm::A1, reach_goal(grasp(Arm::A1))), 10.0);
@@ -341,15 +365,33 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
                        .set("planned_start", planned),
                    15.0);
   });
-  s.emplace_back("turn_loses_grip", [] {
+  // The pads slip off the layer as the turn settles (the jaws spring 2.5 mm open and take 0.1 s
+  // to be driven again; the other hand still holds the cube): the Turn re-seats its grip and
+  // ends turned.
+  s.emplace_back("turn_slips_in_settle", [] {
     bool done = false;
-    return two_arm({}, {}, 15.0, [&](Rig& rig, skill::Executor& ex) {
-      if (!done && in_mode(ex, "arm2.turn:rotate")) {
-        rig.plant.knock_out(Arm::A2);
-        done = true;
-      }
-    });
+    return two_arm({}, ParameterSet().set("reseats", 1L), 15.0,
+                   [&](Rig& rig, skill::Executor& ex) {
+                     if (!done && in_mode(ex, "arm2.turn:settle")) {
+                       rig.plant.slip(Arm::A2, 0.0025, 0.1);
+                       done = true;
+                     }
+                   });
   });
+  // Torn out of the hand: the re-seat closes on nothing (or there is none left), and the grip is
+  // lost for good.
+  for (const long reseats : {1L, 0L}) {
+    s.emplace_back(reseats > 0 ? "turn_loses_grip" : "turn_loses_grip_no_reseat", [reseats] {
+      bool done = false;
+      return two_arm({}, ParameterSet().set("reseats", reseats), 15.0,
+                     [&](Rig& rig, skill::Executor& ex) {
+                       if (!done && in_mode(ex, "arm2.turn:rotate")) {
+                         rig.plant.knock_out(Arm::A2);
+                         done = true;
+                       }
+                     });
+    });
+  }
   s.emplace_back("turn_halted", [] {
     bool done = false;
     double t_rotate = -1;

@@ -26,6 +26,9 @@ struct ScenarioResult {
   Eigen::Isometry3d arm1_tool = Eigen::Isometry3d::Identity(),
                     arm2_tool = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d located = Eigen::Isometry3d::Identity();
+  // CellIo's sighted offsets of arm1 at the end (the relative one zero when none).
+  Eigen::Vector3d arm1_frame_offset = Eigen::Vector3d::Zero(),
+                  arm1_relative_offset = Eigen::Vector3d::Zero();
   std::string summary;
 };
 

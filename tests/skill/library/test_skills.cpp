@@ -57,6 +57,10 @@ TEST(Reach, ALookMovesTheGoalWithTheSightedCube) {
     const Eigen::Isometry3d goal = grasp_pose(cell, effector::Arm::A1, cube, 0.0095);
     EXPECT_LT((r.arm1_tool.translation() - goal.translation()).norm(), 0.0015) << name;
   }
+  // Sighted as localized (the plan's pose), the cube's offset is the hand's frame offset.
+  const auto r = run_scenario("reach_looks");
+  EXPECT_LT((r.arm1_frame_offset - Eigen::Vector3d(0.004, -0.003, 0)).norm(), 0.0015)
+      << r.arm1_frame_offset.transpose();
 }
 
 TEST(Reach, ALookThatFindsNothingLooksAgainFromTheNextLookPose) {
@@ -65,6 +69,31 @@ TEST(Reach, ALookThatFindsNothingLooksAgainFromTheNextLookPose) {
   EXPECT_TRUE(fired(r, "arm1.reach:look->next_look"));
   EXPECT_TRUE(fired(r, "arm1.reach:next_look->look"));
   EXPECT_TRUE(fired(r, "arm1.reach:look->align"));
+}
+
+// The frame offsets: arm1's is 1 mm, arm2's (-3, 3) mm, so a cube arm2 put down 5 mm off the
+// plan's pose stands (4, -3) mm off in arm1's frame.
+TEST(Reach, AnUnsightedGoalMovesByTheHandsFrameOffsets) {
+  const auto& cell = robot::load_cell_model(robot::default_cell_path());
+  const auto r = run_scenario("reach_unsighted_by_frame_offsets");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm1.reach:look->align")) << r.summary;  // not_sighted, at the last pose
+  EXPECT_TRUE(fired(r, "arm1.reach:look->next_look"));
+  Eigen::Isometry3d cube = cell.T_world_cube_home;
+  cube.translation() = r.cube_position;
+  const Eigen::Isometry3d goal = grasp_pose(cell, effector::Arm::A1, cube, 0.0095);
+  EXPECT_LT((r.arm1_tool.translation() - goal.translation()).norm(), 0.0015);
+}
+
+TEST(Reach, ASightingMeasuresTheHandsFrameOffset) {
+  const auto r = run_scenario("reach_sights_a_placed_cube");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  // Sighted (4, -3) mm from where arm2 put it: arm1's frame is that far from arm2's, and (its
+  // first) arm1's frame offset against the localize camera is that plus arm2's (-3, 3) mm.
+  EXPECT_LT((r.arm1_relative_offset - Eigen::Vector3d(0.004, -0.003, 0.0)).norm(), 0.0015)
+      << r.arm1_relative_offset.transpose();
+  EXPECT_LT((r.arm1_frame_offset - Eigen::Vector3d(0.001, 0.0, 0.0)).norm(), 0.0015)
+      << r.arm1_frame_offset.transpose();
 }
 
 TEST(Reach, AContactWhileLookingIsAnUnexpectedContact) {
@@ -171,10 +200,24 @@ TEST(Turn, PersistentJamFailsAfterTheRetries) {
   EXPECT_EQ(r.quarter_turns, 0);
 }
 
+TEST(Turn, APadThatSlipsOffIsReseatedAndTheTurnEnds) {
+  const auto r = run_scenario("turn_slips_in_settle");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm2.turn:settle->loosen")) << r.summary;
+  EXPECT_TRUE(fired(r, "arm2.turn:regrip->rotate"));
+  EXPECT_EQ(r.quarter_turns, -1);
+  EXPECT_TRUE(r.arm2_holding);
+}
+
 TEST(Turn, LosingTheGripFails) {
   const auto r = run_scenario("turn_loses_grip");
   EXPECT_EQ(r.status, Status::Failed);
   EXPECT_EQ(r.failure_what, "lost_grip") << r.failure;
+  EXPECT_TRUE(fired(r, "arm2.turn:rotate->loosen")) << r.summary;  // it tried to re-seat first
+  EXPECT_TRUE(fired(r, "arm2.turn:regrip->lost_grip")) << r.summary;
+  const auto none_left = run_scenario("turn_loses_grip_no_reseat");
+  EXPECT_EQ(none_left.failure_what, "lost_grip") << none_left.failure;
+  EXPECT_TRUE(fired(none_left, "arm2.turn:rotate->lost_grip")) << none_left.summary;
 }
 
 TEST(Turn, HaltingUnloadsTheTorqueAndIsNotAFailure) {

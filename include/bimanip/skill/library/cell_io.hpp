@@ -6,6 +6,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 #include "bimanip/control/arm_controller.hpp"
 #include "bimanip/skill/executor.hpp"
@@ -68,13 +69,27 @@ class CellIo final : public skill::Environment {
   void set_localizer(CubeLocalizer* localizer) { localizer_ = localizer; }
   [[nodiscard]] CubeLocalizer* localizer() const { return localizer_; }
 
-  // How far this hand's eye camera last found the cube from where the hand's kinematics expected
-  // it (world; zero before its first sighting). Kept from one skill to the next: Reach moves a
-  // goal it cannot sight by it (a base error moves the hand alike where the cube is handled).
-  [[nodiscard]] const Eigen::Vector3d& sighted_shift(Arm arm) const {
-    return sighted_shift_[index(arm)];
+  // Kept from one skill to the next, as the hands' eye cameras measure them (world; a base error
+  // moves a hand about alike wherever the cube is handled):
+  // - frame_offset: where this hand's kinematics see the cube against where the localize camera
+  //   has it: sighted at the cube as localized, or once, at its first sighting of a cube the
+  //   other hand put, from that hand's (none before). A carry moves its via-points by it, so
+  //   that a put-down lands where the camera saw the post.
+  // - relative_offset: how far this hand last sighted the cube from where the other hand's
+  //   kinematics put it (none before). A Reach that cannot sight the cube moves its goal by it,
+  //   or by the two frame offsets' difference before the first. Kept apart: chaining the two
+  //   hands' sightings at every hand-over would add up their errors (2 mm per hand-over on
+  //   seed 38's arm2 base error).
+  [[nodiscard]] const std::optional<Eigen::Vector3d>& frame_offset(Arm arm) const {
+    return frame_offset_[index(arm)];
   }
-  void set_sighted_shift(Arm arm, const Eigen::Vector3d& shift) { sighted_shift_[index(arm)] = shift; }
+  void set_frame_offset(Arm arm, const Eigen::Vector3d& offset) { frame_offset_[index(arm)] = offset; }
+  [[nodiscard]] const std::optional<Eigen::Vector3d>& relative_offset(Arm arm) const {
+    return relative_offset_[index(arm)];
+  }
+  void set_relative_offset(Arm arm, const Eigen::Vector3d& offset) {
+    relative_offset_[index(arm)] = offset;
+  }
 
   // Convenience for flows: Cartesian goals in the world frame.
   void move_tool_world(Arm arm, const Eigen::Isometry3d& T_world_tool,
@@ -91,7 +106,7 @@ class CellIo final : public skill::Environment {
   std::array<ArmSignals, 2> signals_;
   Signal<Eigen::Isometry3d> cube_pose_;
   CubeLocalizer* localizer_ = nullptr;
-  std::array<Eigen::Vector3d, 2> sighted_shift_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<std::optional<Eigen::Vector3d>, 2> frame_offset_, relative_offset_;
 };
 
 // Guard: the arm's motion has finished and the mode has run at least one macro-step (so a
