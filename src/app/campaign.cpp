@@ -340,7 +340,7 @@ CampaignFile read_campaign(const nlohmann::json& j, const std::string& source) {
   return c;
 }
 
-nlohmann::json merge_campaigns(const std::vector<CampaignFile>& shards) {
+nlohmann::json merge_campaigns(const std::vector<CampaignFile>& shards, bool complete) {
   if (shards.empty()) throw std::invalid_argument("campaign merge: no campaign given");
   const CampaignSpec& spec = shards.front().spec;
   const nlohmann::json want = spec_json(spec, {});
@@ -358,7 +358,7 @@ nlohmann::json merge_campaigns(const std::vector<CampaignFile>& shards) {
     }
   }
   for (const RunSpec& r : plan_runs(spec))
-    if (seen.count(r.index) == 0)
+    if (complete && seen.count(r.index) == 0)
       throw std::invalid_argument(fmt::format(
           "campaign merge: run {} (seed {}) is missing: a shard is absent or did not finish",
           r.index, r.seed));

@@ -100,7 +100,9 @@ struct CampaignFile {
 };
 [[nodiscard]] CampaignFile read_campaign(const nlohmann::json& j, const std::string& source);
 // The shards of one campaign combined: throws std::invalid_argument when their specs differ, a
-// run appears twice, or a run of the campaign is missing.
-[[nodiscard]] nlohmann::json merge_campaigns(const std::vector<CampaignFile>& shards);
+// run appears twice, or (`complete`) a run of the campaign is missing. Not `complete`: the report
+// of the runs done so far (an interrupted campaign, shards still running).
+[[nodiscard]] nlohmann::json merge_campaigns(const std::vector<CampaignFile>& shards,
+                                             bool complete = true);
 
 }  // namespace bimanip::app

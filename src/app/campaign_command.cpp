@@ -223,7 +223,8 @@ class Campaign {
   std::vector<RunRecord> records_;
 };
 
-int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool json) {
+int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool json,
+              bool complete) {
   std::vector<CampaignFile> shards;
   for (const std::string& d : dirs) {
     const fs::path path = fs::path(d) / "campaign.json";
@@ -237,7 +238,7 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir, 
     }
     shards.push_back(read_campaign(j, path.string()));
   }
-  const nlohmann::json merged = merge_campaigns(shards);
+  const nlohmann::json merged = merge_campaigns(shards, complete);
   if (!out_dir.empty()) {
     fs::create_directories(out_dir);
     write_atomically(fs::path(out_dir) / "campaign.json", merged.dump(2) + "\n");
@@ -291,7 +292,17 @@ void add_campaign_commands(CLI::App& app) {
   merge->add_option("dirs", *dirs, "The shards' campaign directories")->required();
   merge->add_option("--out", *merged_out, "Write the merged campaign.json into this directory");
   merge->add_flag("--json", *json, "Print the merged campaign.json instead of the table");
-  on_run(merge, [dirs, merged_out, json] { return run_merge(*dirs, *merged_out, *json); });
+  on_run(merge, [dirs, merged_out, json] { return run_merge(*dirs, *merged_out, *json, true); });
+
+  auto* report = sub->add_subcommand(
+      "report", "The table (or JSON) of the runs done so far, of one campaign or its shards");
+  auto report_dirs = std::make_shared<std::vector<std::string>>();
+  auto report_json = std::make_shared<bool>(false);
+  report->add_option("dirs", *report_dirs, "Campaign directories")->required();
+  report->add_flag("--json", *report_json, "Print the JSON instead of the table");
+  on_run(report, [report_dirs, report_json] {
+    return run_merge(*report_dirs, "", *report_json, false);
+  });
 }
 
 }  // namespace bimanip::app

@@ -160,6 +160,7 @@ TEST(Campaign, AMergeRefusesMissingTwiceCountedAndForeignRuns) {
     }
   };
   refuses({one}, "run 3 (seed 103) is missing");
+  EXPECT_EQ(merge_campaigns({one}, false)["totals"]["runs"], 3);  // a report of what is done
   refuses({one, two, one}, "is in two shards");
   CampaignFile other = two;
   other.spec.seed = 7;
