@@ -340,6 +340,19 @@ CampaignFile read_campaign(const nlohmann::json& j, const std::string& source) {
   return c;
 }
 
+std::vector<RunSpec> runs_left(const CampaignFile& done, const CampaignSpec& spec, Shard shard) {
+  if (spec_json(done.spec, done.shard) != spec_json(spec, shard))
+    throw std::invalid_argument("campaign --resume: the directory holds another campaign (" +
+                                spec_json(done.spec, done.shard).dump() + ", not " +
+                                spec_json(spec, shard).dump() + ")");
+  std::set<int> have;
+  for (const RunRecord& r : done.records) have.insert(r.spec.index);
+  std::vector<RunSpec> left;
+  for (const RunSpec& r : plan_runs(spec, shard))
+    if (have.count(r.index) == 0) left.push_back(r);
+  return left;
+}
+
 nlohmann::json merge_campaigns(const std::vector<CampaignFile>& shards, bool complete) {
   if (shards.empty()) throw std::invalid_argument("campaign merge: no campaign given");
   const CampaignSpec& spec = shards.front().spec;

@@ -99,6 +99,12 @@ struct CampaignFile {
   std::vector<RunRecord> records;
 };
 [[nodiscard]] CampaignFile read_campaign(const nlohmann::json& j, const std::string& source);
+// The runs of `spec`'s shard that `done` (the campaign.json found in its directory) has no record
+// of, to resume an interrupted campaign; throws std::invalid_argument when `done` is of another
+// campaign or shard.
+[[nodiscard]] std::vector<RunSpec> runs_left(const CampaignFile& done, const CampaignSpec& spec,
+                                             Shard shard);
+
 // The shards of one campaign combined: throws std::invalid_argument when their specs differ, a
 // run appears twice, or (`complete`) a run of the campaign is missing. Not `complete`: the report
 // of the runs done so far (an interrupted campaign, shards still running).

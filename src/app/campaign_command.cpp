@@ -34,6 +34,7 @@ struct CampaignOptions {
   std::string out_dir;
   bool json = false;
   bool keep_all = false;
+  bool resume = false;
 };
 
 std::vector<sim::FaultClass> parse_classes(const std::string& text) {
@@ -100,13 +101,18 @@ class Campaign {
       : o_(o), exe_(exe), dir_(o.out_dir), shard_(parse_shard(o.shard)) {}
 
   int run() {
-    const std::vector<RunSpec> runs = plan_runs(o_.spec, shard_);
+    const std::vector<RunSpec> runs = resumed() ? runs_left(done_, o_.spec, shard_)
+                                                : plan_runs(o_.spec, shard_);
+    records_ = done_.records;
     const Eigen::Isometry3d home =
         robot::load_cell_model(robot::default_cell_path()).T_world_cube_home;
     const int jobs = o_.jobs > 0 ? o_.jobs
                                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    std::cerr << fmt::format("campaign: {} runs (shard {}), {} at a time, in {}\n", runs.size(),
-                             o_.shard, jobs, dir_.string());
+    std::cerr << fmt::format("campaign: {} runs (shard {}{}), {} at a time, in {}\n", runs.size(),
+                             o_.shard,
+                             records_.empty() ? ""
+                                              : fmt::format(", {} done before", records_.size()),
+                             jobs, dir_.string());
     std::size_t next = 0;
     while (next < runs.size() || !running_.empty()) {
       while (next < runs.size() && static_cast<int>(running_.size()) < jobs)
@@ -124,6 +130,19 @@ class Campaign {
   }
 
  private:
+  // --resume with a campaign.json in the directory: its records count, its runs are not redone.
+  bool resumed() {
+    const fs::path path = dir_ / "campaign.json";
+    if (!o_.resume || !fs::exists(path)) return false;
+    std::ifstream in(path);
+    try {
+      done_ = read_campaign(nlohmann::json::parse(in), path.string());
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument(path.string() + ": not valid JSON: " + e.what());
+    }
+    return true;
+  }
+
   void start(const RunSpec& r, const Eigen::Isometry3d& home) {
     const fs::path dir = dir_ / run_dir(r);
     fs::create_directories(dir);
@@ -220,6 +239,7 @@ class Campaign {
   fs::path dir_;
   Shard shard_;
   std::vector<Child> running_;
+  CampaignFile done_;
   std::vector<RunRecord> records_;
 };
 
@@ -276,6 +296,9 @@ void add_campaign_commands(CLI::App& app) {
                   "Each run's wall-time budget in s (300); a run 60 s past it is killed as hung")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--json", o->json, "Print campaign.json instead of the table");
+  sub->add_flag("--resume", o->resume,
+                "Keep the runs DIR/campaign.json already has (same campaign and shard) and do "
+                "the others");
   sub->add_flag("--keep-all", o->keep_all,
                 "Keep the bulky logs (wrench.csv, truth.csv, images) of solved runs too");
   on_run(sub, [o] {

@@ -147,6 +147,20 @@ TEST(Campaign, ShardsMergedAreTheCampaignRunWhole) {
   EXPECT_EQ(merge_campaigns(shards), whole);
 }
 
+TEST(Campaign, AResumedCampaignDoesOnlyTheRunsItHasNoRecordOf) {
+  const CampaignSpec s = spec(6);
+  CampaignFile done = read_campaign(campaign_json(s, {}, records(s)), "done");
+  done.records.erase(done.records.begin() + 2, done.records.begin() + 4);  // runs 2 and 3 lost
+  const std::vector<RunSpec> left = runs_left(done, s, {});
+  ASSERT_EQ(left.size(), 2u);
+  EXPECT_EQ(left[0].index, 2);
+  EXPECT_EQ(left[1].index, 3);
+  CampaignSpec other = s;
+  other.runs = 7;
+  EXPECT_THROW((void)runs_left(done, other, {}), std::invalid_argument);
+  EXPECT_THROW((void)runs_left(done, s, {1, 2}), std::invalid_argument);
+}
+
 TEST(Campaign, AMergeRefusesMissingTwiceCountedAndForeignRuns) {
   const CampaignSpec s = spec(6);
   const CampaignFile one = read_campaign(campaign_json(s, {1, 2}, records(s, {1, 2})), "a");

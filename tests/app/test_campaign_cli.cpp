@@ -51,6 +51,24 @@ TEST(CampaignCli, ShardsMergedEqualTheCampaignRunWhole) {
   EXPECT_THAT(run_cli("campaign merge " + a.string()).out, HasSubstr("is missing"));
 }
 
+// An interrupted campaign, resumed, does the runs it has no record of and ends as if whole.
+TEST(CampaignCli, AResumedCampaignEndsAsTheCampaignRunWhole) {
+  const fs::path dir = fresh_dir("resume");
+  ASSERT_EQ(run_cli(kCampaign + "--out " + dir.string()).exit_code, 0);
+  const nlohmann::json whole = nlohmann::json::parse(read(dir / "campaign.json"));
+  nlohmann::json cut = whole;
+  cut["runs"].erase(1);  // as if killed during run 1
+  std::ofstream(dir / "campaign.json") << cut.dump(2);
+  const CliResult r = run_cli(kCampaign + "--resume --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("campaign: 1 runs (shard 1/1, 2 done before)"));
+  EXPECT_EQ(nlohmann::json::parse(read(dir / "campaign.json")), whole);
+  EXPECT_THAT(run_cli("campaign --runs 4 --seed 40 --max-sim-time 2 --resume --out " +
+                      dir.string())
+                  .out,
+              HasSubstr("another campaign"));
+}
+
 TEST(CampaignCli, AFailedRunIsReproducedByItsOwnCommand) {
   const fs::path dir = fresh_dir("replay");
   ASSERT_EQ(run_cli(kCampaign + "--fault-classes base_error --out " + dir.string()).exit_code, 0);
