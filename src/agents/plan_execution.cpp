@@ -67,8 +67,6 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
         c.parameters.set("holder", std::string(effector::name(other(step.arm))))
             .set("holder_T_tool_cube",
                  planned_tool_[other(step.arm)].inverse() * step.T_world_cube);
-      } else if (placed_by_) {
-        c.parameters.set("placed_by", std::string(effector::name(*placed_by_)));
       }
       break;
     case task::SkillKind::Grasp:
@@ -144,10 +142,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
     in_turn_ = true;
   }
   if (step.skill == task::SkillKind::Grasp) holding_[step.arm] = true;
-  if (step.skill == task::SkillKind::Release) {
-    holding_[step.arm] = false;
-    if (!holding_[other(step.arm)]) placed_by_ = step.arm;  // it let go of a cube it put down
-  }
+  if (step.skill == task::SkillKind::Release) holding_[step.arm] = false;
   planned_tool_[step.arm] = step.T_world_tool;
   return p;
 }

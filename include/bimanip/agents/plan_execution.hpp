@@ -103,7 +103,6 @@ class PlanExecution final : public Task {
   bool in_turn_ = false;
   double q6_start_ = 0.0, width_start_ = 0.0;
   effector::PerArm<bool> holding_{{false, false}};  // by the plan: the arm's jaws hold the cube
-  std::optional<Arm> placed_by_;  // the hand that last put the cube down (none: as localized)
   // By the plan: each arm's tool pose at the end of its last step.
   effector::PerArm<Eigen::Isometry3d> planned_tool_{
       {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}};

@@ -105,6 +105,8 @@ SkillDefinition move_skill() {
     a->flow("stop", {"hold", {}, [=](skill::FlowContext& c) {
                        if (c.entered) iop->controller(arm).hold();
                      }});
+    // Where a carry leaves the cube, in whose frame: the localize camera's when corrected.
+    const std::optional<Arm> placed_in = correct ? std::nullopt : std::optional<Arm>(arm);
     if (place) {
       // Landing on the support is the contact this segment expects; it ends the motion where it
       // is, instead of pressing the object into the support to the planned pose.
@@ -112,14 +114,22 @@ SkillDefinition move_skill() {
               (path.on_last_segment("placing") &&
                Guard::above("landed", s.force_norm, p.real("place_force_n")))
                   .named("landed"),
-              skill::Reset{"hold where it landed", {},
-                           [iop, arm](skill::State&) { iop->controller(arm).hold(); }});
+              skill::Reset{"hold where it landed", {}, [iop, arm, placed_in](skill::State&) {
+                             iop->controller(arm).hold();
+                             iop->set_placed_in_frame_of(placed_in);
+                           }});
     }
     a->edge("move", "unexpected_contact",
             Guard::above("unexpected_contact", s.force_norm, p.real("max_force_n")));
     if (p.boolean("holding")) a->edge("move", "dropped", Guard::is_false("grip_kept", s.both_contacts));
+    std::optional<skill::Reset> arrive;
+    if (place)
+      arrive = skill::Reset{"the cube stands in the carrier's frame, or the camera's if corrected",
+                            {},
+                            [iop, placed_in](skill::State&) { iop->set_placed_in_frame_of(placed_in); }};
     a->edge("move", "arrived",
-            path.arrived("at_goal", {p.real("position_tolerance_m"), p.real("angle_tolerance_rad")}));
+            path.arrived("at_goal", {p.real("position_tolerance_m"), p.real("angle_tolerance_rad")}),
+            arrive);
     a->edge("stop", "halted", Guard::after("stopped", 0.1));
     a->invariant("move", within_time("timeout", p.real("timeout_s")));
     a->halt_path("move", "stop");

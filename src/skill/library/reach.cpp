@@ -53,9 +53,6 @@ SkillDefinition reach_skill() {
                 "measured pose and holder_T_tool_cube put it")
         .pose("holder_T_tool_cube", Eigen::Isometry3d::Identity(),
               "look: the cube in the holder's tool frame (the plan's grip)")
-        .choice("placed_by", {"none", "arm1", "arm2"}, std::string("none"),
-                "look, no holder: the hand that last put the cube down (none: it stands where "
-                "the localize camera saw it)")
         .real("timeout_s", "s", 10.0, 0.05, 120.0, "longest time in each mode");
     return s;
   };
@@ -89,11 +86,7 @@ SkillDefinition reach_skill() {
       if (p.choice("holder") != "none")
         holder = CubeHolder{p.choice("holder") == "arm1" ? Arm::A1 : Arm::A2,
                             p.pose("holder_T_tool_cube")};
-      std::optional<Arm> placed_by;
-      if (p.choice("placed_by") != "none")
-        placed_by = p.choice("placed_by") == "arm1" ? Arm::A1 : Arm::A2;
-      looker.emplace(io, arm, goal_sig, p.pose("cube_planned"), holder, placed_by, back,
-                     transit_limits);
+      looker.emplace(io, arm, goal_sig, p.pose("cube_planned"), holder, back, transit_limits);
     }
     a->mode("transit", "position-controlled move to the pre-approach pose (looking: a look pose)")
         .mode("approach", "straight line along the approach axis to the goal")

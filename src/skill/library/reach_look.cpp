@@ -32,10 +32,9 @@ bool line_in_reach(CellIo& io, Arm arm, const Eigen::Isometry3d& T_world_goal) {
 
 ReachLook::ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
                      const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder,
-                     std::optional<Arm> placed_by, double back_m,
-                     const control::CartesianLimits& limits)
+                     double back_m, const control::CartesianLimits& limits)
     : io_(&io), arm_(arm), goal_(goal), cube_planned_(cube_planned), holder_(holder),
-      placed_by_(holder ? std::nullopt : placed_by), back_m_(back_m), limits_(limits) {
+      back_m_(back_m), limits_(limits) {
   const robot::ArmModel& am = io.cell().arms[effector::index(arm)];
   const Eigen::Vector3d cam = (am.T_flange_tool.inverse() * am.T_flange_camera).translation();
   const Eigen::Vector3d side(-cam.x(), -cam.y(), 0.0);  // puts the camera on the axis
@@ -73,7 +72,7 @@ Eigen::Isometry3d ReachLook::start(skill::State& x, const Eigen::Isometry3d& pla
 }
 
 std::optional<Arm> ReachLook::expected_by() const {
-  return holder_ ? std::optional<Arm>(holder_->arm) : placed_by_;
+  return holder_ ? std::optional<Arm>(holder_->arm) : io_->placed_in_frame_of();
 }
 
 Eigen::Isometry3d ReachLook::unsighted(const Eigen::Isometry3d& T_world_goal) const {

@@ -5,8 +5,9 @@
 //
 // Where the cube is expected: held by the other hand, where that hand's measured pose and its
 // grip (the plan's hand-to-cube transform) put it, so the hand-overs' errors do not add up;
-// otherwise where the plan has it (where the localize camera saw it, or where a hand put it
-// down). The goal keeps its place on the expected cube.
+// otherwise where the plan has it (where the localize camera saw it, or where a hand's
+// uncorrected carry put it down, in that hand's frame). The goal keeps its place on the
+// expected cube.
 //
 // The camera sits beside the jaws (7 cm off the approach axis): from the jaws' pre-approach pose
 // the cube is at the image's edge behind a finger. The look poses put the camera on the approach
@@ -34,11 +35,9 @@ class ReachLook {
  public:
   // `goal`: Reach's world tool goal (the look moves it); `cube_planned`: where the plan put the
   // cube for that goal; `back_m`: the pre-approach distance; `limits`: Reach's transit limits.
-  // `placed_by`: with no holder, the hand that last put the cube down (none: it stands where
-  // the localize camera saw it).
   ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
-            const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder,
-            std::optional<Arm> placed_by, double back_m, const control::CartesianLimits& limits);
+            const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder, double back_m,
+            const control::CartesianLimits& limits);
 
   // On the transit's entry: sets the expected cube and the goal on it, and the look pose in use;
   // returns where the transit goes (that look pose, or the pre-approach pose of the goal moved by
@@ -58,7 +57,8 @@ class ReachLook {
  private:
   [[nodiscard]] int reachable_from(const Eigen::Isometry3d& T_world_goal, int from) const;
   [[nodiscard]] Eigen::Isometry3d pose(const Eigen::Isometry3d& T_world_goal, int i) const;
-  // The hand whose kinematics put the cube where it is expected (none: the localize camera).
+  // The hand whose kinematics put the cube where it is expected: the holder, or for a cube no
+  // hand holds CellIo::placed_in_frame_of (none: the localize camera's frame).
   [[nodiscard]] std::optional<Arm> expected_by() const;
   // The goal moved by the hands' sighted offsets (unchanged for a cube as localized).
   [[nodiscard]] Eigen::Isometry3d unsighted(const Eigen::Isometry3d& T_world_goal) const;
@@ -69,7 +69,6 @@ class ReachLook {
   skill::Signal<Eigen::Isometry3d> goal_, expected_;
   Eigen::Isometry3d cube_planned_;
   std::optional<CubeHolder> holder_;
-  std::optional<Arm> placed_by_;
   double back_m_;
   control::CartesianLimits limits_;
   std::vector<Eigen::Vector3d> offsets_;  // look poses: tool-frame offsets from the goal

@@ -120,6 +120,9 @@ ScenarioResult run(Rig& rig, const AutomatonPtr& task, double seconds,
   r.located = ex.state().get(rig.io.cube_pose());
   r.arm1_frame_offset = rig.io.frame_offset(Arm::A1).value_or(Eigen::Vector3d::Zero());
   r.arm1_relative_offset = rig.io.relative_offset(Arm::A1).value_or(Eigen::Vector3d::Zero());
+  r.placed_in_frame_of = rig.io.placed_in_frame_of()
+                             ? std::string(effector::name(*rig.io.placed_in_frame_of()))
+                             : "none";
   r.summary = skill::summarize(trace.events());
   return r;
 }
@@ -245,15 +248,43 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
       const bool blind = std::string(name) == "reach_unsighted_by_frame_offsets";
       if (blind) rig.io.set_frame_offset(Arm::A1, Eigen::Vector3d(0.001, 0, 0));
       rig.io.set_frame_offset(Arm::A2, Eigen::Vector3d(-0.003, 0.003, 0));
+      rig.io.set_placed_in_frame_of(Arm::A2);  // by arm2's carry, uncorrected
       FlakyLocalizer flaky(rig.blob, blind ? 100 : 0);
       rig.io.set_localizer(&flaky);
       return run(rig, rig.skill("reach", Arm::A1,
                                 reach_goal(grasp(Arm::A1))
                                     .set("look", true)
-                                    .set("cube_planned", model().T_world_cube_home)
-                                    .set("placed_by", std::string("arm2"))),
+                                    .set("cube_planned", model().T_world_cube_home)),
                  10.0);
     });
+  }
+  // Arm1 grasps the cube and carries it 3 cm up, frame-corrected, with its frame offset 6 mm
+  // (applied: the carry ends 6 mm off its via-point, the cube in the camera's frame) or 2 mm
+  // (within a sighting's error: not applied, the cube in arm1's frame).
+  for (const double offset : {0.006, 0.002}) {
+    s.emplace_back(offset > 0.004 ? "move_carry_frame_corrected" : "move_carry_within_error",
+                   [offset] {
+                     Rig rig;
+                     rig.place(Arm::A1, grasp(Arm::A1));
+                     rig.io.set_frame_offset(Arm::A1, Eigen::Vector3d(offset, 0, 0));
+                     const auto& kin = rig.plant.kinematics(Arm::A1);
+                     const Eigen::Isometry3d up =
+                         Eigen::Translation3d(0, 0, 0.03) * grasp(Arm::A1);
+                     const auto q = kin.inverse_nearest(
+                         model().T_world_base[0].inverse() * up,
+                         rig.plant.read(Arm::A1).joints.position);
+                     auto task = skill::sequence(
+                         "pick_and_carry",
+                         {rig.skill("grasp", Arm::A1),
+                          rig.skill("move", Arm::A1,
+                                    ParameterSet()
+                                        .set("path", skill::ConfigPath{*q})
+                                        .set("holding", true)
+                                        .set("place", true)
+                                        .set("place_force_n", 60.0)  // lifting is no landing
+                                        .set("frame_corrected", true))});
+                     return run(rig, task, 15.0);
+                   });
   }
   s.emplace_back("reach_free", [] {
     Rig rig;

@@ -29,6 +29,7 @@ struct ScenarioResult {
   // CellIo's sighted offsets of arm1 at the end (the relative one zero when none).
   Eigen::Vector3d arm1_frame_offset = Eigen::Vector3d::Zero(),
                   arm1_relative_offset = Eigen::Vector3d::Zero();
+  std::string placed_in_frame_of;  // CellIo::placed_in_frame_of at the end: "arm1", "arm2", "none"
   std::string summary;
 };
 

@@ -96,6 +96,27 @@ TEST(Reach, ASightingMeasuresTheHandsFrameOffset) {
       << r.arm1_frame_offset.transpose();
 }
 
+// A frame-corrected carry goes where the plan has it in the localize camera's frame: its
+// via-points move by the carrier's frame offset, unless the offset is within a sighting's error.
+TEST(Move, AFrameCorrectedCarryMovesByTheCarriersFrameOffset) {
+  const Eigen::Isometry3d up = Eigen::Translation3d(0, 0, 0.03) *
+                               grasp_pose(robot::load_cell_model(robot::default_cell_path()),
+                                          effector::Arm::A1,
+                                          robot::load_cell_model(robot::default_cell_path())
+                                              .T_world_cube_home,
+                                          0.0095);
+  const auto corrected = run_scenario("move_carry_frame_corrected");
+  ASSERT_EQ(corrected.status, Status::Succeeded) << corrected.failure << corrected.summary;
+  EXPECT_LT((corrected.arm1_tool.translation() - (up.translation() + Eigen::Vector3d(0.006, 0, 0)))
+                .norm(),
+            0.001);
+  EXPECT_EQ(corrected.placed_in_frame_of, "none");
+  const auto within = run_scenario("move_carry_within_error");
+  ASSERT_EQ(within.status, Status::Succeeded) << within.failure << within.summary;
+  EXPECT_LT((within.arm1_tool.translation() - up.translation()).norm(), 0.001);
+  EXPECT_EQ(within.placed_in_frame_of, "arm1");
+}
+
 TEST(Reach, AContactWhileLookingIsAnUnexpectedContact) {
   for (const char* name : {"reach_look_knocked", "reach_align_knocked"}) {
     const auto r = run_scenario(name);

@@ -90,6 +90,11 @@ class CellIo final : public skill::Environment {
   void set_relative_offset(Arm arm, const Eigen::Vector3d& offset) {
     relative_offset_[index(arm)] = offset;
   }
+  // Whose kinematics put the cube where it stands: the hand whose carry placed it without a frame
+  // correction; none: where the localize camera's frame has it (as localized, or placed by a
+  // frame-corrected carry). Move sets it; a Reach for a cube no hand holds expects it there.
+  [[nodiscard]] const std::optional<Arm>& placed_in_frame_of() const { return placed_in_frame_of_; }
+  void set_placed_in_frame_of(std::optional<Arm> arm) { placed_in_frame_of_ = arm; }
 
   // Convenience for flows: Cartesian goals in the world frame.
   void move_tool_world(Arm arm, const Eigen::Isometry3d& T_world_tool,
@@ -107,6 +112,7 @@ class CellIo final : public skill::Environment {
   Signal<Eigen::Isometry3d> cube_pose_;
   CubeLocalizer* localizer_ = nullptr;
   std::array<std::optional<Eigen::Vector3d>, 2> frame_offset_, relative_offset_;
+  std::optional<Arm> placed_in_frame_of_;
 };
 
 // Guard: the arm's motion has finished and the mode has run at least one macro-step (so a
