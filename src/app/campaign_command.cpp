@@ -82,6 +82,16 @@ void prune(const fs::path& dir) {
   }
 }
 
+CampaignFile read_campaign_file(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("campaign: cannot read '" + path.string() + "'");
+  try {
+    return read_campaign(nlohmann::json::parse(in), path.string());
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(path.string() + ": not valid JSON: " + e.what());
+  }
+}
+
 void write_atomically(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".tmp";
   std::ofstream(tmp) << text;
@@ -134,12 +144,7 @@ class Campaign {
   bool resumed() {
     const fs::path path = dir_ / "campaign.json";
     if (!o_.resume || !fs::exists(path)) return false;
-    std::ifstream in(path);
-    try {
-      done_ = read_campaign(nlohmann::json::parse(in), path.string());
-    } catch (const nlohmann::json::exception& e) {
-      throw std::invalid_argument(path.string() + ": not valid JSON: " + e.what());
-    }
+    done_ = read_campaign_file(path);
     return true;
   }
 
@@ -246,18 +251,7 @@ class Campaign {
 int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool json,
               bool complete) {
   std::vector<CampaignFile> shards;
-  for (const std::string& d : dirs) {
-    const fs::path path = fs::path(d) / "campaign.json";
-    std::ifstream in(path);
-    if (!in) throw std::invalid_argument("campaign merge: cannot read '" + path.string() + "'");
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw std::invalid_argument(path.string() + ": not valid JSON: " + e.what());
-    }
-    shards.push_back(read_campaign(j, path.string()));
-  }
+  for (const std::string& d : dirs) shards.push_back(read_campaign_file(fs::path(d) / "campaign.json"));
   const nlohmann::json merged = merge_campaigns(shards, complete);
   if (!out_dir.empty()) {
     fs::create_directories(out_dir);

@@ -69,6 +69,20 @@ TEST(CampaignCli, AResumedCampaignEndsAsTheCampaignRunWhole) {
               HasSubstr("another campaign"));
 }
 
+TEST(CampaignCli, BadOptionsAreNamed) {
+  const CliResult no_dir = run_cli("campaign --runs 2");
+  EXPECT_EQ(no_dir.exit_code, 1);
+  EXPECT_THAT(no_dir.out, HasSubstr("--out DIR is required"));
+  const CliResult bad_class =
+      run_cli("campaign --runs 2 --fault-classes none,gremlins --out " + fresh_dir("bad").string());
+  EXPECT_EQ(bad_class.exit_code, 1);
+  EXPECT_THAT(bad_class.out, HasSubstr("unknown fault class 'gremlins' (classes: none, base_error"));
+  EXPECT_THAT(run_cli("campaign --runs 2 --shard 3/2 --out " + fresh_dir("bad").string()).out,
+              HasSubstr("--shard: 3/2 needs 1 <= i <= K"));
+  EXPECT_THAT(run_cli("campaign merge " + fresh_dir("nothing").string()).out,
+              HasSubstr("cannot read"));
+}
+
 TEST(CampaignCli, AFailedRunIsReproducedByItsOwnCommand) {
   const fs::path dir = fresh_dir("replay");
   ASSERT_EQ(run_cli(kCampaign + "--fault-classes base_error --out " + dir.string()).exit_code, 0);
