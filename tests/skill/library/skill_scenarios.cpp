@@ -149,6 +149,10 @@ std::function<void(skill::Executor&)> once_in(const std::string& suffix,
 }
 
 ParameterSet reach_goal(const Eigen::Isometry3d& goal) { return ParameterSet().set("goal", goal); }
+// Arm1's Reach for its grasp of the cube at the handling pose, looking first.
+ParameterSet looking_reach() {
+  return reach_goal(grasp(Arm::A1)).set("look", true).set("cube_planned", model().T_world_cube_home);
+}
 
 // Both arms at their grasp poses with open jaws, then grasp (arm2 compliant) and `second`.
 ScenarioResult two_arm(plant::PlantConfig cfg, const ParameterSet& turn, double seconds,
@@ -205,10 +209,7 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
       Rig rig(cfg);
       rig.plant.place_cube(model().T_world_cube_home.translation() +
                            Eigen::Vector3d(0.004, -0.003, 0));
-      return run(rig, rig.skill("reach", Arm::A1,
-                                reach_goal(grasp(Arm::A1))
-                                    .set("look", true)
-                                    .set("cube_planned", model().T_world_cube_home)),
+      return run(rig, rig.skill("reach", Arm::A1, looking_reach()),
                  10.0);
     });
   }
@@ -229,10 +230,7 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
         if (n == "reach_align_knocked") rig.plant.place_cube(T * Eigen::Vector3d(0.04, tip, 0));
       });
       rig.io.set_localizer(&flaky);
-      return run(rig, rig.skill("reach", Arm::A1,
-                                reach_goal(grasp(Arm::A1))
-                                    .set("look", true)
-                                    .set("cube_planned", model().T_world_cube_home)),
+      return run(rig, rig.skill("reach", Arm::A1, looking_reach()),
                  10.0);
     });
   }
@@ -251,10 +249,7 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
       rig.io.set_placed_in_frame_of(Arm::A2);  // by arm2's carry, uncorrected
       FlakyLocalizer flaky(rig.blob, blind ? 100 : 0);
       rig.io.set_localizer(&flaky);
-      return run(rig, rig.skill("reach", Arm::A1,
-                                reach_goal(grasp(Arm::A1))
-                                    .set("look", true)
-                                    .set("cube_planned", model().T_world_cube_home)),
+      return run(rig, rig.skill("reach", Arm::A1, looking_reach()),
                  10.0);
     });
   }
