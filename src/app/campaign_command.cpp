@@ -114,6 +114,7 @@ class Campaign {
     const std::vector<RunSpec> runs = resumed() ? runs_left(done_, o_.spec, shard_)
                                                 : plan_runs(o_.spec, shard_);
     records_ = done_.records;
+    planned_ = plan_runs(o_.spec, shard_).size();
     const Eigen::Isometry3d home =
         robot::load_cell_model(robot::default_cell_path()).T_world_cube_home;
     const int jobs = o_.jobs > 0 ? o_.jobs
@@ -223,8 +224,7 @@ class Campaign {
     const RunRecord r = classify(c.spec, end, read_summary(dir / "summary.json"));
     if (r.outcome == Outcome::Solved && !o_.keep_all) prune(dir);
     records_.push_back(r);
-    std::cerr << fmt::format("[{}/{}] seed {} ({}): {}{}\n", records_.size(),
-                             plan_runs(o_.spec, shard_).size(), r.spec.seed,
+    std::cerr << fmt::format("[{}/{}] seed {} ({}): {}{}\n", records_.size(), planned_, r.spec.seed,
                              sim::name(r.spec.fault_class), name(r.outcome),
                              r.outcome == Outcome::Solved
                                  ? fmt::format(", {:.1f} s sim", r.sim_time_s)
@@ -246,6 +246,7 @@ class Campaign {
   std::vector<Child> running_;
   CampaignFile done_;
   std::vector<RunRecord> records_;
+  std::size_t planned_ = 0;  // the shard's runs, done before or not
 };
 
 int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool json,
