@@ -44,21 +44,67 @@ void CubeTask::stage(StageRecord r) {
 }
 
 Phase CubeTask::view_phase(const std::string& stage) {
-  const ViewPoint& v = config_.view;
-  // The jaws narrowed first: wide open they sweep the cube off its post on the way.
-  const double narrow = io_->cell().arms[index(v.arm)].gripper.min_width_m + 0.003;
-  SkillCommand move{0, "move", "to the viewing pose", {}, 30.0};
-  move.parameters.set("path", skill::ConfigPath{*v.q}).set("jaw_width_m", narrow);
-  return Phase{stage, fmt::format("{} to its viewing pose", effector::name(v.arm)),
-               {{v.arm, move}}, {}};
+  std::vector<ViewPoint> views{config_.view};
+  views.insert(views.end(), config_.other_views.begin(), config_.other_views.end());
+  return motion_phase(stage, "to the viewing poses", views);
+}
+
+Phase CubeTask::motion_phase(const std::string& stage, const std::string& name,
+                             const std::vector<ViewPoint>& views) {
+  Phase p{stage, name, {}, {}};
+  for (const ViewPoint& v : views) {
+    if (!v.q) continue;
+    // The jaws narrowed first: wide open they sweep the cube off its post on the way.
+    const double narrow = io_->cell().arms[index(v.arm)].gripper.min_width_m + 0.003;
+    skill::ConfigPath path(v.via.begin(), v.via.end());
+    path.emplace_back(*v.q);
+    SkillCommand move{0, "move", name, {}, 30.0};
+    move.parameters.set("path", path).set("jaw_width_m", narrow);
+    p.skills.push_back({v.arm, move});
+  }
+  return p;
+}
+
+Phase CubeTask::more_views_phase(bool back) {
+  std::vector<ViewPoint> views;
+  if (back) {  // to the first views' poses, where the plan starts from
+    views.push_back(config_.view);
+    views.insert(views.end(), config_.other_views.begin(), config_.other_views.end());
+    for (ViewPoint& v : views)
+      for (const ViewPoint& m : config_.more_views)
+        if (m.arm == v.arm) v.via.assign(m.via.rbegin(), m.via.rend());
+  } else {
+    views = config_.more_views;
+  }
+  return motion_phase("identify", back ? "back to the viewing poses" : "to the views from below",
+                      views);
+}
+
+Phase CubeTask::more_looks_phase() {
+  Phase p{"identify", "", {}, {}};
+  for (const ViewPoint& v : config_.more_views) {
+    p.name += (p.name.empty() ? "" : ", ") + v.camera + " camera";
+    p.senses.push_back(SenseCommand{0, v.camera, "identify", config_.read_view});
+  }
+  return p;
+}
+
+bool CubeTask::has_viewing_motion() const {
+  bool any = config_.view.q.has_value();
+  for (const ViewPoint& v : config_.other_views) any = any || v.q.has_value();
+  return any;
 }
 
 Phase CubeTask::look_phase(const std::string& stage, const std::string& job) {
-  return Phase{stage,
-               config_.view.camera + " camera",
-               {},
-               {SenseCommand{0, config_.view.camera, job,
-                             job == "look" && config_.look ? config_.look : config_.localize}}};
+  Phase p{stage, config_.view.camera + " camera", {}, {}};
+  p.senses.push_back(SenseCommand{0, config_.view.camera, job,
+                                  job == "look" && config_.look ? config_.look : config_.localize});
+  for (const ViewPoint& v : config_.other_views) {
+    p.name += ", " + v.camera + " camera";
+    p.senses.push_back(SenseCommand{
+        0, v.camera, job, job == "look" && config_.look ? config_.look : config_.read_view});
+  }
+  return p;
 }
 
 void CubeTask::after_localize(const PhaseOutcome& last) {
@@ -88,7 +134,7 @@ void CubeTask::after_localize(const PhaseOutcome& last) {
                     1000 * report_.localize_error_m, report_.localize_error_rad * 180 / M_PI,
                     1000 * config_.home_tolerance_m, config_.home_tolerance_rad * 180 / M_PI));
   set_up_planner(*v.T_world_cube);
-  identify_and_plan(last.t_end_s, v.facelets);
+  localize_seen_ = v.facelets;
 }
 
 void CubeTask::set_up_planner(const std::optional<Eigen::Isometry3d>& start_T_world_cube) {
@@ -97,23 +143,42 @@ void CubeTask::set_up_planner(const std::optional<Eigen::Isometry3d>& start_T_wo
   setup_ = std::make_unique<task::PlannerSetup>(io_->cell(), planner_);
 }
 
-void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
-  const cube::CubieCube state = config_.identify();
+cube::CubieCube CubeTask::identified_state(double t_s, const std::string& seen) {
+  std::string source;
+  cube::CubieCube state;
+  if (config_.read_cube) {
+    const CubeReading& r = *report_.identify_reading;
+    if (!r.ok) throw TaskFailure("identify", r.check, r.detail);
+    try {
+      state = cube::parse_facelets(r.facelets);
+    } catch (const std::exception& e) {  // the resolver returns valid cubes only: a bug if here
+      throw TaskFailure("identify", "valid_cube", r.facelets + ": " + e.what());
+    }
+    source = "the cameras: " + r.detail;
+  } else {
+    state = config_.identify();
+    source = config_.identify_source;
+  }
   report_.identified = cube::to_facelets(state);
-  // The stickers the camera saw must agree with the state the solver gets.
+  // The stickers the localizing camera named must agree with the state the solver gets.
   for (std::size_t i = 0; i < seen.size() && i < 54; ++i) {
     if (seen[i] == '?') continue;
     ++report_.visible_checked;
     report_.visible_agreed += seen[i] == report_.identified[i] ? 1 : 0;
   }
-  stage({"identify", t_s, t_s, config_.identify_sensed,
-         fmt::format("{} from {}; {} of {} facelets the camera saw agree", report_.identified,
-                     config_.identify_source, report_.visible_agreed, report_.visible_checked)});
+  stage({"identify", t_s, t_s, config_.read_cube ? true : config_.identify_sensed,
+         fmt::format("{} from {}; {} of {} facelets the localizing camera named agree",
+                     report_.identified, source, report_.visible_agreed, report_.visible_checked)});
   if (report_.visible_agreed != report_.visible_checked)
     throw TaskFailure(
         "identify", "visible_facelets_agree",
         fmt::format("{} of {} facelets seen disagree with the identified state",
                     report_.visible_checked - report_.visible_agreed, report_.visible_checked));
+  return state;
+}
+
+void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
+  const cube::CubieCube state = identified_state(t_s, seen);
   // The first solution: deterministic (a wall-clock budget for better ones would not be).
   cube::SolveOptions so;
   so.target_length = so.max_length;
@@ -178,21 +243,38 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
           "torque {:.2f} N m, internal force {:.1f} N{}{}",
           r.t_end_s, r.index, r.move, effector::name(r.turner), r.measured_rad * 180 / M_PI,
           r.planned_rad * 180 / M_PI, r.peak_turn_torque_nm, r.peak_internal_force_n,
-          r.jams_detected > 0 ? fmt::format(", {} jams, {} recovered", r.jams_detected,
-                                            r.jams_recovered)
-                              : "",
+          r.jams_detected > 0
+              ? fmt::format(", {} jams, {} recovered", r.jams_detected, r.jams_recovered)
+              : "",
           r.confirmed ? "" : "  NOT CONFIRMED"));
   });
   t_execute_start_ = t_s;
 }
 
 void CubeTask::after_look(const PhaseOutcome& last) {
-  const VisionResult& v = last.senses.at(0).result;
-  auto [faces, uniform] = uniform_faces(v.facelets);
+  // The faces the localizer named in any view: none, and the cube is not where it was put.
+  std::string seen(54, '?');
+  std::string detail;
+  for (const SenseReport& s : last.senses) {
+    if (!s.result.ok)
+      detail += (detail.empty() ? "" : "; ") + s.camera + " camera: " + s.result.detail;
+    for (std::size_t i = 0; i < 54 && i < s.result.facelets.size(); ++i)
+      if (seen[i] == '?') seen[i] = s.result.facelets[i];
+  }
+  if (config_.read_cube) {
+    CubeReading r = config_.read_cube("look");
+    report_.final_vision_solved = r.ok && r.facelets == cube::to_facelets(cube::CubieCube());
+    detail += (detail.empty() ? "" : "; ") +
+              (r.ok ? fmt::format("read {}: {}, {}", r.facelets,
+                                  *report_.final_vision_solved ? "solved" : "NOT solved", r.detail)
+                    : fmt::format("not read ({}): {}", r.check, r.detail));
+    report_.look_reading = std::move(r);
+  }
+  auto [faces, uniform] = uniform_faces(seen);
   report_.final_faces_seen = faces;
   report_.final_faces_uniform = uniform;
-  report_.final_look = v.ok ? fmt::format("{} of {} visible faces one colour each", uniform, faces)
-                            : config_.view.camera + " camera: " + v.detail;
+  report_.final_look = fmt::format("{} of {} faces seen one colour each{}{}", uniform, faces,
+                                   detail.empty() ? "" : "; ", detail);
   stage({"look", last.t_start_s, last.t_end_s, true, report_.final_look});
   // Not one face of the cube where the last release put it: it is not there (dropped, or it fell
   // off its post), whatever the plan's steps reported.
@@ -214,13 +296,39 @@ std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
         return next(nullptr);
       }
       step_ = Step::Viewing;
-      if (config_.view.q) return view_phase("localize");
+      if (has_viewing_motion()) return view_phase("localize");
       [[fallthrough]];
     case Step::Viewing:
       step_ = Step::Localizing;
       return look_phase("localize", "localize");
     case Step::Localizing:
       after_localize(*last);
+      if (config_.read_cube) {
+        report_.identify_reading = config_.read_cube("identify");
+        // The face on the post left open by the cube's constraints: seen from below, not guessed.
+        const CubeReading& r = *report_.identify_reading;
+        if (!r.ok && r.check != "cube_localized" && !config_.more_views.empty()) {
+          stage({"identify", last->t_end_s, last->t_end_s, true,
+                 fmt::format("not read from the first views ({}: {}); looking from below", r.check,
+                             r.detail)});
+          step_ = Step::ViewingMore;
+          return more_views_phase(false);
+        }
+      }
+      identify_and_plan(last->t_end_s, localize_seen_);
+      step_ = Step::Executing;
+      last = nullptr;
+      return next(nullptr);
+    case Step::ViewingMore:
+      step_ = Step::LookingMore;
+      return more_looks_phase();
+    case Step::LookingMore:
+      report_.identify_reading = config_.read_cube("identify");
+      t_more_views_s_ = last->t_end_s;
+      step_ = Step::Returning;
+      return more_views_phase(true);
+    case Step::Returning:
+      identify_and_plan(t_more_views_s_, localize_seen_);
       step_ = Step::Executing;
       last = nullptr;
       [[fallthrough]];
@@ -235,7 +343,7 @@ std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
                          execution_->looks().looked_again)});
       step_ = Step::ToLook;
       if (config_.assume_home) return std::nullopt;
-      if (config_.view.q) return view_phase("look");
+      if (has_viewing_motion()) return view_phase("look");
       [[fallthrough]];
     case Step::ToLook:
       step_ = Step::Looking;

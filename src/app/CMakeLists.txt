@@ -4,6 +4,12 @@ target_include_directories(bimanip_campaign PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bimanip_campaign PUBLIC bimanip::sim nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 bimanip_warnings(bimanip_campaign)
 
+# The run's colour reading (the VSP's views resolved together), apart so that its test links it.
+add_library(bimanip_cube_view_reader STATIC cube_view_reader.cpp ppm_image.cpp)
+target_include_directories(bimanip_cube_view_reader PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bimanip_cube_view_reader PUBLIC bimanip::agents bimanip::vision PRIVATE fmt::fmt)
+bimanip_warnings(bimanip_cube_view_reader)
+
 # The `bimanip` command. Each layer contributes its sub-commands in <layer>_commands.cpp.
 # One source and one library per line, so that branches adding a layer merge cleanly.
 add_executable(bimanip_cli
@@ -15,7 +21,6 @@ add_executable(bimanip_cli
   sim_run.cpp
   sticker_grid_localizer.cpp
   sim_config_loading.cpp
-  ppm_image.cpp
   skill_commands.cpp
   robot_commands.cpp
   sim_commands.cpp
@@ -38,6 +43,7 @@ target_link_libraries(bimanip_cli PRIVATE bimanip_bench_kinematics)
 target_link_libraries(bimanip_cli PRIVATE bimanip::skill_library bimanip::plant)
 target_link_libraries(bimanip_cli PRIVATE bimanip::task fmt::fmt)
 target_link_libraries(bimanip_cli PRIVATE bimanip::sim)
+target_link_libraries(bimanip_cli PRIVATE bimanip_cube_view_reader)
 target_link_libraries(bimanip_cli PRIVATE bimanip::vision)
 target_link_libraries(bimanip_cli PRIVATE bimanip::agents)
 target_link_libraries(bimanip_cli PRIVATE bimanip_campaign)

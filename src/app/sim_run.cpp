@@ -11,7 +11,7 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "app/ppm_image.hpp"
+#include "app/cube_view_reader.hpp"
 #include "app/sim_config_loading.hpp"
 #include "app/sticker_grid_localizer.hpp"
 #include "bimanip/agents/cube_task.hpp"
@@ -25,65 +25,9 @@
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/sim/sim_cell.hpp"
 #include "bimanip/vision/cube_localizer.hpp"
-#include "bimanip/vision/image_conversion.hpp"
-#include "bimanip/vision/sticker_sampler.hpp"
 
 namespace bimanip::app {
 namespace {
-
-// A camera image -> the pose of the cube (`cube`, the cell's) and the facelets it shows ('?' where
-// not seen whole).
-agents::VisionResult localize(const effector::Image& image, const effector::CameraInfo& camera,
-                              const vision::CubeGeometry& cube) {
-  const vision::CubePose p = vision::localize_cube(vision::to_bgr(image), camera, cube);
-  agents::VisionResult r;
-  r.ok = p.found;
-  r.confidence = p.confidence;
-  if (!p.found) {
-    r.detail = p.failure;
-    return r;
-  }
-  r.T_world_cube = p.T_world_cube;
-  r.facelets.assign(54, '?');
-  for (const vision::SeenFace& f : p.faces)
-    for (int i = 0; i < 9; ++i)
-      r.facelets[9 * static_cast<std::size_t>(cube::face_ordinal(f.face)) +
-                 static_cast<std::size_t>(i)] = f.facelets[static_cast<std::size_t>(i)];
-  r.detail = fmt::format("{} sticker centres, rms {:.2f} px, confidence {:.2f}", p.points, p.rms_px,
-                         p.confidence);
-  return r;
-}
-
-// The final look: the stickers sampled where the cube was localized (a solved cube's faces are
-// uniform, so Localize cannot tell its turns apart), each labelled with the face whose centre
-// colour is nearest. A cube the plan turned as a whole still shows its faces there.
-agents::VisionResult look_at(const effector::Image& image, const effector::CameraInfo& camera,
-                             const vision::CubeGeometry& cube,
-                             const Eigen::Isometry3d& T_world_cube) {
-  const vision::StickerSamples s = vision::sample_stickers(image, camera, cube, T_world_cube);
-  agents::VisionResult r;
-  r.T_world_cube = T_world_cube;
-  r.facelets.assign(54, '?');
-  int seen = 0;
-  for (std::size_t i = 0; i < 54; ++i) {
-    if (!s[i].seen()) continue;
-    double best = 1e9;
-    for (std::size_t f = 0; f < 6; ++f) {
-      const vision::StickerSample& c = s[9 * f + 4];
-      if (!c.seen()) continue;
-      const double d =
-          std::hypot(s[i].lab[0] - c.lab[0], s[i].lab[1] - c.lab[1], s[i].lab[2] - c.lab[2]);
-      if (d < best) {
-        best = d;
-        r.facelets[i] = "URFDLB"[f];
-      }
-    }
-    seen += r.facelets[i] != '?' ? 1 : 0;
-  }
-  r.ok = seen > 0;
-  r.detail = fmt::format("{} stickers sampled at the pose localized before", seen);
-  return r;
-}
 
 // The scramble: face turns that take the solved cube to the seed's uniformly random state.
 std::vector<cube::FaceTurn> scramble_for(const cube::CubieCube& target,
@@ -95,9 +39,32 @@ std::vector<cube::FaceTurn> scramble_for(const cube::CubieCube& target,
 }
 
 // arm1's eye-in-hand camera 0.3 m from the cube, up and to the side, so three faces show.
-agents::ViewPoint eye_view(const robot::CellModel& model) {
-  if (auto q = robot::default_cube_view_joints(model)) return {"arm1_eye", effector::Arm::A1, *q};
+agents::ViewPoint eye_view(const robot::CellModel& model, effector::Arm arm) {
+  if (auto q = robot::default_cube_view_joints(model, arm))
+    return {std::string(effector::name(arm)) + "_eye", arm, *q};
   return {};  // the global camera
+}
+
+// The view from below that identify takes when the face on the post is left open, by way of a
+// camera pose about level with the cube and farther out (a joint-space line between a view from
+// above and one from below could sweep the jaws through the cube).
+agents::ViewPoint low_view(const robot::CellModel& model, effector::Arm arm) {
+  const std::optional<effector::JointVector> q = robot::low_cube_view_joints(model, arm);
+  const double s = arm == effector::Arm::A1 ? 1.0 : -1.0;
+  const std::array<Eigen::Vector3d, 2> level{Eigen::Vector3d(-s, 0.0, -0.18),
+                                             Eigen::Vector3d(-s, 0.0, 0.0)};
+  const std::optional<effector::JointVector> via =
+      robot::camera_view_joints(model, arm, model.T_world_cube_home.translation(), 0.4, level);
+  if (!q || !via) return {};
+  return {std::string(effector::name(arm)) + "_eye", arm, *q, {*via}};
+}
+
+// Facelets of `read` that differ from `truth` (null when nothing was read).
+nlohmann::json misread_facelets(const std::string& read, const std::string& truth) {
+  if (read.size() != truth.size()) return nullptr;
+  int n = 0;
+  for (std::size_t i = 0; i < read.size(); ++i) n += read[i] != truth[i] ? 1 : 0;
+  return n;
 }
 
 nlohmann::json stages_json(const agents::CubeTaskReport& r) {
@@ -158,9 +125,9 @@ nlohmann::json looks_json(const agents::PlanExecution* e) {
 
 // The independent final check, from the simulator's ground truth (and the run's own look): solved,
 // every layer locked within 2 degrees of its quarter, the cube back on its post (resting at most
-// 10 mm from where it started, the post 16 mm wide under a 57 mm cube), and the last look seeing
-// each visible face in one colour. The exit code takes the first three; the look is reported
-// beside them (it samples three faces only, and misses a sticker now and then: issue 15).
+// 10 mm from where it started, the post 16 mm wide under a 57 mm cube), and the last look reading
+// the cube solved. The exit code takes the first three; vision's verdict is
+// reported beside them.
 struct FinalChecks {
   bool solved = false, layers_aligned = false, on_post = false, final_look_agrees = false;
   double worst_layer_deg = 0.0, post_distance_m = 0.0;
@@ -177,8 +144,8 @@ FinalChecks final_checks(const sim::CubeTruth& truth, const Eigen::Isometry3d& s
   const Eigen::Vector3d d = truth.T_world_cube.translation() - start.translation();
   c.post_distance_m = d.norm();
   c.on_post = d.head<2>().norm() <= 0.010 && std::abs(d.z()) <= 0.002;
-  c.final_look_agrees = report.final_faces_seen > 0 &&
-                        report.final_faces_uniform == report.final_faces_seen;
+  c.final_look_agrees = report.final_vision_solved.value_or(
+      report.final_faces_seen > 0 && report.final_faces_uniform == report.final_faces_seen);
   return c;
 }
 
@@ -204,7 +171,8 @@ class WrenchCsv {
     };
     for (effector::Arm a : effector::kArms) row(hw.read(a).wrist);
     for (effector::Arm a : effector::kArms) row(io.controller(a).applied_wrench_tool());
-    for (effector::Arm a : effector::kArms) out_ << fmt::format(",{:.5f}", hw.read(a).gripper.width_m);
+    for (effector::Arm a : effector::kArms)
+      out_ << fmt::format(",{:.5f}", hw.read(a).gripper.width_m);
     out_ << '\n';
   }
   void flush() { out_.flush(); }
@@ -296,35 +264,32 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   io.set_localizer(&eye_localizer);  // Reach's look before each approach
   io.initialize();
   agents::CubeTaskConfig tc;
-  int views = 0;
-  std::optional<Eigen::Isometry3d> localized;
-  const vision::CubeGeometry cube(model.cube_size_m);  // vision sees the cell's cube
-  tc.localize = [&views, &localized, dir, cube](const effector::Image& image,
-                                                const effector::CameraInfo& camera) {
-    write_ppm(dir / fmt::format("view-{}.ppm", ++views), image);  // what the VSP saw
-    agents::VisionResult r = localize(image, camera, cube);
-    if (r.T_world_cube) localized = r.T_world_cube;
-    return r;
+  // Localize, identify and the final look: both eye-in-hand cameras, from either side.
+  CubeViewReader reader(vision::CubeGeometry(model.cube_size_m), dir);
+  tc.localize = [&reader](const effector::Image& image, const effector::CameraInfo& camera) {
+    return reader.add(image, camera, false);
   };
-  tc.look = [&views, &localized, dir, cube](const effector::Image& image,
-                                            const effector::CameraInfo& camera) {
-    write_ppm(dir / fmt::format("view-{}.ppm", ++views), image);
-    if (!localized) return localize(image, camera, cube);
-    // Where the cube stands now, near where it was localized (put back by a hand that took it
-    // where the cameras saw it, a few millimetres from the start, in any of the 24 orientations:
-    // the gate is on the position), and the stickers are sampled there.
-    vision::LocalizeOptions near;
-    near.expected_T_world_cube = *localized;
-    near.expected_gate_rad = M_PI;
-    const vision::CubePose now = vision::localize_cube(vision::to_bgr(image), camera, cube, near);
-    return look_at(image, camera, cube, now.found ? now.T_world_cube : *localized);
+  tc.read_view = tc.localize;
+  // After the plan the cube stands near where it was seen, in any of the 24 orientations.
+  tc.look = [&reader](const effector::Image& image, const effector::CameraInfo& camera) {
+    return reader.add(image, camera, true);
   };
-  tc.view = eye_view(model);
+  tc.view = eye_view(model, effector::Arm::A1);
+  if (tc.view.q)
+    if (agents::ViewPoint other = eye_view(model, effector::Arm::A2); other.q) {
+      tc.other_views.push_back(other);
+      for (const effector::Arm arm : {effector::Arm::A1, effector::Arm::A2})
+        if (agents::ViewPoint low = low_view(model, arm); low.q) tc.more_views.push_back(low);
+    }
   tc.assume_home = o.no_localize;
   tc.given_moves = given;
-  tc.identify = [scrambled] { return scrambled; };
-  tc.identify_source = "the scramble this run applied (colour reading is not built yet)";
-  tc.identify_sensed = false;
+  if (o.no_localize) {  // development: no images, so the scramble stands in (not physical)
+    tc.identify = [scrambled] { return scrambled; };
+    tc.identify_source = "the scramble this run applied (--no-localize: no images)";
+  } else {
+    tc.read_cube = [&reader](const std::string& stage) { return reader.read(stage); };
+    tc.identify_source = "vision";
+  }
   tc.print = [&out](const std::string& line) { out << line << '\n' << std::flush; };
   tc.execution.turn_control = o.turn_control;
   agents::CubeTask task(io, task::load_planner_config(task::default_planner_config_path()), solver,
@@ -347,8 +312,8 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
 
   // The independent final check: the simulator's ground truth, never used by the run itself.
   const sim::CubeTruth truth = cell.cube_truth();
-  const FinalChecks checks = final_checks(truth, config.cube.T_world_cube.value_or(model.T_world_cube_home),
-                                          task.report());
+  const FinalChecks checks = final_checks(
+      truth, config.cube.T_world_cube.value_or(model.T_world_cube_home), task.report());
   const bool solved = checks.solved;
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -377,6 +342,10 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"identify_source", tc.identify_source},
       {"visible_facelets_checked", r.visible_checked},
       {"visible_facelets_agreed", r.visible_agreed},
+      {"readings", reader.record()},
+      // Diagnosis only: the state the world started in, and how many facelets identify got wrong.
+      {"initial_state_truth", cube::to_facelets(scrambled)},
+      {"identify_misread_facelets", misread_facelets(r.identified, cube::to_facelets(scrambled))},
       {"solution", cube::format_moves(r.solution)},
       {"plan_steps", r.plan_steps},
       {"plan_estimated_s", r.plan_estimated_s},
@@ -385,6 +354,8 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"turn_limits", turn_limits_json(task.execution())},
       {"reach_looks", looks_json(task.execution())},
       {"final_look", r.final_look},
+      {"final_vision_solved",
+       r.final_vision_solved ? nlohmann::json(*r.final_vision_solved) : nlohmann::json()},
       {"final_state_truth", truth.shown_facelets},
       {"quarter_turns_truth", truth.completed_quarter_turns},
       {"cube_position_truth_m",

@@ -1,6 +1,7 @@
 #include "bimanip/robot/camera_view.hpp"
 
 #include <array>
+#include <cmath>
 
 #include "bimanip/robot/arm_kinematics.hpp"
 
@@ -32,12 +33,28 @@ std::optional<JointVector> camera_view_joints(const CellModel& cell, effector::A
   return std::nullopt;
 }
 
-std::optional<JointVector> default_cube_view_joints(const CellModel& cell) {
-  const std::array<Eigen::Vector3d, 3> directions{Eigen::Vector3d(-0.6, -0.5, 0.65),
-                                                  Eigen::Vector3d(-0.7, 0.4, 0.6),
-                                                  Eigen::Vector3d(-0.8, -0.3, 0.5)};
-  return camera_view_joints(cell, effector::Arm::A1, cell.T_world_cube_home.translation(), 0.3,
-                            directions);
+std::optional<JointVector> low_cube_view_joints(const CellModel& cell, effector::Arm arm) {
+  // Straight from the arm's side, 30 to 40 degrees below: the arm reaches no lower, nor much to
+  // the side down there. The post hides the far edge sticker; the other arm's view shows it.
+  const double s = arm == effector::Arm::A1 ? 1.0 : -1.0;
+  const auto dir = [s](double azimuth_deg, double elevation_deg) {
+    const double a = azimuth_deg * M_PI / 180, e = elevation_deg * M_PI / 180;
+    return Eigen::Vector3d(-s * std::cos(e) * std::cos(a), -s * std::cos(e) * std::sin(a),
+                           std::sin(e));
+  };
+  const std::array<Eigen::Vector3d, 4> directions{dir(0, -40), dir(20, -40), dir(0, -30),
+                                                  dir(20, -30)};
+  return camera_view_joints(cell, arm, cell.T_world_cube_home.translation(), 0.25, directions);
+}
+
+std::optional<JointVector> default_cube_view_joints(const CellModel& cell, effector::Arm arm) {
+  // Seen from arm1's side; arm2, facing it, looks from the opposite side (x and y mirrored), so
+  // the two views together show the five faces that are not on the post.
+  const double s = arm == effector::Arm::A1 ? 1.0 : -1.0;
+  const std::array<Eigen::Vector3d, 3> directions{Eigen::Vector3d(-0.6 * s, -0.5 * s, 0.65),
+                                                  Eigen::Vector3d(-0.7 * s, 0.4 * s, 0.6),
+                                                  Eigen::Vector3d(-0.8 * s, -0.3 * s, 0.5)};
+  return camera_view_joints(cell, arm, cell.T_world_cube_home.translation(), 0.3, directions);
 }
 
 }  // namespace bimanip::robot

@@ -307,7 +307,9 @@ MergedColours merge_and_resolve(std::span<const StickerSamples> views, const Mer
       m.unseen.push_back(i);
       if (i % 9 == 4) centres.push_back(i);
     }
-  if (!centres.empty())
+  // Five centres name five colours and the sixth is the one left; two unseen leave which is which
+  // open.
+  if (centres.size() > 1)
     throw std::runtime_error("centre stickers never seen (they name the face colours): " +
                              names_of(centres) + "; show those faces to a camera");
   if (static_cast<int>(m.unseen.size()) > o.max_unseen)

@@ -57,6 +57,19 @@ TEST(RunCli, GivenTurnsEndSolvedWithAllOutputs) {
   EXPECT_LT(s["localize_error_m"].get<double>(), 0.005);
   EXPECT_GT(s["visible_facelets_checked"].get<int>(), 9);
   EXPECT_EQ(s["visible_facelets_agreed"], s["visible_facelets_checked"]);
+  // Identified by the cameras alone (both eyes, and from below if the face on the post is left
+  // open), right by the ground truth; the last look reads the cube whole and solved.
+  EXPECT_EQ(s["identify_source"], "vision");
+  const auto& readings = s["readings"];
+  ASSERT_GE(readings.size(), 2U) << readings.dump();
+  const auto& identify = readings[readings.size() - 2];
+  EXPECT_EQ(identify["stage"], "identify");
+  EXPECT_TRUE(identify["ok"].get<bool>()) << identify.dump();
+  EXPECT_GE(identify["facelets_seen"].get<int>(), 45);
+  EXPECT_EQ(s["identified"], s["initial_state_truth"]);
+  EXPECT_EQ(s["identify_misread_facelets"], 0);
+  EXPECT_EQ(readings.back()["stage"], "look");
+  EXPECT_TRUE(s["final_vision_solved"].get<bool>()) << s["final_look"];
   // Every line of the event log is JSON; skills start and end in it.
   std::ifstream events(dir / "events.jsonl");
   std::string line;

@@ -80,7 +80,7 @@ TEST(RunSlow, CubeOffItsHandlingPoseIsLocalizedAndEndsSolvedOnItsPost) {
   EXPECT_NEAR(q[0].get<double>(), 0.0035, 0.005);
   EXPECT_NEAR(q[1].get<double>(), -0.0035, 0.005);
   EXPECT_NEAR(q[2].get<double>(), 1.2, 0.003);
-  EXPECT_EQ(s["final_look"], "3 of 3 visible faces one colour each");
+  EXPECT_TRUE(s["final_vision_solved"].get<bool>()) << s["final_look"];
 }
 
 // The run with a faults file, from the test's own directory: ends solved by ground truth.

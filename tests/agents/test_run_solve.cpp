@@ -28,6 +28,10 @@ TEST(RunSolve, Seed11EndsSolvedWithTheLibrarySkillsAndTheTurnsMeasured) {
     EXPECT_TRUE(s["final_checks"][k].get<bool>()) << k << ": " << s["final_checks"].dump();
   EXPECT_LE(s["final_checks"]["worst_layer_deg"].get<double>(), 2.0);
   EXPECT_TRUE(s["final_checks"].contains("final_look_agrees"));
+  // The solver got what the cameras read, and it was right.
+  EXPECT_EQ(s["identify_source"], "vision");
+  EXPECT_EQ(s["identify_misread_facelets"], 0);
+  EXPECT_TRUE(s["final_vision_solved"].get<bool>()) << s["final_look"];
   ASSERT_GE(s["turns"].size(), 20U);
   for (const auto& t : s["turns"]) {
     EXPECT_TRUE(t["confirmed"].get<bool>()) << t.dump();

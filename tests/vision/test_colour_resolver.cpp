@@ -94,8 +94,12 @@ TEST(ColourResolver, ReadsPerturbedRealMeasurements) {
   EXPECT_LE(ambiguous, total / 20);
 }
 
-// A scrambled cube in a palette with the real world's trouble: a warm white near yellow, red
-// and orange close, a dark blue; per-sticker shading (lightness varies across the faces) and noise.
+// A palette with the real world's trouble: a warm white near yellow, red and orange close, a dark
+// blue.
+const std::array<StickerRgb, 6> kPalette{
+    {{235, 232, 210}, {190, 35, 40}, {30, 150, 80}, {225, 215, 70}, {235, 100, 35}, {25, 55, 140}}};
+
+// A scrambled cube in kPalette; per-sticker shading (lightness varies across the faces) and noise.
 CubeColours synthetic_cube(std::mt19937& rng, std::string* facelets) {
   cube::CubieCube c;
   std::uniform_int_distribution<int> face(0, 5), turns(1, 3);
@@ -103,19 +107,13 @@ CubeColours synthetic_cube(std::mt19937& rng, std::string* facelets) {
     cube::apply_face_turn(c, static_cast<cube::Face>(face(rng)), turns(rng));
   const auto faces = detail::facelet_faces(c);
   *facelets = detail::facelet_string(faces);
-  const std::array<StickerRgb, 6> palette{{{235, 232, 210},
-                                           {190, 35, 40},
-                                           {30, 150, 80},
-                                           {225, 215, 70},
-                                           {235, 100, 35},
-                                           {25, 55, 140}}};
   std::uniform_real_distribution<double> shade(0.7, 1.1);
   std::normal_distribution<double> noise(0.0, 4.0);
   CubeColours out{};
   for (int i = 0; i < detail::kFacelets; ++i) {
     const double s = shade(rng);
     for (int k = 0; k < 3; ++k)
-      out[i][k] = std::clamp(linear_to_srgb(srgb_to_linear(palette[faces[i]][k]) * s) + noise(rng),
+      out[i][k] = std::clamp(linear_to_srgb(srgb_to_linear(kPalette[faces[i]][k]) * s) + noise(rng),
                              0.0, 255.0);
   }
   return out;
@@ -137,6 +135,91 @@ TEST(ColourResolver, ReadsSyntheticScrambledCubesUnderCastsAndNoise) {
   std::printf("synthetic: %d cubes, %d wrong, %d ambiguous\n", total, wrong, ambiguous);
   EXPECT_EQ(wrong, 0);
   EXPECT_LE(ambiguous, total / 20);
+}
+
+// The synthetic cube with each face lit by its own factor (0.2 to 1.0 in linear light, as one light
+// shades the faces of a cube seen from two sides), on top of its per-sticker shading.
+CubeColours shaded_by_face(const CubeColours& in, std::mt19937& rng) {
+  std::uniform_real_distribution<double> light(0.2, 1.0);
+  CubeColours out = in;
+  for (int f = 0; f < 6; ++f) {
+    const double g = light(rng);
+    for (int i = 9 * f; i < 9 * f + 9; ++i)
+      for (double& c : out[i]) c = linear_to_srgb(srgb_to_linear(c) * g);
+  }
+  return out;
+}
+
+TEST(ColourResolver, PerFaceGainReadsFacesLitUnequally) {
+  std::mt19937 rng(5);
+  ResolverOptions shading;
+  shading.per_face_gain = true;
+  int wrong = 0, ambiguous = 0, plain_ok = 0;
+  const int total = 100;
+  for (int trial = 0; trial < total; ++trial) {
+    std::string expected;
+    const CubeColours colours = shaded_by_face(synthetic_cube(rng, &expected), rng);
+    const ColourReading r = resolve_colours(colours, shading);
+    if (r.status == ReadingStatus::Ambiguous)
+      ++ambiguous;
+    else if (r.facelets != expected)
+      ++wrong;
+    const ColourReading plain = resolve_colours(colours);
+    plain_ok += plain.status == ReadingStatus::Ok && plain.facelets == expected ? 1 : 0;
+  }
+  std::printf(
+      "faces lit 0.2..1 (linear): %d cubes, per-face gain %d wrong %d ambiguous; without it %d "
+      "read\n",
+      total, wrong, ambiguous, plain_ok);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_LE(ambiguous, total / 20);
+}
+
+TEST(ColourResolver, AFaceNeverSeenIsTheColourTheOthersLeave) {
+  // D's nine stickers unseen (weight 0, their colours garbage): D's colour is the one the five
+  // seen centres do not name, and its stickers follow from the cube's constraints, or the reading
+  // says it is open. Never a wrong reading.
+  std::mt19937 rng(8);
+  int read = 0, open = 0, wrong = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::string expected;
+    CubeColours colours = synthetic_cube(rng, &expected);
+    StickerWeights w;
+    w.fill(1.0);
+    for (int i = 27; i < 36; ++i) {
+      w[i] = 0.0;
+      colours[i] = {0, 0, 0};
+    }
+    const ColourReading r = resolve_colours(colours, w);
+    if (r.status == ReadingStatus::Ambiguous)
+      ++open;
+    else if (r.facelets == expected)
+      ++read;
+    else
+      ++wrong;
+  }
+  std::printf("D unseen: %d read, %d open, %d wrong\n", read, open, wrong);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(read, 40);
+  EXPECT_GT(open, 0);  // e.g. two pairs of D edges showing one side colour each
+}
+
+TEST(ColourResolver, ASolvedCubeSeenFromAboveReadsSolved) {
+  // No seen sticker has D's colour: the sixth class takes the unseen stickers only.
+  std::string solved = "UUUUUUUUURRRRRRRRRFFFFFFFFFDDDDDDDDDLLLLLLLLLBBBBBBBBB";
+  CubeColours colours{};
+  StickerWeights w;
+  w.fill(1.0);
+  for (int i = 0; i < detail::kFacelets; ++i) colours[i] = kPalette[i / 9];
+  for (int i = 27; i < 36; ++i) {
+    w[i] = 0.0;
+    colours[i] = {0, 0, 0};
+  }
+  const ColourReading r = resolve_colours(colours, w);
+  EXPECT_EQ(r.status, ReadingStatus::Ok) << r.message;
+  EXPECT_EQ(r.facelets, solved);
+  w[4] = 0.0;  // U's centre unseen too: which of two colours is whose is open
+  EXPECT_EQ(resolve_colours(colours, w).status, ReadingStatus::Impossible);
 }
 
 TEST(ColourResolver, ReportsAmbiguityWhenTwoColourClassesMerge) {

@@ -1,7 +1,8 @@
 #pragma once
 // The MP's task of `bimanip run`: localize the cube from CubeTaskConfig::view's camera (in the run,
-// arm1's eye-in-hand camera 0.3 m from the cube, three faces in view), identify its state,
-// solve it, plan the two-arm skills, execute the plan (PlanExecution), and look at it again.
+// arm1's eye-in-hand camera 0.3 m from the cube, three faces in view), identify its state from
+// that view and the other views (arm2's eye from the other side: five faces in all), solve it,
+// plan the two-arm skills, execute the plan (PlanExecution), and look at it again from all views.
 // Stages are recorded with their sim times and whether they ran physically, so a report says
 // exactly which parts of the chain used the cell's sensors.
 
@@ -25,18 +26,42 @@ struct ViewPoint {
   std::string camera = "global";
   Arm arm = Arm::A1;
   std::optional<effector::JointVector> q;
+  std::vector<effector::JointVector> via;  // visited on the way to q (and back, reversed)
+};
+
+// What the views of one stage read together: all 54 facelets (URFDLB, faces named by their centre
+// colours) resolved under the cube's constraints, or why not.
+struct CubeReading {
+  bool ok = false;
+  std::string facelets;   // ok: the reading
+  std::string seen;       // the facelets a camera saw ('?': fixed by the cube's constraints alone)
+  std::string check;      // !ok: the check that failed ("facelets_seen", "unambiguous", ...)
+  std::string detail;     // views, facelets seen, margin; or why it failed
+  nlohmann::json record;  // for the summary: the views and each facelet's resolution
 };
 
 struct CubeTaskConfig {
   VisionJob localize;  // image -> pose and the visible facelets (54, '?' unseen)
-  VisionJob look;      // the final look (localize when empty)
+  VisionJob look;      // the final look, every view's (localize and read_view when empty)
   ViewPoint view;      // where localize and the final look take their image
+  // The other views that identify and the final look take, at the same time as `view`'s (each
+  // arm moves to its viewing pose in one phase), with `read_view` as their job.
+  std::vector<ViewPoint> other_views;
+  VisionJob read_view;
+  // Where identify looks again when the first views leave the reading open (the face on the
+  // post, which the cube's constraints do not always fix): the arms go there through their
+  // via-points, take read_view's images, and come back to their first viewing poses.
+  std::vector<ViewPoint> more_views;
+  // The colours of every image taken since the last call, resolved together: the identify stage
+  // ("identify") and the final look ("look"). When set, the solver gets only what it reads.
+  std::function<CubeReading(const std::string& stage)> read_cube;
   // Development only: skip localize and the final look, take the cube as standing at the
   // handling pose unrotated (reported as not physical).
   bool assume_home = false;
   // Turns to execute instead of the solver's solution (empty: solve).
   std::vector<cube::FaceTurn> given_moves;
-  // The state the solver gets, and where it comes from ("sensed", "the applied scramble").
+  // Without read_cube (no cameras: tests, --no-localize), the state the solver gets and where it
+  // comes from ("the applied scramble"), reported as not physical.
   std::function<cube::CubieCube()> identify;
   std::string identify_source;
   bool identify_sensed = false;
@@ -48,7 +73,7 @@ struct CubeTaskConfig {
   double home_tolerance_m = 0.02;
   double home_tolerance_rad = 0.1;
   PlanExecutionOptions execution;
-  task::ViaPointOptions via;  // its pre_grasp_offset_m is the planner's
+  task::ViaPointOptions via;                      // its pre_grasp_offset_m is the planner's
   std::function<void(const std::string&)> print;  // one line per stage and per turn
 };
 
@@ -70,13 +95,16 @@ struct CubeTaskReport {
   double localize_error_m = 0.0, localize_error_rad = 0.0;
   std::string identified;  // facelets the solver got
   int visible_checked = 0, visible_agreed = 0;
+  std::optional<CubeReading> identify_reading, look_reading;  // what read_cube read
   std::vector<cube::FaceTurn> solution;
   double solve_ms = 0.0;
   int plan_steps = 0;
   double plan_estimated_s = 0.0;
   nlohmann::json plan;     // the executed plan (docs/plan-schema.md), null before planning
-  std::string final_look;  // what the view's camera saw after the last release
+  std::string final_look;  // what the views' cameras saw after the last release
   int final_faces_uniform = 0, final_faces_seen = 0;
+  // The final look read the cube whole (read_cube) and found it solved: vision's verdict.
+  std::optional<bool> final_vision_solved;
 };
 
 class CubeTask final : public Task {
@@ -95,8 +123,26 @@ class CubeTask final : public Task {
   [[nodiscard]] const PlanExecution* execution() const { return execution_.get(); }
 
  private:
-  enum class Step { Start, Viewing, Localizing, Executing, ToLook, Looking, Done };
+  enum class Step {
+    Start,
+    Viewing,
+    Localizing,
+    ViewingMore,
+    LookingMore,
+    Returning,
+    Executing,
+    ToLook,
+    Looking,
+    Done
+  };
   Phase view_phase(const std::string& stage);
+  Phase motion_phase(const std::string& stage, const std::string& name,
+                     const std::vector<ViewPoint>& views);
+  Phase more_views_phase(bool back);
+  Phase more_looks_phase();
+  [[nodiscard]] bool has_viewing_motion() const;
+  // The state the solver gets: read by the cameras (read_cube), else config_.identify.
+  cube::CubieCube identified_state(double t_s, const std::string& seen);
   Phase look_phase(const std::string& stage, const std::string& job);
   void after_localize(const PhaseOutcome& last);
   // The planner from the cube's localized pose (nullopt: at the handling pose, orientation 0).
@@ -113,6 +159,8 @@ class CubeTask final : public Task {
   std::unique_ptr<task::PlannerSetup> setup_;
   std::unique_ptr<PlanExecution> execution_;
   double t_execute_start_ = 0.0;
+  std::string localize_seen_;  // the facelets the localizing camera named
+  double t_more_views_s_ = 0.0;
   CubeTaskReport report_;
 };
 

@@ -22,7 +22,13 @@ std::optional<JointVector> camera_view_joints(const CellModel& cell, effector::A
                                               const Eigen::Vector3d& target, double distance_m,
                                               std::span<const Eigen::Vector3d> directions);
 
-// arm1's view of the handling pose that the run uses: 0.3 m up and to the side, three faces.
-std::optional<JointVector> default_cube_view_joints(const CellModel& cell);
+// An arm's view of the handling pose that the run uses: 0.3 m up and to the side of the arm,
+// three faces; arm1's and arm2's views show the five faces above the post.
+std::optional<JointVector> default_cube_view_joints(const CellModel& cell,
+                                                    effector::Arm arm = effector::Arm::A1);
+
+// An arm's view of the handling pose from below, 0.25 m away: the face on the post at a slant
+// beside the post, and the arm's side face.
+std::optional<JointVector> low_cube_view_joints(const CellModel& cell, effector::Arm arm);
 
 }  // namespace bimanip::robot

@@ -3,12 +3,14 @@
 // relative to the others and the whole reading constrained to a cube that can exist.
 //
 // Colours are compared in CIELAB against class means seeded by the six centre stickers (which name
-// the faces) and re-estimated from the reading itself, so an unknown white balance or light
-// colour shifts all classes together. The reading is the valid cube (each corner and edge cubie of
-// the centres' colour scheme exactly once, twist and flip sums zero, corner and edge permutation
-// parities equal) that minimises the summed squared colour distance: an exact search over cubie
-// placements (a dynamic programme over used-cubie sets) keeping the two best readings, so a
-// runner-up that explains the colours about as well is reported as ambiguous instead of guessed.
+// the faces; one centre never seen, weight 0, is seeded by the seen sticker farthest from the other
+// five) and re-estimated from the reading itself (weighted: unseen stickers count for nothing), so
+// an unknown white balance or light colour shifts all classes together. The reading is the valid
+// cube (each corner and edge cubie of the centres' colour scheme exactly once, twist and flip sums
+// zero, corner and edge permutation parities equal) that minimises the summed squared colour
+// distance: an exact search over cubie placements (a dynamic programme over used-cubie sets)
+// keeping the two best readings, so a runner-up that explains the colours about as well is reported
+// as ambiguous instead of guessed.
 
 #include <array>
 #include <string>
@@ -41,6 +43,11 @@ struct ResolverOptions {
   // Centres closer than this (CIELAB) cannot name two different faces.
   double min_centre_distance = 1.0;
   int max_iterations = 6;
+  // Each face's colours divided by a gain fitted with the reading (its shading: a flat face is lit
+  // alike all over, faces differ), channels at or above `saturated` left out of the fit. For
+  // views of a whole cube under one light, where the faces' brightness differs by up to 2x.
+  bool per_face_gain = false;
+  double saturated = 250;
 };
 
 // How much each sticker's colour counts (0..1): a sticker partly hidden or seen only through a

@@ -103,7 +103,8 @@ struct MergedColours {
 
 // Keeps each facelet's most confident sample over all views and resolves the 54 together.
 // Throws std::runtime_error naming the facelets (U1..B9) that no view saw, if more than
-// options.max_unseen; an ambiguous or impossible reading is returned, not thrown.
+// options.max_unseen or more than one centre (one face never seen is the colour left by the other
+// five); an ambiguous or impossible reading is returned, not thrown.
 MergedColours merge_and_resolve(std::span<const StickerSamples> views,
                                 const MergeOptions& options = {});
 
