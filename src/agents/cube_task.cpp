@@ -324,11 +324,10 @@ std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
       return more_looks_phase();
     case Step::LookingMore:
       report_.identify_reading = config_.read_cube("identify");
-      t_more_views_s_ = last->t_end_s;
       step_ = Step::Returning;
       return more_views_phase(true);
-    case Step::Returning:
-      identify_and_plan(t_more_views_s_, localize_seen_);
+    case Step::Returning:  // identify's time includes the way back
+      identify_and_plan(last->t_end_s, localize_seen_);
       step_ = Step::Executing;
       last = nullptr;
       [[fallthrough]];

@@ -41,7 +41,7 @@ std::vector<cube::FaceTurn> scramble_for(const cube::CubieCube& target,
 // arm1's eye-in-hand camera 0.3 m from the cube, up and to the side, so three faces show.
 agents::ViewPoint eye_view(const robot::CellModel& model, effector::Arm arm) {
   if (auto q = robot::default_cube_view_joints(model, arm))
-    return {std::string(effector::name(arm)) + "_eye", arm, *q};
+    return {std::string(effector::name(arm)) + "_eye", arm, *q, {}};
   return {};  // the global camera
 }
 

@@ -174,6 +174,10 @@ void add_bench(CLI::App& app) {
         colours[i][c] = scene.scheme.rgb[scene.facelet_faces[i]][c] * shade;
     }
     const auto resolve = time_ms(200, [&] { (void)vision::resolve_colours(colours); });
+    vision::ResolverOptions shading;  // as the run reads its views
+    shading.per_face_gain = true;
+    const auto resolve_gain =
+        time_ms(200, [&] { (void)vision::resolve_colours(colours, shading); });
     const vision::CubeGeometry& cube = scene.geometry;
     const auto localize = time_ms(50, [&] { (void)vision::localize_cube(image, camera, cube); });
     const bool found = vision::localize_cube(image, camera, cube).found;
@@ -187,7 +191,14 @@ void add_bench(CLI::App& app) {
                        {"localize_640x480_wall_ms", localize.second},
                        {"localize_found", found},
                        {"sample_stickers_640x480_cpu_ms", sample.first},
-                       {"sample_stickers_640x480_wall_ms", sample.second}};
+                       {"sample_stickers_640x480_wall_ms", sample.second},
+                       {"resolve_colours_per_face_gain_cpu_ms", resolve_gain.first},
+                       {"resolve_colours_per_face_gain_wall_ms", resolve_gain.second},
+                       // One view of the run's identify: localize, sample, resolve.
+                       {"view_read_640x480_cpu_ms",
+                        localize.first + sample.first + resolve_gain.first},
+                       {"view_read_640x480_wall_ms",
+                        localize.second + sample.second + resolve_gain.second}};
       std::cout << j.dump(2) << '\n';
     } else {
       std::cout << "resolve_colours: " << resolve.first << " ms CPU (" << resolve.second
@@ -195,7 +206,10 @@ void add_bench(CLI::App& app) {
                 << "localize 640x480: " << localize.first << " ms CPU (" << localize.second
                 << " ms wall)" << (found ? "" : " [cube not found]") << '\n'
                 << "sample_stickers 640x480: " << sample.first << " ms CPU (" << sample.second
-                << " ms wall)\n";
+                << " ms wall)\n"
+                << "resolve_colours, per-face gain: " << resolve_gain.first << " ms CPU\n"
+                << "one view read (localize + sample + resolve with per-face gain): "
+                << localize.first + sample.first + resolve_gain.first << " ms CPU\n";
     }
     return 0;
   });

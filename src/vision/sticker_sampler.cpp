@@ -160,9 +160,9 @@ bool hidden_by_occluders(const std::array<Vec3, 4>& corners, const Vec3& centre,
   return false;
 }
 
-StickerSample sample_one(const cv::Mat& bgr, const Projector& project, const CubeGeometry& g,
-                         const Eigen::Isometry3d& T_world_cube, const Vec3& camera, int index,
-                         const SamplerOptions& o) {
+StickerSample sample_one(const cv::Mat& bgr, const cv::Mat& smoothed, const Projector& project,
+                         const CubeGeometry& g, const Eigen::Isometry3d& T_world_cube,
+                         const Vec3& camera, int index, const SamplerOptions& o) {
   StickerSample s;
   const auto face = static_cast<cube::Face>(index / 9);
   const int row = (index % 9) / 3, col = index % 3;
@@ -197,6 +197,15 @@ StickerSample sample_one(const cv::Mat& bgr, const Projector& project, const Cub
   }
   const int n = std::clamp(static_cast<int>(std::ceil(s.patch_px)), 3, 24);
   measure_patch(patch_pixels(bgr, project, c, f, half, n), o.max_patch_delta_e, s);
+  if (!smoothed.empty()) {
+    // Uniformity looks for an occluder's edge, not for sensor noise: also measured on the
+    // smoothed image, over the patch's inner part (smoothing brings a near sticker edge in), and
+    // the better of the two counts.
+    StickerSample denoised;
+    measure_patch(patch_pixels(smoothed, project, c, f, 0.6 * half, n), o.max_patch_delta_e,
+                  denoised);
+    s.uniformity = std::max(s.uniformity, denoised.uniformity);
+  }
   const std::optional<double> gap = gap_brightness(bgr, project, g, c, f, row, col, o);
   const double inside = std::max({s.rgb[0], s.rgb[1], s.rgb[2]});
   s.gap_contrast = gap ? inside / std::max(*gap, 1.0) : 0.0;
@@ -248,10 +257,13 @@ StickerSamples sample_stickers(const cv::Mat& bgr, const effector::CameraInfo& c
     throw std::invalid_argument("sample_stickers: the cube or camera '" + camera.name +
                                 "' pose has a non-finite entry");
   const Projector project{k, camera.T_world_camera.inverse() * T_world_cube};
+  cv::Mat smoothed;
+  if (o.uniformity_smoothing_px > 0)
+    cv::GaussianBlur(bgr, smoothed, cv::Size(0, 0), o.uniformity_smoothing_px);
   StickerSamples out;
   for (int i = 0; i < cube::kFacelets; ++i)
-    out[static_cast<std::size_t>(i)] =
-        sample_one(bgr, project, geometry, T_world_cube, camera.T_world_camera.translation(), i, o);
+    out[static_cast<std::size_t>(i)] = sample_one(bgr, smoothed, project, geometry, T_world_cube,
+                                                  camera.T_world_camera.translation(), i, o);
   return out;
 }
 

@@ -160,7 +160,6 @@ class CubeTask final : public Task {
   std::unique_ptr<PlanExecution> execution_;
   double t_execute_start_ = 0.0;
   std::string localize_seen_;  // the facelets the localizing camera named
-  double t_more_views_s_ = 0.0;
   CubeTaskReport report_;
 };
 

@@ -63,6 +63,10 @@ struct SamplerOptions {
   double min_patch_px = 2.5;      // a patch narrower than this in the image: oblique
   double max_patch_delta_e = 12;  // CIELAB distance of a pixel that still counts as the patch's
   double min_uniformity = 0.9;
+  // Uniformity is measured on the image smoothed by a Gaussian of this sigma (pixels; 0: not
+  // smoothed): sensor noise of 8 grey levels on a dim image scatters a patch's pixels past
+  // max_patch_delta_e, while a cover's edge stays an edge. The colour is the raw pixels'.
+  double uniformity_smoothing_px = 1.0;
   // The patch must be this much brighter (max of R, G, B) than the body gap around the sticker;
   // checked only where the gap is at least min_gap_px wide in the image (else it is unresolved).
   // (A gap under ~2.5 px comes and goes with rasterization and blur, so far-away cubes are checked
