@@ -8,7 +8,9 @@
 #include <array>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
+#include <vector>
 
 #include "bimanip/vision/face_reader.hpp"
 #include "expected_tsv.hpp"
@@ -56,6 +58,97 @@ TEST(FaceReaderPhotos, ReadsBothRealPhotoSetsExactly) {
     std::printf("%s margin %.1f mean distance %.1f\n", set.c_str(), r.reading.margin,
                 r.reading.mean_distance);
   }
+}
+
+// The same photos as another camera would take them: other resolutions and framings (a 1920x1080
+// frame with the cube as large as here, or small in it, or close up), turned in the image, out
+// of focus, dim, JPEG-compressed, in perspective. The grid detector and the sampler must not be
+// tuned to 640x480 (other sets of this kind, kept apart, include 1920x1080 photos).
+struct Variant {
+  const char* name;
+  cv::Mat (*apply)(const cv::Mat&);
+};
+
+cv::Mat framed(const cv::Mat& in, cv::Size size) {  // centred on a grey frame
+  cv::Mat out;
+  const int dx = size.width - in.cols, dy = size.height - in.rows;
+  cv::copyMakeBorder(in, out, dy / 2, dy - dy / 2, dx / 2, dx - dx / 2, cv::BORDER_CONSTANT,
+                     cv::Scalar(90, 90, 90));
+  return out;
+}
+
+cv::Mat scaled(const cv::Mat& in, cv::Size size) {
+  cv::Mat out;
+  cv::resize(in, out, size, 0, 0, size.width > in.cols ? cv::INTER_CUBIC : cv::INTER_AREA);
+  return out;
+}
+
+const std::array<Variant, 10> kVariants{{
+    {"1920x1080, cube as large",
+     [](const cv::Mat& in) {
+       return framed(scaled(in, {1440, 1080}), {1920, 1080});
+     }},
+    {"1920x1080, cube small",
+     [](const cv::Mat& in) {
+       return framed(in, {1920, 1080});
+     }},
+    {"1920x1080, close up",
+     [](const cv::Mat& in) {
+       return framed(scaled(in(cv::Rect(180, 90, 300, 300)), {1080, 1080}), {1920, 1080});
+     }},
+    {"1920x1440",
+     [](const cv::Mat& in) {
+       return scaled(in, {1920, 1440});
+     }},
+    {"320x240",
+     [](const cv::Mat& in) {
+       return scaled(in, {320, 240});
+     }},
+    {"turned 25 degrees",
+     [](const cv::Mat& in) {
+       cv::Mat out;
+       cv::warpAffine(in, out, cv::getRotationMatrix2D(cv::Point2f(320, 240), 25, 1.0), in.size(),
+                      cv::INTER_LINEAR, cv::BORDER_REFLECT);
+       return out;
+     }},
+    {"1920x1080 out of focus (sigma 3 px)",
+     [](const cv::Mat& in) {
+       cv::Mat big = scaled(in, {1440, 1080});
+       cv::GaussianBlur(big, big, cv::Size(0, 0), 3.0);
+       return framed(big, {1920, 1080});
+     }},
+    {"dim (x0.55)",
+     [](const cv::Mat& in) {
+       cv::Mat out;
+       in.convertTo(out, -1, 0.55, 0);
+       return out;
+     }},
+    {"JPEG quality 30",
+     [](const cv::Mat& in) {
+       std::vector<uchar> buf;
+       cv::imencode(".jpg", in, buf, {cv::IMWRITE_JPEG_QUALITY, 30});
+       return cv::imdecode(buf, cv::IMREAD_COLOR);
+     }},
+    {"perspective",
+     [](const cv::Mat& in) {
+       const std::vector<cv::Point2f> a{{0, 0}, {640, 0}, {640, 480}, {0, 480}};
+       const std::vector<cv::Point2f> b{{60, 30}, {600, 0}, {640, 480}, {0, 440}};
+       cv::Mat out;
+       cv::warpPerspective(in, out, cv::getPerspectiveTransform(a, b), in.size());
+       return out;
+     }},
+}};
+
+TEST(FaceReaderPhotos, ReadsTheRealPhotosAsOtherCamerasWouldTakeThem) {
+  for (const auto& [set, expected] : test::read_expected_tsv(kPhotoDir + "expected.tsv"))
+    for (const Variant& v : kVariants) {
+      std::array<cv::Mat, 6> photos = load_photos(set);
+      for (cv::Mat& p : photos) p = v.apply(p);
+      const CubeFromFaces r = read_cube_faces(photos);
+      EXPECT_EQ(r.reading.status, ReadingStatus::Ok) << set << ", " << v.name;
+      EXPECT_EQ(r.reading.facelets, expected)
+          << set << ", " << v.name << differences(r.reading.facelets, expected);
+    }
 }
 
 }  // namespace
