@@ -67,6 +67,14 @@ nlohmann::json misread_facelets(const std::string& read, const std::string& trut
   return n;
 }
 
+// When the last stage of that name ended (null if none ran).
+nlohmann::json stage_end(const agents::CubeTaskReport& r, const std::string& name) {
+  nlohmann::json t = nullptr;
+  for (const auto& s : r.stages)
+    if (s.name == name) t = s.t_end_s;
+  return t;
+}
+
 nlohmann::json stages_json(const agents::CubeTaskReport& r) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& s : r.stages)
@@ -349,6 +357,10 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"solution", cube::format_moves(r.solution)},
       {"plan_steps", r.plan_steps},
       {"plan_estimated_s", r.plan_estimated_s},
+      // Sim time from the start: the cube's state known (localize and identify, with their
+      // viewing motions), and the cube back on its post (the last release of the plan).
+      {"identify_time_s", stage_end(r, "identify")},
+      {"robot_time_s", stage_end(r, "execute")},
       {"turns", turns_json(task.execution())},
       {"turns_done", task.execution() ? task.execution()->turns().size() : 0},
       {"turn_limits", turn_limits_json(task.execution())},

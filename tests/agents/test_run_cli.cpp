@@ -70,6 +70,10 @@ TEST(RunCli, GivenTurnsEndSolvedWithAllOutputs) {
   EXPECT_EQ(s["identify_misread_facelets"], 0);
   EXPECT_EQ(readings.back()["stage"], "look");
   EXPECT_TRUE(s["final_vision_solved"].get<bool>()) << s["final_look"];
+  // Identify's robot time is part of the run's, which ends with the cube back on its post.
+  EXPECT_GT(s["identify_time_s"].get<double>(), 1.0);
+  EXPECT_GT(s["robot_time_s"].get<double>(), s["identify_time_s"].get<double>());
+  EXPECT_LT(s["robot_time_s"].get<double>(), s["sim_time_s"].get<double>());
   // Every line of the event log is JSON; skills start and end in it.
   std::ifstream events(dir / "events.jsonl");
   std::string line;
