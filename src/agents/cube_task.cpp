@@ -166,7 +166,7 @@ cube::CubieCube CubeTask::identified_state(double t_s, const std::string& seen) 
     ++report_.visible_checked;
     report_.visible_agreed += seen[i] == report_.identified[i] ? 1 : 0;
   }
-  stage({"identify", t_s, t_s, config_.read_cube ? true : config_.identify_sensed,
+  stage({"identify", t_s, t_s, static_cast<bool>(config_.read_cube) || config_.identify_sensed,
          fmt::format("{} from {}; {} of {} facelets the localizing camera named agree",
                      report_.identified, source, report_.visible_agreed, report_.visible_checked)});
   if (report_.visible_agreed != report_.visible_checked)
@@ -317,7 +317,6 @@ std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
       }
       identify_and_plan(last->t_end_s, localize_seen_);
       step_ = Step::Executing;
-      last = nullptr;
       return next(nullptr);
     case Step::ViewingMore:
       step_ = Step::LookingMore;

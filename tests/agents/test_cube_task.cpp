@@ -144,5 +144,114 @@ TEST(CubeTask, AFinalLookThatSeesNoCubeFailsTheRun) {
   FAIL() << "the task never reached its final look";
 }
 
+// A reading the first views leave open sends both arms to their views from below (through their
+// via-points), reads again with those images and brings the arms back, then plans with what was
+// read; a reading still open there ends identify by name.
+struct ReadingRig {
+  plant::PlantCell plant{model(), plant::PlantConfig{}};
+  skill::library::CellIo io{plant, model()};
+  cube::TwoPhaseSolver solver;
+  std::vector<CubeReading> readings;  // what read_cube returns, in turn
+  std::vector<std::string> stages_read;
+  CubeTask task;
+  explicit ReadingRig(std::vector<CubeReading> r)
+      : readings(std::move(r)),
+        task(io, task::load_planner_config(task::default_planner_config_path()), solver, config()) {
+  }
+
+  CubeTaskConfig config() {
+    CubeTaskConfig c = Rig::config();
+    const effector::JointVector q = effector::JointVector::Constant(0.1);
+    c.other_views = {{"arm2_eye", Arm::A2, q, {}}};
+    c.more_views = {{"arm2_eye", Arm::A2, q * 2, {q * 3}}};
+    c.read_cube = [this](const std::string& stage) {
+      stages_read.push_back(stage);
+      CubeReading r = readings.front();
+      readings.erase(readings.begin());
+      return r;
+    };
+    return c;
+  }
+};
+
+CubeReading open_reading() {
+  CubeReading r;
+  r.check = "unambiguous";
+  r.detail = "two readings explain the colours equally well";
+  return r;
+}
+
+CubeReading read_as(const std::string& moves) {
+  cube::CubieCube s;
+  for (const cube::FaceTurn t : cube::inverse(cube::to_face_turns(cube::parse_moves(moves))))
+    cube::apply(s, t);
+  CubeReading r;
+  r.ok = true;
+  r.facelets = cube::to_facelets(s);
+  r.seen = std::string(54, '?');
+  return r;
+}
+
+TEST(CubeTask, AReadingLeftOpenLooksAgainFromBelowThenPlans) {
+  ReadingRig rig({open_reading(), read_as("R L'")});
+  const auto to_views = rig.task.next(nullptr);
+  ASSERT_TRUE(to_views.has_value());
+  EXPECT_EQ(to_views->skills.size(), 1U);  // arm2 to its viewing pose (the global camera stays)
+  PhaseOutcome o{*to_views, {}, {}, 0.0, 2.0};
+  const auto look = rig.task.next(&o);
+  ASSERT_TRUE(look.has_value());
+  ASSERT_EQ(look->senses.size(), 2U);  // the localizing camera and arm2's
+  o = seen(*look, cube_at(0, 0, 0));
+  const auto below = rig.task.next(&o);
+  ASSERT_TRUE(below.has_value());
+  EXPECT_EQ(below->name, "to the views from below");
+  ASSERT_EQ(below->skills.size(), 1U);
+  const skill::ConfigPath& down = below->skills[0].command.parameters.path("path");
+  ASSERT_EQ(down.size(), 2U);  // the via-point, then the view
+  EXPECT_DOUBLE_EQ(down[0][0], 0.3);
+  EXPECT_DOUBLE_EQ(down[1][0], 0.2);
+  o = PhaseOutcome{*below, {}, {}, 3.1, 6.0};
+  const auto looks = rig.task.next(&o);
+  ASSERT_TRUE(looks.has_value());
+  EXPECT_EQ(looks->senses.size(), 1U);
+  o = PhaseOutcome{*looks, {}, {}, 6.0, 6.1};
+  const auto back = rig.task.next(&o);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->name, "back to the viewing poses");
+  // The way back goes through the same via-point to the first viewing pose.
+  ASSERT_EQ(back->skills.size(), 1U);
+  EXPECT_EQ(back->skills[0].arm, Arm::A2);
+  const skill::ConfigPath& up = back->skills[0].command.parameters.path("path");
+  ASSERT_EQ(up.size(), 2U);
+  EXPECT_DOUBLE_EQ(up[0][0], 0.3);
+  EXPECT_DOUBLE_EQ(up[1][0], 0.1);
+  o = PhaseOutcome{*back, {}, {}, 6.1, 9.0};
+  const auto first = rig.task.next(&o);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(rig.stages_read, (std::vector<std::string>{"identify", "identify"}));
+  EXPECT_EQ(rig.task.report().identified, read_as("R L'").facelets);
+  EXPECT_FALSE(rig.task.report().plan.is_null());
+}
+
+TEST(CubeTask, AReadingStillOpenFromBelowEndsIdentifyByName) {
+  ReadingRig rig({open_reading(), open_reading()});
+  std::optional<Phase> phase = rig.task.next(nullptr);
+  PhaseOutcome o{*phase, {}, {}, 0.0, 2.0};
+  phase = rig.task.next(&o);
+  o = seen(*phase, cube_at(0, 0, 0));
+  for (int i = 0; i < 3; ++i) {  // below, the looks, back
+    phase = rig.task.next(&o);
+    ASSERT_TRUE(phase.has_value());
+    o = PhaseOutcome{*phase, {}, {}, 3.0 + i, 4.0 + i};
+  }
+  try {
+    (void)rig.task.next(&o);
+    FAIL() << "planned on an open reading";
+  } catch (const TaskFailure& e) {
+    EXPECT_EQ(e.stage(), "identify");
+    EXPECT_EQ(e.check(), "unambiguous");
+  }
+}
+
 }  // namespace
 }  // namespace bimanip::agents
