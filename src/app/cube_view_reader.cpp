@@ -44,7 +44,17 @@ agents::VisionResult CubeViewReader::add(const effector::Image& image,
   else
     o.expected_T_world_cube = first_;
   if (any_orientation) o.expected_gate_rad = M_PI;
-  const vision::CubePose p = vision::localize_cube(vision::to_bgr(image), camera, cube_, o);
+  const cv::Mat bgr = vision::to_bgr(image);
+  vision::CubePose p = vision::localize_cube(bgr, camera, cube_, o);
+  bool smoothed = false;
+  if (!p.found) {  // sensor noise can break a bright face's outlines: once more, smoothed
+    vision::LocalizeOptions again = o;
+    again.detector.smoothing_px = 1.0;
+    if (vision::CubePose q = vision::localize_cube(bgr, camera, cube_, again); q.found) {
+      p = std::move(q);
+      smoothed = true;
+    }
+  }
   agents::VisionResult r;
   r.ok = p.found;
   r.confidence = p.confidence;
@@ -62,8 +72,8 @@ agents::VisionResult CubeViewReader::add(const effector::Image& image,
     for (int i = 0; i < 9; ++i)
       r.facelets[9 * static_cast<std::size_t>(cube::face_ordinal(f.face)) +
                  static_cast<std::size_t>(i)] = f.facelets[static_cast<std::size_t>(i)];
-  r.detail = fmt::format("{} sticker centres, rms {:.2f} px, confidence {:.2f}", p.points, p.rms_px,
-                         p.confidence);
+  r.detail = fmt::format("{} sticker centres, rms {:.2f} px, confidence {:.2f}{}", p.points,
+                         p.rms_px, p.confidence, smoothed ? " (on the image smoothed)" : "");
   if (!first_) first_ = p.T_world_cube;
   seen_by_[camera.name] = p.T_world_cube;
   views_.push_back({image, camera, p.T_world_cube, {}});
@@ -88,7 +98,6 @@ agents::CubeReading CubeViewReader::read(const std::string& stage) {
   } else {
     vision::PosedViewsOptions o;
     o.merge.max_unseen = kMaxUnseen;
-    o.merge.resolver.per_face_gain = true;
     try {
       const vision::MergedColours m = vision::read_posed_views(views, cube_, o);
       std::string seen(54, '?');

@@ -174,10 +174,9 @@ void add_bench(CLI::App& app) {
         colours[i][c] = scene.scheme.rgb[scene.facelet_faces[i]][c] * shade;
     }
     const auto resolve = time_ms(200, [&] { (void)vision::resolve_colours(colours); });
-    vision::ResolverOptions shading;  // as the run reads its views
-    shading.per_face_gain = true;
-    const auto resolve_gain =
-        time_ms(200, [&] { (void)vision::resolve_colours(colours, shading); });
+    vision::ResolverOptions flat;  // without the per-face gain
+    flat.per_face_gain = false;
+    const auto resolve_flat = time_ms(200, [&] { (void)vision::resolve_colours(colours, flat); });
     const vision::CubeGeometry& cube = scene.geometry;
     const auto localize = time_ms(50, [&] { (void)vision::localize_cube(image, camera, cube); });
     const bool found = vision::localize_cube(image, camera, cube).found;
@@ -185,20 +184,19 @@ void add_bench(CLI::App& app) {
     const auto sample = time_ms(
         200, [&] { (void)vision::sample_stickers(image, camera, cube, scene.T_camera_cube); });
     if (*json) {
-      nlohmann::json j{{"resolve_colours_cpu_ms", resolve.first},
-                       {"resolve_colours_wall_ms", resolve.second},
-                       {"localize_640x480_cpu_ms", localize.first},
-                       {"localize_640x480_wall_ms", localize.second},
-                       {"localize_found", found},
-                       {"sample_stickers_640x480_cpu_ms", sample.first},
-                       {"sample_stickers_640x480_wall_ms", sample.second},
-                       {"resolve_colours_per_face_gain_cpu_ms", resolve_gain.first},
-                       {"resolve_colours_per_face_gain_wall_ms", resolve_gain.second},
-                       // One view of the run's identify: localize, sample, resolve.
-                       {"view_read_640x480_cpu_ms",
-                        localize.first + sample.first + resolve_gain.first},
-                       {"view_read_640x480_wall_ms",
-                        localize.second + sample.second + resolve_gain.second}};
+      nlohmann::json j{
+          {"resolve_colours_cpu_ms", resolve.first},
+          {"resolve_colours_wall_ms", resolve.second},
+          {"localize_640x480_cpu_ms", localize.first},
+          {"localize_640x480_wall_ms", localize.second},
+          {"localize_found", found},
+          {"sample_stickers_640x480_cpu_ms", sample.first},
+          {"sample_stickers_640x480_wall_ms", sample.second},
+          {"resolve_colours_flat_cpu_ms", resolve_flat.first},
+          {"resolve_colours_flat_wall_ms", resolve_flat.second},
+          // One view of the run's identify: localize, sample, resolve.
+          {"view_read_640x480_cpu_ms", localize.first + sample.first + resolve.first},
+          {"view_read_640x480_wall_ms", localize.second + sample.second + resolve.second}};
       std::cout << j.dump(2) << '\n';
     } else {
       std::cout << "resolve_colours: " << resolve.first << " ms CPU (" << resolve.second
@@ -207,9 +205,10 @@ void add_bench(CLI::App& app) {
                 << " ms wall)" << (found ? "" : " [cube not found]") << '\n'
                 << "sample_stickers 640x480: " << sample.first << " ms CPU (" << sample.second
                 << " ms wall)\n"
-                << "resolve_colours, per-face gain: " << resolve_gain.first << " ms CPU\n"
-                << "one view read (localize + sample + resolve with per-face gain): "
-                << localize.first + sample.first + resolve_gain.first << " ms CPU\n";
+                << "resolve_colours without the per-face gain: " << resolve_flat.first
+                << " ms CPU\n"
+                << "one view read (localize + sample + resolve): "
+                << localize.first + sample.first + resolve.first << " ms CPU\n";
     }
     return 0;
   });

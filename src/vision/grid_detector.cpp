@@ -358,6 +358,11 @@ std::vector<FaceGrid> detect_face_grids(const cv::Mat& bgr, const GridDetectorOp
       std::min(1.0, static_cast<double>(o.max_side) / std::max(bgr.cols, bgr.rows));
   cv::Mat small = bgr;
   if (scale < 1.0) cv::resize(bgr, small, cv::Size(), scale, scale, cv::INTER_AREA);
+  if (o.smoothing_px > 0) {  // sensor noise breaks thin body gaps into false bridges
+    cv::Mat smoothed;
+    cv::GaussianBlur(small, smoothed, cv::Size(0, 0), o.smoothing_px);
+    small = smoothed;
+  }
   const std::vector<Quad> quads = find_quads(small, o);
   std::vector<bool> claimed(quads.size(), false);
   std::vector<FaceGrid> grids;

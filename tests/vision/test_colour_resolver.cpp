@@ -137,42 +137,45 @@ TEST(ColourResolver, ReadsSyntheticScrambledCubesUnderCastsAndNoise) {
   EXPECT_LE(ambiguous, total / 20);
 }
 
-// The synthetic cube with each face lit by its own factor (0.2 to 1.0 in linear light, as one light
-// shades the faces of a cube seen from two sides), on top of its per-sticker shading.
-CubeColours shaded_by_face(const CubeColours& in, std::mt19937& rng) {
-  std::uniform_real_distribution<double> light(0.2, 1.0);
+// The synthetic cube with each face photographed in its own light: exposure `lo`..1 (linear) and
+// white balance off by up to 10 % in red and blue, on top of its per-sticker shading.
+CubeColours lit_by_face(const CubeColours& in, double lo, std::mt19937& rng) {
+  std::uniform_real_distribution<double> light(lo, 1.0), balance(0.9, 1.1);
   CubeColours out = in;
   for (int f = 0; f < 6; ++f) {
-    const double g = light(rng);
+    const double e = light(rng);
+    const std::array<double, 3> wb{balance(rng), 1.0, balance(rng)};
     for (int i = 9 * f; i < 9 * f + 9; ++i)
-      for (double& c : out[i]) c = linear_to_srgb(srgb_to_linear(c) * g);
+      for (int k = 0; k < 3; ++k)
+        out[i][k] = std::clamp(linear_to_srgb(srgb_to_linear(in[i][k]) * e * wb[k]), 0.0, 255.0);
   }
   return out;
 }
 
 TEST(ColourResolver, PerFaceGainReadsFacesLitUnequally) {
-  std::mt19937 rng(5);
-  ResolverOptions shading;
-  shading.per_face_gain = true;
-  int wrong = 0, ambiguous = 0, plain_ok = 0;
-  const int total = 100;
-  for (int trial = 0; trial < total; ++trial) {
-    std::string expected;
-    const CubeColours colours = shaded_by_face(synthetic_cube(rng, &expected), rng);
-    const ColourReading r = resolve_colours(colours, shading);
-    if (r.status == ReadingStatus::Ambiguous)
-      ++ambiguous;
-    else if (r.facelets != expected)
-      ++wrong;
-    const ColourReading plain = resolve_colours(colours);
-    plain_ok += plain.status == ReadingStatus::Ok && plain.facelets == expected ? 1 : 0;
+  ResolverOptions flat;
+  flat.per_face_gain = false;
+  for (const double lo : {0.5, 0.3, 0.15}) {
+    std::mt19937 rng(9);
+    int wrong = 0, ambiguous = 0, flat_wrong = 0, flat_ambiguous = 0;
+    const int total = 200;
+    for (int trial = 0; trial < total; ++trial) {
+      std::string expected;
+      const CubeColours colours = lit_by_face(synthetic_cube(rng, &expected), lo, rng);
+      const ColourReading r = resolve_colours(colours);
+      ambiguous += r.status == ReadingStatus::Ambiguous ? 1 : 0;
+      wrong += r.status == ReadingStatus::Ok && r.facelets != expected ? 1 : 0;
+      const ColourReading f = resolve_colours(colours, flat);
+      flat_ambiguous += f.status == ReadingStatus::Ambiguous ? 1 : 0;
+      flat_wrong += f.status == ReadingStatus::Ok && f.facelets != expected ? 1 : 0;
+    }
+    std::printf(
+        "faces lit %.2f..1: %d cubes, per-face gain %d wrong %d ambiguous; without it %d "
+        "wrong %d ambiguous\n",
+        lo, total, wrong, ambiguous, flat_wrong, flat_ambiguous);
+    EXPECT_EQ(wrong, 0) << lo;
+    EXPECT_LE(ambiguous, total / 50) << lo;
   }
-  std::printf(
-      "faces lit 0.2..1 (linear): %d cubes, per-face gain %d wrong %d ambiguous; without it %d "
-      "read\n",
-      total, wrong, ambiguous, plain_ok);
-  EXPECT_EQ(wrong, 0);
-  EXPECT_LE(ambiguous, total / 20);
 }
 
 TEST(ColourResolver, AFaceNeverSeenIsTheColourTheOthersLeave) {

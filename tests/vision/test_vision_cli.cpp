@@ -186,7 +186,7 @@ TEST(BenchVisionCli, PrintsFiguresAsJson) {
   // Each figure on both clocks, and nothing else.
   EXPECT_EQ(j.size(), 11u) << r.out;
   for (const char* figure : {"resolve_colours", "localize_640x480", "sample_stickers_640x480",
-                             "resolve_colours_per_face_gain", "view_read_640x480"})
+                             "resolve_colours_flat", "view_read_640x480"})
     for (const char* clock : {"_cpu_ms", "_wall_ms"}) {
       const std::string key = std::string(figure) + clock;
       ASSERT_TRUE(j.contains(key) && j[key].is_number()) << key << "\n" << r.out;

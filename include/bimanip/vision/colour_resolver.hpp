@@ -44,9 +44,10 @@ struct ResolverOptions {
   double min_centre_distance = 1.0;
   int max_iterations = 6;
   // Each face's colours divided by a gain fitted with the reading (its shading: a flat face is lit
-  // alike all over, faces differ), channels at or above `saturated` left out of the fit. For
-  // views of a whole cube under one light, where the faces' brightness differs by up to 2x.
-  bool per_face_gain = false;
+  // alike all over, faces differ), channels at or above `saturated` left out of the fit. Faces
+  // shot one per photo, or seen from two sides under one light, differ by 2x or more (synthetic
+  // faces lit 0.15..1: without it 2 of 200 misread and 11 ambiguous, with it none).
+  bool per_face_gain = true;
   double saturated = 250;
 };
 

@@ -20,6 +20,10 @@ struct GridDetectorOptions {
   int max_side = 800;         // detection runs on the image scaled down to at most this size
   int min_stickers = 5;       // detected sticker outlines needed to accept a face
   double min_sticker_px = 4;  // side of the smallest sticker considered (detection scale)
+  // Gaussian smoothing (sigma, pixels at detection scale) before the contours: noise of a few
+  // grey levels on a bright face can break its stickers' outlines; smoothing costs corner
+  // precision (over the test renderer's 50 scenes, one pose then 2.2 mm off), so 0 by default.
+  double smoothing_px = 0.0;
 };
 
 std::vector<FaceGrid> detect_face_grids(const cv::Mat& bgr,
