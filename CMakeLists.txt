@@ -48,6 +48,7 @@ add_subdirectory(bench/kinematics)  # KDL baseline, linked into `bimanip bench k
 add_subdirectory(src/task)
 add_subdirectory(src/agents)
 add_subdirectory(src/sim)
+add_subdirectory(src/planning)
 add_subdirectory(src/vision)
 add_subdirectory(src/app)
 

@@ -11,4 +11,4 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/bimanipConfig.cmake.in
   ${CMAKE_BINARY_DIR}/bimanipConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bimanip)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/bimanipConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/bimanipConfig.cmake ${CMAKE_BINARY_DIR}/bimanipConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bimanip)
+  ${PROJECT_SOURCE_DIR}/cmake/BimanipOmpl.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bimanip)

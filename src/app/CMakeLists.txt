@@ -28,6 +28,7 @@ add_executable(bimanip_cli
   line_plot.cpp
   vision_commands.cpp
   campaign_command.cpp
+  planning_commands.cpp
 )
 # CLI11 2.1 is header-only with no precompiled mode: every source that includes it compiles all of
 # its parser again (6 s at -O0, 11.6 s at -O3 for a one-option program). One unity source for the
@@ -44,6 +45,7 @@ target_link_libraries(bimanip_cli PRIVATE bimanip::skill_library bimanip::plant)
 target_link_libraries(bimanip_cli PRIVATE bimanip::task fmt::fmt)
 target_link_libraries(bimanip_cli PRIVATE bimanip::sim)
 target_link_libraries(bimanip_cli PRIVATE bimanip_cube_view_reader)
+target_link_libraries(bimanip_cli PRIVATE bimanip::planning)
 target_link_libraries(bimanip_cli PRIVATE bimanip::vision)
 target_link_libraries(bimanip_cli PRIVATE bimanip::agents)
 target_link_libraries(bimanip_cli PRIVATE bimanip_campaign)

@@ -4,8 +4,10 @@ bimanip_layer(sim
   SOURCES
     cube_mechanism.cpp
     fault_draw.cpp
+    mjcf_compile.cpp
     mjcf_generator.cpp
     mujoco_errors.cpp
+    planning_scene.cpp
     renderer.cpp
     sensors.cpp
     sim_cell.cpp

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "sim/cube_mechanism.hpp"
+#include "sim/mjcf_compile.hpp"
 #include "sim/mjcf_generator.hpp"
 #include "sim/mjcf_names.hpp"
 #include "sim/mujoco_errors.hpp"
@@ -20,31 +21,6 @@ namespace {
 
 using effector::Arm;
 using effector::kArmDof;
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-
-std::unique_ptr<mjModel, ModelDeleter> compile(const std::string& xml) {
-  install_mujoco_handlers();
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* file = "cell.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0) {
-    throw std::runtime_error("MuJoCo: cannot allocate the in-memory MJCF file");
-  }
-  const int i = mj_findFileVFS(vfs.get(), file);
-  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[i]));
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(file, vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (m == nullptr)
-    throw std::runtime_error(std::string("MuJoCo rejected the generated cell MJCF: ") + error);
-  return std::unique_ptr<mjModel, ModelDeleter>(m);
-}
 
 int id_of(const mjModel* m, mjtObj type, const std::string& name) {
   const int id = mj_name2id(m, type, name.c_str());
@@ -73,8 +49,8 @@ struct SimCell::Impl {
   robot::CellModel model;
   SimConfig config;
   std::string xml;
-  std::unique_ptr<mjModel, ModelDeleter> m;
-  std::unique_ptr<mjData, DataDeleter> d;
+  ModelPtr m;
+  DataPtr d;
   std::unique_ptr<CubeMechanism> cube;
   std::array<ArmIds, 2> ids;
   std::array<effector::ArmCommand, 2> command;
@@ -90,7 +66,7 @@ struct SimCell::Impl {
       : model(cell),
         config(cfg),
         xml(generate_mjcf(cell, cfg)),
-        m(compile(xml)),
+        m(compile_mjcf(xml, "the generated cell MJCF")),
         d(mj_makeData(m.get())),
         ft_noise{ForceTorqueNoise(cfg.faults.ft, cfg.seed * 3 + 1),
                  ForceTorqueNoise(cfg.faults.ft, cfg.seed * 3 + 2)},

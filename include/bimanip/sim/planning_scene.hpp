@@ -1,0 +1,78 @@
+#pragma once
+// The cell's collision model for motion planning: MuJoCo's own collision detection on the MJCF of
+// the cell *as modelled* (config/cell.yaml, no faults: what a controller knows, never the
+// simulated world), with every link, gripper and jaw of both arms, the table, the post, the cube
+// at the pose the scene is told, and optional boxes. One scratch mjData: not thread-safe.
+//
+// A state is in collision when two geoms come closer than `padding_m` (MoveIt's padding),
+// except pairs of one arm that touch in its zero pose or in nearly every random pose (MoveIt's
+// "adjacent" and "always in collision" pairs of the allowed-collision matrix), and the cube on
+// its post.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bimanip/effector/cell_hardware.hpp"
+#include "bimanip/robot/arm_model.hpp"
+
+namespace bimanip::sim {
+
+struct ObstacleBox {
+  std::string name;
+  Eigen::Isometry3d T_world_box = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d half_extents_m = Eigen::Vector3d::Zero();
+};
+
+struct PlanningSceneOptions {
+  double padding_m = 0.005;            // clearance every pair must keep
+  double max_extra_padding_m = 0.008;  // what a planner may add to keep farther while planning
+  std::vector<ObstacleBox> boxes;
+  double jaw_width_m = 0.056;      // the jaws' opening while moving (narrowed, as the run moves)
+  int allowed_pair_samples = 200;  // random poses to find one arm's always-touching pairs
+};
+
+// Two geoms too close, by name ("arm1_link3 / table").
+struct Collision {
+  std::string a, b;
+  double distance_m = 0;  // negative: penetrating
+};
+
+class PlanningScene {
+ public:
+  explicit PlanningScene(const robot::CellModel& model, PlanningSceneOptions options = {});
+  ~PlanningScene();
+  PlanningScene(const PlanningScene&) = delete;
+  PlanningScene& operator=(const PlanningScene&) = delete;
+
+  // Where the scene's arms and cube are: the other arm is an obstacle at its set joints.
+  void set_joint_positions(effector::Arm arm, const effector::JointVector& q);
+  [[nodiscard]] const effector::JointVector& joint_positions(effector::Arm arm) const;
+  void set_cube_pose(const Eigen::Isometry3d& T_world_cube);
+
+  // The first collision of `arm` at `q` (the other arm where it was set), if any; closer than
+  // `padding_m` + `extra_m` (extra_m at most max_extra_padding_m).
+  std::optional<Collision> collision(effector::Arm arm, const effector::JointVector& q,
+                                     double extra_m = 0.0);
+  bool collision_free(effector::Arm arm, const effector::JointVector& q, double extra_m = 0.0) {
+    return !collision(arm, q, extra_m);
+  }
+  // The arm's points that move farthest (link origins and the jaw centre), in the world.
+  std::vector<Eigen::Vector3d> moving_points(effector::Arm arm, const effector::JointVector& q);
+
+  [[nodiscard]] const robot::CellModel& model() const { return model_; }
+  [[nodiscard]] int allowed_pairs() const;
+  [[nodiscard]] long long checks() const { return checks_; }
+
+ private:
+  struct Mujoco;
+  robot::CellModel model_;
+  PlanningSceneOptions options_;
+  std::unique_ptr<Mujoco> mj_;
+  std::array<effector::JointVector, 2> q_{};
+  long long checks_ = 0;
+};
+
+}  // namespace bimanip::sim
