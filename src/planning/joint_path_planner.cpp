@@ -151,24 +151,38 @@ PathResult JointPathPlanner::plan(const PathRequest& r) {
   }
   ss.setStartAndGoalStates(start, goal);
   ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
-  const ob::PlannerStatus status = ss.solve(r.timeout_s);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    out.failure = fmt::format("no collision-free path found in {:.2f} s ({})", r.timeout_s,
-                              status.asString());
-    return done(out);
-  }
-  const double left_s = std::max(0.0, r.timeout_s - elapsed_ms(t0) / 1000.0);
-  ss.simplifySolution(std::min(left_s, 0.02));
-  for (const ob::State* s : ss.getSolutionPath().getStates()) out.path.push_back(to_joints(s));
-  if (auto c = first_collision(*scene_, r.arm, out.path, options_.check_step_m,
-                               options_.check_step_rad)) {
-    out.failure = fmt::format("the planned path failed the dense check on segment {} at {:.2f}: {}",
+  // A path the dense check refuses (it ran within a few mm of the padding where the planner's
+  // coarser checks did not look) is planned again, a fresh tree each time, while budget is left.
+  for (int attempt = 1;; ++attempt) {
+    const double left_s = r.timeout_s - elapsed_ms(t0) / 1000.0;
+    const ob::PlannerStatus status = ss.solve(std::max(left_s, 0.0));
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+      out.failure = out.failure.empty()
+                        ? fmt::format("no collision-free path found in {:.2f} s ({})", r.timeout_s,
+                                      status.asString())
+                        : out.failure + fmt::format("; no other path in {:.2f} s", r.timeout_s);
+      return done(out);
+    }
+    // Without a time limit (OMPL's simplifyMax): a time-limited simplification would give another
+    // path on a slower machine, and a seed must reproduce a run.
+    ss.simplifySolution();
+    out.path.clear();
+    for (const ob::State* st : ss.getSolutionPath().getStates()) out.path.push_back(to_joints(st));
+    out.path.front() = r.start;  // exactly the checked ends
+    out.path.back() = r.goal;
+    const auto c =
+        first_collision(*scene_, r.arm, out.path, options_.check_step_m, options_.check_step_rad);
+    if (!c) {
+      out.success = true;
+      out.failure.clear();
+      return done(out);
+    }
+    out.failure = fmt::format("the planned path failed the dense check on segment {} at {:.3f}: {}",
                               c->segment, c->fraction, collision_text(c->collision));
     out.path.clear();
-    return done(out);
+    ss.clear();  // a fresh tree
+    if (attempt >= 3) return done(out);
   }
-  out.success = true;
-  return done(out);
 }
 
 void seed_planner_rng(unsigned long seed) { ompl::RNG::setSeed(seed); }

@@ -47,7 +47,9 @@ JointVector random_config(const robot::CellModel& model, sim::PlanningScene& sce
 
 // The independent re-check: uniform steps along each segment, as many as a Lipschitz bound says
 // keep every point of the arm within `step_m` of the last check (each joint's turn times its
-// lever, the farthest the chain beyond it reaches) and every joint within `step_rad`.
+// lever, the farthest the chain beyond it reaches) and every joint within `step_rad`. A path
+// collides if it comes within the scene's padding less one step (the planner's own check holds
+// the padding on its steps; between two checks a point may be a step nearer).
 bool dense_recheck_collides(sim::PlanningScene& scene, const robot::ArmModel& am, const Path& path,
                             double step_m, double step_rad) {
   std::array<double, effector::kArmDof> lever{};
@@ -64,7 +66,8 @@ bool dense_recheck_collides(sim::PlanningScene& scene, const robot::ArmModel& am
     const int n = std::max({1, static_cast<int>(std::ceil(sweep / step_m)),
                             static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / step_rad))});
     for (int k = 0; k <= n; ++k)
-      if (!scene.collision_free(Arm::A1, path[s] + d * (static_cast<double>(k) / n))) return true;
+      if (!scene.collision_free(Arm::A1, path[s] + d * (static_cast<double>(k) / n), -step_m))
+        return true;
   }
   return false;
 }

@@ -236,7 +236,7 @@ void PlanningScene::set_cube_pose(const Eigen::Isometry3d& T) {
 std::optional<Collision> PlanningScene::collision(Arm arm, const effector::JointVector& q,
                                                   double extra_m) {
   const double padding =
-      options_.padding_m + std::clamp(extra_m, 0.0, options_.max_extra_padding_m);
+      options_.padding_m + std::clamp(extra_m, -options_.padding_m, options_.max_extra_padding_m);
   ++checks_;
   mjModel* m = mj_->m.get();
   mjData* d = mj_->d.get();
@@ -266,8 +266,17 @@ std::vector<Eigen::Vector3d> PlanningScene::moving_points(Arm arm, const effecto
   std::vector<Eigen::Vector3d> points;
   for (int b : mj_->bodies[a])
     points.emplace_back(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
-  if (const int s = mj_->tool_site[a]; s >= 0)
-    points.emplace_back(d->site_xpos[3 * s], d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]);
+  if (const int s = mj_->tool_site[a]; s >= 0) {
+    // The jaw centre and the corners of a box around the gripper (its palm and jaws reach
+    // max_width / 2 + 12 mm across the approach): a wrist roll moves those, not the centre.
+    const Eigen::Vector3d c(d->site_xpos[3 * s], d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]);
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->site_xmat + 9 * s);
+    points.push_back(c);
+    const double across = model_.arms[a].gripper.max_width_m / 2 + 0.012;
+    for (int k = 0; k < 8; ++k)
+      points.push_back(c + R * Eigen::Vector3d(k & 1 ? 0.03 : -0.03, k & 2 ? across : -across,
+                                               k & 4 ? 0.03 : -0.12));
+  }
   return points;
 }
 

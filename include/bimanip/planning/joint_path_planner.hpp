@@ -55,9 +55,9 @@ struct PathCollision {
   sim::Collision collision;
 };
 
-// Checks the path at steps that move no point of the arm (link origins and the jaw centre)
-// farther than `step_m` and no joint more than `step_rad`: independent of the planner's own
-// (coarser) motion checks.
+// Checks the path at steps that move no point of the arm (link origins, the jaw centre and the
+// gripper's corners) farther than `step_m` and no joint more than `step_rad`: independent of the
+// planner's own (coarser) motion checks.
 std::optional<PathCollision> first_collision(sim::PlanningScene& scene, effector::Arm arm,
                                              const Path& path, double step_m, double step_rad);
 

@@ -20,7 +20,8 @@ struct ReachBenchmarkOptions {
 
 struct ReachBenchmarkResult {
   int pairs = 0, solved = 0, direct = 0;
-  int dense_check_collisions = 0;  // returned paths the independent re-check found colliding
+  // Returned paths the independent re-check found within the padding less its 1 mm step.
+  int dense_check_collisions = 0;
   double median_ms = 0, p99_ms = 0, max_ms = 0;      // planning time, all requests
   double planned_median_ms = 0, planned_p99_ms = 0;  // of the requests RRT-Connect planned
   double mean_length_rad = 0, mean_via_points = 0;   // of the solved paths

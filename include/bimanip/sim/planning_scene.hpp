@@ -53,13 +53,14 @@ class PlanningScene {
   void set_cube_pose(const Eigen::Isometry3d& T_world_cube);
 
   // The first collision of `arm` at `q` (the other arm where it was set), if any; closer than
-  // `padding_m` + `extra_m` (extra_m at most max_extra_padding_m).
+  // `padding_m` + `extra_m` (extra_m within -padding_m, a penetration, and max_extra_padding_m).
   std::optional<Collision> collision(effector::Arm arm, const effector::JointVector& q,
                                      double extra_m = 0.0);
   bool collision_free(effector::Arm arm, const effector::JointVector& q, double extra_m = 0.0) {
     return !collision(arm, q, extra_m);
   }
-  // The arm's points that move farthest (link origins and the jaw centre), in the world.
+  // The arm's points that move farthest (link origins, the jaw centre and the corners of a box
+  // around the gripper), in the world.
   std::vector<Eigen::Vector3d> moving_points(effector::Arm arm, const effector::JointVector& q);
 
   [[nodiscard]] const robot::CellModel& model() const { return model_; }
