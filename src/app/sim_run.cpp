@@ -20,9 +20,11 @@
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
 #include "bimanip/cube/random_cube.hpp"
+#include "bimanip/planning/joint_path_planner.hpp"
 #include "bimanip/robot/arm_kinematics.hpp"
 #include "bimanip/robot/camera_view.hpp"
 #include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/sim/planning_scene.hpp"
 #include "bimanip/sim/sim_cell.hpp"
 #include "bimanip/vision/cube_localizer.hpp"
 
@@ -45,18 +47,44 @@ agents::ViewPoint eye_view(const robot::CellModel& model, effector::Arm arm) {
   return {};  // the global camera
 }
 
-// The view from below that identify takes when the face on the post is left open, by way of a
-// camera pose about level with the cube and farther out (a joint-space line between a view from
-// above and one from below could sweep the jaws through the cube).
-agents::ViewPoint low_view(const robot::CellModel& model, effector::Arm arm) {
-  const std::optional<effector::JointVector> q = robot::low_cube_view_joints(model, arm);
-  const double s = arm == effector::Arm::A1 ? 1.0 : -1.0;
-  const std::array<Eigen::Vector3d, 2> level{Eigen::Vector3d(-s, 0.0, -0.18),
-                                             Eigen::Vector3d(-s, 0.0, 0.0)};
-  const std::optional<effector::JointVector> via =
-      robot::camera_view_joints(model, arm, model.T_world_cube_home.translation(), 0.4, level);
-  if (!q || !via) return {};
-  return {std::string(effector::name(arm)) + "_eye", arm, *q, {*via}};
+// The views from below that identify takes when the face on the post is left open, each reached
+// from the arm's view from above by a path planned in the planning scene (a joint-space line
+// between the two could sweep the jaws through the cube): with the other arm at its view from
+// above and re-checked with it at its view from below, since both arms move at once. None if
+// either arm has no such view or path (identify then refuses an open reading by name).
+std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
+                                         const std::array<agents::ViewPoint, 2>& above,
+                                         std::ostream& out) {
+  std::array<std::optional<effector::JointVector>, 2> below{
+      robot::low_cube_view_joints(model, effector::Arm::A1),
+      robot::low_cube_view_joints(model, effector::Arm::A2)};
+  if (!above[0].q || !above[1].q || !below[0] || !below[1]) return {};
+  sim::PlanningScene scene(model);
+  planning::JointPathPlanner planner(scene);
+  std::vector<agents::ViewPoint> views;
+  std::string line;
+  for (const effector::Arm arm : {effector::Arm::A1, effector::Arm::A2}) {
+    const auto i = static_cast<std::size_t>(index(arm));
+    const effector::Arm other = arm == effector::Arm::A1 ? effector::Arm::A2 : effector::Arm::A1;
+    scene.set_joint_positions(other, *above[1 - i].q);
+    const planning::PathResult p = planner.plan({arm, *above[i].q, *below[i], 1.0});
+    scene.set_joint_positions(other, *below[1 - i]);
+    const auto c = p.success
+                       ? planning::first_collision(scene, arm, p.path, 0.001, 0.5 * M_PI / 180)
+                       : std::nullopt;
+    if (!p.success || c) {
+      out << "plan:      no view from below for " << effector::name(arm) << ": "
+          << (p.success ? "its path meets the other arm at its view from below" : p.failure)
+          << '\n';
+      return {};
+    }
+    line += fmt::format("{}{} {} via-points ({:.0f} ms)", line.empty() ? "" : ", ",
+                        effector::name(arm), p.path.size() - 2, p.planning_ms);
+    views.push_back({std::string(effector::name(arm)) + "_eye", arm, *below[i],
+                     std::vector<effector::JointVector>(p.path.begin() + 1, p.path.end() - 1)});
+  }
+  out << "plan:      views from below planned: " << line << '\n';
+  return views;
 }
 
 // Facelets of `read` that differ from `truth` (null when nothing was read).
@@ -286,8 +314,8 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   if (tc.view.q)
     if (agents::ViewPoint other = eye_view(model, effector::Arm::A2); other.q) {
       tc.other_views.push_back(other);
-      for (const effector::Arm arm : {effector::Arm::A1, effector::Arm::A2})
-        if (agents::ViewPoint low = low_view(model, arm); low.q) tc.more_views.push_back(low);
+      planning::seed_planner_rng(o.seed);
+      tc.more_views = low_views(model, {tc.view, other}, out);
     }
   tc.assume_home = o.no_localize;
   tc.given_moves = given;
