@@ -49,9 +49,9 @@ agents::ViewPoint eye_view(const robot::CellModel& model, effector::Arm arm) {
 
 // The views from below that identify takes when the face on the post is left open, each reached
 // from the arm's view from above by a path planned in the planning scene (a joint-space line
-// between the two could sweep the jaws through the cube): with the other arm at its view from
-// above and re-checked with it at its view from below, since both arms move at once. None if
-// either arm has no such view or path (identify then refuses an open reading by name).
+// between the two could sweep the jaws through the cube), free of the other arm at both of its
+// views, since both arms move at once. None if either arm has no such view or path (identify
+// then refuses an open reading by name).
 std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
                                          const std::array<agents::ViewPoint, 2>& above,
                                          std::ostream& out) {
@@ -59,23 +59,37 @@ std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
       robot::low_cube_view_joints(model, effector::Arm::A1),
       robot::low_cube_view_joints(model, effector::Arm::A2)};
   if (!above[0].q || !above[1].q || !below[0] || !below[1]) return {};
-  sim::PlanningScene scene(model);
+  // A transit far from any contact: 20 mm of clearance, so that the executed trajectory's
+  // deviation from the planned one (seed 264 at 5 mm: a jaw tipped the cube off its post) stays
+  // clear of the cube.
+  sim::PlanningSceneOptions clear;
+  clear.padding_m = 0.02;
+  sim::PlanningScene scene(model, clear);
   planning::JointPathPlanner planner(scene);
   std::vector<agents::ViewPoint> views;
   std::string line;
   for (const effector::Arm arm : {effector::Arm::A1, effector::Arm::A2}) {
     const auto i = static_cast<std::size_t>(index(arm));
     const effector::Arm other = arm == effector::Arm::A1 ? effector::Arm::A2 : effector::Arm::A1;
-    scene.set_joint_positions(other, *above[1 - i].q);
-    const planning::PathResult p = planner.plan({arm, *above[i].q, *below[i], 1.0});
-    scene.set_joint_positions(other, *below[1 - i]);
-    const auto c = p.success
-                       ? planning::first_collision(scene, arm, p.path, 0.001, 0.5 * M_PI / 180)
-                       : std::nullopt;
-    if (!p.success || c) {
-      out << "plan:      no view from below for " << effector::name(arm) << ": "
-          << (p.success ? "its path meets the other arm at its view from below" : p.failure)
-          << '\n';
+    // Planned with the other arm at one of its two views and re-checked with it at the other,
+    // both ways round, a fresh tree each time.
+    planning::PathResult p;
+    std::string why;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      const bool up = attempt % 2 == 0;
+      scene.set_joint_positions(other, up ? *above[1 - i].q : *below[1 - i]);
+      p = planner.plan({arm, *above[i].q, *below[i], 1.0});
+      if (!p.success) {
+        why = p.failure;
+        continue;
+      }
+      scene.set_joint_positions(other, up ? *below[1 - i] : *above[1 - i].q);
+      if (!planning::first_collision(scene, arm, p.path, 0.001, 0.5 * M_PI / 180)) break;
+      why = "every path found meets the other arm at one of its views";
+      p.success = false;
+    }
+    if (!p.success) {
+      out << "plan:      no view from below for " << effector::name(arm) << ": " << why << '\n';
       return {};
     }
     line += fmt::format("{}{} {} via-points ({:.0f} ms)", line.empty() ? "" : ", ",
