@@ -43,10 +43,14 @@ void CubeTask::stage(StageRecord r) {
   report_.stages.push_back(std::move(r));
 }
 
-Phase CubeTask::view_phase(const std::string& stage) {
+std::vector<ViewPoint> CubeTask::first_views() const {
   std::vector<ViewPoint> views{config_.view};
   views.insert(views.end(), config_.other_views.begin(), config_.other_views.end());
-  return motion_phase(stage, "to the viewing poses", views);
+  return views;
+}
+
+Phase CubeTask::view_phase(const std::string& stage) {
+  return motion_phase(stage, "to the viewing poses", first_views());
 }
 
 Phase CubeTask::motion_phase(const std::string& stage, const std::string& name,
@@ -68,13 +72,12 @@ Phase CubeTask::motion_phase(const std::string& stage, const std::string& name,
 Phase CubeTask::more_views_phase(bool back) {
   std::vector<ViewPoint> views;
   if (back) {  // to the first views' poses, where the plan starts from
-    views.push_back(config_.view);
-    views.insert(views.end(), config_.other_views.begin(), config_.other_views.end());
+    views = first_views();
     for (ViewPoint& v : views)
-      for (const ViewPoint& m : config_.more_views)
+      for (const ViewPoint& m : more_views_)
         if (m.arm == v.arm) v.via.assign(m.via.rbegin(), m.via.rend());
   } else {
-    views = config_.more_views;
+    views = more_views_;
   }
   return motion_phase("identify", back ? "back to the viewing poses" : "to the views from below",
                       views);
@@ -82,7 +85,7 @@ Phase CubeTask::more_views_phase(bool back) {
 
 Phase CubeTask::more_looks_phase() {
   Phase p{"identify", "", {}, {}};
-  for (const ViewPoint& v : config_.more_views) {
+  for (const ViewPoint& v : more_views_) {
     p.name += (p.name.empty() ? "" : ", ") + v.camera + " camera";
     p.senses.push_back(SenseCommand{0, v.camera, "identify", config_.read_view});
   }
@@ -90,8 +93,8 @@ Phase CubeTask::more_looks_phase() {
 }
 
 bool CubeTask::has_viewing_motion() const {
-  bool any = config_.view.q.has_value();
-  for (const ViewPoint& v : config_.other_views) any = any || v.q.has_value();
+  bool any = false;
+  for (const ViewPoint& v : first_views()) any = any || v.q.has_value();
   return any;
 }
 
@@ -307,7 +310,9 @@ std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
         report_.identify_reading = config_.read_cube("identify");
         // The face on the post left open by the cube's constraints: seen from below, not guessed.
         const CubeReading& r = *report_.identify_reading;
-        if (!r.ok && r.check != "cube_localized" && !config_.more_views.empty()) {
+        if (!r.ok && r.check != "cube_localized" && config_.more_views)
+          more_views_ = config_.more_views();
+        if (!r.ok && !more_views_.empty()) {
           stage({"identify", last->t_end_s, last->t_end_s, true,
                  fmt::format("not read from the first views ({}: {}); looking from below", r.check,
                              r.detail)});

@@ -33,7 +33,6 @@ class CubeViewReader {
 
   // Every reading so far, for the summary: its views, and each facelet seen or inferred.
   [[nodiscard]] const nlohmann::json& record() const { return record_; }
-  [[nodiscard]] const std::optional<Eigen::Isometry3d>& first_pose() const { return first_; }
 
   // Facelets a reading may take from the cube's constraints alone: the face on the post.
   static constexpr int kMaxUnseen = 9;

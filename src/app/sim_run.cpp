@@ -84,7 +84,9 @@ std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
         continue;
       }
       scene.set_joint_positions(other, up ? *below[1 - i] : *above[1 - i].q);
-      if (!planning::first_collision(scene, arm, p.path, 0.001, 0.5 * M_PI / 180)) break;
+      if (!planning::first_collision(scene, arm, p.path, planning::PlannerOptions{}.check_step_m,
+                                     planning::PlannerOptions{}.check_step_rad))
+        break;
       why = "every path found meets the other arm at one of its views";
       p.success = false;
     }
@@ -328,8 +330,10 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   if (tc.view.q)
     if (agents::ViewPoint other = eye_view(model, effector::Arm::A2); other.q) {
       tc.other_views.push_back(other);
-      planning::seed_planner_rng(o.seed);
-      tc.more_views = low_views(model, {tc.view, other}, out);
+      tc.more_views = [&model, &out, above = std::array{tc.view, other}, seed = o.seed] {
+        planning::seed_planner_rng(seed);
+        return low_views(model, above, out);
+      };
     }
   tc.assume_home = o.no_localize;
   tc.given_moves = given;
@@ -384,6 +388,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       sim_s, wall_s, cpu_s, sim_s / wall_s, sim_s / cpu_s);
 
   const agents::CubeTaskReport& r = task.report();
+  const std::string initial_facelets = cube::to_facelets(scrambled);
   nlohmann::json summary = {
       {"seed", o.seed},
       {"scramble", cube::format_moves(scramble)},
@@ -394,8 +399,8 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"visible_facelets_agreed", r.visible_agreed},
       {"readings", reader.record()},
       // Diagnosis only: the state the world started in, and how many facelets identify got wrong.
-      {"initial_state_truth", cube::to_facelets(scrambled)},
-      {"identify_misread_facelets", misread_facelets(r.identified, cube::to_facelets(scrambled))},
+      {"initial_state_truth", initial_facelets},
+      {"identify_misread_facelets", misread_facelets(r.identified, initial_facelets)},
       {"solution", cube::format_moves(r.solution)},
       {"plan_steps", r.plan_steps},
       {"plan_estimated_s", r.plan_estimated_s},

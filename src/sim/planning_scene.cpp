@@ -99,6 +99,12 @@ struct PlanningScene::Mujoco {
   std::set<std::pair<int, int>> allowed;   // geom pairs (low, high) of one arm that always touch
   std::array<std::vector<int>, 2> bodies;  // per arm, for moving_points
   std::array<int, 2> tool_site{};
+
+  // Puts one arm's joints into the scratch state (kinematics not run).
+  void set_arm(Arm a, const effector::JointVector& q) {
+    const auto i = static_cast<std::size_t>(index(a));
+    for (int j = 0; j < kArmDof; ++j) d->qpos[qpos[i][static_cast<std::size_t>(j)]] = q[j];
+  }
 };
 
 PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions options)
@@ -169,9 +175,7 @@ PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions
   std::map<std::pair<int, int>, int> touching;
   std::mt19937_64 rng(1);
   const auto self_pairs = [&](Arm a, const effector::JointVector& q) {
-    set_joint_positions(a, q);
-    for (int j = 0; j < kArmDof; ++j)
-      mj_->d->qpos[mj_->qpos[index(a)][static_cast<std::size_t>(j)]] = q[j];
+    mj_->set_arm(a, q);
     mj_kinematics(m, mj_->d.get());
     mj_collision(m, mj_->d.get());
     // The arm's own pairs, and its pairs with the world (its column stands on the floor).
@@ -202,7 +206,6 @@ PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions
                                                       am.joints[j].upper_rad)(rng);
       for (const auto& p : self_pairs(a, q).first) ++touching[p];
     }
-    set_joint_positions(a, effector::JointVector::Zero());
   }
   for (const auto& [p, n] : touching)
     if (n >= 0.95 * options_.allowed_pair_samples) mj_->allowed.insert(p);
@@ -240,11 +243,8 @@ std::optional<Collision> PlanningScene::collision(Arm arm, const effector::Joint
   ++checks_;
   mjModel* m = mj_->m.get();
   mjData* d = mj_->d.get();
-  for (const Arm a : {Arm::A1, Arm::A2}) {
-    const effector::JointVector& qa = a == arm ? q : q_[static_cast<std::size_t>(index(a))];
-    for (int j = 0; j < kArmDof; ++j)
-      d->qpos[mj_->qpos[static_cast<std::size_t>(index(a))][static_cast<std::size_t>(j)]] = qa[j];
-  }
+  for (const Arm a : {Arm::A1, Arm::A2})
+    mj_->set_arm(a, a == arm ? q : q_[static_cast<std::size_t>(index(a))]);
   mj_kinematics(m, d);
   mj_collision(m, d);
   for (int c = 0; c < d->ncon; ++c) {
@@ -261,7 +261,7 @@ std::vector<Eigen::Vector3d> PlanningScene::moving_points(Arm arm, const effecto
   mjModel* m = mj_->m.get();
   mjData* d = mj_->d.get();
   const auto a = static_cast<std::size_t>(index(arm));
-  for (int j = 0; j < kArmDof; ++j) d->qpos[mj_->qpos[a][static_cast<std::size_t>(j)]] = q[j];
+  mj_->set_arm(arm, q);
   mj_kinematics(m, d);
   std::vector<Eigen::Vector3d> points;
   for (int b : mj_->bodies[a])

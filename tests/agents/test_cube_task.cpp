@@ -163,7 +163,7 @@ struct ReadingRig {
     CubeTaskConfig c = Rig::config();
     const effector::JointVector q = effector::JointVector::Constant(0.1);
     c.other_views = {{"arm2_eye", Arm::A2, q, {}}};
-    c.more_views = {{"arm2_eye", Arm::A2, q * 2, {q * 3}}};
+    c.more_views = [q] { return std::vector<ViewPoint>{{"arm2_eye", Arm::A2, q * 2, {q * 3}}}; };
     c.read_cube = [this](const std::string& stage) {
       stages_read.push_back(stage);
       CubeReading r = readings.front();

@@ -50,8 +50,9 @@ struct CubeTaskConfig {
   VisionJob read_view;
   // Where identify looks again when the first views leave the reading open (the face on the
   // post, which the cube's constraints do not always fix): the arms go there through their
-  // via-points, take read_view's images, and come back to their first viewing poses.
-  std::vector<ViewPoint> more_views;
+  // via-points, take read_view's images, and come back to their first viewing poses. Asked once,
+  // only when needed (the run plans these paths: no cost for the runs whose first views read).
+  std::function<std::vector<ViewPoint>()> more_views;
   // The colours of every image taken since the last call, resolved together: the identify stage
   // ("identify") and the final look ("look"). When set, the solver gets only what it reads.
   std::function<CubeReading(const std::string& stage)> read_cube;
@@ -135,6 +136,7 @@ class CubeTask final : public Task {
     Looking,
     Done
   };
+  [[nodiscard]] std::vector<ViewPoint> first_views() const;  // `view` and `other_views`
   Phase view_phase(const std::string& stage);
   Phase motion_phase(const std::string& stage, const std::string& name,
                      const std::vector<ViewPoint>& views);
@@ -159,7 +161,8 @@ class CubeTask final : public Task {
   std::unique_ptr<task::PlannerSetup> setup_;
   std::unique_ptr<PlanExecution> execution_;
   double t_execute_start_ = 0.0;
-  std::string localize_seen_;  // the facelets the localizing camera named
+  std::string localize_seen_;          // the facelets the localizing camera named
+  std::vector<ViewPoint> more_views_;  // config_.more_views(), once asked
   CubeTaskReport report_;
 };
 

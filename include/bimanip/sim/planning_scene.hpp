@@ -72,7 +72,8 @@ class PlanningScene {
   robot::CellModel model_;
   PlanningSceneOptions options_;
   std::unique_ptr<Mujoco> mj_;
-  std::array<effector::JointVector, 2> q_{};
+  std::array<effector::JointVector, 2> q_{effector::JointVector::Zero(),
+                                         effector::JointVector::Zero()};
   long long checks_ = 0;
 };
 
