@@ -8,6 +8,7 @@ bimanip_layer(agents
     lock_step.cpp
     mp.cpp
     plan_execution.cpp
+    skill_times.cpp
     vsp.cpp
   PUBLIC_DEPS bimanip::effector bimanip::skill_library bimanip::task nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt

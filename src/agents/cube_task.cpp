@@ -207,6 +207,7 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   }
   task::PlanRequest request;
   request.moves = s.turns;
+  request.strategy = config_.strategy;
   task::PlanResult plan = task::make_plan(*setup_, *solver_, request);
   if (!plan.plan.feasible && config_.given_moves.empty()) {
     // Other near-shortest solutions may start with a face the arms can reach from the cube's
@@ -288,6 +289,7 @@ void CubeTask::after_look(const PhaseOutcome& last) {
 }
 
 std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
+  if (last != nullptr) report_.skill_times.add(*last);
   switch (step_) {
     case Step::Start:
       if (config_.assume_home) {

@@ -1,5 +1,5 @@
 # The fault campaign's bookkeeping, apart from the command, so that its tests link it alone.
-add_library(bimanip_campaign STATIC campaign.cpp)
+add_library(bimanip_campaign STATIC campaign.cpp run_bench.cpp)
 target_include_directories(bimanip_campaign PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bimanip_campaign PUBLIC bimanip::sim nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 bimanip_warnings(bimanip_campaign)
@@ -28,6 +28,8 @@ add_executable(bimanip_cli
   line_plot.cpp
   vision_commands.cpp
   campaign_command.cpp
+  campaign_runner.cpp
+  run_bench_command.cpp
   planning_commands.cpp
 )
 # CLI11 2.1 is header-only with no precompiled mode: every source that includes it compiles all of

@@ -1,25 +1,16 @@
-// `bimanip campaign`: runs many seeded solves with drawn faults in parallel processes (each a
-// `bimanip run` of this same executable, so a failed run is reproduced by its own command line),
-// and `bimanip campaign merge`: combines the shards of a campaign (app/campaign.hpp).
-
-#include <fcntl.h>
-#include <fmt/format.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
+// `bimanip campaign`: runs many seeded solves with drawn faults in parallel processes
+// (app/campaign_runner.hpp), and `bimanip campaign merge`: combines the shards of a campaign
+// (app/campaign.hpp).
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <thread>
 
 #include "app/campaign.hpp"
+#include "app/campaign_runner.hpp"
 #include "app/commands.hpp"
-#include "bimanip/robot/cell_loader.hpp"
 
 namespace bimanip::app {
 namespace {
@@ -27,14 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct CampaignOptions {
-  CampaignSpec spec;
+  CampaignRunOptions run;
   std::string classes = "all";
-  std::string shard = "1/1";
-  int jobs = 0;
-  std::string out_dir;
   bool json = false;
-  bool keep_all = false;
-  bool resume = false;
 };
 
 std::vector<sim::FaultClass> parse_classes(const std::string& text) {
@@ -49,210 +35,11 @@ std::vector<sim::FaultClass> parse_classes(const std::string& text) {
   return out;
 }
 
-std::string self_executable() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find this executable (/proc/self/exe): " + ec.message());
-  return p.string();
-}
-
-std::optional<nlohmann::json> read_summary(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;  // a torn summary is no summary
-  }
-}
-
-std::string last_error_line(const fs::path& log) {
-  std::ifstream in(log);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (line.rfind("error: ", 0) == 0) last = line.substr(7);
-  return last;
-}
-
-// The bulky logs of a solved run go; its summary, events and faults stay.
-void prune(const fs::path& dir) {
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n == "wrench.csv" || n == "truth.csv" || e.path().extension() == ".ppm") fs::remove(e);
-  }
-}
-
-CampaignFile read_campaign_file(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("campaign: cannot read '" + path.string() + "'");
-  try {
-    return read_campaign(nlohmann::json::parse(in), path.string());
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path.string() + ": not valid JSON: " + e.what());
-  }
-}
-
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  std::ofstream(tmp) << text;
-  fs::rename(tmp, path);
-}
-
-struct Child {
-  RunSpec spec;
-  pid_t pid = -1;
-  std::chrono::steady_clock::time_point deadline;
-  bool killed = false;
-};
-
-class Campaign {
- public:
-  Campaign(const CampaignOptions& o, const std::string& exe)
-      : o_(o), exe_(exe), dir_(o.out_dir), shard_(parse_shard(o.shard)) {}
-
-  int run() {
-    const std::vector<RunSpec> runs = resumed() ? runs_left(done_, o_.spec, shard_)
-                                                : plan_runs(o_.spec, shard_);
-    records_ = done_.records;
-    planned_ = plan_runs(o_.spec, shard_).size();
-    const Eigen::Isometry3d home =
-        robot::load_cell_model(robot::default_cell_path()).T_world_cube_home;
-    const int jobs = o_.jobs > 0 ? o_.jobs
-                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    std::cerr << fmt::format("campaign: {} runs (shard {}{}), {} at a time, in {}\n", runs.size(),
-                             o_.shard,
-                             records_.empty() ? ""
-                                              : fmt::format(", {} done before", records_.size()),
-                             jobs, dir_.string());
-    std::size_t next = 0;
-    while (next < runs.size() || !running_.empty()) {
-      while (next < runs.size() && static_cast<int>(running_.size()) < jobs)
-        start(runs[next++], home);
-      reap();
-      check_deadlines();
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    const nlohmann::json c = save();
-    if (o_.json)
-      std::cout << c.dump(2) << '\n';
-    else
-      std::cout << campaign_table(c);
-    return c["totals"]["silent"].get<int>() == 0 ? 0 : 3;
-  }
-
- private:
-  // --resume with a campaign.json in the directory: its records count, its runs are not redone.
-  bool resumed() {
-    const fs::path path = dir_ / "campaign.json";
-    if (!o_.resume || !fs::exists(path)) return false;
-    done_ = read_campaign_file(path);
-    return true;
-  }
-
-  void start(const RunSpec& r, const Eigen::Isometry3d& home) {
-    const fs::path dir = dir_ / run_dir(r);
-    fs::create_directories(dir);
-    std::ofstream(dir / "faults.yaml") << sim::draw_faults(r.fault_class, r.seed, home);
-    std::vector<std::string> args{exe_,
-                                  "run",
-                                  "--seed",
-                                  std::to_string(r.seed),
-                                  "--faults",
-                                  (dir / "faults.yaml").string(),
-                                  "--out",
-                                  dir.string(),
-                                  "--max-sim-time",
-                                  fmt::format("{}", o_.spec.max_sim_time_s),
-                                  "--max-wall-time",
-                                  fmt::format("{}", o_.spec.max_wall_time_s)};
-    if (!o_.spec.faults_path.empty()) {
-      args.emplace_back("--config");
-      args.push_back(o_.spec.faults_path);
-    }
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const std::string log = (dir / "run.log").string();
-    std::cout.flush();
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("campaign: fork failed");
-    if (pid == 0) {  // the child: only async-signal-safe calls until exec
-      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd >= 0) {
-        dup2(fd, 1);
-        dup2(fd, 2);
-        close(fd);
-      }
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    // The child's own wall-time budget ends it, named; this one, a minute later, kills a hang.
-    const auto limit = std::chrono::duration<double>(o_.spec.max_wall_time_s + 60.0);
-    running_.push_back(
-        {r, pid, std::chrono::steady_clock::now() +
-                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(limit)});
-  }
-
-  void reap() {
-    for (auto it = running_.begin(); it != running_.end();) {
-      int status = 0;
-      if (waitpid(it->pid, &status, WNOHANG) != it->pid) {
-        ++it;
-        continue;
-      }
-      finish(*it, status);
-      it = running_.erase(it);
-    }
-  }
-
-  void check_deadlines() {
-    const auto now = std::chrono::steady_clock::now();
-    for (Child& c : running_)
-      if (!c.killed && now >= c.deadline) {
-        kill(c.pid, SIGKILL);
-        c.killed = true;
-      }
-  }
-
-  void finish(const Child& c, int status) {
-    const fs::path dir = dir_ / run_dir(c.spec);
-    ProcessEnd end;
-    end.exited = WIFEXITED(status);
-    end.code = end.exited ? WEXITSTATUS(status) : WTERMSIG(status);
-    end.killed_for_time = c.killed;
-    end.last_error = last_error_line(dir / "run.log");
-    const RunRecord r = classify(c.spec, end, read_summary(dir / "summary.json"));
-    if (r.outcome == Outcome::Solved && !o_.keep_all) prune(dir);
-    records_.push_back(r);
-    std::cerr << fmt::format("[{}/{}] seed {} ({}): {}{}\n", records_.size(), planned_, r.spec.seed,
-                             sim::name(r.spec.fault_class), name(r.outcome),
-                             r.outcome == Outcome::Solved
-                                 ? fmt::format(", {:.1f} s sim", r.sim_time_s)
-                                 : fmt::format(" at {} / {} / {}: {}", r.stage, r.skill, r.guard,
-                                               r.cause));
-    save();  // after every run: an interrupted campaign keeps what it measured
-  }
-
-  nlohmann::json save() {
-    nlohmann::json c = campaign_json(o_.spec, shard_, records_);
-    write_atomically(dir_ / "campaign.json", c.dump(2) + "\n");
-    return c;
-  }
-
-  const CampaignOptions& o_;
-  std::string exe_;
-  fs::path dir_;
-  Shard shard_;
-  std::vector<Child> running_;
-  CampaignFile done_;
-  std::vector<RunRecord> records_;
-  std::size_t planned_ = 0;  // the shard's runs, done before or not
-};
-
 int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool json,
               bool complete) {
   std::vector<CampaignFile> shards;
-  for (const std::string& d : dirs) shards.push_back(read_campaign_file(fs::path(d) / "campaign.json"));
+  for (const std::string& d : dirs)
+    shards.push_back(read_campaign_file(fs::path(d) / "campaign.json"));
   const nlohmann::json merged = merge_campaigns(shards, complete);
   if (!out_dir.empty()) {
     fs::create_directories(out_dir);
@@ -273,33 +60,41 @@ void add_campaign_commands(CLI::App& app) {
       "Fault campaign: many seeded solves, each with the faults of one class drawn from its seed; "
       "solved rates with Wilson 95% intervals, every failure with its reproducing command");
   auto o = std::make_shared<CampaignOptions>();
-  sub->add_option("--runs", o->spec.runs, "Number of runs (default 100)")
+  sub->add_option("--runs", o->run.spec.runs, "Number of runs (default 100)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--seed", o->spec.seed, "Seed of the first run; run r has seed S + r (default 1)");
+  sub->add_option("--seed", o->run.spec.seed,
+                  "Seed of the first run; run r has seed S + r (default 1)");
   sub->add_option("--fault-classes", o->classes,
                   "Comma-separated fault classes, or all (default): none, base_error, hand_eye, "
                   "ft, camera, jaw_friction, cube_mechanics, jams, cube_pose; run r has class "
                   "r mod the list's length");
-  sub->add_option("--faults", o->spec.faults_path,
+  sub->add_option("--faults", o->run.spec.faults_path,
                   "Sim config YAML under every run's drawn faults (each run's --config)");
-  sub->add_option("--shard", o->shard, "Run only the i-th of K disjoint ranges of runs (i/K)");
-  sub->add_option("--jobs", o->jobs, "Parallel runs (default: the cores)")->check(CLI::PositiveNumber);
-  sub->add_option("--out", o->out_dir, "Campaign directory (campaign.json, runs/seed-N/)");
-  sub->add_option("--max-sim-time", o->spec.max_sim_time_s, "Each run's sim-time budget in s (900)")
+  sub->add_option("--shard", o->run.shard, "Run only the i-th of K disjoint ranges of runs (i/K)");
+  sub->add_option("--jobs", o->run.jobs, "Parallel runs (default: the cores)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--max-wall-time", o->spec.max_wall_time_s,
+  sub->add_option("--out", o->run.out_dir, "Campaign directory (campaign.json, runs/seed-N/)");
+  sub->add_option("--max-sim-time", o->run.spec.max_sim_time_s,
+                  "Each run's sim-time budget in s (900)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--max-wall-time", o->run.spec.max_wall_time_s,
                   "Each run's wall-time budget in s (300); a run 60 s past it is killed as hung")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--json", o->json, "Print campaign.json instead of the table");
-  sub->add_flag("--resume", o->resume,
+  sub->add_flag("--resume", o->run.resume,
                 "Keep the runs DIR/campaign.json already has (same campaign and shard) and do "
                 "the others");
-  sub->add_flag("--keep-all", o->keep_all,
+  sub->add_flag("--keep-all", o->run.keep_all,
                 "Keep the bulky logs (wrench.csv, truth.csv, images) of solved runs too");
   on_run(sub, [o] {
-    if (o->out_dir.empty()) throw std::invalid_argument("campaign: --out DIR is required");
-    o->spec.classes = parse_classes(o->classes);
-    return Campaign(*o, self_executable()).run();
+    if (o->run.out_dir.empty()) throw std::invalid_argument("campaign: --out DIR is required");
+    o->run.spec.classes = parse_classes(o->classes);
+    const nlohmann::json c = run_campaign(o->run);
+    if (o->json)
+      std::cout << c.dump(2) << '\n';
+    else
+      std::cout << campaign_table(c);
+    return c["totals"]["silent"].get<int>() == 0 ? 0 : 3;
   });
 
   auto* merge = sub->add_subcommand(
@@ -318,9 +113,8 @@ void add_campaign_commands(CLI::App& app) {
   auto report_json = std::make_shared<bool>(false);
   report->add_option("dirs", *report_dirs, "Campaign directories")->required();
   report->add_flag("--json", *report_json, "Print the JSON instead of the table");
-  on_run(report, [report_dirs, report_json] {
-    return run_merge(*report_dirs, "", *report_json, false);
-  });
+  on_run(report,
+         [report_dirs, report_json] { return run_merge(*report_dirs, "", *report_json, false); });
 }
 
 }  // namespace bimanip::app

@@ -31,5 +31,6 @@ void add_plan_commands(CLI::App& app);
 void add_sim_commands(CLI::App& app);
 void add_vision_commands(CLI::App& app);
 void add_campaign_commands(CLI::App& app);
+void add_run_bench_command(CLI::App& app);
 void add_planning_commands(CLI::App& app);
 }  // namespace bimanip::app

@@ -49,6 +49,7 @@ int run(int argc, char** argv) {
   add_sim_commands(app);
   add_vision_commands(app);
   add_campaign_commands(app);
+  add_run_bench_command(app);
   add_planning_commands(app);
 
   try {

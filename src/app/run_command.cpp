@@ -46,7 +46,9 @@ void add_run_command(CLI::App& app) {
   sub->add_option("--seed", o->seed, "Seed of the random cube and the cell's noise (default 2026)");
   sub->add_option("--cell", o->cell_path, "Robot model YAML (default config/cell.yaml)");
   sub->add_option("--config", o->config_path, "Sim config YAML: cube, faults (default nominal)");
-  sub->add_option("--faults", o->faults_path, "Sim config YAML laid over --config's, key by key (what it names replaces the config's value)");
+  sub->add_option("--faults", o->faults_path,
+                  "Sim config YAML laid over --config's, key by key (what it names replaces the "
+                  "config's value)");
   sub->add_option("--out", o->out_dir, "Output directory (default run-out)");
   sub->add_option("--max-sim-time", o->max_sim_time_s, "Sim-time budget in s (default 900)")
       ->check(CLI::PositiveNumber);
@@ -60,6 +62,11 @@ void add_run_command(CLI::App& app) {
                   "Turns: position_force (compliant, torque-limited, the paper's) or position "
                   "(rigid baseline)")
       ->check(CLI::IsMember({"position_force", "position"}))
+      ->capture_default_str();
+  sub->add_option("--strategy", o->strategy,
+                  "Manipulation planner: optimal (the fastest plan of the solver's alternatives) "
+                  "or fixed (the fixed-rule baseline, on the solver's first solution)")
+      ->check(CLI::IsMember({"optimal", "fixed"}))
       ->capture_default_str();
   sub->add_flag("--no-localize", o->no_localize,
                 "Development: skip localize, take the cube at the handling pose (not physical)");

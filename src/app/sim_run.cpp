@@ -167,6 +167,14 @@ nlohmann::json turn_limits_json(const agents::PlanExecution* e) {
           {"jams_recovered", recovered}};
 }
 
+// Each skill's executed time (summed over the arms), and the time both arms were busy at once.
+nlohmann::json skill_times_json(const agents::SkillTimes& t) {
+  nlohmann::json skills = nlohmann::json::object();
+  for (const auto& [name, k] : t.by_skill())
+    skills[name] = {{"count", k.count}, {"arm_s", k.arm_s}};
+  return {{"skills", skills}, {"both_arms_s", t.both_arms_s()}, {"phases_s", t.phases_s()}};
+}
+
 nlohmann::json looks_json(const agents::PlanExecution* e) {
   const agents::LookCounts l = e != nullptr ? e->looks() : agents::LookCounts{};
   return {{"sighted", l.sighted},
@@ -346,6 +354,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   }
   tc.print = [&out](const std::string& line) { out << line << '\n' << std::flush; };
   tc.execution.turn_control = o.turn_control;
+  tc.strategy = o.strategy;
   agents::CubeTask task(io, task::load_planner_config(task::default_planner_config_path()), solver,
                         tc);
   agents::LockStepOptions lo;
@@ -402,12 +411,14 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"initial_state_truth", initial_facelets},
       {"identify_misread_facelets", misread_facelets(r.identified, initial_facelets)},
       {"solution", cube::format_moves(r.solution)},
+      {"plan_strategy", tc.strategy},
       {"plan_steps", r.plan_steps},
       {"plan_estimated_s", r.plan_estimated_s},
       // Sim time from the start: the cube's state known (localize and identify, with their
       // viewing motions), and the cube back on its post (the last release of the plan).
       {"identify_time_s", stage_end(r, "identify")},
       {"robot_time_s", stage_end(r, "execute")},
+      {"time_by_skill", skill_times_json(r.skill_times)},
       {"turns", turns_json(task.execution())},
       {"turns_done", task.execution() ? task.execution()->turns().size() : 0},
       {"turn_limits", turn_limits_json(task.execution())},

@@ -21,6 +21,7 @@ struct SimRunOptions {
   std::string moves;         // given: the cube is scrambled by their inverse and they are executed
   bool no_localize = false;  // development: skip localize (reported as not physical)
   std::string turn_control = "position_force";  // the Turn skill's: or "position" (rigid)
+  std::string strategy = "optimal";  // the manipulation planner's: or "fixed" (the baseline)
 };
 
 // Returns the exit code: 0 only if the cube ends solved (by the independent final check).

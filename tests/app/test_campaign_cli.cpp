@@ -4,10 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <cstdlib>
 #include <sstream>
 
 #include "app/cli_runner.hpp"
@@ -63,10 +63,9 @@ TEST(CampaignCli, AResumedCampaignEndsAsTheCampaignRunWhole) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("campaign: 1 runs (shard 1/1, 2 done before)"));
   EXPECT_EQ(nlohmann::json::parse(read(dir / "campaign.json")), whole);
-  EXPECT_THAT(run_cli("campaign --runs 4 --seed 40 --max-sim-time 2 --resume --out " +
-                      dir.string())
-                  .out,
-              HasSubstr("another campaign"));
+  EXPECT_THAT(
+      run_cli("campaign --runs 4 --seed 40 --max-sim-time 2 --resume --out " + dir.string()).out,
+      HasSubstr("another campaign"));
 }
 
 TEST(CampaignCli, BadOptionsAreNamed) {
@@ -76,7 +75,8 @@ TEST(CampaignCli, BadOptionsAreNamed) {
   const CliResult bad_class =
       run_cli("campaign --runs 2 --fault-classes none,gremlins --out " + fresh_dir("bad").string());
   EXPECT_EQ(bad_class.exit_code, 1);
-  EXPECT_THAT(bad_class.out, HasSubstr("unknown fault class 'gremlins' (classes: none, base_error"));
+  EXPECT_THAT(bad_class.out,
+              HasSubstr("unknown fault class 'gremlins' (classes: none, base_error"));
   EXPECT_THAT(run_cli("campaign --runs 2 --shard 3/2 --out " + fresh_dir("bad").string()).out,
               HasSubstr("--shard: 3/2 needs 1 <= i <= K"));
   EXPECT_THAT(run_cli("campaign merge " + fresh_dir("nothing").string()).out,
@@ -102,6 +102,34 @@ TEST(CampaignCli, AFailedRunIsReproducedByItsOwnCommand) {
   EXPECT_NE(std::system(shell.c_str()), 0);
   EXPECT_EQ(read(run / "events.jsonl"), events);
   EXPECT_EQ(nlohmann::json::parse(read(run / "summary.json"))["failure"].dump(), summary_failure);
+}
+
+// `bench run` runs the seeds as a campaign of the nominal cell with the chosen planner, and lists
+// each run; cut short by the budget here, none is solved and none has figures.
+TEST(BenchRunCli, RunsEachSeedWithThePlannerAndTabulatesThem) {
+  const fs::path dir = fresh_dir("bench-run");
+  const CliResult r = run_cli(
+      "bench run --seeds 40..41 --strategy fixed --max-sim-time 2 --jobs 2 "
+      "--json --out " +
+      dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json b = nlohmann::json::parse(read(dir / "bench-run.json"));
+  EXPECT_EQ(b["strategy"], "fixed");
+  EXPECT_EQ(b["runs"], 2);
+  EXPECT_EQ(b["solved"], 0);
+  EXPECT_EQ(b["seeds"][1]["seed"], 41);
+  EXPECT_EQ(b["seeds"][1]["outcome"], "failed");
+  EXPECT_TRUE(b["robot_time_s"].is_null());
+  const nlohmann::json c = nlohmann::json::parse(read(dir / "campaign.json"));
+  EXPECT_EQ(c["spec"]["fault_classes"][0], "none");
+  EXPECT_EQ(nlohmann::json::parse(read(dir / "runs/seed-40/summary.json"))["plan_strategy"],
+            "fixed");
+}
+
+TEST(BenchRunCli, ABadSeedRangeIsNamed) {
+  const CliResult r = run_cli("bench run --seeds 5..2 --out " + fresh_dir("bad-seeds").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.out, HasSubstr("--seeds: 5..2 is empty"));
 }
 
 }  // namespace

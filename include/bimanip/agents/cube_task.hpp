@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bimanip/agents/plan_execution.hpp"
+#include "bimanip/agents/skill_times.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
 #include "bimanip/task/planner_setup.hpp"
 #include "bimanip/task/via_points.hpp"
@@ -59,6 +60,7 @@ struct CubeTaskConfig {
   // Development only: skip localize and the final look, take the cube as standing at the
   // handling pose unrotated (reported as not physical).
   bool assume_home = false;
+  std::string strategy = "optimal";  // the manipulation planner's (task::PlanRequest)
   // Turns to execute instead of the solver's solution (empty: solve).
   std::vector<cube::FaceTurn> given_moves;
   // Without read_cube (no cameras: tests, --no-localize), the state the solver gets and where it
@@ -106,6 +108,7 @@ struct CubeTaskReport {
   int final_faces_uniform = 0, final_faces_seen = 0;
   // The final look read the cube whole (read_cube) and found it solved: vision's verdict.
   std::optional<bool> final_vision_solved;
+  SkillTimes skill_times;  // every phase's skills, localize to the final look
 };
 
 class CubeTask final : public Task {
