@@ -2,6 +2,7 @@ bimanip_layer(control
   SOURCES
     trapezoidal_profile.cpp
     joint_trajectory.cpp
+    joint_path_trajectory.cpp
     cartesian_trajectory.cpp
     wrench_compensation.cpp
     position_force_controller.cpp

@@ -1,6 +1,8 @@
 #include "bimanip/control/arm_controller.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <vector>
 
 namespace bimanip::control {
 
@@ -44,15 +46,34 @@ void ArmController::hold() {
   motion_ = Motion::Hold;
 }
 
-void ArmController::move_joints(const JointVector& goal) {
-  JointVector vmax, amax;
+void ArmController::joint_limits(JointVector& vmax, JointVector& amax) const {
   for (int j = 0; j < effector::kArmDof; ++j) {
     vmax[j] = config_.joint_speed_scale * kin_->model().joints[j].max_velocity_radps;
     amax[j] = config_.joint_speed_scale * kin_->model().joints[j].max_acceleration_radps2;
   }
+}
+
+void ArmController::move_joints(const JointVector& goal) {
+  JointVector vmax, amax;
+  joint_limits(vmax, amax);
   joint_traj_ = JointTrajectory(pf_.q_command(), goal, vmax, amax);
   t_motion_ = 0.0;
   motion_ = Motion::Joint;
+}
+
+void ArmController::move_joint_path(const std::vector<JointVector>& via) {
+  if (via.empty()) throw std::invalid_argument("move_joint_path: no via-points");
+  JointVector vmax, amax;
+  joint_limits(vmax, amax);
+  std::vector<JointVector> points{pf_.q_command()};
+  points.insert(points.end(), via.begin(), via.end());
+  path_traj_ = JointPathTrajectory(points, vmax, amax);
+  t_motion_ = 0.0;
+  motion_ = Motion::JointPath;
+}
+
+int ArmController::path_heading_for() const {
+  return motion_ == Motion::JointPath ? std::max(0, path_traj_.heading_for(t_motion_) - 1) : 0;
 }
 
 void ArmController::move_tool(const Eigen::Isometry3d& T_base_goal, const CartesianLimits& limits,
@@ -74,6 +95,8 @@ double ArmController::motion_time_left() const {
       return 0.0;
     case Motion::Joint:
       return std::max(0.0, joint_traj_.duration() - t_motion_);
+    case Motion::JointPath:
+      return std::max(0.0, path_traj_.duration() - t_motion_);
     case Motion::Cartesian:
       return std::max(0.0, cart_traj_.duration() - t_motion_);
   }
@@ -84,8 +107,9 @@ effector::ArmCommand ArmController::update(const effector::ArmSensors& s, double
   measure(s);
   t_motion_ += dt;
   effector::ArmCommand cmd;
-  if (motion_ == Motion::Joint) {
-    const JointSample js = joint_traj_.sample(t_motion_);
+  if (motion_ == Motion::Joint || motion_ == Motion::JointPath) {
+    const JointSample js =
+        motion_ == Motion::Joint ? joint_traj_.sample(t_motion_) : path_traj_.sample(t_motion_);
     pf_.reset(js.position);
     cmd.position = js.position;
     cmd.velocity = js.velocity;

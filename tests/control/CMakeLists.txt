@@ -1,3 +1,3 @@
 bimanip_add_test(test_control
-  SOURCES test_trajectories.cpp test_force_control.cpp
+  SOURCES test_trajectories.cpp test_joint_path_trajectory.cpp test_force_control.cpp
   LIBS bimanip::control)

@@ -7,6 +7,7 @@
 
 #include "bimanip/control/cartesian_trajectory.hpp"
 #include "bimanip/control/gripper_controller.hpp"
+#include "bimanip/control/joint_path_trajectory.hpp"
 #include "bimanip/control/joint_trajectory.hpp"
 #include "bimanip/control/position_force_controller.hpp"
 #include "bimanip/control/wrench_compensation.hpp"
@@ -17,7 +18,7 @@ struct ArmControllerConfig {
   Payload payload;  // what hangs below the F/T sensor (the gripper)
   PositionForceConfig position_force;
   double gripper_speed_mps = 0.05;
-  double joint_speed_scale = 0.5;  // fraction of the model's joint limits used by joint moves
+  double joint_speed_scale = 1.0;  // fraction of the model's joint limits used by joint moves
 };
 
 class ArmController {
@@ -31,6 +32,10 @@ class ArmController {
   // Goals. Cartesian goals are tool poses in the arm's base frame.
   void hold();  // stop the motion where the command is, all axes position-controlled
   void move_joints(const JointVector& goal);
+  // Through every via-point without stopping (JointPathTrajectory), from where the command is.
+  void move_joint_path(const std::vector<JointVector>& via);
+  // Of the last move_joint_path: the via-point (index into `via`) the arm is heading for.
+  [[nodiscard]] int path_heading_for() const;
   void move_tool(const Eigen::Isometry3d& T_base_goal, const CartesianLimits& limits,
                  const AxisSettings& axes = all_position());
   void set_axes(const AxisSettings& axes);
@@ -51,7 +56,9 @@ class ArmController {
  private:
   void measure(const effector::ArmSensors& sensors);
 
-  enum class Motion { Hold, Joint, Cartesian };
+  void joint_limits(JointVector& vmax, JointVector& amax) const;
+
+  enum class Motion { Hold, Joint, JointPath, Cartesian };
   const robot::ArmKinematics* kin_;
   ArmControllerConfig config_;
   PositionForceController pf_;
@@ -59,6 +66,7 @@ class ArmController {
   WrenchCompensator compensator_;
   Motion motion_ = Motion::Hold;
   JointTrajectory joint_traj_;
+  JointPathTrajectory path_traj_;
   CartesianTrajectory cart_traj_;
   double t_motion_ = 0.0;
   Wrench applied_tool_;

@@ -17,20 +17,16 @@ skill::Flow JointPath::flow() const {
   const Arm arm = arm_;
   const skill::ConfigPath path = path_;
   const skill::Signal<double> point = point_;
-  return {fmt::format("joint motions through {} via-points", path.size()),
+  return {fmt::format("one joint trajectory through {} via-points, blended past them", path.size()),
           {point},
           [=](skill::FlowContext& c) {
             auto& ctl = io->controller(arm);
             if (c.entered) {
               c.x.set(point, 0.0);
-              ctl.move_joints(path.front());
+              ctl.move_joint_path({path.begin(), path.end()});
               return;
             }
-            const auto k = static_cast<std::size_t>(c.x.get(point));
-            if (ctl.motion_done() && k + 1 < path.size()) {
-              c.x.set(point, static_cast<double>(k + 1));
-              ctl.move_joints(path[k + 1]);
-            }
+            c.x.set(point, static_cast<double>(ctl.path_heading_for()));
           }};
 }
 

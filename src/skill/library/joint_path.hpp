@@ -1,8 +1,8 @@
 #pragma once
 // A joint path as a flow and its guards, shared by the skills that move through via-points
-// (Move, Reach's route, Release's way out): the arm goes to each point in turn (one synchronized
-// trapezoidal motion each) and arrives when the last motion is done and the measured tool pose
-// is at the last point's.
+// (Move, Reach's route, Release's way out): one trajectory through the points, blended past each
+// (control::JointPathTrajectory: no stop at a via-point), that arrives when it is done and the
+// measured tool pose is at the last point's.
 
 #include <string>
 
@@ -18,11 +18,11 @@ struct ArrivalTolerance {
 
 class JointPath {
  public:
-  // `point` is the internal signal that counts the points commanded so far (declared by the
+  // `point` is the internal signal of the via-point the arm is heading for (declared by the
   // skill, one per arm and skill, e.g. "arm1/move/point").
   JointPath(CellIo& io, Arm arm, skill::ConfigPath path, skill::Signal<double> point);
 
-  // The flow: command point 0 on entry, the next one each time a motion ends.
+  // The flow: command the whole path on entry, then follow which point it is heading for.
   [[nodiscard]] skill::Flow flow() const;
   // Arrived: the last point's motion is done and the measured tool pose is within `tol` of it.
   [[nodiscard]] skill::Guard arrived(const std::string& name, ArrivalTolerance tol) const;

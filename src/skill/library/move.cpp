@@ -81,7 +81,7 @@ SkillDefinition move_skill() {
     const JointPath path(io, arm, points,
                          io.space()->declare<double>(prefix + "/move/point", "",
                                                      SignalOrigin::Internal,
-                                                     "via-points of Move commanded so far"));
+                                                     "the via-point of Move the arm is heading for"));
     auto a = std::make_shared<Automaton>(fmt::format("{}.move", prefix), io.space(),
                                          "joint-space motion through via-points");
     if (width >= 0) a->mode("jaws", "set the jaw width");

@@ -74,7 +74,7 @@ SkillDefinition reach_skill() {
     const JointPath route(io, arm, p.path("path"),
                           io.space()->declare<double>(prefix + "/reach/point", "",
                                                       SignalOrigin::Internal,
-                                                      "route via-points commanded so far"));
+                                                      "the route via-point the arm is heading for"));
     auto a = std::make_shared<Automaton>(fmt::format("{}.reach", prefix), io.space(),
                                          "reach the object");
     if (width >= 0) a->mode("open", "open the jaws");

@@ -43,7 +43,7 @@ SkillDefinition release_skill() {
     const JointPath leave(io, arm, p.path("path"),
                           io.space()->declare<double>(prefix + "/release/point", "",
                                                       SignalOrigin::Internal,
-                                                      "way-out via-points commanded so far"));
+                                                      "the way-out via-point the arm is heading for"));
     auto a = std::make_shared<Automaton>(fmt::format("{}.release", prefix), io.space(),
                                          "release the object");
     a->mode("open", "open the jaws, compliant in x y z")
