@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bimanip/skill/export.hpp"
 #include "bimanip/skill/library/skill_definition.hpp"
 
 namespace bimanip::agents {
@@ -83,14 +84,20 @@ Ecp::Ecp(Arm arm, skill::library::CellIo& io, EventLog& log, int servo_steps_per
 Ecp::~Ecp() = default;
 
 bool Ecp::start(SkillCommand command, double t_s, Mailbox<SkillReport>& reports) {
-  log_->record(t_s, name_, "skill_start",
-               {{"id", command.id}, {"skill", command.skill}, {"label", command.label}});
   std::shared_ptr<const skill::Automaton> automaton;
+  std::string refused;
   try {
     automaton = build(*io_, arm_, command);
   } catch (const std::invalid_argument& e) {  // an unknown skill, a bad parameter
-    SkillReport r{command.id, arm_,  command.skill, command.label, skill::Status::Failed,
-                  t_s,        t_s,   "parameters",  e.what(),      {}};
+    refused = e.what();
+  }
+  nlohmann::json start = {{"id", command.id}, {"skill", command.skill}, {"label", command.label}};
+  // The automaton as built, so that a replay shows the modes and edges the run did not take too.
+  if (automaton) start["automaton"] = skill::to_outline_json(*automaton);
+  log_->record(t_s, name_, "skill_start", start);
+  if (!automaton) {
+    SkillReport r{command.id, arm_, command.skill, command.label, skill::Status::Failed,
+                  t_s,        t_s,  "parameters",  refused,       {}};
     log_->record(t_s, name_, "skill_end",
                  {{"id", r.id}, {"skill", r.skill}, {"status", "failed"}, {"guard", r.guard},
                   {"failure", r.failure}});

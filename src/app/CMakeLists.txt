@@ -19,6 +19,7 @@ add_executable(bimanip_cli
   plan_commands.cpp
   run_command.cpp
   sim_run.cpp
+  run_recording.cpp
   sticker_grid_localizer.cpp
   sim_config_loading.cpp
   skill_commands.cpp

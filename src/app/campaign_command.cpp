@@ -74,11 +74,15 @@ std::string last_error_line(const fs::path& log) {
   return last;
 }
 
-// The bulky logs of a solved run go; its summary, events and faults stay.
+// The bulky logs of a solved run go (with its replay's frames and images); its summary, events
+// and faults stay.
 void prune(const fs::path& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
-    if (n == "wrench.csv" || n == "truth.csv" || e.path().extension() == ".ppm") fs::remove(e);
+    if (n == "wrench.csv" || n == "truth.csv" || n == "qpos.csv" || n == "cube.csv" ||
+        e.path().extension() == ".ppm")
+      fs::remove(e);
+    if (n == "images") fs::remove_all(e);
   }
 }
 

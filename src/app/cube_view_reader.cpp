@@ -32,12 +32,17 @@ agents::CubeReading refused(std::string check, std::string detail) {
 
 }  // namespace
 
-CubeViewReader::CubeViewReader(vision::CubeGeometry cube, std::filesystem::path dir)
-    : cube_(cube), dir_(std::move(dir)) {}
+CubeViewReader::CubeViewReader(vision::CubeGeometry cube, std::filesystem::path dir,
+                               RecordedImage recorded)
+    : cube_(cube), dir_(std::move(dir)), recorded_(std::move(recorded)) {}
 
 agents::VisionResult CubeViewReader::add(const effector::Image& image,
                                          const effector::CameraInfo& camera, bool any_orientation) {
-  write_ppm(dir_ / fmt::format("view-{}.ppm", ++images_), image);
+  std::string file = recorded_ ? recorded_(camera.name) : "";
+  if (file.empty()) {
+    file = fmt::format("view-{}.ppm", ++images_);
+    write_ppm(dir_ / file, image);
+  }
   vision::LocalizeOptions o;
   if (auto it = seen_by_.find(camera.name); it != seen_by_.end())
     o.expected_T_world_cube = it->second;
@@ -58,8 +63,7 @@ agents::VisionResult CubeViewReader::add(const effector::Image& image,
   agents::VisionResult r;
   r.ok = p.found;
   r.confidence = p.confidence;
-  nlohmann::json view = {
-      {"image", fmt::format("view-{}.ppm", images_)}, {"camera", camera.name}, {"found", p.found}};
+  nlohmann::json view = {{"image", file}, {"camera", camera.name}, {"found", p.found}};
   if (!p.found) {
     r.detail = p.failure;
     view["failure"] = p.failure;

@@ -6,6 +6,7 @@
 // or impossible reading is refused by name, never guessed.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,8 +20,10 @@ namespace bimanip::app {
 
 class CubeViewReader {
  public:
-  // Every image is written to dir/view-N.ppm (what the VSP saw).
-  CubeViewReader(vision::CubeGeometry cube, std::filesystem::path dir);
+  // The file a recording already wrote for this camera's last image (`bimanip run`'s images/).
+  using RecordedImage = std::function<std::string(const std::string& camera)>;
+  // Every image is written to dir/view-N.ppm (what the VSP saw), unless `recorded` names it.
+  CubeViewReader(vision::CubeGeometry cube, std::filesystem::path dir, RecordedImage recorded = {});
 
   // The job of one camera's image: the cube localized (after the first view, near where that
   // camera, or else the first, saw it before; `any_orientation` when the plan may have turned it
@@ -40,6 +43,7 @@ class CubeViewReader {
  private:
   vision::CubeGeometry cube_;
   std::filesystem::path dir_;
+  RecordedImage recorded_;
   int images_ = 0;
   std::vector<vision::PosedView> views_;
   std::string stage_;     // of the last read

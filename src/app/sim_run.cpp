@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "app/cube_view_reader.hpp"
+#include "app/run_recording.hpp"
 #include "app/sim_config_loading.hpp"
 #include "app/sticker_grid_localizer.hpp"
 #include "bimanip/agents/cube_task.hpp"
@@ -303,7 +304,8 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   }
 
   TruthCsv truth_log(dir / "truth.csv", cell, 10 * std::max(1, o.wrench_every));
-  skill::library::CellIo io(cell, model);
+  RunRecording recording(dir, cell);  // for `bimanip view`: cell.xml, qpos.csv, cube.csv, images/
+  skill::library::CellIo io(recording, model);
   // Reach's look corrects millimetres (half a degree of base error is 11 mm at the cube) with the
   // sighted centre only: a face seen face-on from 0.3 m gives it to about 1 mm, its tilt to about
   // 2 degrees, which must not refuse the sighting. The hand knows the cube's pose to about a
@@ -317,7 +319,8 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   io.initialize();
   agents::CubeTaskConfig tc;
   // Localize, identify and the final look: both eye-in-hand cameras, from either side.
-  CubeViewReader reader(vision::CubeGeometry(model.cube_size_m), dir);
+  CubeViewReader reader(vision::CubeGeometry(model.cube_size_m), dir,
+                        [&recording](const std::string& c) { return recording.last_image(c); });
   tc.localize = [&reader](const effector::Image& image, const effector::CameraInfo& camera) {
     return reader.add(image, camera, false);
   };
@@ -353,6 +356,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   lo.max_wall_time_s = o.max_wall_time_s;
   agents::LockStep system(io, task, lo);
   system.log().stream_to(&events);
+  recording.follow(system.log());
   system.edp().set_sampler([&](const effector::CellHardware& hw) {
     wrench.sample(hw, io);
     truth_log.sample();
@@ -363,6 +367,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   const double sim_s = cell.time_s() - sim0;
   wrench.flush();
   truth_log.flush();
+  recording.flush();
 
   // The independent final check: the simulator's ground truth, never used by the run itself.
   const sim::CubeTruth truth = cell.cube_truth();

@@ -2,6 +2,8 @@
 // cube mechanism, sensors and cameras, behind CellHardware.
 #include "bimanip/sim/sim_cell.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -316,6 +318,24 @@ std::array<int, 2> SimCell::contacts_and_constraints() const {
   return {impl_->d->ncon, impl_->d->nefc};
 }
 const std::string& SimCell::mjcf() const { return impl_->xml; }
+
+std::span<const double> SimCell::qpos() const {
+  return {impl_->d->qpos, static_cast<std::size_t>(impl_->m->nq)};
+}
+
+std::vector<std::string> SimCell::qpos_names() const {
+  const mjModel* m = impl_->m.get();
+  std::vector<std::string> names(static_cast<std::size_t>(m->nq));
+  for (int j = 0; j < m->njnt; ++j) {
+    const int adr = m->jnt_qposadr[j];
+    const int width = j + 1 < m->njnt ? m->jnt_qposadr[j + 1] - adr : m->nq - adr;
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    const std::string base = name != nullptr ? name : "joint" + std::to_string(j);
+    for (int k = 0; k < width; ++k)
+      names[static_cast<std::size_t>(adr + k)] = width == 1 ? base : fmt::format("{}.{}", base, k);
+  }
+  return names;
+}
 
 void SimCell::debug_twist_layer(cube::Face face, double torque_nm, bool hold_core) {
   impl_->cube->set_test_twist(face, torque_nm);

@@ -195,6 +195,22 @@ nlohmann::json to_json(const Automaton& a) {
   return out;
 }
 
+nlohmann::json to_outline_json(const Automaton& a) {
+  nlohmann::json modes = nlohmann::json::array();
+  for (const Mode& m : a.modes()) {
+    nlohmann::json j{{"name", m.name}, {"kind", to_string(m.kind)}};
+    for (const auto& child : m.regions) j["regions"].push_back(to_outline_json(*child));
+    modes.push_back(std::move(j));
+  }
+  nlohmann::json edges = nlohmann::json::array();
+  for (const Edge& e : a.edges())
+    edges.push_back({{"from", a.modes()[e.from].name},
+                     {"to", a.modes()[e.to].name},
+                     {"edge", e.guard.name()},
+                     {"guard", e.guard.text()}});
+  return {{"name", a.name()}, {"modes", modes}, {"edges", edges}};
+}
+
 std::string describe(const Automaton& a) {
   std::string out;
   describe_into(a, out, 0);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "bimanip/cube/cubie_cube.hpp"
 #include "bimanip/effector/cell_hardware.hpp"
@@ -61,6 +62,10 @@ class SimCell final : public effector::CellHardware {
   // MuJoCo's contact count and constraint rows of the last step (for benchmarks).
   [[nodiscard]] std::array<int, 2> contacts_and_constraints() const;
   [[nodiscard]] const std::string& mjcf() const;
+  // MuJoCo's whole position vector (replay and diagnosis: `bimanip run` records it), and the name
+  // of each entry: the joint's for a 1-dof joint, "<joint>.<k>" for a free or ball joint's k-th.
+  [[nodiscard]] std::span<const double> qpos() const;
+  [[nodiscard]] std::vector<std::string> qpos_names() const;
 
   // Test hook: a torque about the layer's outward axis, added each step to the layer's rotor
   // (as if a gripper twisted it), while `hold_core` pins the cube's core where it is.
