@@ -35,6 +35,9 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# cpp-httplib (`bimanip view`'s server): Debian ships it compiled, found by pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
 
 # Layers, bottom first: each may link only to the ones above it in this list.
 add_subdirectory(src/common)
@@ -50,6 +53,7 @@ add_subdirectory(src/agents)
 add_subdirectory(src/sim)
 add_subdirectory(src/planning)
 add_subdirectory(src/vision)
+add_subdirectory(web)  # the replay page, before the command that serves it
 add_subdirectory(src/app)
 
 add_library(bimanip INTERFACE)

@@ -30,6 +30,7 @@ add_executable(bimanip_cli
   vision_commands.cpp
   campaign_command.cpp
   planning_commands.cpp
+  view_command.cpp
 )
 # CLI11 2.1 is header-only with no precompiled mode: every source that includes it compiles all of
 # its parser again (6 s at -O0, 11.6 s at -O3 for a one-option program). One unity source for the
@@ -50,6 +51,10 @@ target_link_libraries(bimanip_cli PRIVATE bimanip::planning)
 target_link_libraries(bimanip_cli PRIVATE bimanip::vision)
 target_link_libraries(bimanip_cli PRIVATE bimanip::agents)
 target_link_libraries(bimanip_cli PRIVATE bimanip_campaign)
+target_link_libraries(bimanip_cli PRIVATE PkgConfig::HTTPLIB)
+if(TARGET bimanip_web)  # `bimanip view` serves the page: built with the command
+  add_dependencies(bimanip_cli bimanip_web)
+endif()
 bimanip_warnings(bimanip_cli)
 # Under the sanitizers the CLI's sources (CLI11-heavy) compile 2.5x slower at -O1 than at -O0
 # (g++: 49 s against 20 s for plan_commands.cpp), and the CLI tests spend their time in the

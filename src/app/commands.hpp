@@ -32,4 +32,5 @@ void add_sim_commands(CLI::App& app);
 void add_vision_commands(CLI::App& app);
 void add_campaign_commands(CLI::App& app);
 void add_planning_commands(CLI::App& app);
+void add_view_command(CLI::App& app);
 }  // namespace bimanip::app

@@ -50,6 +50,7 @@ int run(int argc, char** argv) {
   add_vision_commands(app);
   add_campaign_commands(app);
   add_planning_commands(app);
+  add_view_command(app);
 
   try {
     app.parse(argc, argv);
