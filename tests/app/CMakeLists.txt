@@ -4,3 +4,12 @@ bimanip_add_test(test_campaign_cli SOURCES test_campaign_cli.cpp
   LIBS nlohmann_json::nlohmann_json LABELS cli RUNS_CLI)
 bimanip_add_test(test_cube_view_reader SOURCES test_cube_view_reader.cpp
   LIBS bimanip_cube_view_reader bimanip::sim bimanip::cube LABELS heavy)
+
+# The replay page of `bimanip view` in headless Chromium (Debian's, driven by playwright-core from
+# web/'s npm packages): only where the page is built (BIMANIP_BUILD_WEB, web/node_modules).
+if(TARGET bimanip_web)
+  add_test(NAME view_page_browser
+    COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/view_page_test.mjs --bimanip $<TARGET_FILE:bimanip_cli>
+      --web ${PROJECT_SOURCE_DIR}/web --work ${CMAKE_CURRENT_BINARY_DIR}/view-page)
+  set_tests_properties(view_page_browser PROPERTIES LABELS browser TIMEOUT 180)
+endif()
