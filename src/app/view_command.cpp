@@ -88,13 +88,15 @@ int run_view(const ViewOptions& o) {
   if (!missing.empty()) std::cerr << "error: " << missing_message(dir, missing) << '\n';
 
   httplib::Server server;
-  for (const auto& [ext, type] :
-       std::initializer_list<std::pair<const char*, const char*>>{{"wasm", "application/wasm"},
-                                                                  {"js", "text/javascript"},
-                                                                  {"jsonl", "application/x-ndjson"},
-                                                                  {"csv", "text/csv"},
-                                                                  {"xml", "application/xml"}})
-    server.set_file_extension_and_mimetype_mapping(ext, type);
+  // httplib compresses text/* (and JSON, XML) for a browser with brotli at its best quality, about
+  // 3 s per MB: a long run's 16 MB wrench.csv took 48 s. The big files go as types it leaves alone,
+  // which the page reads as text all the same (and JavaScript's legacy type, still one in HTML).
+  const std::pair<const char*, const char*> types[] = {{"wasm", "application/wasm"},
+                                                       {"js", "application/x-javascript"},
+                                                       {"jsonl", "application/x-ndjson"},
+                                                       {"csv", "application/x-csv"},
+                                                       {"xml", "application/xml"}};
+  for (const auto& [ext, type] : types) server.set_file_extension_and_mimetype_mapping(ext, type);
   // The run's files first: the page's own never shadow them.
   server.set_mount_point("/run", dir.string());
   server.set_mount_point("/", web.string());

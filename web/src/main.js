@@ -25,7 +25,12 @@ function showError(message) {
 window.addEventListener('error', (e) => showError(`page error: ${e.message}`));
 window.addEventListener('unhandledrejection', (e) => showError(`page error: ${e.reason?.message || e.reason}`));
 
+// Milliseconds each step of loading took (a long run's files are tens of MB).
+const timings = {};
+const since = (t) => Math.round(performance.now() - t);
+
 async function main() {
+  let t0 = performance.now();
   const status = await fetch('api/run', { cache: 'no-store' }).then((r) => r.json());
   $('run-title').textContent = status.dir;
   if (status.error) {
@@ -43,6 +48,7 @@ async function main() {
     fetchCsv('cube.csv', ['turning_face', 'facelets']),
     fetchJsonLines('images.jsonl'),
   ]);
+  timings.files = since(t0);
   const qt = qpos.column('t_s');
   const tEnd = Math.max(qt[qt.length - 1], events.length ? events[events.length - 1].t : 0);
   $('run-title').textContent = `${status.dir} — seed ${summary.seed}, ${summary.turns_done ?? 0} turns, ` +
@@ -66,8 +72,13 @@ async function main() {
       view.selected = s;
     },
   });
+  timings.timeline = since(t0) - timings.files;
+  t0 = performance.now();
   const scene = await CellScene.create($('scene'), xml, qpos, cube);
+  timings.scene = since(t0);
+  t0 = performance.now();
   const plots = new WrenchPlots($('plots'), wrench, model.phases, { onSeek: seek });
+  timings.plots = since(t0);
   const cameras = new ImagePanel($('images'), $('thumbs'), images, { onSeek: seek });
   parts.push(scene, timeline, automaton, plots, cameras, {
     setTime: () => {
@@ -105,6 +116,7 @@ async function main() {
 
   Object.assign(view, {
     ready: true,
+    timings,
     tEnd,
     seek,
     bodies: scene.bodyCount,
