@@ -97,6 +97,8 @@ int run_view(const ViewOptions& o) {
                                                        {"csv", "application/x-csv"},
                                                        {"xml", "application/xml"}};
   for (const auto& [ext, type] : types) server.set_file_extension_and_mimetype_mapping(ext, type);
+  // stop() waits for the browser's idle keep-alive connections to time out: 1 s, not httplib's 5.
+  server.set_keep_alive_timeout(1);
   // The run's files first: the page's own never shadow them.
   server.set_mount_point("/run", dir.string());
   server.set_mount_point("/", web.string());

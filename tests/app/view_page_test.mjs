@@ -1,7 +1,8 @@
 // `bimanip view` in a real browser (CTest label `browser`): a short `bimanip run` (one face turn,
-// --moves R) writes a run directory; the command serves it and headless Chromium (Debian's, driven
-// by playwright-core) opens the page. Checked against the run's own files, read here
-// independently of the page: the cell's bodies and qpos width, the timeline's skills (one bar per
+// --moves U: the cube carried to the turning site and back) writes a run directory; the command
+// serves it and headless Chromium (Debian's, driven by playwright-core) opens the page. Checked against the run's own files, read here
+// independently of the page: the cell's bodies and qpos width, the cube posed where the
+// simulator's truth.csv has it, the 3D view drawn, the timeline's skills (one bar per
 // skill start in events.jsonl), a turn's automaton (every mode it entered, every edge it fired),
 // a plotted force against wrench.csv; a screenshot; no console error. Then an older run
 // directory (no qpos.csv, cell.xml, ...) is named on the page and on the terminal, a missing one
@@ -30,9 +31,9 @@ fs.mkdirSync(work, { recursive: true });
 const runDir = path.join(work, 'run');
 
 // --- the run directory, as `bimanip run` writes it
-const run = spawnSync(bimanip, ['run', '--moves', 'R', '--out', runDir, '--max-sim-time', '300'],
+const run = spawnSync(bimanip, ['run', '--moves', 'U', '--out', runDir, '--max-sim-time', '300'],
   { encoding: 'utf8', timeout: 120000 });
-log(`bimanip run --moves R: exit ${run.status}`);
+log(`bimanip run --moves U: exit ${run.status}`);
 assert.equal(run.status, 0, `bimanip run failed:\n${run.stdout}\n${run.stderr}`);
 const read = (f) => fs.readFileSync(path.join(runDir, f), 'utf8');
 const events = read('events.jsonl').trim().split('\n').map((l) => JSON.parse(l));
@@ -47,7 +48,7 @@ const bodiesInXml = (read('cell.xml').match(/<body[\s>]/g) || []).length + 1; //
 const skillStarts = events.filter((e) => e.event === 'skill_start');
 const turnStarts = skillStarts.filter((e) => e.skill === 'turn');
 assert.ok(turnStarts.length >= 1, 'the run started no turn skill');
-assert.equal(summary.turns_done, 1, 'one face turn (R) done');
+assert.equal(summary.turns_done, 1, 'one face turn (U) done');
 const images = read('images.jsonl').trim().split('\n').map((l) => JSON.parse(l));
 assert.ok(images.length >= 2, `images.jsonl indexes ${images.length} images`);
 for (const im of images) assert.ok(fs.existsSync(path.join(runDir, im.file)), `${im.file} exists`);
@@ -101,6 +102,40 @@ try {
   assert.equal(view.nq, qposHeader.length - 1, 'qpos width = qpos.csv columns but t_s');
   assert.ok(view.meshes > 81 + 20, `meshes drawn: ${view.meshes}`);
 
+  // Posed from qpos.csv by MuJoCo's wasm build: the cube where the simulator's truth.csv has it,
+  // at its farthest from where it started (carried, when the run carries it).
+  const truth = csv('truth.csv');
+  const tc = (n) => truth.names.indexOf(n);
+  const away = (r) => Math.hypot(...['x_m', 'y_m', 'z_m'].map((k) => r[tc(k)] - truth.rows[0][tc(k)]));
+  const mid = truth.rows.reduce((a, r) => (away(r) > away(a) ? r : a));
+  await page.evaluate((t) => window.bimanipView.seek(t), Number(mid[tc('t_s')]));
+  const frameT = await page.evaluate(() => window.bimanipView.frame().t);
+  const cubeAt = await page.evaluate(() => window.bimanipView.bodyPosition('cube'));
+  // truth.csv samples at 10 Hz, the frames at 25 Hz: the page's cube lies between the two truth
+  // rows around the frame (to 1 mm).
+  const after = truth.rows.findIndex((r) => Number(r[tc('t_s')]) >= frameT);
+  const around = [truth.rows[Math.max(0, after - 1)], truth.rows[after]];
+  ['x_m', 'y_m', 'z_m'].forEach((k, i) => {
+    const v = around.map((r) => Number(r[tc(k)]));
+    assert.ok(cubeAt[i] > Math.min(...v) - 0.001 && cubeAt[i] < Math.max(...v) + 0.001,
+      `cube ${k} at t = ${frameT}: page ${cubeAt[i]}, truth.csv ${v.join(' .. ')}`);
+  });
+  // The 3D view is drawn: the arms' orange covers part of the canvas.
+  const orange = await page.evaluate(() => {
+    const src = document.querySelector('#scene canvas');
+    const c = document.createElement('canvas');
+    c.width = src.width;
+    c.height = src.height;
+    const g = c.getContext('2d');
+    g.drawImage(src, 0, 0);
+    const px = g.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i] > 150 && px[i + 1] > 60 && px[i + 1] < 170 && px[i + 2] < 90) ++n;
+    return n / (px.length / 4);
+  });
+  assert.ok(orange > 0.02, `the arms' orange covers ${(100 * orange).toFixed(1)}% of the 3D view`);
+  log(`scene: cube at (${cubeAt.map((v) => v.toFixed(4)).join(', ')}) m as in truth.csv; arms cover ${(100 * orange).toFixed(1)}%`);
+
   // The timeline: one bar per skill the ECPs started, as many turn bars as turn starts.
   assert.equal(await page.locator('#timeline .bar.skill').count(), skillStarts.length);
   assert.equal(await page.locator('#timeline .bar.skill[data-skill="turn"]').count(), turnStarts.length);
@@ -109,8 +144,12 @@ try {
 
   // A turn's automaton: clicked as a user would; its modes, every mode it entered, every edge.
   const turn = turnStarts[0];
-  const end = events.find((e) => e.event === 'skill_end' && e.process === turn.process && e.id === turn.id);
-  const trace = events.filter((e) => e.process === turn.process && e.t >= turn.t && e.t <= end.t);
+  // Its trace: the process's events between its start and its end, in the file's order (the next
+  // skill may start at the same time stamp).
+  const from = events.indexOf(turn);
+  const to = events.findIndex((e) => e.event === 'skill_end' && e.process === turn.process && e.id === turn.id);
+  const end = events[to];
+  const trace = events.slice(from + 1, to).filter((e) => e.process === turn.process);
   const bar = page.locator(`#timeline .lane[data-process="${turn.process}"] .bar.skill[data-skill="turn"]`).first();
   await bar.scrollIntoViewIfNeeded();
   await bar.click();
@@ -160,6 +199,7 @@ try {
   const stop = await server.stopped;
   assert.equal(stop.code, 0, `bimanip view after SIGTERM: ${stop.code} ${stop.signal}`);
   assert.match(stop.out(), /stopped \(SIGTERM\)/);
+  log('SIGTERM: stopped');
 
   // An older run directory: named on the terminal and on the page.
   const old = path.join(work, 'old-run');
@@ -173,6 +213,7 @@ try {
   await oldPage.screenshot({ path: path.join(work, 'view-old-run.png') });
   oldServer.child.kill('SIGINT');
   assert.equal((await oldServer.stopped).code, 0);
+  log('an older run directory: its missing files named on the page and the terminal');
 
   // A missing directory: an error on the terminal, exit 1.
   const missing = spawnSync(bimanip, ['view', path.join(work, 'no-such-run'), '--port', '0'], { encoding: 'utf8', timeout: 10000 });

@@ -126,6 +126,7 @@ async function main() {
     select: (i) => timeline.select(model.skills[i]),
     time: () => t,
     frame: () => scene.frame,
+    bodyPosition: (name) => scene.bodyPosition(name),
   });
 }
 

@@ -146,6 +146,12 @@ export class CellScene {
     });
   }
 
+  // Where MuJoCo's forward kinematics puts a body at the current frame (world, m).
+  bodyPosition(name) {
+    const b = this.mj.mj_name2id(this.model, this.mj.mjtObj.mjOBJ_BODY.value, name);
+    return b < 0 ? null : Array.from(this.data.xpos.subarray(3 * b, 3 * b + 3));
+  }
+
   get bodyCount() {
     return this.model.nbody;
   }
