@@ -88,6 +88,40 @@ TEST(RunCli, GivenTurnsEndSolvedWithAllOutputs) {
   EXPECT_EQ(starts, ends);
   // 10 ms rows over the whole run, header first.
   EXPECT_GT(count_lines(dir / "wrench.csv"), static_cast<int>(s["sim_time_s"].get<double>() * 90));
+  // The replay's recording (bimanip view): the cell as simulated, qpos at 25 Hz named by joint,
+  // the cube's stickers ending solved, every image indexed and there, and the readings citing them.
+  std::ifstream xml(dir / "cell.xml");
+  std::getline(xml, line);
+  EXPECT_THAT(line, HasSubstr("<mujoco"));
+  std::ifstream qpos(dir / "qpos.csv");
+  std::getline(qpos, line);
+  EXPECT_THAT(line, testing::StartsWith("t_s,arm1_joint1,"));
+  EXPECT_THAT(line, HasSubstr(",cube_free.6,"));
+  // From t = 0 (the arms' tare, before the run's sim_time_s counts) to the end, 40 ms apart.
+  int frames = 0;
+  std::string last_frame;
+  while (std::getline(qpos, line)) {
+    last_frame = line;
+    ++frames;
+  }
+  const double t_end = std::stod(last_frame.substr(0, last_frame.find(',')));
+  EXPECT_NEAR(t_end, (frames - 1) * 0.04, 0.005);
+  EXPECT_GE(t_end + 0.04, s["sim_time_s"].get<double>());
+  std::ifstream cube(dir / "cube.csv");
+  std::string last;
+  while (std::getline(cube, line)) last = line;
+  EXPECT_THAT(last, testing::EndsWith(",-,UUUUUUUUURRRRRRRRRFFFFFFFFFDDDDDDDDDLLLLLLLLLBBBBBBBBB"));
+  std::ifstream images(dir / "images.jsonl");
+  int shots = 0;
+  while (std::getline(images, line)) {
+    const auto im = nlohmann::json::parse(line);
+    EXPECT_TRUE(std::filesystem::exists(dir / im["file"].get<std::string>())) << line;
+    ++shots;
+  }
+  EXPECT_GE(shots, 4);  // both eyes at localize and at the final look
+  for (const auto& reading : readings)
+    for (const auto& view : reading["views"])
+      EXPECT_TRUE(std::filesystem::exists(dir / view["image"].get<std::string>())) << view.dump();
 }
 
 TEST(RunCli, TransfersThroughTheTurningSiteEndSolvedBackOnThePost) {
