@@ -37,6 +37,8 @@ export class AutomatonPanel {
         <div class="automaton"><div class="path">${esc(path)}</div>
           <div class="modes">${ms.map((m) => `<span class="mode kind-${esc(m.kind)}" data-path="${esc(path)}" data-mode="${esc(m.name)}">${esc(m.name)}</span>`).join('')}</div>
         </div>`).join('')}
+      ${skill.automaton ? `<details class="outline"><summary>all edges of ${esc(skill.automaton.name)}</summary><ul>${
+        skill.automaton.edges.map((e) => `<li class="${edges.some((f) => f.edge === e.edge && f.mode === e.from) ? 'taken' : ''}">${esc(e.from)} → ${esc(e.to)} <b>${esc(e.edge)}</b> <code>${esc(e.guard)}</code></li>`).join('')}</ul></details>` : ''}
       <table class="edges"><thead><tr><th>t [s]</th><th>automaton</th><th>edge</th><th>guard</th><th>values read</th></tr></thead>
       <tbody>${edges.map((e, i) => `<tr data-edge="${i}">
         <td>${e.t.toFixed(3)}</td><td>${esc(e.path)}</td>

@@ -140,7 +140,8 @@ export function skillModes(skill) {
   const walk = (a, path) => {
     for (const m of a.modes) {
       add(path, m.name, m.kind);
-      (m.regions || []).forEach((r) => walk(r, `${path}/${r.name}`));
+      // A region's path, as the executor names it: parent path / mode / region automaton.
+      (m.regions || []).forEach((r) => walk(r, `${path}/${m.name}/${r.name}`));
     }
   };
   if (skill.automaton) walk(skill.automaton, skill.automaton.name);
