@@ -5,6 +5,7 @@
 
 #include <httplib.h>
 #include <pthread.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -99,6 +100,12 @@ int run_view(const ViewOptions& o) {
   for (const auto& [ext, type] : types) server.set_file_extension_and_mimetype_mapping(ext, type);
   // stop() waits for the browser's idle keep-alive connections to time out: 1 s, not httplib's 5.
   server.set_keep_alive_timeout(1);
+  // httplib's default SO_REUSEPORT lets a second server bind a port in use and share it; only
+  // SO_REUSEADDR (a restart need not wait for the last one's closed connections).
+  server.set_socket_options([](int sock) {
+    const int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  });
   // The run's files first: the page's own never shadow them.
   server.set_mount_point("/run", dir.string());
   server.set_mount_point("/", web.string());

@@ -6,7 +6,7 @@
 // skill start in events.jsonl), a turn's automaton (every mode it entered, every edge it fired),
 // a plotted force against wrench.csv; a screenshot; no console error. Then an older run
 // directory (no qpos.csv, cell.xml, ...) is named on the page and on the terminal, a missing one
-// on the terminal, and SIGTERM stops the server cleanly.
+// on the terminal, a port in use on the terminal, and SIGTERM stops the server cleanly.
 //   node view_page_test.mjs --bimanip BIN --web WEB_SOURCE_DIR --work DIR
 import assert from 'node:assert/strict';
 import { spawn, spawnSync } from 'node:child_process';
@@ -54,8 +54,10 @@ assert.ok(images.length >= 2, `images.jsonl indexes ${images.length} images`);
 for (const im of images) assert.ok(fs.existsSync(path.join(runDir, im.file)), `${im.file} exists`);
 
 // --- the server
+const servers = []; // killed at the end whatever happened, so that no server outlives the test
 function serve(dir) {
   const child = spawn(bimanip, ['view', dir, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
+  servers.push(child);
   let out = '';
   let err = '';
   child.stderr.on('data', (d) => (err += d));
@@ -220,8 +222,16 @@ try {
   assert.equal(missing.status, 1);
   assert.match(missing.stderr, /no-such-run' does not exist/);
 
+  // A port in use is an error naming it, not a second server sharing it.
+  const first = serve(runDir);
+  const port = /:(\d+)\//.exec(await first.url)[1];
+  const busy = spawnSync(bimanip, ['view', runDir, '--port', port], { encoding: 'utf8', timeout: 10000 });
+  assert.equal(busy.status, 1, `a second server on port ${port}: exit ${busy.status}`);
+  assert.match(busy.stderr, new RegExp(`cannot listen on 127\\.0\\.0\\.1:${port}`));
+
   assert.deepEqual(consoleErrors, [], 'console errors');
   log('all checks passed');
 } finally {
+  for (const s of servers) if (s.exitCode === null && s.signalCode === null) s.kill('SIGKILL');
   await context.close();
 }
