@@ -51,6 +51,7 @@ int run(int argc, char** argv) {
   add_campaign_commands(app);
   add_run_bench_command(app);
   add_planning_commands(app);
+  add_view_command(app);
 
   try {
     app.parse(argc, argv);
