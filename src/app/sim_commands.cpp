@@ -95,7 +95,7 @@ void add_sim_render(CLI::App& app) {
   auto camera = std::make_shared<std::string>("global");
   auto out = std::make_shared<std::string>();
   add_cell_options(sub, *o);
-  sub->add_option("--camera", *camera, "global, arm1_eye or arm2_eye");
+  sub->add_option("--camera", *camera, "global, cell, closeup (the video's), arm1_eye or arm2_eye");
   sub->add_option("--out", *out, "output file (.ppm)")->required();
   on_run(sub, [=] {
     sim::SimCell cell(robot::load_cell_model(o->cell_path),

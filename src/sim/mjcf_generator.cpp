@@ -23,6 +23,8 @@ using effector::Arm;
 // The post under the cube is narrower than the middle layer, so no layer's turn about a
 // horizontal axis rubs on it.
 constexpr double kPedestalHalf = 0.008;
+// The video's observer cameras: 40 degrees vertical.
+constexpr double kObserverFovyRad = 0.7;
 // MuJoCo combines a contact's friction as the larger of the two geoms': the cube's is low, so
 // the jaw pads' friction (and the slip fault that scales it) decides the grip.
 constexpr double kCubeFriction = 0.01;
@@ -157,20 +159,42 @@ class Writer {
       }
     }
     // The global camera looks at the cube's home from the front, above.
-    const Eigen::Vector3d target = model_.T_world_cube_home.translation();
-    const Eigen::Vector3d eye = target + Eigen::Vector3d(0.0, -0.9, 0.55);
+    const Eigen::Vector3d home = model_.T_world_cube_home.translation();
+    camera(names::kGlobalCamera, look_at(home + Eigen::Vector3d(0.0, -0.9, 0.55), home),
+           config_.camera_fovy_rad);
+    // Observers for a video, no sensors: the cell camera frames both arms whole (bases, columns,
+    // elbows; 16:9 at this fovy) from the front, 12 degrees up; the close-up frames the cube at
+    // home and at the turning site 12 cm above it, from the front, 35 degrees up.
+    const Eigen::Vector3d middle(
+        0.5 * (model_.T_world_base[0].translation().x() + model_.T_world_base[1].translation().x()),
+        home.y(), 0.7 * home.z());
+    const double reach = std::abs(model_.T_world_base[1].translation().x() -
+                                  model_.T_world_base[0].translation().x());
+    const double elevation = 12.0 * M_PI / 180.0;
+    camera(names::kCellCamera,
+           look_at(middle + 1.24 * reach *
+                                Eigen::Vector3d(0.0, -std::cos(elevation), std::sin(elevation)),
+                   middle),
+           kObserverFovyRad);
+    const Eigen::Vector3d site = home + Eigen::Vector3d(0.0, 0.0, 0.06);
+    camera(names::kCloseupCamera, look_at(site + Eigen::Vector3d(0.0, -0.37, 0.26), site),
+           kObserverFovyRad);
+  }
+
+  // A camera at `eye` looking at `target`, image x horizontal (OpenCV frame: z along the axis).
+  static Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
     const Eigen::Vector3d z = (target - eye).normalized();                     // optical axis
     const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // image right
     const Eigen::Vector3d y = z.cross(x);                                      // image down
     Eigen::Isometry3d T_cv = Eigen::Isometry3d::Identity();
     T_cv.linear() << x, y, z;
     T_cv.translation() = eye;
-    camera(names::kGlobalCamera, T_cv);
+    return T_cv;
   }
 
-  void camera(const std::string& name, const Eigen::Isometry3d& T_parent_cv) {
+  void camera(const std::string& name, const Eigen::Isometry3d& T_parent_cv, double fovy_rad) {
     os_ << "<camera name=\"" << name << "\" " << pose_attrs(to_mujoco_camera(T_parent_cv))
-        << " fovy=\"" << config_.camera_fovy_rad * 180.0 / M_PI << "\"/>\n";  // fovy is in degrees
+        << " fovy=\"" << fovy_rad * 180.0 / M_PI << "\"/>\n";  // fovy is in degrees
   }
 
   void inertial(const robot::LinkInertia& li) {
@@ -211,7 +235,7 @@ class Writer {
             << "\" rgba=\"0.9 0.45 0.1 1\"/>\n";
       }
     }
-    camera(names::eye_camera(a), real_flange_camera(a));
+    camera(names::eye_camera(a), real_flange_camera(a), config_.camera_fovy_rad);
     gripper(a, am);
     for (int j = 0; j < effector::kArmDof; ++j) os_ << "</body>\n";
     os_ << "</body>\n";

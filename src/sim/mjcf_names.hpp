@@ -39,6 +39,9 @@ inline std::string pad(effector::Arm a, int k, int face) {
 inline std::string jaw_coupling(effector::Arm a) { return arm(a) + "_jawcoupling"; }
 inline std::string eye_camera(effector::Arm a) { return arm(a) + "_eye"; }
 inline constexpr const char* kGlobalCamera = "global";
+// Observers for a run's video: the whole cell, and the cube close up.
+inline constexpr const char* kCellCamera = "cell";
+inline constexpr const char* kCloseupCamera = "closeup";
 
 inline constexpr const char* kCube = "cube";
 inline constexpr const char* kCubeSkin =

@@ -89,21 +89,34 @@ void Renderer::make_current() const {
 }
 
 void Renderer::render(const mjModel* m, mjData* d, int camera_id, std::vector<std::uint8_t>& rgb) {
+  render(m, d, camera_id, width_, height_, rgb);
+}
+
+void Renderer::render(const mjModel* m, mjData* d, int camera_id, int width, int height,
+                      std::vector<std::uint8_t>& rgb, const std::string& caption) {
+  if (width < 1 || height < 1 || width > gpu_.offWidth || height > gpu_.offHeight) {
+    throw std::invalid_argument("headless rendering: " + std::to_string(width) + "x" +
+                                std::to_string(height) + " does not fit the " +
+                                std::to_string(gpu_.offWidth) + "x" +
+                                std::to_string(gpu_.offHeight) + " off-screen buffer");
+  }
   make_current();
   mjvCamera camera;
   mjv_defaultCamera(&camera);
   camera.type = mjCAMERA_FIXED;
   camera.fixedcamid = camera_id;
   mjv_updateScene(m, d, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
-  const mjrRect viewport{0, 0, width_, height_};
+  const mjrRect viewport{0, 0, width, height};
   mjr_setBuffer(mjFB_OFFSCREEN, &gpu_);
   mjr_render(viewport, &scene_, &gpu_);
-  const std::size_t row = static_cast<std::size_t>(width_) * 3;
-  flipped_.resize(row * height_);
+  if (!caption.empty())
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, caption.c_str(), nullptr, &gpu_);
+  const std::size_t row = static_cast<std::size_t>(width) * 3;
+  flipped_.resize(row * height);
   mjr_readPixels(flipped_.data(), nullptr, viewport, &gpu_);
   rgb.resize(flipped_.size());
-  for (int y = 0; y < height_; ++y) {  // OpenGL's first row is the bottom one
-    std::memcpy(rgb.data() + y * row, flipped_.data() + (height_ - 1 - y) * row, row);
+  for (int y = 0; y < height; ++y) {  // OpenGL's first row is the bottom one
+    std::memcpy(rgb.data() + y * row, flipped_.data() + (height - 1 - y) * row, row);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace bimanip::sim {
@@ -18,8 +19,13 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Renders camera `camera_id` into 8-bit RGB, top row first.
+  // Renders camera `camera_id` into 8-bit RGB, top row first, at the size given at construction.
   void render(const mjModel* m, mjData* d, int camera_id, std::vector<std::uint8_t>& rgb);
+  // The same at width x height, at most the off-screen buffer's size (the constructor's),
+  // `caption` written in the top left corner; throws std::invalid_argument naming both sizes if
+  // larger.
+  void render(const mjModel* m, mjData* d, int camera_id, int width, int height,
+              std::vector<std::uint8_t>& rgb, const std::string& caption = {});
 
  private:
   void make_current() const;

@@ -187,6 +187,23 @@ struct SimCell::Impl {
     cube->after_step(d.get(), gripped_axis());
   }
 
+  // The camera's MuJoCo id; throws std::invalid_argument naming the cameras there are.
+  [[nodiscard]] int camera_id(std::string_view name) const {
+    const int cam = mj_name2id(m.get(), mjOBJ_CAMERA, std::string(name).c_str());
+    if (cam >= 0) return cam;
+    std::string have;
+    for (int c = 0; c < m->ncam; ++c)
+      have += std::string(c == 0 ? "" : ", ") + mj_id2name(m.get(), mjOBJ_CAMERA, c);
+    throw std::invalid_argument("no camera '" + std::string(name) + "' (have " + have + ")");
+  }
+
+  // Created at the first image: a run without one needs no EGL.
+  Renderer& renderer_for_cameras() {
+    if (!renderer)
+      renderer = std::make_unique<Renderer>(m.get(), config.image_width, config.image_height);
+    return *renderer;
+  }
+
   [[nodiscard]] effector::CameraInfo camera_info(int cam) const {
     effector::CameraInfo info;
     info.name = mj_id2name(m.get(), mjOBJ_CAMERA, cam);
@@ -233,19 +250,11 @@ std::vector<effector::CameraInfo> SimCell::cameras() const {
 }
 
 effector::Image SimCell::capture(std::string_view camera, effector::CameraInfo* info_out) {
-  const int cam = mj_name2id(impl_->m.get(), mjOBJ_CAMERA, std::string(camera).c_str());
-  if (cam < 0) {
-    throw std::invalid_argument("no camera '" + std::string(camera) +
-                                "' (have global, arm1_eye, arm2_eye)");
-  }
-  if (!impl_->renderer) {
-    impl_->renderer = std::make_unique<Renderer>(impl_->m.get(), impl_->config.image_width,
-                                                 impl_->config.image_height);
-  }
+  const int cam = impl_->camera_id(camera);
   effector::Image image;
   image.width = impl_->config.image_width;
   image.height = impl_->config.image_height;
-  impl_->renderer->render(impl_->m.get(), impl_->d.get(), cam, image.rgb);
+  impl_->renderer_for_cameras().render(impl_->m.get(), impl_->d.get(), cam, image.rgb);
   const double sigma = impl_->config.faults.camera.noise_std;
   if (sigma > 0) {
     std::normal_distribution<double> noise(0.0, sigma);
@@ -253,6 +262,17 @@ effector::Image SimCell::capture(std::string_view camera, effector::CameraInfo* 
       px = static_cast<std::uint8_t>(std::clamp(px + noise(impl_->pixel_rng), 0.0, 255.0));
   }
   if (info_out != nullptr) *info_out = impl_->camera_info(cam);
+  return image;
+}
+
+effector::Image SimCell::render(std::string_view camera, int width, int height,
+                                const std::string& caption) {
+  const int cam = impl_->camera_id(camera);
+  effector::Image image;
+  image.width = width;
+  image.height = height;
+  impl_->renderer_for_cameras().render(impl_->m.get(), impl_->d.get(), cam, width, height,
+                                       image.rgb, caption);
   return image;
 }
 

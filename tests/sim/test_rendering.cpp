@@ -76,6 +76,47 @@ TEST(Rendering, CameraNoiseAndLightingFaults) {
   EXPECT_LT(mean(c), 0.7 * mean(a));
 }
 
+// The video's observer cameras: `cell` sees both arms from their bases on the floor to their
+// shoulders, and the cube; `closeup` sees the cube at home and at the turning site 12 cm above,
+// large. Their renders draw nothing from the cameras' noise, so watching cannot change a run.
+TEST(Rendering, ObserverCamerasFrameTheCellAndTheCube) {
+  const robot::CellModel model = test::irp6_like_cell();
+  SimConfig config;
+  config.faults.camera.noise_std = 8.0;
+  SimCell watched(model, config), unwatched(model, config);
+  const auto info = [&](const std::string& name) {
+    for (const effector::CameraInfo& c : watched.cameras())
+      if (c.name == name) return c;
+    ADD_FAILURE() << "no camera " << name;
+    return effector::CameraInfo{};
+  };
+  const auto inside = [](const effector::CameraInfo& c, const Eigen::Vector3d& p) {
+    const auto uv = test::project(c, p);
+    return uv && uv->x() > 0 && uv->x() < c.intrinsics.width && uv->y() > 0 &&
+           uv->y() < c.intrinsics.height;
+  };
+  const effector::CameraInfo cell = info("cell"), closeup = info("closeup");
+  for (const Eigen::Isometry3d& base : model.T_world_base) {
+    EXPECT_TRUE(inside(cell, base.translation())) << base.translation().transpose();
+    EXPECT_TRUE(inside(cell, base * Eigen::Vector3d(0, 0, 1.41)));  // the shoulder
+  }
+  const Eigen::Vector3d home = model.T_world_cube_home.translation();
+  EXPECT_TRUE(inside(cell, home));
+  for (const double up : {0.0, 0.12}) {
+    const Eigen::Vector3d c = home + Eigen::Vector3d(0, 0, up);
+    ASSERT_TRUE(inside(closeup, c));
+    // The cube's edge spans more than 60 px of the 480 px image (30 px in the video's inset).
+    const auto a = test::project(closeup, c - Eigen::Vector3d(model.cube_size_m / 2, 0, 0));
+    const auto b = test::project(closeup, c + Eigen::Vector3d(model.cube_size_m / 2, 0, 0));
+    EXPECT_GT((*b - *a).norm(), 60.0);
+  }
+  const effector::Image frame = watched.render("cell", 320, 180);
+  EXPECT_EQ(frame.width, 320);
+  EXPECT_EQ(frame.rgb.size(), 320u * 180u * 3u);
+  EXPECT_EQ(watched.capture("arm1_eye").rgb, unwatched.capture("arm1_eye").rgb);
+  EXPECT_THROW(watched.render("cell", 1280, 720), std::invalid_argument);  // past the buffer
+}
+
 TEST(Rendering, UnknownCameraIsAnError) {
   SimCell cell(test::irp6_like_cell(), SimConfig{});
   EXPECT_THROW(cell.capture("nope"), std::invalid_argument);

@@ -27,7 +27,7 @@ TEST(SimCell, MjcfLoadsAndNamesItsParts) {
   EXPECT_NE(cell.mjcf().find("<compiler angle=\"radian\" autolimits=\"true\""), std::string::npos);
   EXPECT_DOUBLE_EQ(cell.servo_period_s(), 0.002);
   const auto cams = cell.cameras();
-  ASSERT_EQ(cams.size(), 3u);
+  ASSERT_EQ(cams.size(), 5u);  // global, cell, closeup and the two eyes
   EXPECT_EQ(cams[0].name, "global");
   EXPECT_GT(cams[0].intrinsics.fx, 100.0);
 }

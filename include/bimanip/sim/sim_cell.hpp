@@ -42,6 +42,12 @@ class SimCell final : public effector::CellHardware {
   [[nodiscard]] std::vector<effector::CameraInfo> cameras() const override;
   effector::Image capture(std::string_view camera,
                           effector::CameraInfo* info_out = nullptr) override;
+  // An observer's view (a video's frames, not a sensor's image): camera at width x height, at
+  // most the cameras' image size, without the camera faults' noise, so it never draws from the
+  // noise generator the run's images use and watching a run cannot change it; `caption` is
+  // written in its top left corner.
+  effector::Image render(std::string_view camera, int width, int height,
+                         const std::string& caption = {});
 
   // Puts the arm at q at rest, with its servo reference there too (set-up, not physics).
   void set_joint_positions(effector::Arm arm, const effector::JointVector& q);
