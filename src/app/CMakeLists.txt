@@ -10,6 +10,14 @@ target_include_directories(bimanip_cube_view_reader PUBLIC ${PROJECT_SOURCE_DIR}
 target_link_libraries(bimanip_cube_view_reader PUBLIC bimanip::agents bimanip::vision PRIVATE fmt::fmt)
 bimanip_warnings(bimanip_cube_view_reader)
 
+# What the command shows of a run besides its files (the program it drives, ffmpeg, the
+# progress line), apart so that their tests link them alone.
+add_library(bimanip_app_tools STATIC child_process.cpp video_encoder.cpp status_line.cpp
+  run_progress.cpp)
+target_include_directories(bimanip_app_tools PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bimanip_app_tools PUBLIC nlohmann_json::nlohmann_json PRIVATE bimanip::agents fmt::fmt)
+bimanip_warnings(bimanip_app_tools)
+
 # The `bimanip` command. Each layer contributes its sub-commands in <layer>_commands.cpp.
 # One source and one library per line, so that branches adding a layer merge cleanly.
 add_executable(bimanip_cli
@@ -19,6 +27,7 @@ add_executable(bimanip_cli
   plan_commands.cpp
   run_command.cpp
   sim_run.cpp
+  run_video.cpp
   sticker_grid_localizer.cpp
   sim_config_loading.cpp
   skill_commands.cpp
@@ -49,6 +58,7 @@ target_link_libraries(bimanip_cli PRIVATE bimanip::planning)
 target_link_libraries(bimanip_cli PRIVATE bimanip::vision)
 target_link_libraries(bimanip_cli PRIVATE bimanip::agents)
 target_link_libraries(bimanip_cli PRIVATE bimanip_campaign)
+target_link_libraries(bimanip_cli PRIVATE bimanip_app_tools)
 bimanip_warnings(bimanip_cli)
 # Under the sanitizers the CLI's sources (CLI11-heavy) compile 2.5x slower at -O1 than at -O0
 # (g++: 49 s against 20 s for plan_commands.cpp), and the CLI tests spend their time in the

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 
 #include "app/campaign.hpp"
 #include "app/commands.hpp"
+#include "app/status_line.hpp"
 #include "bimanip/robot/cell_loader.hpp"
 
 namespace bimanip::app {
@@ -35,6 +37,8 @@ struct CampaignOptions {
   bool json = false;
   bool keep_all = false;
   bool resume = false;
+  bool video = false;        // each run records runs/seed-N/video.mp4
+  double video_speed = 1.0;  // its sim seconds per video second
 };
 
 std::vector<sim::FaultClass> parse_classes(const std::string& text) {
@@ -74,11 +78,13 @@ std::string last_error_line(const fs::path& log) {
   return last;
 }
 
-// The bulky logs of a solved run go; its summary, events and faults stay.
+// The bulky logs of a solved run go (its video too: a campaign's videos are of its failures);
+// its summary, events and faults stay.
 void prune(const fs::path& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
-    if (n == "wrench.csv" || n == "truth.csv" || e.path().extension() == ".ppm") fs::remove(e);
+    if (n == "wrench.csv" || n == "truth.csv" || e.path().extension() == ".ppm" || n == "video.mp4")
+      fs::remove(e);
   }
 }
 
@@ -108,30 +114,35 @@ struct Child {
 class Campaign {
  public:
   Campaign(const CampaignOptions& o, const std::string& exe)
-      : o_(o), exe_(exe), dir_(o.out_dir), shard_(parse_shard(o.shard)) {}
+      : o_(o),
+        exe_(exe),
+        dir_(o.out_dir),
+        shard_(parse_shard(o.shard)),
+        status_(std::cerr, isatty(STDERR_FILENO) == 1) {}
 
   int run() {
-    const std::vector<RunSpec> runs = resumed() ? runs_left(done_, o_.spec, shard_)
-                                                : plan_runs(o_.spec, shard_);
+    const std::vector<RunSpec> runs =
+        resumed() ? runs_left(done_, o_.spec, shard_) : plan_runs(o_.spec, shard_);
     records_ = done_.records;
     planned_ = plan_runs(o_.spec, shard_).size();
     const Eigen::Isometry3d home =
         robot::load_cell_model(robot::default_cell_path()).T_world_cube_home;
-    const int jobs = o_.jobs > 0 ? o_.jobs
-                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    std::cerr << fmt::format("campaign: {} runs (shard {}{}), {} at a time, in {}\n", runs.size(),
-                             o_.shard,
-                             records_.empty() ? ""
-                                              : fmt::format(", {} done before", records_.size()),
-                             jobs, dir_.string());
+    const int jobs =
+        o_.jobs > 0 ? o_.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    std::cerr << fmt::format(
+        "campaign: {} runs (shard {}{}), {} at a time, in {}\n", runs.size(), o_.shard,
+        records_.empty() ? "" : fmt::format(", {} done before", records_.size()), jobs,
+        dir_.string());
     std::size_t next = 0;
     while (next < runs.size() || !running_.empty()) {
       while (next < runs.size() && static_cast<int>(running_.size()) < jobs)
         start(runs[next++], home);
       reap();
       check_deadlines();
+      show_progress();
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
+    status_.clear();
     const nlohmann::json c = save();
     if (o_.json)
       std::cout << c.dump(2) << '\n';
@@ -169,6 +180,10 @@ class Campaign {
       args.emplace_back("--config");
       args.push_back(o_.spec.faults_path);
     }
+    if (o_.video) {
+      args.insert(args.end(), {"--video", (dir / "video.mp4").string(), "--video-speed",
+                               fmt::format("{}", o_.video_speed)});
+    }
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -189,8 +204,9 @@ class Campaign {
     // The child's own wall-time budget ends it, named; this one, a minute later, kills a hang.
     const auto limit = std::chrono::duration<double>(o_.spec.max_wall_time_s + 60.0);
     running_.push_back(
-        {r, pid, std::chrono::steady_clock::now() +
-                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(limit)});
+        {r, pid,
+         std::chrono::steady_clock::now() +
+             std::chrono::duration_cast<std::chrono::steady_clock::duration>(limit)});
   }
 
   void reap() {
@@ -224,13 +240,36 @@ class Campaign {
     const RunRecord r = classify(c.spec, end, read_summary(dir / "summary.json"));
     if (r.outcome == Outcome::Solved && !o_.keep_all) prune(dir);
     records_.push_back(r);
-    std::cerr << fmt::format("[{}/{}] seed {} ({}): {}{}\n", records_.size(), planned_, r.spec.seed,
-                             sim::name(r.spec.fault_class), name(r.outcome),
-                             r.outcome == Outcome::Solved
-                                 ? fmt::format(", {:.1f} s sim", r.sim_time_s)
-                                 : fmt::format(" at {} / {} / {}: {}", r.stage, r.skill, r.guard,
-                                               r.cause));
+    sim_s_ += r.sim_time_s;
+    status_.print(
+        fmt::format("[{}/{}] seed {} ({}): {}{}", records_.size(), planned_, r.spec.seed,
+                    sim::name(r.spec.fault_class), name(r.outcome),
+                    r.outcome == Outcome::Solved
+                        ? fmt::format(", {:.1f} s sim", r.sim_time_s)
+                        : fmt::format(" at {} / {} / {}: {}", r.stage, r.skill, r.guard, r.cause)));
     save();  // after every run: an interrupted campaign keeps what it measured
+  }
+
+  // On a terminal: runs done of planned, solved, which seeds run now, and the rate (the runs'
+  // sim seconds per wall second, all jobs together), 4 times a second. In a log the per-run lines
+  // above are the progress.
+  void show_progress() {
+    if (!status_.terminal()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_status_) return;
+    next_status_ = now + std::chrono::milliseconds(250);
+    std::string seeds;
+    for (const Child& c : running_)
+      seeds += fmt::format("{}{}", seeds.empty() ? "" : " ", c.spec.seed);
+    const double wall_s = std::chrono::duration<double>(now - started_).count();
+    const auto solved = std::count_if(records_.begin(), records_.end(), [](const RunRecord& r) {
+      return r.outcome == Outcome::Solved;
+    });
+    status_.show(
+        fmt::format("campaign: {}/{} done, {} solved | running seed {} | {:.0f} s | {:.1f} "
+                    "sim s per wall s",
+                    records_.size(), planned_, solved, seeds.empty() ? "-" : seeds, wall_s,
+                    wall_s > 0 ? sim_s_ / wall_s : 0.0));
   }
 
   nlohmann::json save() {
@@ -247,12 +286,16 @@ class Campaign {
   CampaignFile done_;
   std::vector<RunRecord> records_;
   std::size_t planned_ = 0;  // the shard's runs, done before or not
+  StatusLine status_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now(), next_status_;
+  double sim_s_ = 0.0;  // sim time of the runs done by this process
 };
 
 int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool json,
               bool complete) {
   std::vector<CampaignFile> shards;
-  for (const std::string& d : dirs) shards.push_back(read_campaign_file(fs::path(d) / "campaign.json"));
+  for (const std::string& d : dirs)
+    shards.push_back(read_campaign_file(fs::path(d) / "campaign.json"));
   const nlohmann::json merged = merge_campaigns(shards, complete);
   if (!out_dir.empty()) {
     fs::create_directories(out_dir);
@@ -275,7 +318,8 @@ void add_campaign_commands(CLI::App& app) {
   auto o = std::make_shared<CampaignOptions>();
   sub->add_option("--runs", o->spec.runs, "Number of runs (default 100)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--seed", o->spec.seed, "Seed of the first run; run r has seed S + r (default 1)");
+  sub->add_option("--seed", o->spec.seed,
+                  "Seed of the first run; run r has seed S + r (default 1)");
   sub->add_option("--fault-classes", o->classes,
                   "Comma-separated fault classes, or all (default): none, base_error, hand_eye, "
                   "ft, camera, jaw_friction, cube_mechanics, jams, cube_pose; run r has class "
@@ -283,7 +327,8 @@ void add_campaign_commands(CLI::App& app) {
   sub->add_option("--faults", o->spec.faults_path,
                   "Sim config YAML under every run's drawn faults (each run's --config)");
   sub->add_option("--shard", o->shard, "Run only the i-th of K disjoint ranges of runs (i/K)");
-  sub->add_option("--jobs", o->jobs, "Parallel runs (default: the cores)")->check(CLI::PositiveNumber);
+  sub->add_option("--jobs", o->jobs, "Parallel runs (default: the cores)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--out", o->out_dir, "Campaign directory (campaign.json, runs/seed-N/)");
   sub->add_option("--max-sim-time", o->spec.max_sim_time_s, "Each run's sim-time budget in s (900)")
       ->check(CLI::PositiveNumber);
@@ -295,7 +340,13 @@ void add_campaign_commands(CLI::App& app) {
                 "Keep the runs DIR/campaign.json already has (same campaign and shard) and do "
                 "the others");
   sub->add_flag("--keep-all", o->keep_all,
-                "Keep the bulky logs (wrench.csv, truth.csv, images) of solved runs too");
+                "Keep the bulky logs (wrench.csv, truth.csv, images, videos) of solved runs too");
+  sub->add_flag("--video", o->video,
+                "Each run records runs/seed-N/video.mp4 (bimanip run --video); solved runs' "
+                "videos are pruned unless --keep-all");
+  sub->add_option("--video-speed", o->video_speed,
+                  "Sim seconds per second of the runs' videos (default 1)")
+      ->check(CLI::PositiveNumber);
   on_run(sub, [o] {
     if (o->out_dir.empty()) throw std::invalid_argument("campaign: --out DIR is required");
     o->spec.classes = parse_classes(o->classes);
@@ -318,9 +369,8 @@ void add_campaign_commands(CLI::App& app) {
   auto report_json = std::make_shared<bool>(false);
   report->add_option("dirs", *report_dirs, "Campaign directories")->required();
   report->add_flag("--json", *report_json, "Print the JSON instead of the table");
-  on_run(report, [report_dirs, report_json] {
-    return run_merge(*report_dirs, "", *report_json, false);
-  });
+  on_run(report,
+         [report_dirs, report_json] { return run_merge(*report_dirs, "", *report_json, false); });
 }
 
 }  // namespace bimanip::app

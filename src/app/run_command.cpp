@@ -2,8 +2,11 @@
 // solve it, plan the two-arm skills and execute them physically (app/sim_run.cpp).
 // `--symbolic` keeps the first job: scramble a random cube, solve it, verify it symbolically.
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -46,7 +49,9 @@ void add_run_command(CLI::App& app) {
   sub->add_option("--seed", o->seed, "Seed of the random cube and the cell's noise (default 2026)");
   sub->add_option("--cell", o->cell_path, "Robot model YAML (default config/cell.yaml)");
   sub->add_option("--config", o->config_path, "Sim config YAML: cube, faults (default nominal)");
-  sub->add_option("--faults", o->faults_path, "Sim config YAML laid over --config's, key by key (what it names replaces the config's value)");
+  sub->add_option("--faults", o->faults_path,
+                  "Sim config YAML laid over --config's, key by key (what it names replaces the "
+                  "config's value)");
   sub->add_option("--out", o->out_dir, "Output directory (default run-out)");
   sub->add_option("--max-sim-time", o->max_sim_time_s, "Sim-time budget in s (default 900)")
       ->check(CLI::PositiveNumber);
@@ -61,13 +66,28 @@ void add_run_command(CLI::App& app) {
                   "(rigid baseline)")
       ->check(CLI::IsMember({"position_force", "position"}))
       ->capture_default_str();
+  sub->add_option("--video", o->video_path,
+                  "Also write an H.264 video of the run (the whole cell, the cube close up) "
+                  "through ffmpeg");
+  sub->add_option("--video-speed", o->video_speed,
+                  "Sim seconds per second of --video (default 1: real time, 25 frames per sim "
+                  "second)")
+      ->check(CLI::PositiveNumber);
+  auto video_size = std::make_shared<std::string>();
+  sub->add_option("--video-size", *video_size,
+                  "WxH of --video, even, up to 640x480 (default 640x360; rendering costs about "
+                  "its pixel count)");
   sub->add_flag("--no-localize", o->no_localize,
                 "Development: skip localize, take the cube at the handling pose (not physical)");
   sub->add_flag("--symbolic", *symbolic,
                 "Symbolic job only: scramble, solve, verify (no simulation)");
   sub->add_option("--time-limit", *time_limit, "Solver budget in ms, --symbolic (default 100)")
       ->check(CLI::PositiveNumber);
-  on_run(sub, [o, symbolic, time_limit] {
+  on_run(sub, [o, symbolic, time_limit, video_size] {
+    o->terminal = isatty(STDOUT_FILENO) == 1;
+    if (!video_size->empty() &&
+        std::sscanf(video_size->c_str(), "%dx%d", &o->video_width, &o->video_height) != 2)
+      throw std::invalid_argument("--video-size '" + *video_size + "': expected WxH, e.g. 640x360");
     return *symbolic ? run_symbolic(o->seed, *time_limit) : run_simulated(*o, std::cout);
   });
 }

@@ -6,12 +6,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <stdexcept>
 
 #include "app/cube_view_reader.hpp"
+#include "app/run_progress.hpp"
+#include "app/run_video.hpp"
 #include "app/sim_config_loading.hpp"
 #include "app/sticker_grid_localizer.hpp"
 #include "bimanip/agents/cube_task.hpp"
@@ -54,7 +57,7 @@ agents::ViewPoint eye_view(const robot::CellModel& model, effector::Arm arm) {
 // then refuses an open reading by name).
 std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
                                          const std::array<agents::ViewPoint, 2>& above,
-                                         std::ostream& out) {
+                                         const std::function<void(const std::string&)>& print) {
   std::array<std::optional<effector::JointVector>, 2> below{
       robot::low_cube_view_joints(model, effector::Arm::A1),
       robot::low_cube_view_joints(model, effector::Arm::A2)};
@@ -91,7 +94,7 @@ std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
       p.success = false;
     }
     if (!p.success) {
-      out << "plan:      no view from below for " << effector::name(arm) << ": " << why << '\n';
+      print(fmt::format("plan:      no view from below for {}: {}", effector::name(arm), why));
       return {};
     }
     line += fmt::format("{}{} {} via-points ({:.0f} ms)", line.empty() ? "" : ", ",
@@ -99,7 +102,7 @@ std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
     views.push_back({std::string(effector::name(arm)) + "_eye", arm, *below[i],
                      std::vector<effector::JointVector>(p.path.begin() + 1, p.path.end() - 1)});
   }
-  out << "plan:      views from below planned: " << line << '\n';
+  print("plan:      views from below planned: " + line);
   return views;
 }
 
@@ -289,6 +292,11 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   for (const cube::FaceTurn t : scramble) cube::apply(scrambled, t);
   sim::SimCell cell(model, config);
   cell.scramble(scramble);
+  std::optional<RunVideo> video;  // started before the run: a missing ffmpeg fails at once
+  if (!o.video_path.empty())
+    video.emplace(cell,
+                  RunVideoOptions{o.video_path, o.video_speed, o.video_width, o.video_height});
+  RunProgress progress(out, o.terminal);
   out << "world:     seed " << o.seed << ", cube scrambled by " << cube::format_moves(scramble)
       << '\n';
   if (config.cube.T_world_cube) {  // the world's set-up, as the config gives it (never the run's)
@@ -330,9 +338,9 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   if (tc.view.q)
     if (agents::ViewPoint other = eye_view(model, effector::Arm::A2); other.q) {
       tc.other_views.push_back(other);
-      tc.more_views = [&model, &out, above = std::array{tc.view, other}, seed = o.seed] {
+      tc.more_views = [&model, &progress, above = std::array{tc.view, other}, seed = o.seed] {
         planning::seed_planner_rng(seed);
-        return low_views(model, above, out);
+        return low_views(model, above, [&progress](const std::string& l) { progress.print(l); });
       };
     }
   tc.assume_home = o.no_localize;
@@ -344,7 +352,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
     tc.read_cube = [&reader](const std::string& stage) { return reader.read(stage); };
     tc.identify_source = "vision";
   }
-  tc.print = [&out](const std::string& line) { out << line << '\n' << std::flush; };
+  tc.print = [&progress](const std::string& line) { progress.print(line); };
   tc.execution.turn_control = o.turn_control;
   agents::CubeTask task(io, task::load_planner_config(task::default_planner_config_path()), solver,
                         tc);
@@ -357,12 +365,16 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
     wrench.sample(hw, io);
     truth_log.sample();
     task.sample(hw);
+    progress.sample(hw.time_s(), system.log(), task.execution());
+    if (video) video->sample(progress.caption(hw.time_s()));
   });
   const double sim0 = cell.time_s();
   const agents::MpResult& result = system.run();
   const double sim_s = cell.time_s() - sim0;
   wrench.flush();
   truth_log.flush();
+  progress.clear();
+  const nlohmann::json video_record = video ? video->finish() : nlohmann::json();
 
   // The independent final check: the simulator's ground truth, never used by the run itself.
   const sim::CubeTruth truth = cell.cube_truth();
@@ -386,6 +398,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       "time:      sim {:.2f} s, wall {:.2f} s, CPU {:.2f} s, real-time factor "
       "{:.2f} (wall) / {:.2f} (CPU)\n",
       sim_s, wall_s, cpu_s, sim_s / wall_s, sim_s / cpu_s);
+  if (video) out << RunVideo::describe(video_record) << '\n';
 
   const agents::CubeTaskReport& r = task.report();
   const std::string initial_facelets = cube::to_facelets(scrambled);
@@ -435,6 +448,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"real_time_factor_wall", sim_s / wall_s},
       {"real_time_factor_cpu", sim_s / cpu_s},
       {"macro_steps", system.macro_steps()}};
+  if (video) summary["video"] = video_record;
   if (r.localized) {
     const Eigen::Vector3d p = r.localized->translation();
     summary["localized_position_m"] = {p.x(), p.y(), p.z()};
