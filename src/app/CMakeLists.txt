@@ -10,10 +10,10 @@ target_include_directories(bimanip_cube_view_reader PUBLIC ${PROJECT_SOURCE_DIR}
 target_link_libraries(bimanip_cube_view_reader PUBLIC bimanip::agents bimanip::vision PRIVATE fmt::fmt)
 bimanip_warnings(bimanip_cube_view_reader)
 
-# What the command shows of a run besides its files (the program it drives, ffmpeg, the
-# progress line), apart so that their tests link them alone.
-add_library(bimanip_app_tools STATIC child_process.cpp video_encoder.cpp status_line.cpp
-  run_progress.cpp)
+# What the command shows of a run besides its files (the programs it drives, ffmpeg and gnuplot,
+# what it draws with them, the progress line), apart so that their tests link them alone.
+add_library(bimanip_app_tools STATIC child_process.cpp video_encoder.cpp gnuplot.cpp
+  run_summary_plot.cpp status_line.cpp run_progress.cpp)
 target_include_directories(bimanip_app_tools PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bimanip_app_tools PUBLIC nlohmann_json::nlohmann_json PRIVATE bimanip::agents fmt::fmt)
 bimanip_warnings(bimanip_app_tools)
@@ -34,7 +34,6 @@ add_executable(bimanip_cli
   robot_commands.cpp
   sim_commands.cpp
   closed_chain_bench.cpp
-  line_plot.cpp
   vision_commands.cpp
   campaign_command.cpp
   planning_commands.cpp

@@ -1,11 +1,13 @@
 #include "app/closed_chain_bench.hpp"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
 
-#include "app/line_plot.hpp"
+#include "app/gnuplot.hpp"
 #include "bimanip/common/clock.hpp"
 #include "bimanip/sim/sim_cell.hpp"
 
@@ -58,8 +60,6 @@ void write_csv_header(std::ofstream& out, const std::string& path, const char* h
 
 std::string sweep_plot(const robot::CellModel& model, const sim::SimConfig& config, BaseAxis axis,
                        const std::filesystem::path& dir, std::vector<std::string>& files) {
-  PlotSeries pos{"position", {200, 40, 40}, {}, {}, true};
-  PlotSeries pf{"position-force", {30, 90, 200}, {}, {}, true};
   const std::string csv = (dir / "calibration_sweep.csv").string();
   std::ofstream out(csv);
   write_csv_header(out, csv,
@@ -72,51 +72,60 @@ std::string sweep_plot(const robot::CellModel& model, const sim::SimConfig& conf
         run_closed_chain(model, config, e, skill::library::TurnControl::Position);
     const ClosedChainRun f =
         run_closed_chain(model, config, e, skill::library::TurnControl::PositionForce);
-    pos.x.push_back(mm);
-    pos.y.push_back(p.closed.peak_force_n);
-    pf.x.push_back(mm);
-    pf.y.push_back(f.closed.peak_force_n);
     out << (mm > 0 ? -mm : 0.0) << ',' << deg << ',' << p.closed.peak_force_n << ',' << p.completed
         << ',' << f.closed.peak_force_n << ',' << f.completed << '\n';
   }
+  out.close();
   files.push_back(csv);
-  LinePlot plot;
-  plot.title = "R turn, both hands closed: peak internal wrist force vs arm2 base error";
-  plot.x_label =
-      "base error, mm along -x (and 0.25 deg " + std::string(to_string(axis)) + " per mm)";
-  plot.y_label = "peak |F|, N";
-  plot.series = {pos, pf};
-  plot.level = 20.0;
-  plot.level_label = "20 N target";
-  std::string png = (dir / "calibration_sweep.png").string();
-  write_png(png, {plot});
-  return png;
+  const std::string script = (dir / "calibration_sweep.gp").string();
+  run_gnuplot(script,
+              gnuplot_png_header("calibration_sweep.png", 900, 360) +
+                  "set datafile separator ','\nset datafile columnheaders\n"
+                  "set title 'R turn, both hands closed: peak internal wrist force vs arm2 base "
+                  "error'\n"
+                  "set xlabel 'base error, mm along -x (and 0.25 deg " +
+                  std::string(to_string(axis)) +
+                  " per mm)'\nset ylabel 'peak |F|, N'\nset yrange [0:*]\n"
+                  "plot 'calibration_sweep.csv' using (-$1):3 with linespoints pt 7 lw 2 "
+                  "lc rgb '#c82828' title 'position', \\\n"
+                  "  '' using (-$1):5 with linespoints pt 7 lw 2 lc rgb '#1e5ac8' "
+                  "title 'position-force', \\\n"
+                  "  20 with lines dt 2 lc rgb '#555555' title '20 N target'\n");
+  files.push_back(script);
+  return (dir / "calibration_sweep.png").string();
 }
 
-Rgb phase_colour(FaceTurnPhase p) {
+const char* phase_colour(FaceTurnPhase p) {
   switch (p) {
     case FaceTurnPhase::Approach:
-      return {235, 235, 235};
+      return "#ebebeb";
     case FaceTurnPhase::Grasp:
-      return {220, 235, 250};
+      return "#dcebfa";
     case FaceTurnPhase::Turn:
-      return {250, 235, 215};
+      return "#fad7b4";
     case FaceTurnPhase::Release:
-      return {225, 245, 225};
+      return "#e1f5e1";
   }
-  return {255, 255, 255};
+  return "#ffffff";
 }
 
-// One band per run of equal phases.
-std::vector<PlotBand> phase_bands(const std::vector<skill::library::FaceTurnSample>& samples) {
-  std::vector<PlotBand> bands;
-  for (const auto& s : samples) {
-    if (bands.empty() || bands.back().label != skill::library::to_string(s.phase))
-      bands.push_back(
-          {s.t_s, s.t_s, std::string(skill::library::to_string(s.phase)), phase_colour(s.phase)});
-    bands.back().x1 = s.t_s;
+// One shaded band per run of equal phases, named at its top (gnuplot objects and labels).
+std::string phase_bands(const std::vector<skill::library::FaceTurnSample>& samples) {
+  std::string out;
+  int n = 0;
+  for (std::size_t i = 0; i < samples.size();) {
+    std::size_t j = i;
+    while (j + 1 < samples.size() && samples[j + 1].phase == samples[i].phase) ++j;
+    const double t0 = samples[i].t_s, t1 = samples[j].t_s;
+    ++n;
+    out += fmt::format(
+        "set object {} rect from {}, graph 0 to {}, graph 1 fc rgb '{}' fs solid noborder behind\n"
+        "set label {} '{}' at {}, graph 0.96 center tc rgb '#666666'\n",
+        n, t0, t1, phase_colour(samples[i].phase), n, skill::library::to_string(samples[i].phase),
+        0.5 * (t0 + t1));
+    i = j + 1;
   }
-  return bands;
+  return out;
 }
 
 std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config, BaseAxis angle_axis,
@@ -130,38 +139,39 @@ std::string wrench_plot(const robot::CellModel& model, sim::SimConfig config, Ba
   const std::string csv = (dir / "turn_wrench.csv").string();
   std::ofstream out(csv);
   write_csv_header(out, csv, "t_s,phase,fx_n,fy_n,fz_n,tx_nm,ty_nm,tz_nm");
-  const char* axis[3] = {"x", "y", "z"};
-  const Rgb colours[3] = {{200, 40, 40}, {40, 150, 40}, {30, 90, 200}};
-  LinePlot force, torque;
-  force.title = "arm2 wrist force: R turn, jammed start, -2 mm / 0.5 deg " +
-                std::string(to_string(angle_axis)) +
-                "; layer turned: " + (run.completed ? "yes" : "no");
-  force.y_label = "F, N (tool frame)";
-  torque.title = "arm2 (turner) wrist torque";
-  torque.y_label = "T, N m (tool frame)";
-  torque.x_label = force.x_label = "time, s";
-  for (int k = 0; k < 3; ++k) {
-    force.series.push_back({std::string("F") + axis[k], colours[k], {}, {}, false});
-    torque.series.push_back({std::string("T") + axis[k], colours[k], {}, {}, false});
-  }
   const int a = index(Arm::A2);
   for (const auto& s : samples) {
     const effector::Wrench& w = s.applied[a];
-    for (int k = 0; k < 3; ++k) {
-      force.series[k].x.push_back(s.t_s);
-      force.series[k].y.push_back(w.force[k]);
-      torque.series[k].x.push_back(s.t_s);
-      torque.series[k].y.push_back(w.torque[k]);
-    }
     out << s.t_s << ',' << skill::library::to_string(s.phase) << ',' << w.force.x() << ','
         << w.force.y() << ',' << w.force.z() << ',' << w.torque.x() << ',' << w.torque.y() << ','
         << w.torque.z() << '\n';
   }
+  out.close();
   files.push_back(csv);
-  force.bands = torque.bands = phase_bands(samples);
-  std::string png = (dir / "turn_wrench.png").string();
-  write_png(png, {force, torque});
-  return png;
+  // Two panels over the same time axis: the force, then the torque, x y z in one colour each.
+  const auto panel = [](int first_column, const char* symbol) {
+    std::string p = "plot ";
+    const char* axes[3] = {"x", "y", "z"};
+    const char* colours[3] = {"#c82828", "#289628", "#1e5ac8"};
+    for (int k = 0; k < 3; ++k)
+      p += fmt::format("{}'turn_wrench.csv' using 1:{} with lines lw 1.5 lc rgb '{}' title '{}{}'",
+                       k == 0 ? "" : ", \\\n  ", first_column + k, colours[k], symbol, axes[k]);
+    return p + "\n";
+  };
+  const std::string script = (dir / "turn_wrench.gp").string();
+  run_gnuplot(script,
+              gnuplot_png_header("turn_wrench.png", 900, 720) +
+                  "set datafile separator ','\nset datafile columnheaders\n"
+                  "set key bottom right\n" +
+                  phase_bands(samples) + "set multiplot layout 2,1\n" +
+                  fmt::format("set title 'arm2 wrist force: R turn, jammed start, -2 mm / 0.5 deg "
+                              "{}; layer turned: {}'\n",
+                              to_string(angle_axis), run.completed ? "yes" : "no") +
+                  "set xlabel 'time, s'\nset ylabel 'F, N (tool frame)'\n" + panel(3, "F") +
+                  "set title 'arm2 (turner) wrist torque'\nset ylabel 'T, N m (tool frame)'\n" +
+                  panel(6, "T") + "unset multiplot\n");
+  files.push_back(script);
+  return (dir / "turn_wrench.png").string();
 }
 
 }  // namespace
@@ -241,6 +251,7 @@ std::vector<std::string> write_closed_chain_plots(const robot::CellModel& model,
   std::filesystem::create_directories(dir, ec);
   if (ec)
     throw std::runtime_error("cannot create the plot directory '" + dir + "': " + ec.message());
+  check_gnuplot();  // before the sweep's 22 runs
   std::vector<std::string> files;
   files.push_back(sweep_plot(model, config, angle_axis, dir, files));
   files.push_back(wrench_plot(model, config, angle_axis, dir, files));

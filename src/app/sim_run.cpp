@@ -14,6 +14,7 @@
 
 #include "app/cube_view_reader.hpp"
 #include "app/run_progress.hpp"
+#include "app/run_summary_plot.hpp"
 #include "app/run_video.hpp"
 #include "app/sim_config_loading.hpp"
 #include "app/sticker_grid_localizer.hpp"
@@ -463,6 +464,11 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   }
   std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
   if (!r.plan.is_null()) std::ofstream(dir / "plan.json") << r.plan.dump(2) << '\n';
+  try {  // a picture of the summary, not part of the run: without gnuplot, a warning
+    write_run_summary_plot(dir, summary, system.log().lines());
+  } catch (const std::exception& e) {
+    out << "warning:   no summary.png: " << e.what() << '\n';
+  }
   return result.success && checks.passed() ? 0 : 3;
 }
 

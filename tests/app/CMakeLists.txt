@@ -4,9 +4,10 @@ bimanip_add_test(test_campaign_cli SOURCES test_campaign_cli.cpp
   LIBS nlohmann_json::nlohmann_json LABELS cli RUNS_CLI)
 bimanip_add_test(test_cube_view_reader SOURCES test_cube_view_reader.cpp
   LIBS bimanip_cube_view_reader bimanip::sim bimanip::cube LABELS heavy)
-# ffmpeg and the progress line (scripts/setup installs the programs).
+# ffmpeg, gnuplot and the progress line (scripts/setup installs the programs).
 bimanip_add_test(test_app_tools
-  SOURCES test_child_process.cpp test_video_encoder.cpp test_run_progress.cpp
+  SOURCES test_child_process.cpp test_video_encoder.cpp test_gnuplot.cpp test_run_summary_plot.cpp
+    test_run_progress.cpp
   LIBS bimanip_app_tools bimanip::agents nlohmann_json::nlohmann_json)
 bimanip_add_test(test_run_video_cli SOURCES test_run_video_cli.cpp
   LIBS nlohmann_json::nlohmann_json LABELS cli RUNS_CLI)

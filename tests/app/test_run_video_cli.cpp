@@ -1,6 +1,6 @@
 // `bimanip run --video`: a short run (its sim-time budget ends it, failed) leaves a playable
 // H.264 video of its sim time at the chosen speed, read back by ffprobe and ffmpeg; watching does
-// not change the run; a failed video keeps the run's other outputs; a
+// not change the run; a failed video, and a missing gnuplot, keep the run's other outputs; a
 // missing ffmpeg or an unwritable file is an error before the run starts.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -66,6 +66,8 @@ TEST(RunVideoCli, AShortRunGivesAPlayableVideoOfItsSimTimeAndTheSameRun) {
   ASSERT_EQ(middle.size(), 640u * 360u * 3u);
   EXPECT_GT(pixel_variance(middle), 200.0);
   EXPECT_GT(mean_abs_difference(first, last), 1.0);
+  // The summary's picture is drawn for a run with no turn too.
+  EXPECT_EQ(png_size((dir / "summary.png").string()), std::make_pair(900, 1000));
 
   const auto plain = fresh_dir("unwatched");
   EXPECT_EQ(run_cli("run --moves R --max-sim-time 4 --out " + plain.string()).exit_code, 3);
@@ -87,17 +89,22 @@ TEST(RunVideoCli, SpeedIsSimSecondsPerVideoSecond) {
 }
 
 // ffmpeg fails (a full disk): the run goes on and keeps its outputs, the summary and the
-// `video:` line say why.
-TEST(RunVideoCli, AFailedVideoKeepsTheRunsOutputs) {
+// `video:` line say why; without gnuplot the summary's picture is a warning, not a failure.
+TEST(RunVideoCli, AFailedVideoAndAMissingGnuplotKeepTheRunsOutputs) {
   const auto dir = fresh_dir("failed");
+  setenv("BIMANIP_GNUPLOT", "/nonexistent/gnuplot", 1);
   const auto r = run_cli("run --moves R --max-sim-time 1 --video /dev/full --out " + dir.string());
+  unsetenv("BIMANIP_GNUPLOT");
   EXPECT_EQ(r.exit_code, 3) << r.out;  // the budget's verdict, as without the video
   EXPECT_THAT(r.out, HasSubstr("video:     FAILED after"));
   EXPECT_THAT(r.out, HasSubstr("No space left on device"));
+  EXPECT_THAT(r.out, HasSubstr("warning:   no summary.png: '/nonexistent/gnuplot' not found: "
+                               "install Debian's gnuplot-nox"));
   const nlohmann::json s = read_json(dir / "summary.json");
   EXPECT_THAT(s["video"]["error"].get<std::string>(), HasSubstr("ffmpeg exited with"));
   EXPECT_EQ(s["failure"]["guard"], "budget");
   EXPECT_GT(read_text(dir / "events.jsonl").size(), 100u);
+  EXPECT_FALSE(fs::exists(dir / "summary.png"));
 }
 
 TEST(RunVideoCli, AMissingFfmpegOrAnUnwritableFileIsAnErrorBeforeTheRun) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -15,19 +16,9 @@
 #include <vector>
 
 #include "../app/cli_runner.hpp"
+#include "../app/media_checks.hpp"
 
 namespace {
-
-// PNG width and height from the IHDR chunk; {0, 0} if the file is not a PNG.
-std::pair<int, int> png_size(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char h[24] = {};
-  in.read(reinterpret_cast<char*>(h), sizeof h);
-  const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (!in || !std::equal(sig, sig + 8, h) || std::string(h + 12, h + 16) != "IHDR") return {0, 0};
-  auto be = [&](int i) { return (h[i] << 24) | (h[i + 1] << 16) | (h[i + 2] << 8) | h[i + 3]; };
-  return {be(16), be(20)};
-}
 
 // Rows of a CSV with a header, as column name -> text.
 std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
@@ -75,8 +66,22 @@ TEST(SimCli, ClosedChainBenchAndPlots) {
   EXPECT_LT(pf, 20.0);
   EXPECT_GE(p, 5.0 * pf);  // the rigid chain carries the calibration error: the paper's claim
 
+  // Drawn by gnuplot from the CSVs, by the scripts kept beside them: both controllers' series in
+  // their colours; the wrench's x y z in theirs over the shaded phases.
+  using bimanip::test::count_colour;
+  using bimanip::test::png_pixels;
+  using bimanip::test::png_size;
   EXPECT_EQ(png_size(dir + "/calibration_sweep.png"), std::make_pair(900, 360));
   EXPECT_EQ(png_size(dir + "/turn_wrench.png"), std::make_pair(900, 720));
+  for (const char* gp : {"/calibration_sweep.gp", "/turn_wrench.gp"})
+    EXPECT_TRUE(std::ifstream(dir + gp).good()) << gp;
+  const auto sweep_px = png_pixels(dir + "/calibration_sweep.png");
+  EXPECT_GT(count_colour(sweep_px, {200, 40, 40}), 300);  // position
+  EXPECT_GT(count_colour(sweep_px, {30, 90, 200}), 300);  // position-force
+  const auto wrench_px = png_pixels(dir + "/turn_wrench.png");
+  for (const std::array<int, 3> c : {std::array{200, 40, 40}, {40, 150, 40}, {30, 90, 200}})
+    EXPECT_GT(count_colour(wrench_px, c), 300) << c[0] << " " << c[1] << " " << c[2];
+  EXPECT_GT(count_colour(wrench_px, {250, 215, 180}, 6), 2000);  // the turn phase's band
   auto sweep = read_csv(dir + "/calibration_sweep.csv");
   ASSERT_EQ(sweep.size(), 11u);
   EXPECT_EQ(std::stod(sweep.back()["error_mm"]), -5.0);
