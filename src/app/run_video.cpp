@@ -55,7 +55,9 @@ RunVideo::RunVideo(sim::SimCell& cell, const RunVideoOptions& options)
 void RunVideo::sample(const std::string& caption) {
   if (next_s_ < 0) next_s_ = cell_.time_s();  // the first frame: the run's first step
   // Half a servo step early: frame n is the first step at or after n * period.
-  if (!error_.empty() || cell_.time_s() < next_s_ - 0.5 * cell_.servo_period_s()) return;
+  if (!error_.empty() || !encoder_.error().empty() ||
+      cell_.time_s() < next_s_ - 0.5 * cell_.servo_period_s())
+    return;  // a failed video renders no more
   next_s_ += period_s_;
   frame(caption);
 }

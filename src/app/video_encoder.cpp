@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
@@ -19,6 +20,7 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoFormat& format)
                                 std::to_string(format.fps) +
                                 " fps: the size must be even and at least 2x2, the rate positive");
   // ffmpeg would say so only once it has frames; a run should not go 30 s for nothing.
+  const bool existed = std::filesystem::exists(path);
   const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0)
     throw std::runtime_error("cannot write the video '" + path + "': " + std::strerror(errno));
@@ -33,8 +35,13 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoFormat& format)
       // the index at the front, so a browser plays it before it has all of it.
       "-an", "-c:v", "libx264", "-preset", "veryfast", "-crf", "23", "-pix_fmt", "yuv420p",
       "-movflags", "+faststart", "-f", "mp4", path};
-  ffmpeg_ = std::make_unique<ChildProcess>(ExternalProgram{"ffmpeg", "BIMANIP_FFMPEG", "ffmpeg"},
-                                           args, true);
+  try {
+    ffmpeg_ = std::make_unique<ChildProcess>(ExternalProgram{"ffmpeg", "BIMANIP_FFMPEG", "ffmpeg"},
+                                             args, true);
+  } catch (const std::runtime_error&) {
+    if (!existed) std::filesystem::remove(path);  // no empty file left for a video never begun
+    throw;
+  }
 }
 
 VideoEncoder::~VideoEncoder() { finish(); }

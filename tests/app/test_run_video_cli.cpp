@@ -4,6 +4,7 @@
 // missing ffmpeg or an unwritable file is an error before the run starts.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -19,8 +20,10 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
+// Per process: the work trees on one machine share the temporary directory.
 fs::path fresh_dir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("bimanip-video-test-" + name);
+  const auto dir =
+      fs::temp_directory_path() / ("bimanip-video-test-" + name + "-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -116,6 +119,7 @@ TEST(RunVideoCli, AMissingFfmpegOrAnUnwritableFileIsAnErrorBeforeTheRun) {
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("error: '/nonexistent/ffmpeg' not found: install Debian's ffmpeg"));
   EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir / "run.mp4"));
   const auto u = run_cli("run --moves R --video /nonexistent-dir/run.mp4 --out " + dir.string());
   EXPECT_EQ(u.exit_code, 1) << u.out;
   EXPECT_THAT(u.out, HasSubstr("error: cannot write the video '/nonexistent-dir/run.mp4': No such "

@@ -70,6 +70,7 @@ TEST(VideoEncoder, APathThatCannotBeWrittenIsNamedAtOnce) {
 }
 
 TEST(VideoEncoder, AMissingFfmpegIsNamed) {
+  std::filesystem::remove(testing::TempDir() + "none.mp4");
   setenv("BIMANIP_FFMPEG", "/nonexistent/ffmpeg", 1);
   try {
     VideoEncoder v(testing::TempDir() + "none.mp4", {96, 64, 25});
@@ -77,6 +78,7 @@ TEST(VideoEncoder, AMissingFfmpegIsNamed) {
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), HasSubstr("install Debian's ffmpeg"));
   }
+  EXPECT_FALSE(std::filesystem::exists(testing::TempDir() + "none.mp4"));  // nothing left
   unsetenv("BIMANIP_FFMPEG");
 }
 
