@@ -85,7 +85,13 @@ void add_campaign_commands(CLI::App& app) {
                 "Keep the runs DIR/campaign.json already has (same campaign and shard) and do "
                 "the others");
   sub->add_flag("--keep-all", o->run.keep_all,
-                "Keep the bulky logs (wrench.csv, truth.csv, images) of solved runs too");
+                "Keep the bulky logs (wrench.csv, truth.csv, images, videos) of solved runs too");
+  sub->add_flag("--video", o->run.video,
+                "Each run records runs/seed-N/video.mp4 (bimanip run --video); solved runs' "
+                "videos are pruned unless --keep-all");
+  sub->add_option("--video-speed", o->run.video_speed,
+                  "Sim seconds per second of the runs' videos (default 1)")
+      ->check(CLI::PositiveNumber);
   on_run(sub, [o] {
     if (o->run.out_dir.empty()) throw std::invalid_argument("campaign: --out DIR is required");
     o->run.spec.classes = parse_classes(o->classes);

@@ -10,11 +10,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
 #include <thread>
 
+#include "app/status_line.hpp"
 #include "bimanip/robot/cell_loader.hpp"
 
 namespace bimanip::app {
@@ -37,13 +39,13 @@ std::string last_error_line(const fs::path& log) {
   return last;
 }
 
-// The bulky logs of a solved run go (with its replay's frames and images); its summary, events
-// and faults stay.
+// The bulky logs of a solved run go (with its replay's frames and images, and its video: a
+// campaign's videos are of its failures); its summary, events and faults stay.
 void prune(const fs::path& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
     if (n == "wrench.csv" || n == "truth.csv" || n == "qpos.csv" || n == "cube.csv" ||
-        e.path().extension() == ".ppm")
+        n == "video.mp4" || e.path().extension() == ".ppm")
       fs::remove(e);
     if (n == "images") fs::remove_all(e);
   }
@@ -59,7 +61,11 @@ struct Child {
 class Campaign {
  public:
   Campaign(const CampaignRunOptions& o, const std::string& exe)
-      : o_(o), exe_(exe), dir_(o.out_dir), shard_(parse_shard(o.shard)) {}
+      : o_(o),
+        exe_(exe),
+        dir_(o.out_dir),
+        shard_(parse_shard(o.shard)),
+        status_(std::cerr, isatty(STDERR_FILENO) == 1) {}
 
   nlohmann::json run() {
     const std::vector<RunSpec> runs =
@@ -80,8 +86,10 @@ class Campaign {
         start(runs[next++], home);
       reap();
       check_deadlines();
+      show_progress();
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
+    status_.clear();
     return save();
   }
 
@@ -114,6 +122,10 @@ class Campaign {
     if (!o_.spec.faults_path.empty()) {
       args.emplace_back("--config");
       args.push_back(o_.spec.faults_path);
+    }
+    if (o_.video) {
+      args.insert(args.end(), {"--video", (dir / "video.mp4").string(), "--video-speed",
+                               fmt::format("{}", o_.video_speed)});
     }
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -171,13 +183,36 @@ class Campaign {
     const RunRecord r = classify(c.spec, end, read_summary(dir / "summary.json"));
     if (r.outcome == Outcome::Solved && !o_.keep_all) prune(dir);
     records_.push_back(r);
-    std::cerr << fmt::format(
-        "[{}/{}] seed {} ({}): {}{}\n", records_.size(), planned_, r.spec.seed,
-        sim::name(r.spec.fault_class), name(r.outcome),
-        r.outcome == Outcome::Solved
-            ? fmt::format(", {:.1f} s sim", r.sim_time_s)
-            : fmt::format(" at {} / {} / {}: {}", r.stage, r.skill, r.guard, r.cause));
+    sim_s_ += r.sim_time_s;
+    status_.print(
+        fmt::format("[{}/{}] seed {} ({}): {}{}", records_.size(), planned_, r.spec.seed,
+                    sim::name(r.spec.fault_class), name(r.outcome),
+                    r.outcome == Outcome::Solved
+                        ? fmt::format(", {:.1f} s sim", r.sim_time_s)
+                        : fmt::format(" at {} / {} / {}: {}", r.stage, r.skill, r.guard, r.cause)));
     save();  // after every run: an interrupted campaign keeps what it measured
+  }
+
+  // On a terminal: runs done of planned, solved, which seeds run now, and the rate (the runs'
+  // sim seconds per wall second, all jobs together), 4 times a second. In a log the per-run lines
+  // above are the progress.
+  void show_progress() {
+    if (!status_.terminal()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_status_) return;
+    next_status_ = now + std::chrono::milliseconds(250);
+    std::string seeds;
+    for (const Child& c : running_)
+      seeds += fmt::format("{}{}", seeds.empty() ? "" : " ", c.spec.seed);
+    const double wall_s = std::chrono::duration<double>(now - started_).count();
+    const auto solved = std::count_if(records_.begin(), records_.end(), [](const RunRecord& r) {
+      return r.outcome == Outcome::Solved;
+    });
+    status_.show(
+        fmt::format("campaign: {}/{} done, {} solved | running seed {} | {:.0f} s | {:.1f} "
+                    "sim s per wall s",
+                    records_.size(), planned_, solved, seeds.empty() ? "-" : seeds, wall_s,
+                    wall_s > 0 ? sim_s_ / wall_s : 0.0));
   }
 
   nlohmann::json save() {
@@ -194,6 +229,9 @@ class Campaign {
   CampaignFile done_;
   std::vector<RunRecord> records_;
   std::size_t planned_ = 0;  // the shard's runs, done before or not
+  StatusLine status_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now(), next_status_;
+  double sim_s_ = 0.0;  // sim time of the runs done by this process
 };
 
 }  // namespace

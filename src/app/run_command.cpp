@@ -2,8 +2,11 @@
 // solve it, plan the two-arm skills and execute them physically (app/sim_run.cpp).
 // `--symbolic` keeps the first job: scramble a random cube, solve it, verify it symbolically.
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -68,13 +71,28 @@ void add_run_command(CLI::App& app) {
                   "or fixed (the fixed-rule baseline, on the solver's first solution)")
       ->check(CLI::IsMember({"optimal", "fixed"}))
       ->capture_default_str();
+  sub->add_option("--video", o->video_path,
+                  "Also write an H.264 video of the run (the whole cell, the cube close up) "
+                  "through ffmpeg");
+  sub->add_option("--video-speed", o->video_speed,
+                  "Sim seconds per second of --video (default 1: real time, 25 frames per sim "
+                  "second)")
+      ->check(CLI::PositiveNumber);
+  auto video_size = std::make_shared<std::string>();
+  sub->add_option("--video-size", *video_size,
+                  "WxH of --video, even, up to 640x480 (default 640x360; rendering costs about "
+                  "its pixel count)");
   sub->add_flag("--no-localize", o->no_localize,
                 "Development: skip localize, take the cube at the handling pose (not physical)");
   sub->add_flag("--symbolic", *symbolic,
                 "Symbolic job only: scramble, solve, verify (no simulation)");
   sub->add_option("--time-limit", *time_limit, "Solver budget in ms, --symbolic (default 100)")
       ->check(CLI::PositiveNumber);
-  on_run(sub, [o, symbolic, time_limit] {
+  on_run(sub, [o, symbolic, time_limit, video_size] {
+    o->terminal = isatty(STDOUT_FILENO) == 1;
+    if (!video_size->empty() &&
+        std::sscanf(video_size->c_str(), "%dx%d", &o->video_width, &o->video_height) != 2)
+      throw std::invalid_argument("--video-size '" + *video_size + "': expected WxH, e.g. 640x360");
     return *symbolic ? run_symbolic(o->seed, *time_limit) : run_simulated(*o, std::cout);
   });
 }

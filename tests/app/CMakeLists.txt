@@ -13,3 +13,10 @@ if(TARGET bimanip_web)
       --web ${PROJECT_SOURCE_DIR}/web --work ${CMAKE_CURRENT_BINARY_DIR}/view-page)
   set_tests_properties(view_page_browser PROPERTIES LABELS browser TIMEOUT 180)
 endif()
+# ffmpeg, gnuplot and the progress line (scripts/setup installs the programs).
+bimanip_add_test(test_app_tools
+  SOURCES test_child_process.cpp test_video_encoder.cpp test_gnuplot.cpp test_run_summary_plot.cpp
+    test_run_progress.cpp
+  LIBS bimanip_app_tools bimanip::agents nlohmann_json::nlohmann_json)
+bimanip_add_test(test_run_video_cli SOURCES test_run_video_cli.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS cli RUNS_CLI)
