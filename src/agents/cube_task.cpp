@@ -231,13 +231,21 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   } catch (const task::ViaPointError& e) {
     throw TaskFailure("plan", e.check(), e.what());
   }
-  report_.plan_estimated_s = plan.plan.estimated_time_s;
+  report_.plan_model_s = plan.plan.estimated_time_s;
+  effector::PerArm<task::JointVector> start;
+  for (const Arm a : effector::kArms) start[a] = io_->hardware().read(a).joints.position;
+  const task::ExecutionEstimate estimate =
+      task::estimate_execution(io_->cell().arms, plan.steps, start, planner_.execution);
+  report_.plan_estimated_s = estimate.total_s;
+  for (const auto& [kind, t] : estimate.by_skill_s)
+    report_.plan_estimated_by_skill_s[std::string(task::skill_name(kind))] = t;
+  report_.robot_time_estimated_s = t_s + report_.plan_estimated_s;
   report_.plan = task::plan_to_json(setup_->cell(), plan.plan, plan.steps);
   const auto counts = plan.plan.regrasps(setup_->cell());
   stage({"plan", t_s, t_s, false,
          fmt::format("{} skills, {} turns, estimated {:.1f} s, {} gripper closures, "
                      "transfers {}, full re-grasps {}, slides {}",
-                     plan.steps.size(), plan.plan.moves.size(), plan.plan.estimated_time_s,
+                     plan.steps.size(), plan.plan.moves.size(), report_.plan_estimated_s,
                      plan.plan.gripper_closures(), counts.transfer, counts.full, counts.slide)});
   execution_ = std::make_unique<PlanExecution>(*io_, plan.steps, config_.execution);
   execution_->on_turn([this](const TurnRecord& r) {

@@ -31,8 +31,11 @@ nlohmann::json seed_row(const RunBenchInput& r) {
   const double estimate = member(s, "plan_estimated_s", r.seed, "summary.json").get<double>();
   row["robot_time_s"] = robot;
   row["plan_estimated_s"] = estimate;
+  // The estimated robot time: identify's end (known when planning) plus the plan's estimate.
+  const double estimated_robot = s.value("robot_time_estimated_s", estimate);
+  row["robot_time_estimated_s"] = estimated_robot;
   row["estimate_ratio"] = robot.is_number() && robot.get<double>() > 0
-                              ? nlohmann::json(estimate / robot.get<double>())
+                              ? nlohmann::json(estimated_robot / robot.get<double>())
                               : nlohmann::json();
   row["identify_time_s"] = member(s, "identify_time_s", r.seed, "summary.json");
   row["quarter_turns"] = quarter_turns(member(s, "turns", r.seed, "summary.json"));
@@ -78,7 +81,7 @@ nlohmann::json run_bench_json(const std::vector<RunBenchInput>& runs, const std:
     if (r.outcome == "solved" && row.contains("robot_time_s") && row["robot_time_s"].is_number()) {
       ++solved;
       robot.v.push_back(row["robot_time_s"].get<double>());
-      estimate.v.push_back(row["plan_estimated_s"].get<double>());
+      estimate.v.push_back(row["robot_time_estimated_s"].get<double>());
       if (row["estimate_ratio"].is_number()) ratio.v.push_back(row["estimate_ratio"].get<double>());
       for (const auto& [name, s] : row["time_by_skill_s"].items())
         by_skill[name].v.push_back(s.get<double>());
@@ -91,7 +94,7 @@ nlohmann::json run_bench_json(const std::vector<RunBenchInput>& runs, const std:
           {"runs", runs.size()},
           {"solved", solved},
           {"robot_time_s", robot.json()},
-          {"plan_estimated_s", estimate.json()},
+          {"robot_time_estimated_s", estimate.json()},
           {"estimate_ratio", ratio.json()},
           {"time_by_skill_s", skills},
           {"seeds", rows}};
@@ -102,7 +105,7 @@ std::string run_bench_table(const nlohmann::json& b) {
                                 b.at("strategy").get<std::string>(), b.at("solved").get<int>(),
                                 b.at("runs").get<int>());
   out += fmt::format("{:>6} {:>9} {:>9} {:>6} {:>5} {:>5} {:>5} {:>5}  {}\n", "seed", "robot s",
-                     "plan s", "ratio", "moves", "qt", "xfer", "regr", "by skill (arm-s)");
+                     "est. s", "ratio", "moves", "qt", "xfer", "regr", "by skill (arm-s)");
   for (const auto& r : b.at("seeds")) {
     if (!r.contains("robot_time_s") || !r["robot_time_s"].is_number()) {
       out += fmt::format("{:>6} {}\n", r.at("seed").get<std::uint64_t>(),
@@ -115,7 +118,7 @@ std::string run_bench_table(const nlohmann::json& b) {
     out += fmt::format(
         "{:>6} {:>9.1f} {:>9.1f} {:>6.2f} {:>5} {:>5} {:>5} {:>5}  {}{}\n",
         r.at("seed").get<std::uint64_t>(), r.at("robot_time_s").get<double>(),
-        r.at("plan_estimated_s").get<double>(),
+        r.at("robot_time_estimated_s").get<double>(),
         r.value("estimate_ratio", nlohmann::json(0.0)).get<double>(), r.value("moves", 0),
         r.value("quarter_turns", 0), r.value("transfers", 0), r.value("regrasps", 0), skills,
         r.at("outcome") == "solved" ? std::string()
@@ -128,7 +131,7 @@ std::string run_bench_table(const nlohmann::json& b) {
                        s.at("min").get<double>(), s.at("max").get<double>());
   };
   line("robot time (s)", b.at("robot_time_s"));
-  line("plan estimate (s)", b.at("plan_estimated_s"));
+  line("estimated robot time (s)", b.at("robot_time_estimated_s"));
   line("estimate / robot time", b.at("estimate_ratio"));
   for (const auto& [name, s] : b.at("time_by_skill_s").items())
     line(fmt::format("{} (arm-s)", name).c_str(), s);

@@ -13,8 +13,8 @@
 #include <stdexcept>
 
 #include "app/cube_view_reader.hpp"
-#include "app/run_recording.hpp"
 #include "app/run_progress.hpp"
+#include "app/run_recording.hpp"
 #include "app/run_summary_plot.hpp"
 #include "app/run_video.hpp"
 #include "app/sim_config_loading.hpp"
@@ -433,6 +433,9 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"plan_strategy", tc.strategy},
       {"plan_steps", r.plan_steps},
       {"plan_estimated_s", r.plan_estimated_s},
+      {"robot_time_estimated_s", r.robot_time_estimated_s},
+      {"plan_model_estimated_s", r.plan_model_s},
+      {"plan_estimated_by_skill_s", r.plan_estimated_by_skill_s},
       // Sim time from the start: the cube's state known (localize and identify, with their
       // viewing motions), and the cube back on its post (the last release of the plan).
       {"identify_time_s", stage_end(r, "identify")},

@@ -20,6 +20,7 @@ bimanip_layer(task
     plan_benchmark.cpp
     time_split.cpp
     via_points.cpp
-  PUBLIC_DEPS bimanip::cube bimanip::robot Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+    execution_time.cpp
+  PUBLIC_DEPS bimanip::cube bimanip::robot bimanip::control Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt bimanip::common
 )

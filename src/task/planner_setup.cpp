@@ -121,6 +121,8 @@ PlannerConfig parse_planner_config(const std::string& yaml_text, const std::stri
       key = entry.first.as<std::string>();
       if (key == "times") {
         config.times = load_motion_times(entry.second);
+      } else if (key == "execution_times") {
+        config.execution = load_execution_times(entry.second);
       } else if (key == "cube_positions") {
         config.cube_sites = parse_sites(entry.second);
       } else if (key == "start_orientation") {

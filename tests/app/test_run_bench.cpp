@@ -16,7 +16,8 @@ RunBenchInput run(std::uint64_t seed, double robot_s, double estimate_s, double 
   r.outcome = "solved";
   r.summary = nlohmann::json{
       {"robot_time_s", robot_s},
-      {"plan_estimated_s", estimate_s},
+      {"plan_estimated_s", estimate_s - 3.3},
+      {"robot_time_estimated_s", estimate_s},
       {"identify_time_s", 3.3},
       {"turns", {{{"planned_rad", M_PI / 2}}, {{"planned_rad", -M_PI}}}},
       {"time_by_skill",
@@ -53,6 +54,7 @@ TEST(RunBench, AggregatesCountOnlySolvedRuns) {
   EXPECT_EQ(b.at("solved"), 2);
   EXPECT_DOUBLE_EQ(b.at("robot_time_s").at("mean").get<double>(), 200.0);
   EXPECT_DOUBLE_EQ(b.at("robot_time_s").at("max").get<double>(), 300.0);
+  EXPECT_DOUBLE_EQ(b.at("robot_time_estimated_s").at("mean").get<double>(), 120.0);
   EXPECT_DOUBLE_EQ(b.at("estimate_ratio").at("min").get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(b.at("estimate_ratio").at("max").get<double>(), 0.9);
   EXPECT_DOUBLE_EQ(b.at("time_by_skill_s").at("reach").at("mean").get<double>(), 20.0);

@@ -3,6 +3,7 @@ bimanip_add_test(test_task
     test_manipulation_planner.cpp
     test_real_cell.cpp
     test_via_points.cpp
+    test_execution_time.cpp
   LIBS bimanip::task)
 
 bimanip_add_test(test_plan_cli SOURCES test_plan_cli.cpp LIBS bimanip::task LABELS cli RUNS_CLI)

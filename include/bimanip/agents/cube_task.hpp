@@ -7,6 +7,7 @@
 // exactly which parts of the chain used the cell's sensors.
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "bimanip/agents/plan_execution.hpp"
 #include "bimanip/agents/skill_times.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
+#include "bimanip/task/execution_time.hpp"
 #include "bimanip/task/planner_setup.hpp"
 #include "bimanip/task/via_points.hpp"
 
@@ -102,7 +104,11 @@ struct CubeTaskReport {
   std::vector<cube::FaceTurn> solution;
   double solve_ms = 0.0;
   int plan_steps = 0;
-  double plan_estimated_s = 0.0;
+  // The plan's execution as estimated when planned (task::estimate_execution: one step at a time,
+  // the motions timed through their via-points), the robot time that gives (identify's end plus
+  // it), and the planner's own search model's figure (task::MotionTimeModel).
+  double plan_estimated_s = 0.0, robot_time_estimated_s = 0.0, plan_model_s = 0.0;
+  std::map<std::string, double> plan_estimated_by_skill_s;  // the estimate's parts ("Reach", ...)
   nlohmann::json plan;     // the executed plan (docs/plan-schema.md), null before planning
   std::string final_look;  // what the views' cameras saw after the last release
   int final_faces_uniform = 0, final_faces_seen = 0;

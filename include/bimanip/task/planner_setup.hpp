@@ -12,6 +12,7 @@
 #include "bimanip/robot/arm_model.hpp"
 #include "bimanip/robot/cell_kinematics.hpp"
 #include "bimanip/task/cell_grasp_oracle.hpp"
+#include "bimanip/task/execution_time.hpp"
 #include "bimanip/task/planning_cell.hpp"
 
 namespace bimanip::task {
@@ -32,6 +33,7 @@ SnappedStart snap_start_pose(const Eigen::Isometry3d& T_world_cube);
 
 struct PlannerConfig {
   MotionTimes times;
+  ExecutionTimes execution;  // the executed plan's estimate (execution_time.hpp)
   std::vector<CubeSite> cube_sites{CubeSite{}};  // positions relative to the cell's cube home
   int start_orientation = -1;
   // The cube's pose before the first grasp as measured (the localized one). When set, the home

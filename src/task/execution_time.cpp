@@ -1,0 +1,88 @@
+#include "bimanip/task/execution_time.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "bimanip/control/joint_path_trajectory.hpp"
+
+namespace bimanip::task {
+
+ExecutionTimes load_execution_times(const YAML::Node& section) {
+  ExecutionTimes t;
+  if (!section || section.IsNull()) return t;
+  if (!section.IsMap()) throw std::invalid_argument("planner.execution_times: expected a map");
+  const std::map<std::string, double*> keys{
+      {"reach_s", &t.reach_s},       {"grasp_s", &t.grasp_s},
+      {"release_s", &t.release_s},   {"turn_s", &t.turn_s},
+      {"transfer_s", &t.transfer_s}, {"joint_speed_scale", &t.joint_speed_scale}};
+  for (const auto& entry : section) {
+    const auto key = entry.first.as<std::string>();
+    const auto it = keys.find(key);
+    if (it == keys.end())
+      throw std::invalid_argument("planner.execution_times." + key + ": unknown key");
+    double v = 0.0;
+    try {
+      v = entry.second.as<double>();
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument("planner.execution_times." + key + ": expected a number");
+    }
+    if (!(v >= 0.0) || !std::isfinite(v) || (key == "joint_speed_scale" && !(v > 0.0 && v <= 1.0)))
+      throw std::invalid_argument("planner.execution_times." + key + ": out of range, got " +
+                                  entry.second.as<std::string>());
+    *it->second = v;
+  }
+  return t;
+}
+
+ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
+                                     const std::vector<SkillStep>& steps,
+                                     const effector::PerArm<JointVector>& start,
+                                     const ExecutionTimes& times) {
+  effector::PerArm<JointVector> vmax, amax;
+  for (const effector::Arm a : effector::kArms)
+    for (int j = 0; j < effector::kArmDof; ++j) {
+      const robot::JointModel& jm = arms[index(a)].joints[static_cast<std::size_t>(j)];
+      vmax[a][j] = times.joint_speed_scale * jm.max_velocity_radps;
+      amax[a][j] = times.joint_speed_scale * jm.max_acceleration_radps2;
+    }
+  effector::PerArm<JointVector> q = start;
+  // The joint motion from where the arm is through the via-points, the arm left at the last.
+  const auto motion = [&](effector::Arm a, const std::vector<JointVector>& via) {
+    if (via.empty()) return 0.0;
+    std::vector<JointVector> points{q[a]};
+    points.insert(points.end(), via.begin(), via.end());
+    q[a] = via.back();
+    return control::JointPathTrajectory(points, vmax[a], amax[a]).duration();
+  };
+  ExecutionEstimate e;
+  for (const SkillStep& s : steps) {
+    double t = 0.0;
+    switch (s.skill) {
+      case SkillKind::Reach:
+        t = motion(s.arm, s.via) + times.reach_s;
+        q[s.arm] = s.q_target;
+        break;
+      case SkillKind::Grasp:
+        t = times.grasp_s;
+        break;
+      case SkillKind::Release:
+        q[s.arm] = s.q_target;  // the retreat, 6 cm along the approach, is in release_s
+        t = times.release_s + motion(s.arm, s.via);
+        break;
+      case SkillKind::Transfer:
+        t = motion(s.arm, s.via) + times.transfer_s;
+        q[s.arm] = s.q_target;
+        break;
+      case SkillKind::Turn:
+        t = times.turn_s;
+        q[s.arm] = s.q_target;
+        break;
+    }
+    e.by_skill_s[s.skill] += t;
+    e.total_s += t;
+  }
+  return e;
+}
+
+}  // namespace bimanip::task

@@ -1,0 +1,90 @@
+// The executed plan's estimate: motions timed through their via-points from where each arm stands,
+// the skills' other parts at their measured times.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "bimanip/control/joint_path_trajectory.hpp"
+#include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/task/execution_time.hpp"
+
+namespace bimanip::task {
+namespace {
+
+const robot::CellModel& model() {
+  static const robot::CellModel m = robot::load_cell_model(robot::default_cell_path());
+  return m;
+}
+
+JointVector q(double a, double b) {
+  JointVector v = JointVector::Zero();
+  v << a, b, -a, 0.5 * b, 0.0, a;
+  return v;
+}
+
+double path_s(effector::Arm arm, const std::vector<JointVector>& points) {
+  JointVector vmax, amax;
+  for (int j = 0; j < effector::kArmDof; ++j) {
+    vmax[j] = model().arms[index(arm)].joints[static_cast<std::size_t>(j)].max_velocity_radps;
+    amax[j] = model().arms[index(arm)].joints[static_cast<std::size_t>(j)].max_acceleration_radps2;
+  }
+  return control::JointPathTrajectory(points, vmax, amax).duration();
+}
+
+SkillStep step(SkillKind kind, effector::Arm arm, const JointVector& target,
+               std::vector<JointVector> via = {}) {
+  SkillStep s;
+  s.skill = kind;
+  s.arm = arm;
+  s.q_target = target;
+  s.via = std::move(via);
+  return s;
+}
+
+TEST(ExecutionTime, MotionsStartWhereEachArmsLastStepLeftIt) {
+  using effector::Arm;
+  const effector::PerArm<JointVector> start{q(0, 0), q(0.1, 0.1)};
+  const JointVector g1 = q(0.5, 0.2), far = q(0.3, 0.6), g2 = q(0.4, -0.2);
+  const std::vector<SkillStep> steps{
+      step(SkillKind::Reach, Arm::A1, g1, {q(0.2, 0.1), q(0.45, 0.2)}),
+      step(SkillKind::Grasp, Arm::A1, g1),
+      step(SkillKind::Turn, Arm::A1, q(0.5, 0.2)),
+      step(SkillKind::Release, Arm::A1, g1, {far}),
+      step(SkillKind::Transfer, Arm::A2, g2, {q(0.2, 0.0), g2}),
+  };
+  ExecutionTimes t;
+  const ExecutionEstimate e = estimate_execution(model().arms, steps, start, t);
+  const double reach = path_s(Arm::A1, {start[Arm::A1], q(0.2, 0.1), q(0.45, 0.2)}) + t.reach_s;
+  const double release = t.release_s + path_s(Arm::A1, {g1, far});  // from where it opens
+  const double carry = path_s(Arm::A2, {start[Arm::A2], q(0.2, 0.0), g2}) + t.transfer_s;
+  EXPECT_NEAR(e.by_skill_s.at(SkillKind::Reach), reach, 1e-9);
+  EXPECT_NEAR(e.by_skill_s.at(SkillKind::Grasp), t.grasp_s, 1e-9);
+  EXPECT_NEAR(e.by_skill_s.at(SkillKind::Turn), t.turn_s, 1e-9);
+  EXPECT_NEAR(e.by_skill_s.at(SkillKind::Release), release, 1e-9);
+  EXPECT_NEAR(e.by_skill_s.at(SkillKind::Transfer), carry, 1e-9);
+  EXPECT_NEAR(e.total_s, reach + t.grasp_s + t.turn_s + release + carry, 1e-9);
+  // Half the joints' speed and acceleration: the motion takes 1.4 to 2 times as long (sqrt 2
+  // for motions that never cruise), the skill's other parts no longer.
+  t.joint_speed_scale = 0.5;
+  const double slow =
+      estimate_execution(model().arms, steps, start, t).by_skill_s.at(SkillKind::Reach) - t.reach_s;
+  EXPECT_GE(slow, 1.41 * (reach - t.reach_s));
+  EXPECT_LE(slow, 2.0 * (reach - t.reach_s) + 1e-9);
+}
+
+TEST(ExecutionTime, BadTimesAreNamedByKey) {
+  EXPECT_EQ(load_execution_times(YAML::Load("{reach_s: 4.5}")).reach_s, 4.5);
+  try {
+    (void)load_execution_times(YAML::Load("{reach: 1}"));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "planner.execution_times.reach: unknown key");
+  }
+  EXPECT_THROW((void)load_execution_times(YAML::Load("{grasp_s: -1}")), std::invalid_argument);
+  EXPECT_THROW((void)load_execution_times(YAML::Load("{joint_speed_scale: 2}")),
+               std::invalid_argument);
+  EXPECT_THROW((void)load_execution_times(YAML::Load("{turn_s: fast}")), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace bimanip::task
