@@ -11,10 +11,9 @@
 namespace bimanip::app {
 namespace {
 
-constexpr std::array<Outcome, 7> kOutcomes{Outcome::Solved,    Outcome::Failed,
-                                           Outcome::DeniedByTruth, Outcome::NoSummary,
-                                           Outcome::Error,     Outcome::Crashed,
-                                           Outcome::Hung};
+constexpr std::array<Outcome, 7> kOutcomes{
+    Outcome::Solved, Outcome::Failed,  Outcome::DeniedByTruth, Outcome::NoSummary,
+    Outcome::Error,  Outcome::Crashed, Outcome::Hung};
 
 Outcome outcome_named(const std::string& text, const std::string& source) {
   for (Outcome o : kOutcomes)
@@ -45,13 +44,15 @@ void read_figures(const nlohmann::json& s, RunRecord& r) {
 nlohmann::json spec_json(const CampaignSpec& spec, Shard shard) {
   nlohmann::json classes = nlohmann::json::array();
   for (sim::FaultClass c : spec.classes) classes.push_back(sim::name(c));
-  return {{"runs", spec.runs},
-          {"seed", spec.seed},
-          {"fault_classes", classes},
-          {"faults", spec.faults_path},
-          {"max_sim_time_s", spec.max_sim_time_s},
-          {"max_wall_time_s", spec.max_wall_time_s},
-          {"shard", fmt::format("{}/{}", shard.index, shard.count)}};
+  nlohmann::json j = {{"runs", spec.runs},
+                      {"seed", spec.seed},
+                      {"fault_classes", classes},
+                      {"faults", spec.faults_path},
+                      {"max_sim_time_s", spec.max_sim_time_s},
+                      {"max_wall_time_s", spec.max_wall_time_s},
+                      {"shard", fmt::format("{}/{}", shard.index, shard.count)}};
+  if (!spec.run_args.empty()) j["run_args"] = spec.run_args;  // absent from older campaigns
+  return j;
 }
 
 nlohmann::json record_json(const RunRecord& r) {
@@ -163,13 +164,20 @@ std::vector<RunSpec> plan_runs(const CampaignSpec& spec, Shard shard) {
 
 const char* name(Outcome o) {
   switch (o) {
-    case Outcome::Solved: return "solved";
-    case Outcome::Failed: return "failed";
-    case Outcome::DeniedByTruth: return "denied_by_truth";
-    case Outcome::NoSummary: return "no_summary";
-    case Outcome::Error: return "error";
-    case Outcome::Crashed: return "crashed";
-    case Outcome::Hung: return "hung";
+    case Outcome::Solved:
+      return "solved";
+    case Outcome::Failed:
+      return "failed";
+    case Outcome::DeniedByTruth:
+      return "denied_by_truth";
+    case Outcome::NoSummary:
+      return "no_summary";
+    case Outcome::Error:
+      return "error";
+    case Outcome::Crashed:
+      return "crashed";
+    case Outcome::Hung:
+      return "hung";
   }
   return "?";
 }
@@ -209,7 +217,8 @@ RunRecord classify(const RunSpec& spec, const ProcessEnd& end,
     r.outcome = Outcome::DeniedByTruth;
     r.stage = "final check";
     r.guard = failed_check(*summary);
-    r.cause = fmt::format("the run reported success, exit {}, and the final check failed", end.code);
+    r.cause =
+        fmt::format("the run reported success, exit {}, and the final check failed", end.code);
   }
   return r;
 }
@@ -228,6 +237,7 @@ std::string run_dir(const RunSpec& r) { return fmt::format("runs/seed-{}", r.see
 std::string reproduce_command(const CampaignSpec& spec, const RunSpec& r) {
   std::string cmd = fmt::format("bimanip run --seed {}", r.seed);
   if (!spec.faults_path.empty()) cmd += " --config " + spec.faults_path;
+  for (const std::string& a : spec.run_args) cmd += " " + a;
   return cmd + fmt::format(" --faults {0}/faults.yaml --max-sim-time {1} --out {0}", run_dir(r),
                            spec.max_sim_time_s);
 }
@@ -272,8 +282,8 @@ std::string campaign_table(const nlohmann::json& c) {
   const auto row = [&out](const std::string& label, const nlohmann::json& t) {
     const double lo = t["wilson95"][0], hi = t["wilson95"][1];
     out += fmt::format("{:<16} {:>5} {:>6} {:>6.1f}%  [{:5.1f}, {:5.1f}]%  {:>6}\n", label,
-                       t["runs"].get<int>(), t["solved"].get<int>(),
-                       100 * t["rate"].get<double>(), 100 * lo, 100 * hi, t["silent"].get<int>());
+                       t["runs"].get<int>(), t["solved"].get<int>(), 100 * t["rate"].get<double>(),
+                       100 * lo, 100 * hi, t["silent"].get<int>());
   };
   for (const nlohmann::json& e : c["classes"])
     if (e["runs"].get<int>() > 0) row(e["class"], e);
@@ -286,21 +296,22 @@ std::string campaign_table(const nlohmann::json& c) {
   if (s["runs"].get<int>() == 0) out += "solved runs: none\n";
   if (s["runs"].get<int>() > 0)
     out += fmt::format(
-      "solved runs: sim time mean {:.1f} s, median {:.1f}, p95 {:.1f}, max {:.1f}; worst internal "
-      "force median {:.1f} N (max {:.1f}); worst turn torque median {:.2f} N m (max {:.2f})\n",
-      s["sim_time_s"]["mean"].get<double>(), s["sim_time_s"]["median"].get<double>(),
-      s["sim_time_s"]["p95"].get<double>(), s["sim_time_s"]["max"].get<double>(),
-      s["peak_internal_force_n"]["median"].get<double>(),
-      s["peak_internal_force_n"]["max"].get<double>(),
-      s["peak_turn_torque_nm"]["median"].get<double>(),
-      s["peak_turn_torque_nm"]["max"].get<double>());
+        "solved runs: sim time mean {:.1f} s, median {:.1f}, p95 {:.1f}, max {:.1f}; worst "
+        "internal "
+        "force median {:.1f} N (max {:.1f}); worst turn torque median {:.2f} N m (max {:.2f})\n",
+        s["sim_time_s"]["mean"].get<double>(), s["sim_time_s"]["median"].get<double>(),
+        s["sim_time_s"]["p95"].get<double>(), s["sim_time_s"]["max"].get<double>(),
+        s["peak_internal_force_n"]["median"].get<double>(),
+        s["peak_internal_force_n"]["max"].get<double>(),
+        s["peak_turn_torque_nm"]["median"].get<double>(),
+        s["peak_turn_torque_nm"]["max"].get<double>());
   for (const nlohmann::json& f : c["failures"])
     out += fmt::format("{} seed {} ({}): {} at {} / {} / {}: {}\n    {}\n",
-                       f["silent"].get<bool>() ? "SILENT" : "failed", f["seed"].get<std::uint64_t>(),
-                       f["fault_class"].get<std::string>(), f["outcome"].get<std::string>(),
-                       f["stage"].get<std::string>(), f["skill"].get<std::string>(),
-                       f["guard"].get<std::string>(), f["cause"].get<std::string>(),
-                       f["reproduce"].get<std::string>());
+                       f["silent"].get<bool>() ? "SILENT" : "failed",
+                       f["seed"].get<std::uint64_t>(), f["fault_class"].get<std::string>(),
+                       f["outcome"].get<std::string>(), f["stage"].get<std::string>(),
+                       f["skill"].get<std::string>(), f["guard"].get<std::string>(),
+                       f["cause"].get<std::string>(), f["reproduce"].get<std::string>());
   return out;
 }
 
@@ -315,6 +326,7 @@ CampaignFile read_campaign(const nlohmann::json& j, const std::string& source) {
     c.spec.faults_path = s.at("faults").get<std::string>();
     c.spec.max_sim_time_s = s.at("max_sim_time_s").get<double>();
     c.spec.max_wall_time_s = s.at("max_wall_time_s").get<double>();
+    if (s.contains("run_args")) c.spec.run_args = s.at("run_args").get<std::vector<std::string>>();
     c.shard = parse_shard(s.at("shard").get<std::string>());
     for (const nlohmann::json& r : j.at("runs")) {
       RunRecord rec;

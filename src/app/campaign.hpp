@@ -6,9 +6,8 @@
 // failure with what reproduces it). A report depends only on the runs' records, so shards merged
 // give exactly the report of the campaign run whole.
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +23,7 @@ struct CampaignSpec {
   std::string faults_path;               // laid under every run's drawn faults (optional)
   double max_sim_time_s = 900.0;
   double max_wall_time_s = 300.0;
+  std::vector<std::string> run_args;  // on every run's command line (`bench run`: --strategy)
 };
 
 // `i/K`: the i-th (1-based) of K contiguous, disjoint ranges of the campaign's runs.
@@ -66,7 +66,7 @@ struct RunRecord {
 // How a run's process ended.
 struct ProcessEnd {
   bool exited = false;
-  int code = 0;    // exit code, or the signal when !exited
+  int code = 0;  // exit code, or the signal when !exited
   bool killed_for_time = false;
   std::string last_error;  // the last "error: ..." line it printed
 };

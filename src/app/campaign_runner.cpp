@@ -118,7 +118,7 @@ class Campaign {
                                   fmt::format("{}", o_.spec.max_sim_time_s),
                                   "--max-wall-time",
                                   fmt::format("{}", o_.spec.max_wall_time_s)};
-    args.insert(args.end(), o_.run_args.begin(), o_.run_args.end());
+    args.insert(args.end(), o_.spec.run_args.begin(), o_.spec.run_args.end());
     if (!o_.spec.faults_path.empty()) {
       args.emplace_back("--config");
       args.push_back(o_.spec.faults_path);

@@ -21,10 +21,9 @@ struct CampaignRunOptions {
   int jobs = 0;  // parallel runs; 0: the cores
   std::string out_dir;
   bool keep_all = false;
-  bool resume = false;                // keep the runs out_dir/campaign.json already has
-  std::vector<std::string> run_args;  // added to every run's command line
-  bool video = false;                 // each run records runs/seed-N/video.mp4
-  double video_speed = 1.0;           // its sim seconds per video second
+  bool resume = false;       // keep the runs out_dir/campaign.json already has
+  bool video = false;        // each run records runs/seed-N/video.mp4
+  double video_speed = 1.0;  // its sim seconds per video second
 };
 
 // Runs the shard's runs and returns the campaign.json it wrote.

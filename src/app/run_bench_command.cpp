@@ -46,7 +46,7 @@ int run_bench(const RunBenchOptions& o) {
   CampaignRunOptions run = o.run;
   std::tie(run.spec.seed, run.spec.runs) = parse_seed_range(o.seeds);
   run.spec.classes = {sim::FaultClass::None};
-  run.run_args = {"--strategy", o.strategy};
+  run.spec.run_args = {"--strategy", o.strategy};
   const nlohmann::json campaign = run_campaign(run);
   std::vector<RunBenchInput> inputs;
   for (const auto& r : campaign.at("runs")) {

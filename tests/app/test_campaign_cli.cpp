@@ -122,6 +122,8 @@ TEST(BenchRunCli, RunsEachSeedWithThePlannerAndTabulatesThem) {
   EXPECT_TRUE(b["robot_time_s"].is_null());
   const nlohmann::json c = nlohmann::json::parse(read(dir / "campaign.json"));
   EXPECT_EQ(c["spec"]["fault_classes"][0], "none");
+  // A failed run's own command runs it as the bench did: with its planner.
+  EXPECT_THAT(c["failures"][0]["reproduce"].get<std::string>(), HasSubstr("--strategy fixed"));
   EXPECT_EQ(nlohmann::json::parse(read(dir / "runs/seed-40/summary.json"))["plan_strategy"],
             "fixed");
 }
