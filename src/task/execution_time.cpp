@@ -5,33 +5,24 @@
 #include <string>
 
 #include "bimanip/control/joint_path_trajectory.hpp"
+#include "named_numbers.hpp"
 
 namespace bimanip::task {
 
 ExecutionTimes load_execution_times(const YAML::Node& section) {
   ExecutionTimes t;
-  if (!section || section.IsNull()) return t;
-  if (!section.IsMap()) throw std::invalid_argument("planner.execution_times: expected a map");
-  const std::map<std::string, double*> keys{
-      {"reach_s", &t.reach_s},       {"grasp_s", &t.grasp_s},
-      {"release_s", &t.release_s},   {"turn_s", &t.turn_s},
-      {"transfer_s", &t.transfer_s}, {"joint_speed_scale", &t.joint_speed_scale}};
-  for (const auto& entry : section) {
-    const auto key = entry.first.as<std::string>();
-    const auto it = keys.find(key);
-    if (it == keys.end())
-      throw std::invalid_argument("planner.execution_times." + key + ": unknown key");
-    double v = 0.0;
-    try {
-      v = entry.second.as<double>();
-    } catch (const YAML::Exception&) {
-      throw std::invalid_argument("planner.execution_times." + key + ": expected a number");
-    }
-    if (!(v >= 0.0) || !std::isfinite(v) || (key == "joint_speed_scale" && !(v > 0.0 && v <= 1.0)))
-      throw std::invalid_argument("planner.execution_times." + key + ": out of range, got " +
-                                  entry.second.as<std::string>());
-    *it->second = v;
-  }
+  read_named_numbers(
+      section, "planner.execution_times", "planner.execution_times: expected a map",
+      {{"reach_s", &t.reach_s},
+       {"grasp_s", &t.grasp_s},
+       {"release_s", &t.release_s},
+       {"turn_s", &t.turn_s},
+       {"transfer_s", &t.transfer_s},
+       {"joint_speed_scale", &t.joint_speed_scale}},
+      [](const std::string& key, double v) {
+        return key == "joint_speed_scale" ? v > 0.0 && v <= 1.0 : v >= 0.0;
+      },
+      "out of range (seconds at least 0, joint_speed_scale in (0, 1])");
   return t;
 }
 

@@ -6,34 +6,22 @@
 #include <stdexcept>
 #include <string>
 
+#include "named_numbers.hpp"
+
 namespace bimanip::task {
 
 MotionTimes load_motion_times(const YAML::Node& section) {
   MotionTimes t;
-  if (!section || section.IsNull()) return t;
-  if (!section.IsMap()) throw std::invalid_argument("planner: expected a map of times");
-  const std::map<std::string, double*> keys{{"gripper_open_s", &t.gripper_open_s},
-                                            {"gripper_close_s", &t.gripper_close_s},
-                                            {"approach_s", &t.approach_s},
-                                            {"retract_s", &t.retract_s},
-                                            {"slide_s", &t.slide_s},
-                                            {"turn_overhead_s", &t.turn_overhead_s},
-                                            {"turn_speed_scale", &t.turn_speed_scale}};
-  for (const auto& entry : section) {
-    const auto key = entry.first.as<std::string>();
-    const auto it = keys.find(key);
-    if (it == keys.end()) throw std::invalid_argument("planner.times." + key + ": unknown key");
-    double value = 0.0;
-    try {
-      value = entry.second.as<double>();
-    } catch (const YAML::Exception&) {
-      throw std::invalid_argument("planner.times." + key + ": expected a number");
-    }
-    if (!(value > 0.0) || !std::isfinite(value))
-      throw std::invalid_argument("planner.times." + key + ": must be positive, got " +
-                                  entry.second.as<std::string>());
-    *it->second = value;
-  }
+  read_named_numbers(
+      section, "planner.times", "planner: expected a map of times",
+      {{"gripper_open_s", &t.gripper_open_s},
+       {"gripper_close_s", &t.gripper_close_s},
+       {"approach_s", &t.approach_s},
+       {"retract_s", &t.retract_s},
+       {"slide_s", &t.slide_s},
+       {"turn_overhead_s", &t.turn_overhead_s},
+       {"turn_speed_scale", &t.turn_speed_scale}},
+      [](const std::string&, double v) { return v > 0.0; }, "must be positive");
   if (t.turn_speed_scale > 1.0)
     throw std::invalid_argument("planner.turn_speed_scale: must be at most 1");
   return t;
