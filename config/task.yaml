@@ -4,23 +4,23 @@ planner:
   # seconds; joint motions come from the arms' velocity/acceleration limits. The search's model,
   # its gripper and guarded-move times measured on the executed skills (`bimanip bench run`, seeds
   # 1..20, 2026-12-24: Release opens in 1.02 s; Reach's transit, look and approach and Grasp's
-  # insertion 3.6 s; a Turn step 3.02 s). It still counts a carry's concurrent Reach as overlapped,
+  # insertion 2.72 s; a Turn step 3.02 s). It still counts a carry's concurrent Reach as overlapped,
   # which the MP does not do: the executed estimate is execution_times'.
   times:
     gripper_open_s: 1.02
     gripper_close_s: 1.08     # includes the force-controlled squeeze
-    approach_s: 3.6           # transit, look with the eye camera, guarded approach, insertion
-    retract_s: 1.08           # out along the approach line after opening
+    approach_s: 2.72          # transit, look with the eye camera, guarded approach, insertion
+    retract_s: 0.73           # out along the approach line after opening
     slide_s: 0.4              # shift one layer along the axis with the jaws open
     turn_overhead_s: 1.52     # compliant start and stop of a face turn
     turn_speed_scale: 0.5     # fraction of the wrist's limits used while turning (closed chain)
   # The executed plan's estimate (task::estimate_execution): each step's joint motion through its
   # via-points by the arm's trajectory generator, plus these, each skill's other parts as measured
-  # (seeds 1..20 of `bimanip bench run`: time by skill less the motions).
+  # (seed 1's time by skill less the motions, checked over seeds 1..20 by `bimanip bench run`).
   execution_times:
-    reach_s: 2.9              # open, transit, look with the eye camera, approach
+    reach_s: 2.02             # open, transit, look with the eye camera, approach
     grasp_s: 1.78             # insert, close, squeeze
-    release_s: 2.1            # open compliant, retreat
+    release_s: 1.75           # open compliant, retreat
     turn_s: 3.02              # a Turn step: rotate torque-limited, settle
     transfer_s: 0.0
     joint_speed_scale: 1.0    # the controller's (control::ArmControllerConfig)

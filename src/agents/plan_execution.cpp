@@ -58,6 +58,7 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
           .set("approach_distance_m", options_.pre_grasp_offset_m - insertion)
           .set("open_width_m", options_.open_width_m)
           .set("path", config_path(step.via))
+          .set("max_speed_mps", options_.reach_speed_mps)
           .set("contact_force_n", options_.max_contact_force_n)
           .set("look", options_.look_before_grasp && io_->localizer() != nullptr)
           .set("cube_planned", step.T_world_cube);

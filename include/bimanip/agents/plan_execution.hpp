@@ -44,6 +44,9 @@ struct PlanExecutionOptions {
   // Reach sights the cube with the hand's eye camera before each approach (needs the CellIo's
   // localizer): half a degree of base error puts the hand 11 mm off at the cube.
   bool look_before_grasp = true;
+  // Reach's transit speed (m/s; its look and approach take their limits from it, the approach a
+  // third of it). 0.15 was the skill's default; 0.3 saves about 1.2 s a Reach (issue 17).
+  double reach_speed_mps = 0.3;
   double skill_timeout_s = 60.0;    // the ECP halts a skill after this much sim time
 };
 

@@ -18,8 +18,8 @@ namespace bimanip::task {
 struct MotionTimes {
   double gripper_open_s = 1.02;
   double gripper_close_s = 1.08;  // includes the force-controlled squeeze
-  double approach_s = 3.6;        // transit, look, guarded approach to contact, insertion
-  double retract_s = 1.08;        // move out along the approach line after opening
+  double approach_s = 2.72;       // transit, look, guarded approach to contact, insertion
+  double retract_s = 0.73;        // move out along the approach line after opening
   double slide_s = 0.4;           // shifting one layer along the axis with the jaws open
   double turn_overhead_s = 1.52;  // compliant start/stop of a face turn (jams, settling)
   double turn_speed_scale = 0.5;  // fraction of the wrist's velocity limit used while turning

@@ -71,7 +71,7 @@ SkillDefinition release_skill() {
                           const Eigen::Isometry3d T = iop->cell().T_world_base[index(arm)] *
                                                       iop->controller(arm).T_base_tool_commanded() *
                                                       Eigen::Translation3d(0, 0, -retreat);
-                          iop->move_tool_world(arm, T, {0.1, 0.2, 0.5, 1.0});
+                          iop->move_tool_world(arm, T, {0.1, 0.5, 0.5, 1.0});
                         }});
     a->edge("open", "retreat",
             (Guard::above("opened", s.width, width - 0.002) &&
