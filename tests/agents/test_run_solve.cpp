@@ -1,4 +1,4 @@
-// One whole `bimanip run` in the default test set (about 590 s of sim time, ~20 s of wall time on
+// One whole `bimanip run` in the default test set (about 540 s of sim time, ~20 s of wall time on
 // an idle core): every plan step runs as a skill of the library, named in events.jsonl, the turns
 // under position-force control, and the cube ends solved by the simulator's ground truth.
 #include <gtest/gtest.h>
@@ -44,7 +44,7 @@ TEST(RunSolve, Seed11EndsSolvedWithTheLibrarySkillsAndTheTurnsMeasured) {
        {"peak_internal_force_n", "peak_turn_torque_nm", "jams_detected", "jams_recovered"})
     EXPECT_TRUE(s["turn_limits"].contains(k)) << k;
   // The plan's estimate of the robot time is the truth within 10% (issue 17; seeds 1..20 of
-  // `bench run` agree within 1.3%), and the time by skill adds up to the phases'.
+  // `bench run` agree within 2%), and the time by skill adds up to the phases..
   const double robot_s = s["robot_time_s"].get<double>();
   EXPECT_NEAR(s["robot_time_estimated_s"].get<double>() / robot_s, 1.0, 0.1)
       << s["robot_time_estimated_s"] << " estimated, " << robot_s << " executed";
