@@ -54,7 +54,7 @@ int run_bench(const RunBenchOptions& o) {
     in.seed = r.at("seed").get<std::uint64_t>();
     in.outcome = r.at("outcome").get<std::string>();
     const std::filesystem::path dir =
-        std::filesystem::path(run.out_dir) / fmt::format("runs/seed-{}", in.seed);
+        std::filesystem::path(run.out_dir) / run_dir(RunSpec{.seed = in.seed});
     in.summary = read_summary(dir / "summary.json");
     in.plan = read_summary(dir / "plan.json");
     inputs.push_back(std::move(in));

@@ -46,28 +46,19 @@ void ArmController::hold() {
   motion_ = Motion::Hold;
 }
 
-void ArmController::joint_limits(JointVector& vmax, JointVector& amax) const {
-  for (int j = 0; j < effector::kArmDof; ++j) {
-    vmax[j] = config_.joint_speed_scale * kin_->model().joints[j].max_velocity_radps;
-    amax[j] = config_.joint_speed_scale * kin_->model().joints[j].max_acceleration_radps2;
-  }
-}
-
 void ArmController::move_joints(const JointVector& goal) {
-  JointVector vmax, amax;
-  joint_limits(vmax, amax);
-  joint_traj_ = JointTrajectory(pf_.q_command(), goal, vmax, amax);
+  const JointLimits l = scaled_joint_limits(kin_->model(), config_.joint_speed_scale);
+  joint_traj_ = JointTrajectory(pf_.q_command(), goal, l.velocity, l.acceleration);
   t_motion_ = 0.0;
   motion_ = Motion::Joint;
 }
 
 void ArmController::move_joint_path(const std::vector<JointVector>& via) {
   if (via.empty()) throw std::invalid_argument("move_joint_path: no via-points");
-  JointVector vmax, amax;
-  joint_limits(vmax, amax);
+  const JointLimits l = scaled_joint_limits(kin_->model(), config_.joint_speed_scale);
   std::vector<JointVector> points{pf_.q_command()};
   points.insert(points.end(), via.begin(), via.end());
-  path_traj_ = JointPathTrajectory(points, vmax, amax);
+  path_traj_ = JointPathTrajectory(points, l.velocity, l.acceleration);
   t_motion_ = 0.0;
   motion_ = Motion::JointPath;
 }

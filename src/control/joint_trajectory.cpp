@@ -6,6 +6,16 @@
 
 namespace bimanip::control {
 
+JointLimits scaled_joint_limits(const robot::ArmModel& arm, double scale) {
+  JointLimits l;
+  for (int j = 0; j < effector::kArmDof; ++j) {
+    const robot::JointModel& m = arm.joints[static_cast<std::size_t>(j)];
+    l.velocity[j] = scale * m.max_velocity_radps;
+    l.acceleration[j] = scale * m.max_acceleration_radps2;
+  }
+  return l;
+}
+
 JointTrajectory::JointTrajectory(const JointVector& start, const JointVector& goal,
                                  const JointVector& max_velocity,
                                  const JointVector& max_acceleration)

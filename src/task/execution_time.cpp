@@ -30,13 +30,9 @@ ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
                                      const std::vector<SkillStep>& steps,
                                      const effector::PerArm<JointVector>& start,
                                      const ExecutionTimes& times) {
-  effector::PerArm<JointVector> vmax, amax;
-  for (const effector::Arm a : effector::kArms)
-    for (int j = 0; j < effector::kArmDof; ++j) {
-      const robot::JointModel& jm = arms[index(a)].joints[static_cast<std::size_t>(j)];
-      vmax[a][j] = times.joint_speed_scale * jm.max_velocity_radps;
-      amax[a][j] = times.joint_speed_scale * jm.max_acceleration_radps2;
-    }
+  const effector::PerArm<control::JointLimits> limits{
+      control::scaled_joint_limits(arms[0], times.joint_speed_scale),
+      control::scaled_joint_limits(arms[1], times.joint_speed_scale)};
   effector::PerArm<JointVector> q = start;
   // The joint motion from where the arm is through the via-points, the arm left at the last.
   const auto motion = [&](effector::Arm a, const std::vector<JointVector>& via) {
@@ -44,7 +40,8 @@ ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
     std::vector<JointVector> points{q[a]};
     points.insert(points.end(), via.begin(), via.end());
     q[a] = via.back();
-    return control::JointPathTrajectory(points, vmax[a], amax[a]).duration();
+    return control::JointPathTrajectory(points, limits[a].velocity, limits[a].acceleration)
+        .duration();
   };
   ExecutionEstimate e;
   for (const SkillStep& s : steps) {

@@ -23,12 +23,8 @@ JointVector q(double a, double b) {
 }
 
 double path_s(effector::Arm arm, const std::vector<JointVector>& points) {
-  JointVector vmax, amax;
-  for (int j = 0; j < effector::kArmDof; ++j) {
-    vmax[j] = model().arms[index(arm)].joints[static_cast<std::size_t>(j)].max_velocity_radps;
-    amax[j] = model().arms[index(arm)].joints[static_cast<std::size_t>(j)].max_acceleration_radps2;
-  }
-  return control::JointPathTrajectory(points, vmax, amax).duration();
+  const control::JointLimits l = control::scaled_joint_limits(model().arms[index(arm)], 1.0);
+  return control::JointPathTrajectory(points, l.velocity, l.acceleration).duration();
 }
 
 SkillStep step(SkillKind kind, effector::Arm arm, const JointVector& target,

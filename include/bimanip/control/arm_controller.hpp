@@ -56,8 +56,6 @@ class ArmController {
  private:
   void measure(const effector::ArmSensors& sensors);
 
-  void joint_limits(JointVector& vmax, JointVector& amax) const;
-
   enum class Motion { Hold, Joint, JointPath, Cartesian };
   const robot::ArmKinematics* kin_;
   ArmControllerConfig config_;

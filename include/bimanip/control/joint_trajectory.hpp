@@ -6,6 +6,7 @@
 
 #include "bimanip/control/trapezoidal_profile.hpp"
 #include "bimanip/effector/cell_hardware.hpp"
+#include "bimanip/robot/arm_model.hpp"
 
 namespace bimanip::control {
 
@@ -16,6 +17,13 @@ struct JointSample {
   JointVector velocity = JointVector::Zero();
   JointVector acceleration = JointVector::Zero();
 };
+
+// The arm's joint velocity and acceleration limits (config/cell.yaml), each times `scale`: what
+// the controller's joint motions run at, and what the planner's estimate of them assumes.
+struct JointLimits {
+  JointVector velocity = JointVector::Zero(), acceleration = JointVector::Zero();
+};
+[[nodiscard]] JointLimits scaled_joint_limits(const robot::ArmModel& arm, double scale);
 
 class JointTrajectory {
  public:
