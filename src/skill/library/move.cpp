@@ -20,8 +20,8 @@ skill::ConfigPath shifted(CellIo& io, Arm arm, const skill::ConfigPath& path,
   skill::ConfigPath out;
   for (const Eigen::VectorXd& q : path) {
     const effector::JointVector qj = q;
-    const Eigen::Isometry3d T = T_world_base.inverse() * Eigen::Translation3d(shift_m) *
-                                T_world_base * kin.T_base_tool(qj);
+    const Eigen::Isometry3d T =
+        T_world_base.inverse() * Eigen::Translation3d(shift_m) * T_world_base * kin.T_base_tool(qj);
     const std::optional<effector::JointVector> moved = kin.inverse_nearest(T, qj);
     if (!moved) return path;
     out.push_back(*moved);
@@ -50,11 +50,12 @@ SkillDefinition move_skill() {
                  "the last point puts the held object down on a support: on the way there, a "
                  "wrist force over place_force_n means it has landed (stop, success)")
         .real("place_force_n", "N", 6.0, 0.5, 100.0, "the force that means the object landed")
-        .boolean("frame_corrected", false,
-                 "holding: every via-point's tool moves by this hand's frame offset "
-                 "(CellIo::frame_offset, as its eye camera measured it; none yet: unchanged), so that "
-                 "the object goes where the plan has it in the localize camera's frame, not the "
-                 "hand's (a put-down lands on its support; unchanged if a point has no IK)")
+        .boolean(
+            "frame_corrected", false,
+            "holding: every via-point's tool moves by this hand's frame offset "
+            "(CellIo::frame_offset, as its eye camera measured it; none yet: unchanged), so that "
+            "the object goes where the plan has it in the localize camera's frame, not the "
+            "hand's (a put-down lands on its support; unchanged if a point has no IK)")
         .real("min_frame_shift_m", "m", 0.004, 0.0, 0.05,
               "frame_corrected: a smaller offset is not applied. A sighting's own error is 1-2 "
               "mm (more with a hand-eye error, which no carry should follow); a put-down "
@@ -67,21 +68,21 @@ SkillDefinition move_skill() {
   };
   d.build = [schema = d.schema](CellIo& io, Arm arm, const ParameterSet& given) {
     const ParameterSet p = schema().validate(given);
-    if (p.path("path").empty())
-      throw skill::ParameterError("move: parameter 'path' has no points");
+    if (p.path("path").empty()) throw skill::ParameterError("move: parameter 'path' has no points");
     const double width = p.real("jaw_width_m");
-    if (width >= 0) check_jaw_width(io.cell().arms[index(arm)].gripper, "move", "jaw_width_m", width);
+    if (width >= 0)
+      check_jaw_width(io.cell().arms[index(arm)].gripper, "move", "jaw_width_m", width);
     const ArmSignals& s = io.signals(arm);
     const std::string prefix(effector::name(arm));
     const std::optional<Eigen::Vector3d>& offset = io.frame_offset(arm);
-    const bool correct = p.boolean("frame_corrected") && offset &&
-                         offset->norm() >= p.real("min_frame_shift_m");
+    const bool correct =
+        p.boolean("frame_corrected") && offset && offset->norm() >= p.real("min_frame_shift_m");
     const skill::ConfigPath points =
         correct ? shifted(io, arm, p.path("path"), *offset) : p.path("path");
-    const JointPath path(io, arm, points,
-                         io.space()->declare<double>(prefix + "/move/point", "",
-                                                     SignalOrigin::Internal,
-                                                     "the via-point of Move the arm is heading for"));
+    const JointPath path(
+        io, arm, points,
+        io.space()->declare<double>(prefix + "/move/point", "", SignalOrigin::Internal,
+                                    "the via-point of Move the arm is heading for"));
     auto a = std::make_shared<Automaton>(fmt::format("{}.move", prefix), io.space(),
                                          "joint-space motion through via-points");
     if (width >= 0) a->mode("jaws", "set the jaw width");
@@ -105,8 +106,11 @@ SkillDefinition move_skill() {
     a->flow("stop", {"hold", {}, [=](skill::FlowContext& c) {
                        if (c.entered) iop->controller(arm).hold();
                      }});
-    // Where a carry leaves the cube, in whose frame: the localize camera's when corrected.
-    const std::optional<Arm> placed_in = correct ? std::nullopt : std::optional<Arm>(arm);
+    // Where a carry leaves the cube, in whose frame: the localize camera's when corrected. Made
+    // in the resets (the flag and the arm captured): g++ 12 warns on a captured optional<Arm>.
+    const auto placed_in = [correct, arm] {
+      return correct ? std::nullopt : std::optional<Arm>(arm);
+    };
     if (place) {
       // Landing on the support is the contact this segment expects; it ends the motion where it
       // is, instead of pressing the object into the support to the planned pose.
@@ -116,20 +120,23 @@ SkillDefinition move_skill() {
                   .named("landed"),
               skill::Reset{"hold where it landed", {}, [iop, arm, placed_in](skill::State&) {
                              iop->controller(arm).hold();
-                             iop->set_placed_in_frame_of(placed_in);
+                             iop->set_placed_in_frame_of(placed_in());
                            }});
     }
     a->edge("move", "unexpected_contact",
             Guard::above("unexpected_contact", s.force_norm, p.real("max_force_n")));
-    if (p.boolean("holding")) a->edge("move", "dropped", Guard::is_false("grip_kept", s.both_contacts));
+    if (p.boolean("holding"))
+      a->edge("move", "dropped", Guard::is_false("grip_kept", s.both_contacts));
     std::optional<skill::Reset> arrive;
     if (place)
-      arrive = skill::Reset{"the cube stands in the carrier's frame, or the camera's if corrected",
-                            {},
-                            [iop, placed_in](skill::State&) { iop->set_placed_in_frame_of(placed_in); }};
-    a->edge("move", "arrived",
-            path.arrived("at_goal", {p.real("position_tolerance_m"), p.real("angle_tolerance_rad")}),
-            arrive);
+      arrive = skill::Reset{
+          "the cube stands in the carrier's frame, or the camera's if corrected",
+          {},
+          [iop, placed_in](skill::State&) { iop->set_placed_in_frame_of(placed_in()); }};
+    a->edge(
+        "move", "arrived",
+        path.arrived("at_goal", {p.real("position_tolerance_m"), p.real("angle_tolerance_rad")}),
+        arrive);
     a->edge("stop", "halted", Guard::after("stopped", 0.1));
     a->invariant("move", within_time("timeout", p.real("timeout_s")));
     a->halt_path("move", "stop");
@@ -137,8 +144,7 @@ SkillDefinition move_skill() {
     return a;
   };
   d.example = [](const robot::CellModel&, Arm) {
-    return ParameterSet().set(
-        "path", skill::ConfigPath{Eigen::VectorXd::Zero(effector::kArmDof)});
+    return ParameterSet().set("path", skill::ConfigPath{Eigen::VectorXd::Zero(effector::kArmDof)});
   };
   return d;
 }
