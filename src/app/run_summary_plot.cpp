@@ -108,11 +108,11 @@ std::string write_run_summary_plot(const std::filesystem::path& dir, const nlohm
          "set label 1 'the run turned no face' at 0.5, 0.5 center\nplot -1 notitle\n"
          "unset label 1\nplot -1 notitle\n";
   } else {
-    s += turn_panel(3, "peak internal force per turn", "N", limits.max_contact_force_n,
-                    fmt::format("{:g} N limit", limits.max_contact_force_n));
-    s += turn_panel(
-        4, "peak turn torque per turn", "N m", limits.turn_torque_nm,
-        fmt::format("{:g} N m limit (the turn torque set-point)", limits.turn_torque_nm));
+    s += turn_panel(3, "peak internal force per turn", "N", limits.internal_force_limit_n,
+                    fmt::format("{:g} N limit", limits.internal_force_limit_n));
+    s += turn_panel(4, "peak turn torque per turn", "N m", limits.turn_torque_limit_nm,
+                    fmt::format("{:g} N m limit (set-point {:g} N m)", limits.turn_torque_limit_nm,
+                                limits.turn_torque_nm));
   }
   s += "unset multiplot\n";
   run_gnuplot((dir / "summary.gp").string(), s);

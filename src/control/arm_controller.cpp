@@ -17,6 +17,7 @@ void ArmController::measure(const effector::ArmSensors& s) {
   const Eigen::Isometry3d T_base_flange = kin_->T_base_flange(s.joints.position);
   const Eigen::Isometry3d T_base_sensor = T_base_flange * kin_->model().T_flange_sensor;
   T_tool_measured_ = T_base_flange * kin_->model().T_flange_tool;
+  gripper_.measure(s.gripper.width_m);
   const Wrench contact_sensor = compensator_.compensate(s.wrist, T_base_sensor.rotation());
   const Wrench contact_tool =
       transform_wrench(contact_sensor, T_base_sensor.inverse() * T_tool_measured_);

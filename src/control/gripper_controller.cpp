@@ -12,12 +12,14 @@ GripperController::GripperController(robot::GripperModel model, double speed_mps
       speed_(speed_mps),
       width_cmd_(model.max_width_m),
       target_(model.max_width_m),
-      force_(0.5 * model.max_force_n) {
+      force_(0.5 * model.max_force_n),
+      measured_(model.max_width_m) {
   if (!(speed_mps > 0)) throw std::invalid_argument("gripper controller: speed must be > 0");
 }
 
 void GripperController::reset(double measured_width_m) {
   width_cmd_ = target_ = std::clamp(measured_width_m, model_.min_width_m, model_.max_width_m);
+  measured_ = measured_width_m;
   closing_ = false;
 }
 
@@ -27,8 +29,11 @@ void GripperController::open(double width_m) {
         fmt::format("gripper: width {:.4f} m is outside the jaw range [{:.3f}, {:.3f}] m", width_m,
                     model_.min_width_m, model_.max_width_m));
   }
-  // After a close the reference is past the travel stop; opening starts from the stop.
-  if (closing_) width_cmd_ = std::max(width_cmd_, model_.min_width_m);
+  // After a close the reference is past the object (and the travel's stop): opening starts from
+  // where the jaws are, not narrower.
+  if (closing_)
+    width_cmd_ =
+        std::max(width_cmd_, std::clamp(measured_, model_.min_width_m, model_.max_width_m));
   target_ = width_m;
   closing_ = false;
 }

@@ -62,8 +62,8 @@ ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
         t = motion(s.arm, s.via) + times.transfer_s;
         q[s.arm] = s.q_target;
         break;
-      case SkillKind::Turn:
-        t = times.turn_s;
+      case SkillKind::Turn:  // a half turn runs as two quarter-turn skills
+        t = times.turn_s * std::max(1.0, std::round(std::abs(s.angle_rad) / (M_PI / 2)));
         q[s.arm] = s.q_target;
         break;
     }

@@ -161,7 +161,14 @@ TEST(GripperController, RateLimitsTheWidthAndValidatesGoals) {
   for (int i = 0; i < 200; ++i) g.update(0.01);
   EXPECT_NEAR(g.width_command(), 0.0, 1e-12);  // past the closed end: the force limit squeezes
   EXPECT_TRUE(g.reference_settled());
-  g.open(0.06);  // opening starts from the closed end, not from the reference past it
+  g.measure(0.054);  // the jaws closed on an object 54 mm wide
+  g.open(0.06);      // opening starts from where the jaws are, not from the reference past them
+  g.update(0.1);
+  EXPECT_NEAR(g.width_command(), 0.059, 1e-12);
+  g.close(30.0);
+  for (int i = 0; i < 200; ++i) g.update(0.01);
+  g.measure(0.02);  // nothing between the jaws: below the travel, opening starts from its end
+  g.open(0.06);
   g.update(0.1);
   EXPECT_NEAR(g.width_command(), 0.058, 1e-12);
   EXPECT_THROW(g.open(0.2), std::invalid_argument);

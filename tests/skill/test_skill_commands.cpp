@@ -40,7 +40,7 @@ TEST(SkillsCommand, ListsEverySkillWithParametersAndEdges) {
     EXPECT_NE(heading, std::string::npos) << s << "\n" << r.out;
     at = heading == std::string::npos ? at : heading;
   }
-  EXPECT_NE(r.out.find("torque_nm (real, N m) = 2.5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("torque_nm (real, N m) = 2: torque set-point"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("rotate -> wiggle  jam_retry"), std::string::npos) << r.out;
 }
 
@@ -76,8 +76,8 @@ TEST(SkillsCommand, ExportsDotMermaidAndJson) {
 TEST(SkillsCommand, UnknownSkillIsAnErrorNamingIt) {
   const auto r = run_cli("skills --dot fly");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(
-      r.out.find("error: no skill named 'fly' (known: localize, reach, grasp, turn, release, move)"),
-      std::string::npos)
+  EXPECT_NE(r.out.find(
+                "error: no skill named 'fly' (known: localize, reach, grasp, turn, release, move)"),
+            std::string::npos)
       << r.out;
 }

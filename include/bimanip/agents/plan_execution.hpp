@@ -27,8 +27,14 @@ struct PlanExecutionOptions {
   // Wrist force that means an unexpected contact in a motion (free motions and carries measured
   // at most 4.9 N with the payload compensated, seeds 1 nominal and jammed).
   double max_contact_force_n = 15.0;
-  double turn_torque_nm = 2.5;        // the Turn's torque set-point about the turn axis
-  double jam_torque_nm = 2.2;         // a stalled turn at this torque is a jam
+  // The Turn's torque set-point about the turn axis: 0.5 N m under the 2.5 N m limit, which its
+  // regulation's ripple against a jammed layer reaches otherwise (campaign jams class).
+  double turn_torque_nm = 2.0;
+  double jam_torque_nm = 1.8;  // a stalled turn at this torque is a jam
+  // What every turn must keep, peaks included, as the wrist sensors see it: the limits the runs'
+  // turns are measured against (summary.png, the campaign), not set-points.
+  double turn_torque_limit_nm = 2.5;
+  double internal_force_limit_n = 15.0;
   // Below the layers' break-away torque, so backing off frees a jam without turning the layer
   // back (cube.breakaway_torque_nm is 0.6 N m in config/cell.yaml's cube).
   double wiggle_torque_nm = 0.4;
@@ -47,7 +53,7 @@ struct PlanExecutionOptions {
   // Reach's transit speed (m/s; its look and approach take their limits from it, the approach a
   // third of it). 0.15 was the skill's default; 0.3 saves about 1.2 s a Reach (issue 17).
   double reach_speed_mps = 0.3;
-  double skill_timeout_s = 60.0;    // the ECP halts a skill after this much sim time
+  double skill_timeout_s = 60.0;  // the ECP halts a skill after this much sim time
 };
 
 // How the Reaches' looks went over the run (edges of the Reach skill, counted): sighted; looked

@@ -16,6 +16,10 @@ class GripperController {
   void open(double width_m);        // throws naming the width if outside the jaw range
   void close(double grip_force_n);  // throws if the force is not in (0, max_force]
 
+  // The jaws' measured width, each servo period before update(): an opening after a close starts
+  // from it, so the squeeze ends at once instead of after the reference's run back from past the
+  // object.
+  void measure(double width_m) { measured_ = width_m; }
   // One servo period: the width reference and force limit to send.
   void update(double dt);
   [[nodiscard]] double width_command() const { return width_cmd_; }
@@ -31,6 +35,7 @@ class GripperController {
   double width_cmd_;
   double target_;
   double force_;
+  double measured_;
   bool closing_ = false;
 };
 

@@ -21,8 +21,8 @@ namespace bimanip::task {
 struct ExecutionTimes {
   double reach_s = 2.02;           // open the jaws, transit, look with the eye camera, approach
   double grasp_s = 1.78;           // insert, close, squeeze to the grip force
-  double release_s = 1.75;         // open compliant, retreat along the approach
-  double turn_s = 3.02;            // per Turn step: rotate torque-limited, settle, confirm
+  double release_s = 1.21;         // open compliant, retreat along the approach
+  double turn_s = 1.95;            // per quarter turn: rotate torque-limited, ease, settle, grip
   double transfer_s = 0.0;         // a carry is its path
   double joint_speed_scale = 1.0;  // of the joints' limits (control::ArmControllerConfig's)
 };

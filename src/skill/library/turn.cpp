@@ -4,10 +4,15 @@
 // (torque at the set-point, no progress, or the holder feeling it) is recovered by
 // wiggle-and-retry: push back briefly, then try again; when the wiggles do not free it, by
 // re-seating the grip (loosen the jaws, which unloads the cube, and close them again).
+// The last degrees are taken with the jaws eased open: the layer's lock snaps it the final 2
+// degrees in a few milliseconds, faster than any servo can follow, and a hand gripping it is
+// dragged through its own inertia (7 N m on the wrist sensor); with a gap between jaws and layer
+// the click moves the layer alone, and the jaws close on it again where it locked.
 #include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>
+#include <string_view>
 
 #include "bimanip/skill/library/skill_definition.hpp"
 
@@ -27,8 +32,16 @@ SkillDefinition turn_skill() {
     ParameterSchema s("turn");
     s.real("angle_rad", "rad", std::numbers::pi / 2, -std::numbers::pi, std::numbers::pi,
            "turn angle, a multiple of pi/2")
-        .real("torque_nm", "N m", 2.5, 0.1, 20.0, "torque set-point about the approach axis")
-        .real("jam_torque_nm", "N m", 2.2, 0.05, 20.0,
+        .real("torque_nm", "N m", 2.0, 0.1, 20.0,
+              "torque set-point about the approach axis (its regulation ripples about 0.5 N m "
+              "over it against a jammed layer)")
+        .real("torque_ramp_s", "s", 0.2, 0.0, 2.0,
+              "the set-point rises over this long (a hand meeting a jam with the whole torque "
+              "from rest overshoots it)")
+        .real("damping", "N m s/rad", 1.5, 0.1, 50.0,
+              "position_force: admittance damping about z; a free layer turns at (torque - "
+              "friction) / damping")
+        .real("jam_torque_nm", "N m", 1.8, 0.05, 20.0,
               "torque at which a stalled turn counts as jammed")
         .real("stall_angle_rad", "rad", 0.2, 0.01, 1.0, "progress below which the turn is stalled")
         .real("jam_time_s", "s", 0.3, 0.02, 10.0, "how long the stall must last")
@@ -43,6 +56,10 @@ SkillDefinition turn_skill() {
         .real("grip_force_n", "N", 40.0, 1.0, 200.0, "grip force of the re-seated grasp")
         .real("tolerance_rad", "rad", 0.08, 0.001, 0.5,
               "angle short of the goal at which settling starts")
+        .real("click_gap_m", "m", 0.003, 0.0, 0.01,
+              "position_force: how far the jaws ease open before the settle, so that the layer's "
+              "lock clicks it into place alone (0: settle gripped)")
+        .real("settle_speed_radps", "rad/s", 1.0, 0.05, 6.0, "turn rate of the settle")
         .real("timeout_s", "s", 20.0, 0.1, 300.0, "longest time in each mode")
         .choice("control", {"position_force", "position"}, std::string("position_force"),
                 "position_force: compliant in Fx Fy Fz, torque set-point about z (the paper's); "
@@ -91,13 +108,16 @@ SkillDefinition turn_skill() {
     const auto reseats = sp.declare<double>(prefix + "/turn/reseats", "", SignalOrigin::Internal);
     const auto start_width =
         sp.declare<double>(prefix + "/turn/start_width", "m", SignalOrigin::Internal);
-    const auto felt = sp.declare<double>(prefix + "/turn/peak_torque", "N m",
-                                         SignalOrigin::Internal,
-                                         "largest torque the turner applied in the turn's sense");
+    const auto felt =
+        sp.declare<double>(prefix + "/turn/peak_torque", "N m", SignalOrigin::Internal,
+                           "largest torque the turner applied in the turn's sense");
     const double sign = angle > 0 ? 1.0 : -1.0;
     const double torque = p.real("torque_nm");
     const double wiggle = p.real("wiggle_torque_nm");
     const bool rigid = p.choice("control") == "position";
+    const double click_gap = rigid ? 0.0 : p.real("click_gap_m");
+    const double damping = p.real("damping"), torque_ramp = p.real("torque_ramp_s");
+    const double settle_speed = p.real("settle_speed_radps");
     const double speed = p.real("speed_radps");
     const bool align = p.boolean("align_axis");
     auto a = std::make_shared<Automaton>(fmt::format("{}.turn", prefix), io.space(),
@@ -120,15 +140,21 @@ SkillDefinition turn_skill() {
     const auto record_felt = [=](skill::FlowContext& c) {
       c.x.set(felt, std::max(c.x.get(felt), sign * c.x.get(s.applied_tz)));
     };
+    // The set-point rises over torque_ramp_s: a hand that meets a jammed layer with the whole
+    // torque from rest overshoots it (by 0.7 N m at 2 N m), a ramped one does not.
     const auto torque_mode = [=](double setpoint) {
       return [=](skill::FlowContext& c) {
         record_felt(c);
-        if (!c.entered) return;
-        iop->controller(arm).hold();
-        control::AxisSettings axes = control::compliant_turn(setpoint);
+        if (c.entered) iop->controller(arm).hold();
+        if (!c.entered && c.time_in_mode > torque_ramp) return;
+        const double share =
+            torque_ramp > 0 ? std::min(1.0, (c.time_in_mode + c.dt) / torque_ramp) : 1.0;
+        control::AxisSettings axes = control::compliant_turn(share * setpoint);
+        axes[5].damping = damping;
         // Zero torque about x and y too: the wrist's axis follows the layer's instead of binding
         // it when the two are not quite parallel (a base off by half a degree).
-        if (align) axes[3] = axes[4] = control::AxisSetting{control::AxisMode::Force, 0.0, 0.0, 4.0, 0.02};
+        if (align)
+          axes[3] = axes[4] = control::AxisSetting{control::AxisMode::Force, 0.0, 0.0, 4.0, 0.02};
         iop->controller(arm).set_axes(axes);
       };
     };
@@ -176,7 +202,7 @@ SkillDefinition turn_skill() {
                // the damping (13 N at 0.5 deg of pitch), so only the angle is settled.
                if (!rigid) goal.translation() = c.x.get(s.tool_pose).translation();
                iop->controller(arm).hold();
-               iop->move_tool_world(arm, goal, {0.05, 0.1, 0.5, 1.0}, axes);
+               iop->move_tool_world(arm, goal, {0.05, 0.1, settle_speed, 2 * settle_speed}, axes);
              }});
     a->edge("begin", "rotate", Guard::always("start"),
             skill::Reset{"start_pose := tool pose, start_width := width, "
@@ -194,29 +220,27 @@ SkillDefinition turn_skill() {
     // compliant wrist turns the tool through the whole arm's kinematics, and near some poses other
     // joints take part of it.
     const auto turned_by = [=](const skill::State& x) {
-      const Eigen::Matrix3d R = x.get(start_pose).linear().transpose() * x.get(s.tool_pose).linear();
+      const Eigen::Matrix3d R =
+          x.get(start_pose).linear().transpose() * x.get(s.tool_pose).linear();
       double a = std::atan2(R(1, 0), R(0, 0));
       if (sign * a < -std::numbers::pi / 2) a += sign * 2 * std::numbers::pi;  // past +-pi
       return a;
     };
-    const std::string progress_text = fmt::format("rot_z({}^-1 {})", start_pose.name(),
-                                                  s.tool_pose.name());
-    const Guard near_goal =
-        Guard::custom("near_goal",
-                      fmt::format("{:+g} * {} >= {:g} rad", sign, progress_text, goal_progress),
-                      {s.tool_pose, start_pose}, [=](const skill::GuardContext& c) {
-                        return sign * turned_by(c.x) >= goal_progress;
-                      });
+    const std::string progress_text =
+        fmt::format("rot_z({}^-1 {})", start_pose.name(), s.tool_pose.name());
+    const Guard near_goal = Guard::custom(
+        "near_goal", fmt::format("{:+g} * {} >= {:g} rad", sign, progress_text, goal_progress),
+        {s.tool_pose, start_pose},
+        [=](const skill::GuardContext& c) { return sign * turned_by(c.x) >= goal_progress; });
     const double stall = p.real("stall_angle_rad"), jam_torque = p.real("jam_torque_nm"),
                  jam_time = p.real("jam_time_s");
-    Guard jam =
-        Guard::custom("jam",
-                      fmt::format("{:+g} * {} >= {:g} N m and progress < {:g} rad", sign,
-                                  s.applied_tz.name(), jam_torque, stall),
-                      {s.applied_tz, s.tool_pose, start_pose}, [=](const skill::GuardContext& c) {
-                        return sign * c.x.get(s.applied_tz) >= jam_torque &&
-                               sign * turned_by(c.x) < stall;
-                      });
+    Guard jam = Guard::custom(
+        "jam",
+        fmt::format("{:+g} * {} >= {:g} N m and progress < {:g} rad", sign, s.applied_tz.name(),
+                    jam_torque, stall),
+        {s.applied_tz, s.tool_pose, start_pose}, [=](const skill::GuardContext& c) {
+          return sign * c.x.get(s.applied_tz) >= jam_torque && sign * turned_by(c.x) < stall;
+        });
     if (p.choice("holder") != "none") {
       // The torque reaching the other hand: the gripped layer does not turn on the part it
       // holds (a jammed layer, or the whole object slipping round in that hand).
@@ -233,15 +257,65 @@ SkillDefinition turn_skill() {
     const Guard reseats_left = Guard::below("reseats_left", reseats, max_reseats - 0.5);
     // A pad that slipped off the layer (low friction, the lock's click) while the other hand holds
     // the cube: re-seat the grip (open a little, close again) and go on; it counts as a re-seat.
-    const skill::Reset count_reseat{"reseats += 1, retries := 0", {reseats, retries},
-                                    [=](skill::State& x) {
-                                      x.set(reseats, x.get(reseats) + 1);
-                                      x.set(retries, 0.0);
-                                    }};
+    const skill::Reset count_reseat{
+        "reseats += 1, retries := 0", {reseats, retries}, [=](skill::State& x) {
+          x.set(reseats, x.get(reseats) + 1);
+          x.set(retries, 0.0);
+        }};
+    // (Eased, the jaws may leave the layer on purpose: no re-seat from the settle then.)
     for (const char* m : {"rotate", "settle"})
-      a->edge(m, "loosen", (lost && reseats_left).named("slip_reseat"), count_reseat);
+      if (click_gap == 0 || std::string_view(m) == "rotate")
+        a->edge(m, "loosen", (lost && reseats_left).named("slip_reseat"), count_reseat);
     a->edge("rotate", "lost_grip", lost);
-    a->edge("rotate", "settle", near_goal);
+    // The jaws' width against where the turn started: eased or loosened past it, closed short of
+    // it.
+    const auto width_past = [=](const char* name, double extra) {
+      return Guard::custom(
+          name, fmt::format("{} >= {} + {:g} m", s.width.name(), start_width.name(), extra),
+          {s.width, start_width}, [=](const skill::GuardContext& c) {
+            return c.x.get(s.width) >= c.x.get(start_width) + extra;
+          });
+    };
+    const double reseat_open = p.real("reseat_open_m"), grip = p.real("grip_force_n");
+    // Closed past where the layer was, or on one pad only: the layer is not between the jaws any
+    // more (a grip re-seats in about half a second).
+    const Guard closed_on_nothing =
+        (Guard::custom(
+             "lost_grip",
+             fmt::format("{} < {} - {:g} m", s.width.name(), start_width.name(), reseat_open),
+             {s.width, start_width},
+             [=](const skill::GuardContext& c) {
+               return c.x.get(s.width) < c.x.get(start_width) - reseat_open;
+             }) ||
+         (Guard::is_false("no_pads", s.both_contacts) && Guard::after("regrip_time", 1.5)))
+            .named("lost_grip");
+    const auto gripped = [=](const char* name, double settle_s) {
+      return (Guard::is_true("both_pads", s.both_contacts) &&
+              Guard::above("pressing", s.normal_force, 0.5 * grip) &&
+              Guard::after("regrip_settle", settle_s))
+          .named(name);
+    };
+    if (click_gap > 0) {
+      a->mode("ease", "hold the angle, compliant in x y z; open the jaws by the click gap");
+      a->flow("ease", {fmt::format("hold, compliant in x y z; gripper width -> grip width + {:g} m",
+                                   click_gap),
+                       {felt},
+                       [=](skill::FlowContext& c) {
+                         record_felt(c);
+                         if (!c.entered) return;
+                         iop->controller(arm).hold();
+                         iop->controller(arm).set_axes(control::compliant_translation());
+                         iop->controller(arm).gripper().open(c.x.get(start_width) + click_gap);
+                       }});
+      a->edge("rotate", "ease", near_goal);
+      a->edge("ease", "settle",
+              (width_past("eased", click_gap - 0.0005) || Guard::after("ease_time", 0.3))
+                  .named("eased"));
+      a->invariant("ease", within_time("in_time", 3.0));
+      a->halt_path("ease", "unload");
+    } else {
+      a->edge("rotate", "settle", near_goal);
+    }
     a->edge("rotate", "wiggle",
             (jam && Guard::below("retries_left", retries, p.integer("max_retries") - 0.5))
                 .named("jam_retry"),
@@ -250,57 +324,33 @@ SkillDefinition turn_skill() {
                          }});
     a->edge("rotate", "loosen", (jam && reseats_left).named("jam_reseat"), count_reseat);
     a->edge("rotate", "jammed", jam.named("jam_persists"));
-    const double reseat_open = p.real("reseat_open_m"), grip = p.real("grip_force_n");
-    a->flow("loosen", {fmt::format("admittance Tz = 0; gripper width -> grip width + {:g} m",
-                                   reseat_open),
-                       {},
-                       [=](skill::FlowContext& c) {
-                         torque_mode(0.0)(c);
-                         if (c.entered)
-                           iop->controller(arm).gripper().open(c.x.get(start_width) + reseat_open);
-                       }});
-    a->flow("regrip", {fmt::format("gripper close at {:g} N", grip), {},
-                       [=](skill::FlowContext& c) {
-                         if (c.entered) iop->controller(arm).gripper().close(grip);
-                       }});
+    a->flow("loosen",
+            {fmt::format("admittance Tz = 0; gripper width -> grip width + {:g} m", reseat_open),
+             {},
+             [=](skill::FlowContext& c) {
+               torque_mode(0.0)(c);
+               if (c.entered)
+                 iop->controller(arm).gripper().open(c.x.get(start_width) + reseat_open);
+             }});
+    a->flow("regrip",
+            {fmt::format("gripper close at {:g} N", grip), {}, [=](skill::FlowContext& c) {
+               if (c.entered) iop->controller(arm).gripper().close(grip);
+             }});
     a->edge("loosen", "regrip",
-            (Guard::custom("loosened",
-                           fmt::format("{} >= {} + {:g} m", s.width.name(), start_width.name(),
-                                       reseat_open - 0.002),
-                           {s.width, start_width},
-                           [=](const skill::GuardContext& c) {
-                             return c.x.get(s.width) >= c.x.get(start_width) + reseat_open - 0.002;
-                           }) ||
-             Guard::after("loosen_time", 0.5))
+            (width_past("loosened", reseat_open - 0.002) || Guard::after("loosen_time", 0.5))
                 .named("loosened"));
-    // Closed past where the layer was, or on one pad only: the layer is not between the jaws any
-    // more (a grip re-seats in about half a second).
-    a->edge("regrip", "lost_grip",
-            (Guard::custom("lost_grip",
-                           fmt::format("{} < {} - {:g} m", s.width.name(), start_width.name(),
-                                       reseat_open),
-                           {s.width, start_width},
-                           [=](const skill::GuardContext& c) {
-                             return c.x.get(s.width) < c.x.get(start_width) - reseat_open;
-                           }) ||
-             (Guard::is_false("no_pads", s.both_contacts) && Guard::after("regrip_time", 1.5)))
-                .named("lost_grip"));
-    a->edge("regrip", "rotate",
-            (Guard::is_true("both_pads", s.both_contacts) &&
-             Guard::above("pressing", s.normal_force, 0.5 * grip) &&
-             Guard::after("regrip_settle", 0.3))
-                .named("regripped"));
+    a->edge("regrip", "lost_grip", closed_on_nothing);
+    a->edge("regrip", "rotate", gripped("regripped", 0.3));
     for (const char* m : {"loosen", "regrip"}) {
       a->invariant(m, within_time("in_time", 3.0));
       a->halt_path(m, "unload");
     }
     a->edge("wiggle", "rotate", Guard::after("wiggled", p.real("wiggle_time_s")));
-    // Confirmed by the sensors: the tool turned by the goal angle, and the layer resisted (a hand that
-    // slipped round the cube, or turned nothing, shows neither).
+    // Confirmed by the sensors: the tool turned by the goal angle, and the layer resisted (a hand
+    // that slipped round the cube, or turned nothing, shows neither).
     const double angle_tol = p.real("angle_tolerance_rad");
     const Guard at_angle = Guard::custom(
-        "at_angle",
-        fmt::format("|{} - {:g}| <= {:g} rad", progress_text, angle, angle_tol),
+        "at_angle", fmt::format("|{} - {:g}| <= {:g} rad", progress_text, angle, angle_tol),
         {s.tool_pose, start_pose}, [=](const skill::GuardContext& c) {
           return std::abs(turned_by(c.x) - angle) <= angle_tol;
         });
@@ -310,30 +360,48 @@ SkillDefinition turn_skill() {
     if (min_resistance > 0) {
       const Guard resisted = Guard::above("layer_resisted", felt, min_resistance - 1e-9);
       a->terminal("nothing_turned", ModeKind::Failure);
-      a->edge("settle", "nothing_turned", (settled && at_angle && !resisted).named("nothing_turned"));
+      a->edge("settle", "nothing_turned",
+              (settled && at_angle && !resisted).named("nothing_turned"));
       confirmed = confirmed && resisted;
     }
     // Turned: the hand stiffens where it is (left compliant, it would drift under the cube's weight
     // once the other hand lets go).
-    a->edge("settle", "turned", confirmed.named("turn_confirmed"),
-            skill::Reset{"hold: all axes position", {},
-                         [iop, arm](skill::State&) { iop->controller(arm).hold(); }});
+    const skill::Reset stiffen{
+        "hold: all axes position", {}, [iop, arm](skill::State&) { iop->controller(arm).hold(); }};
+    if (click_gap > 0) {
+      a->mode("grip_again", "close the jaws on the layer where its lock put it");
+      a->flow("grip_again",
+              {fmt::format("gripper close at {:g} N", grip), {}, [=](skill::FlowContext& c) {
+                 if (c.entered) iop->controller(arm).gripper().close(grip);
+               }});
+      a->edge("settle", "grip_again", confirmed.named("clicked"));
+      a->edge("grip_again", "turned", (gripped("gripped", 0.1) && at_angle).named("turn_confirmed"),
+              stiffen);
+      a->edge("grip_again", "lost_grip", closed_on_nothing);
+      a->invariant("grip_again", within_time("in_time", 3.0));
+      a->halt_path("grip_again", "unload");
+    } else {
+      a->edge("settle", "turned", confirmed.named("turn_confirmed"), stiffen);
+    }
     a->edge("settle", "wrong_angle", (settled && !at_angle).named("wrong_angle"));
     a->edge("unload", "halted", Guard::after("unloaded", 0.3));
     const double timeout = p.real("timeout_s");
     a->invariant("rotate", within_time("in_time", timeout));
     a->invariant("wiggle", Guard::is_true("grip_kept", s.both_contacts));
     a->invariant("settle", within_time("in_time", timeout));
-    a->invariant("settle", Guard::is_true("grip_kept", s.both_contacts));
+    if (click_gap == 0) a->invariant("settle", Guard::is_true("grip_kept", s.both_contacts));
     // The jaws sliding over the cube open or close them as they go.
     const double max_dw = p.real("max_width_change_m");
-    const Guard jaws_held = Guard::custom(
-        "jaws_held",
-        fmt::format("|{} - {}| <= {:g} m", s.width.name(), start_width.name(), max_dw),
-        {s.width, start_width}, [=](const skill::GuardContext& c) {
-          return std::abs(c.x.get(s.width) - c.x.get(start_width)) <= max_dw;
-        });
-    for (const char* m : {"rotate", "wiggle", "settle"}) a->invariant(m, jaws_held);
+    const auto jaws_within = [=](double tolerance) {
+      return Guard::custom(
+          "jaws_held",
+          fmt::format("|{} - {}| <= {:g} m", s.width.name(), start_width.name(), tolerance),
+          {s.width, start_width}, [=](const skill::GuardContext& c) {
+            return std::abs(c.x.get(s.width) - c.x.get(start_width)) <= tolerance;
+          });
+    };
+    for (const char* m : {"rotate", "wiggle"}) a->invariant(m, jaws_within(max_dw));
+    a->invariant("settle", jaws_within(max_dw + click_gap));  // eased by the gap
     for (const char* m : {"rotate", "wiggle", "settle"}) a->halt_path(m, "unload");
     a->initial("begin");
     return a;

@@ -151,7 +151,9 @@ std::function<void(skill::Executor&)> once_in(const std::string& suffix,
 ParameterSet reach_goal(const Eigen::Isometry3d& goal) { return ParameterSet().set("goal", goal); }
 // Arm1's Reach for its grasp of the cube at the handling pose, looking first.
 ParameterSet looking_reach() {
-  return reach_goal(grasp(Arm::A1)).set("look", true).set("cube_planned", model().T_world_cube_home);
+  return reach_goal(grasp(Arm::A1))
+      .set("look", true)
+      .set("cube_planned", model().T_world_cube_home);
 }
 
 // Both arms at their grasp poses with open jaws, then grasp (arm2 compliant) and `second`.
@@ -209,8 +211,7 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
       Rig rig(cfg);
       rig.plant.place_cube(model().T_world_cube_home.translation() +
                            Eigen::Vector3d(0.004, -0.003, 0));
-      return run(rig, rig.skill("reach", Arm::A1, looking_reach()),
-                 10.0);
+      return run(rig, rig.skill("reach", Arm::A1, looking_reach()), 10.0);
     });
   }
   // The first look finds nothing: the hand looks again from its next look pose. Knocked: the cube
@@ -230,8 +231,7 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
         if (n == "reach_align_knocked") rig.plant.place_cube(T * Eigen::Vector3d(0.04, tip, 0));
       });
       rig.io.set_localizer(&flaky);
-      return run(rig, rig.skill("reach", Arm::A1, looking_reach()),
-                 10.0);
+      return run(rig, rig.skill("reach", Arm::A1, looking_reach()), 10.0);
     });
   }
   // The cube stands where arm2 put it down, off by arm2's frame against arm1's. Unsighted (every
@@ -249,37 +249,33 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
       rig.io.set_placed_in_frame_of(Arm::A2);  // by arm2's carry, uncorrected
       FlakyLocalizer flaky(rig.blob, blind ? 100 : 0);
       rig.io.set_localizer(&flaky);
-      return run(rig, rig.skill("reach", Arm::A1, looking_reach()),
-                 10.0);
+      return run(rig, rig.skill("reach", Arm::A1, looking_reach()), 10.0);
     });
   }
   // Arm1 grasps the cube and carries it 3 cm up, frame-corrected, with its frame offset 6 mm
   // (applied: the carry ends 6 mm off its via-point, the cube in the camera's frame) or 2 mm
   // (within a sighting's error: not applied, the cube in arm1's frame).
   for (const double offset : {0.006, 0.002}) {
-    s.emplace_back(offset > 0.004 ? "move_carry_frame_corrected" : "move_carry_within_error",
-                   [offset] {
-                     Rig rig;
-                     rig.place(Arm::A1, grasp(Arm::A1));
-                     rig.io.set_frame_offset(Arm::A1, Eigen::Vector3d(offset, 0, 0));
-                     const auto& kin = rig.plant.kinematics(Arm::A1);
-                     const Eigen::Isometry3d up =
-                         Eigen::Translation3d(0, 0, 0.03) * grasp(Arm::A1);
-                     const auto q = kin.inverse_nearest(
-                         model().T_world_base[0].inverse() * up,
-                         rig.plant.read(Arm::A1).joints.position);
-                     auto task = skill::sequence(
-                         "pick_and_carry",
-                         {rig.skill("grasp", Arm::A1),
-                          rig.skill("move", Arm::A1,
-                                    ParameterSet()
-                                        .set("path", skill::ConfigPath{*q})
-                                        .set("holding", true)
-                                        .set("place", true)
-                                        .set("place_force_n", 60.0)  // lifting is no landing
-                                        .set("frame_corrected", true))});
-                     return run(rig, task, 15.0);
-                   });
+    s.emplace_back(
+        offset > 0.004 ? "move_carry_frame_corrected" : "move_carry_within_error", [offset] {
+          Rig rig;
+          rig.place(Arm::A1, grasp(Arm::A1));
+          rig.io.set_frame_offset(Arm::A1, Eigen::Vector3d(offset, 0, 0));
+          const auto& kin = rig.plant.kinematics(Arm::A1);
+          const Eigen::Isometry3d up = Eigen::Translation3d(0, 0, 0.03) * grasp(Arm::A1);
+          const auto q = kin.inverse_nearest(model().T_world_base[0].inverse() * up,
+                                             rig.plant.read(Arm::A1).joints.position);
+          auto task = skill::sequence(
+              "pick_and_carry", {rig.skill("grasp", Arm::A1),
+                                 rig.skill("move", Arm::A1,
+                                           ParameterSet()
+                                               .set("path", skill::ConfigPath{*q})
+                                               .set("holding", true)
+                                               .set("place", true)
+                                               .set("place_force_n", 60.0)  // lifting is no landing
+                                               .set("frame_corrected", true))});
+          return run(rig, task, 15.0);
+        });
   }
   s.emplace_back("reach_free", [] {
     Rig rig;
@@ -361,7 +357,12 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
         rig.skill("grasp", Arm::A1, ParameterSet().set("lift_m", 0.04).set("grip_force_n", 4.0)),
         6.0);
   });
-  s.emplace_back("turn", [] { return two_arm({}, {}, 15.0); });
+  // The plant's pads hold the layer by friction only (no V-grooves): jaws eased open cannot push
+  // it the last degrees as the MuJoCo cell's do, so its turns settle gripped...
+  s.emplace_back("turn", [] { return two_arm({}, ParameterSet().set("click_gap_m", 0.0), 15.0); });
+  // ...or ease the jaws only 1.7 degrees short of the goal, where the layer may stay.
+  s.emplace_back("turn_eased",
+                 [] { return two_arm({}, ParameterSet().set("tolerance_rad", 0.03), 15.0); });
   s.emplace_back("turn_jam_once", [] {
     plant::PlantConfig cfg;
     cfg.jammed_turns = 1;
@@ -383,7 +384,8 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
   s.emplace_back("turn_wrong_angle", [] {
     // The rigid turn follows a plan whose start is 0.2 rad off the hand's: it ends 0.2 rad past
     // the goal, and the angle check (on the measured tool) says so.
-    const Eigen::Isometry3d planned = grasp(Arm::A2) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ());
+    const Eigen::Isometry3d planned =
+        grasp(Arm::A2) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ());
     return two_arm({},
                    ParameterSet()
                        .set("control", std::string("position"))
@@ -391,12 +393,12 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
                        .set("planned_start", planned),
                    15.0);
   });
-  // The pads slip off the layer as the turn settles (the jaws spring 2.5 mm open and take 0.1 s
-  // to be driven again; the other hand still holds the cube): the Turn re-seats its grip and
-  // ends turned.
+  // The pads slip off the layer as a gripped turn settles (no click gap; the jaws spring 2.5 mm
+  // open and take 0.1 s to be driven again; the other hand still holds the cube): the Turn
+  // re-seats its grip and ends turned.
   s.emplace_back("turn_slips_in_settle", [] {
     bool done = false;
-    return two_arm({}, ParameterSet().set("reseats", 1L), 15.0,
+    return two_arm({}, ParameterSet().set("reseats", 1L).set("click_gap_m", 0.0), 15.0,
                    [&](Rig& rig, skill::Executor& ex) {
                      if (!done && in_mode(ex, "arm2.turn:settle")) {
                        rig.plant.slip(Arm::A2, 0.0025, 0.1);
@@ -418,6 +420,16 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
                      });
     });
   }
+  // Knocked out of the eased jaws before they close again on the clicked layer.
+  s.emplace_back("turn_loses_layer_eased", [] {
+    bool done = false;
+    return two_arm({}, {}, 15.0, [&](Rig& rig, skill::Executor& ex) {
+      if (!done && in_mode(ex, "arm2.turn:grip_again")) {
+        rig.plant.knock_out(Arm::A2);
+        done = true;
+      }
+    });
+  });
   s.emplace_back("turn_halted", [] {
     bool done = false;
     double t_rotate = -1;

@@ -99,12 +99,10 @@ TEST(Reach, ASightingMeasuresTheHandsFrameOffset) {
 // A frame-corrected carry goes where the plan has it in the localize camera's frame: its
 // via-points move by the carrier's frame offset, unless the offset is within a sighting's error.
 TEST(Move, AFrameCorrectedCarryMovesByTheCarriersFrameOffset) {
-  const Eigen::Isometry3d up = Eigen::Translation3d(0, 0, 0.03) *
-                               grasp_pose(robot::load_cell_model(robot::default_cell_path()),
-                                          effector::Arm::A1,
-                                          robot::load_cell_model(robot::default_cell_path())
-                                              .T_world_cube_home,
-                                          0.0095);
+  const Eigen::Isometry3d up =
+      Eigen::Translation3d(0, 0, 0.03) *
+      grasp_pose(robot::load_cell_model(robot::default_cell_path()), effector::Arm::A1,
+                 robot::load_cell_model(robot::default_cell_path()).T_world_cube_home, 0.0095);
   const auto corrected = run_scenario("move_carry_frame_corrected");
   ASSERT_EQ(corrected.status, Status::Succeeded) << corrected.failure << corrected.summary;
   EXPECT_LT((corrected.arm1_tool.translation() - (up.translation() + Eigen::Vector3d(0.006, 0, 0)))
@@ -206,6 +204,17 @@ TEST(Turn, TurnsTheFaceAQuarterWithBothHandsOnTheCube) {
   EXPECT_NEAR(r.face_angle, -std::numbers::pi / 2, 0.05);
 }
 
+TEST(Turn, TheLastDegreesAreTakenWithTheJawsEasedThenGrippedAgain) {
+  const auto r = run_scenario("turn_eased");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  for (const char* edge : {"arm2.turn:rotate->ease", "arm2.turn:ease->settle",
+                           "arm2.turn:settle->grip_again", "arm2.turn:grip_again->turned"})
+    EXPECT_TRUE(fired(r, edge)) << edge << r.summary;
+  EXPECT_EQ(r.quarter_turns, -1);
+  EXPECT_NEAR(r.face_angle, -std::numbers::pi / 2, 0.05);
+  EXPECT_TRUE(r.arm2_holding);
+}
+
 TEST(Turn, JamIsRecoveredByWiggleAndRetry) {
   const auto r = run_scenario("turn_jam_once");
   ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
@@ -239,6 +248,13 @@ TEST(Turn, LosingTheGripFails) {
   const auto none_left = run_scenario("turn_loses_grip_no_reseat");
   EXPECT_EQ(none_left.failure_what, "lost_grip") << none_left.failure;
   EXPECT_TRUE(fired(none_left, "arm2.turn:rotate->lost_grip")) << none_left.summary;
+}
+
+TEST(Turn, ALayerKnockedOutOfTheEasedJawsIsALostGrip) {
+  const auto r = run_scenario("turn_loses_layer_eased");
+  EXPECT_EQ(r.status, Status::Failed);
+  EXPECT_EQ(r.failure_what, "lost_grip") << r.failure;
+  EXPECT_TRUE(fired(r, "arm2.turn:grip_again->lost_grip")) << r.summary;
 }
 
 TEST(Turn, HaltingUnloadsTheTorqueAndIsNotAFailure) {
