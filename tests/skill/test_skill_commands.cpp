@@ -40,7 +40,7 @@ TEST(SkillsCommand, ListsEverySkillWithParametersAndEdges) {
     EXPECT_NE(heading, std::string::npos) << s << "\n" << r.out;
     at = heading == std::string::npos ? at : heading;
   }
-  EXPECT_NE(r.out.find("torque_nm (real, N m) = 2: torque set-point"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("torque_nm (real, N m) = 1.8: torque set-point"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("rotate -> wiggle  jam_retry"), std::string::npos) << r.out;
 }
 

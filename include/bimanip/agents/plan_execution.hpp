@@ -27,10 +27,11 @@ struct PlanExecutionOptions {
   // Wrist force that means an unexpected contact in a motion (free motions and carries measured
   // at most 4.9 N with the payload compensated, seeds 1 nominal and jammed).
   double max_contact_force_n = 15.0;
-  // The Turn's torque set-point about the turn axis: 0.5 N m under the 2.5 N m limit, which its
-  // regulation's ripple against a jammed layer reaches otherwise (campaign jams class).
-  double turn_torque_nm = 2.0;
-  double jam_torque_nm = 1.8;  // a stalled turn at this torque is a jam
+  // The Turn's torque set-point about the turn axis, 0.7 N m under the 2.5 N m limit: against a
+  // jammed layer its regulation peaks 0.3-0.5 N m over it (2.47 N m at a 2 N m set-point, 2.09 at
+  // 1.8: `campaign --fault-classes jams`, seeds 2 and 6).
+  double turn_torque_nm = 1.8;
+  double jam_torque_nm = 1.6;  // a stalled turn at this torque is a jam
   // What every turn must keep, peaks included, as the wrist sensors see it: the limits the runs'
   // turns are measured against (summary.png, the campaign), not set-points.
   double turn_torque_limit_nm = 2.5;

@@ -32,16 +32,16 @@ SkillDefinition turn_skill() {
     ParameterSchema s("turn");
     s.real("angle_rad", "rad", std::numbers::pi / 2, -std::numbers::pi, std::numbers::pi,
            "turn angle, a multiple of pi/2")
-        .real("torque_nm", "N m", 2.0, 0.1, 20.0,
-              "torque set-point about the approach axis (its regulation ripples about 0.5 N m "
-              "over it against a jammed layer)")
+        .real("torque_nm", "N m", 1.8, 0.1, 20.0,
+              "torque set-point about the approach axis (against a jammed layer its regulation "
+              "peaks up to 0.5 N m over it)")
         .real("torque_ramp_s", "s", 0.2, 0.0, 2.0,
               "the set-point rises over this long (a hand meeting a jam with the whole torque "
               "from rest overshoots it)")
         .real("damping", "N m s/rad", 1.5, 0.1, 50.0,
               "position_force: admittance damping about z; a free layer turns at (torque - "
               "friction) / damping")
-        .real("jam_torque_nm", "N m", 1.8, 0.05, 20.0,
+        .real("jam_torque_nm", "N m", 1.6, 0.05, 20.0,
               "torque at which a stalled turn counts as jammed")
         .real("stall_angle_rad", "rad", 0.2, 0.01, 1.0, "progress below which the turn is stalled")
         .real("jam_time_s", "s", 0.3, 0.02, 10.0, "how long the stall must last")
