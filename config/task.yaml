@@ -3,26 +3,26 @@
 planner:
   # seconds; joint motions come from the arms' velocity/acceleration limits. The search's model,
   # its gripper and guarded-move times measured on the executed skills (`bimanip bench run`, seeds
-  # 1..20, 2026-12-24; Release's opening and a Turn 2026-12-25, seed 401: Release opens in 0.48 s;
-  # Reach's transit, look and approach and Grasp's insertion 2.72 s; a quarter turn 1.95 s). It
+  # 1..20, 2026-12-24; the gripper and a Turn 2026-12-24, seed 401: Release opens in 0.48 s;
+  # Reach's transit, look and approach and Grasp's insertion 2.72 s; a quarter turn 2.06 s). It
   # still counts a carry's concurrent Reach as overlapped,
   # which the MP does not do: the executed estimate is execution_times'.
   times:
     gripper_open_s: 0.48
-    gripper_close_s: 1.08     # includes the force-controlled squeeze
+    gripper_close_s: 0.82     # includes the force-controlled squeeze
     approach_s: 2.72          # transit, look with the eye camera, guarded approach, insertion
     retract_s: 0.73           # out along the approach line after opening
     slide_s: 0.4              # shift one layer along the axis with the jaws open
-    turn_overhead_s: 0.45     # compliant start and stop of a face turn
+    turn_overhead_s: 0.56     # compliant start and stop of a face turn
     turn_speed_scale: 0.5     # fraction of the wrist's limits used while turning (closed chain)
   # The executed plan's estimate (task::estimate_execution): each step's joint motion through its
   # via-points by the arm's trajectory generator, plus these, each skill's other parts as measured
   # (seed 1's time by skill less the motions, checked over seeds 1..20 by `bimanip bench run`).
   execution_times:
     reach_s: 2.02             # open, transit, look with the eye camera, approach
-    grasp_s: 1.78             # insert, close, squeeze
+    grasp_s: 1.52             # insert, close (fast to 5 mm above the cube), squeeze
     release_s: 1.21           # open compliant, retreat
-    turn_s: 1.95              # a quarter turn: rotate torque-limited, ease the jaws, settle, grip
+    turn_s: 2.06              # a quarter turn: rotate torque-limited, ease the jaws, settle, grip
     transfer_s: 0.0
     joint_speed_scale: 1.0    # the controller's (control::ArmControllerConfig)
   cube_positions:             # where the holder may put the cube (offsets in m from the cell's cube home)

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "bimanip/cube/move.hpp"
+#include "bimanip/robot/grasp.hpp"
 #include "bimanip/skill/library/grasp_insertion.hpp"
 
 namespace bimanip::agents {
@@ -76,6 +77,8 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
       c.parameters.set("grasp_type", std::string(robot::to_string(step.grasp.type)))
           .set("insert", true)
           .set("preshape_width_m", options_.open_width_m)
+          .set("object_width_m",
+               robot::make_grasp(step.grasp, robot::GraspGeometry(cell)).jaw_opening_m)
           .set("grip_force_n", options_.grip_force_n)
           .set("compliant", holding_[other(step.arm)]);
       break;
@@ -160,8 +163,8 @@ void PlanExecution::sample(const effector::CellHardware& hw) {
   r.peak_turn_torque_nm = std::max(r.peak_turn_torque_nm, std::abs(turner.torque.z()));
   effector::PerArm<Eigen::Vector3d> f;
   for (Arm a : effector::kArms) {
-    const Eigen::Matrix3d R = io_->T_world_base(a).linear() *
-                              io_->controller(a).T_base_tool_measured().linear();
+    const Eigen::Matrix3d R =
+        io_->T_world_base(a).linear() * io_->controller(a).T_base_tool_measured().linear();
     f[a] = R * io_->controller(a).applied_wrench_tool().force;
   }
   r.peak_internal_force_n =

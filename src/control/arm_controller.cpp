@@ -10,7 +10,8 @@ ArmController::ArmController(const robot::ArmKinematics& kinematics, ArmControll
     : kin_(&kinematics),
       config_(config),
       pf_(kinematics, config.position_force),
-      gripper_(kinematics.model().gripper, config.gripper_speed_mps),
+      gripper_(kinematics.model().gripper, config.gripper_speed_mps,
+               config.gripper_fast_speed_mps),
       compensator_(config.payload) {}
 
 void ArmController::measure(const effector::ArmSensors& s) {

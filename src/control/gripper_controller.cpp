@@ -7,14 +7,17 @@
 
 namespace bimanip::control {
 
-GripperController::GripperController(robot::GripperModel model, double speed_mps)
+GripperController::GripperController(robot::GripperModel model, double speed_mps,
+                                     double fast_speed_mps)
     : model_(model),
       speed_(speed_mps),
+      fast_speed_(fast_speed_mps),
       width_cmd_(model.max_width_m),
       target_(model.max_width_m),
       force_(0.5 * model.max_force_n),
       measured_(model.max_width_m) {
-  if (!(speed_mps > 0)) throw std::invalid_argument("gripper controller: speed must be > 0");
+  if (!(speed_mps > 0 && fast_speed_mps >= speed_mps))
+    throw std::invalid_argument("gripper controller: speeds must be > 0, the fast one not slower");
 }
 
 void GripperController::reset(double measured_width_m) {
@@ -38,7 +41,7 @@ void GripperController::open(double width_m) {
   closing_ = false;
 }
 
-void GripperController::close(double grip_force_n) {
+void GripperController::close(double grip_force_n, double fast_until_m) {
   if (!(grip_force_n > 0 && grip_force_n <= model_.max_force_n)) {
     throw std::invalid_argument(fmt::format("gripper: grip force {:.1f} N is outside (0, {:.1f}] N",
                                             grip_force_n, model_.max_force_n));
@@ -47,11 +50,13 @@ void GripperController::close(double grip_force_n) {
   // servo stiffness, sets the squeeze whatever the object's width.
   target_ = 0.0;
   force_ = grip_force_n;
+  fast_until_ = fast_until_m;
   closing_ = true;
 }
 
 void GripperController::update(double dt) {
-  const double step = speed_ * dt;
+  const bool fast = closing_ && fast_until_ > 0 && width_cmd_ > fast_until_;
+  const double step = (fast ? fast_speed_ : speed_) * dt;
   width_cmd_ += std::clamp(target_ - width_cmd_, -step, step);
 }
 

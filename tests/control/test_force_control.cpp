@@ -172,5 +172,15 @@ TEST(GripperController, RateLimitsTheWidthAndValidatesGoals) {
   g.update(0.1);
   EXPECT_NEAR(g.width_command(), 0.058, 1e-12);
   EXPECT_THROW(g.open(0.2), std::invalid_argument);
+  // Told the object's width, a close runs fast (0.15 m/s) down to it plus the margin, then gently.
+  g.reset(0.09);
+  g.close(30.0, 0.08);
+  g.update(0.02);
+  EXPECT_NEAR(g.width_command(), 0.087, 1e-12);
+  for (int i = 0; i < 5; ++i) g.update(0.01);
+  EXPECT_NEAR(g.width_command(), 0.0795, 1e-12);  // fast while above 0.08
+  g.update(0.01);
+  EXPECT_NEAR(g.width_command(), 0.079, 1e-12);  // then 5 cm/s
+  EXPECT_THROW(GripperController(model, 0.05, 0.01), std::invalid_argument);
   EXPECT_THROW(g.close(500.0), std::invalid_argument);
 }

@@ -17,8 +17,9 @@ namespace bimanip::control {
 struct ArmControllerConfig {
   Payload payload;  // what hangs below the F/T sensor (the gripper)
   PositionForceConfig position_force;
-  double gripper_speed_mps = 0.05;
-  double joint_speed_scale = 1.0;  // fraction of the model's joint limits used by joint moves
+  double gripper_speed_mps = 0.05;       // the jaws' reference speed where they may meet an object
+  double gripper_fast_speed_mps = 0.15;  // closing above the object's width plus a margin
+  double joint_speed_scale = 1.0;        // fraction of the model's joint limits used by joint moves
 };
 
 class ArmController {

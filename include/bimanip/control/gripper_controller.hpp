@@ -2,7 +2,7 @@
 // Gripper width and force control: opening to a width, or closing with a grip-force set-point
 // (the width reference runs past the object and the travel's closed end, and the driver's force
 // limit sets the squeeze). The width reference moves at a bounded speed so the jaws meet the object
-// gently.
+// gently; a close told the object's width runs fast down to a margin above it.
 
 #include "bimanip/robot/arm_model.hpp"
 
@@ -10,11 +10,14 @@ namespace bimanip::control {
 
 class GripperController {
  public:
-  explicit GripperController(robot::GripperModel model, double speed_mps = 0.05);
+  explicit GripperController(robot::GripperModel model, double speed_mps = 0.05,
+                             double fast_speed_mps = 0.15);
 
   void reset(double measured_width_m);
-  void open(double width_m);        // throws naming the width if outside the jaw range
-  void close(double grip_force_n);  // throws if the force is not in (0, max_force]
+  void open(double width_m);  // throws naming the width if outside the jaw range
+  // Throws if the force is not in (0, max_force]. Above `fast_until_m` (the object's width plus a
+  // margin; 0: unknown) the reference moves at the fast speed, below it at the gentle one.
+  void close(double grip_force_n, double fast_until_m = 0.0);
 
   // The jaws' measured width, each servo period before update(): an opening after a close starts
   // from it, so the squeeze ends at once instead of after the reference's run back from past the
@@ -32,6 +35,8 @@ class GripperController {
  private:
   robot::GripperModel model_;
   double speed_;
+  double fast_speed_;
+  double fast_until_ = 0.0;
   double width_cmd_;
   double target_;
   double force_;

@@ -20,9 +20,9 @@ namespace bimanip::task {
 // Each skill's time besides its joint motion through the step's via-points (seconds).
 struct ExecutionTimes {
   double reach_s = 2.02;           // open the jaws, transit, look with the eye camera, approach
-  double grasp_s = 1.78;           // insert, close, squeeze to the grip force
+  double grasp_s = 1.52;           // insert, close, squeeze to the grip force
   double release_s = 1.21;         // open compliant, retreat along the approach
-  double turn_s = 1.95;            // per quarter turn: rotate torque-limited, ease, settle, grip
+  double turn_s = 2.06;            // per quarter turn: rotate torque-limited, ease, settle, grip
   double transfer_s = 0.0;         // a carry is its path
   double joint_speed_scale = 1.0;  // of the joints' limits (control::ArmControllerConfig's)
 };

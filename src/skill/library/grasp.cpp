@@ -22,6 +22,11 @@ SkillDefinition grasp_skill() {
     s.real("grip_force_n", "N", 30.0, 1.0, 200.0, "grip force set-point (gripper force limit)")
         .real("preshape_width_m", "m", 0.09, 0.0, 1.0, "jaw opening before closing")
         .real("settle_s", "s", 0.3, 0.0, 5.0, "time the grip must hold before the grasp counts")
+        .real("object_width_m", "m", 0.0, 0.0, 1.0,
+              "width the jaws will close on: they close fast down to it plus close_margin_m, "
+              "then gently (0: unknown, gently all the way)")
+        .real("close_margin_m", "m", 0.005, 0.001, 0.05,
+              "how far above the object's width the gentle close begins")
         .real("lift_m", "m", 0.0, 0.0, 0.2, "lift to test the grasp (0: no lift)")
         .real("slip_ratio", "", 0.8, 0.05, 1.0,
               "tangential load over friction capacity that means slip")
@@ -41,6 +46,8 @@ SkillDefinition grasp_skill() {
     const double preshape = p.real("preshape_width_m");
     check_jaw_width(gm, "grasp", "preshape_width_m", preshape);
     const double force = p.real("grip_force_n");
+    const double fast_until =
+        p.real("object_width_m") > 0 ? p.real("object_width_m") + p.real("close_margin_m") : 0.0;
     if (force > gm.max_force_n) {
       throw skill::ParameterError(
           fmt::format("grasp: parameter 'grip_force_n' = {:g} N exceeds {}'s gripper limit {:g} N",
@@ -79,7 +86,7 @@ SkillDefinition grasp_skill() {
                       {},
                       [=](skill::FlowContext& c) {
                         if (!c.entered) return;
-                        iop->controller(arm).gripper().close(force);
+                        iop->controller(arm).gripper().close(force, fast_until);
                         iop->controller(arm).hold();
                         iop->controller(arm).set_axes(axes);
                       }});
@@ -134,7 +141,8 @@ SkillDefinition grasp_skill() {
     // without loading it; left compliant, it would drift under the object's weight once the other
     // hand lets go.
     a->edge("squeeze", lift > 0 ? "lift" : "held", Guard::after("settled", p.real("settle_s")),
-            skill::Reset{"hold: all axes position where the grip settled", {},
+            skill::Reset{"hold: all axes position where the grip settled",
+                         {},
                          [iop, arm](skill::State&) { iop->controller(arm).hold(); }});
     if (lift > 0) {
       a->edge("lift", "lost_contact", lost);
