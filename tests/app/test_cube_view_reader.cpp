@@ -30,6 +30,7 @@ std::vector<cube::FaceTurn> scramble_to(const cube::CubieCube& state) {
   static cube::TwoPhaseSolver solver;
   cube::SolveOptions so;
   so.target_length = so.max_length;
+  so.time_limit_ms = 1000;  // the first solution (well under 1 ms), even on a loaded machine
   return cube::inverse(solver.solve(state, so).turns);
 }
 
