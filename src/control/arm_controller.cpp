@@ -10,8 +10,7 @@ ArmController::ArmController(const robot::ArmKinematics& kinematics, ArmControll
     : kin_(&kinematics),
       config_(config),
       pf_(kinematics, config.position_force),
-      gripper_(kinematics.model().gripper, config.gripper_speed_mps,
-               config.gripper_fast_speed_mps),
+      gripper_(kinematics.model().gripper, config.gripper_speed_mps, config.gripper_fast_speed_mps),
       compensator_(config.payload) {}
 
 void ArmController::measure(const effector::ArmSensors& s) {
@@ -19,11 +18,20 @@ void ArmController::measure(const effector::ArmSensors& s) {
   const Eigen::Isometry3d T_base_sensor = T_base_flange * kin_->model().T_flange_sensor;
   T_tool_measured_ = T_base_flange * kin_->model().T_flange_tool;
   gripper_.measure(s.gripper.width_m);
-  const Wrench contact_sensor = compensator_.compensate(s.wrist, T_base_sensor.rotation());
+  const Wrench contact_sensor =
+      compensator_.compensate(s.wrist, T_base_sensor.rotation(), payload_acceleration(s.joints));
   const Wrench contact_tool =
       transform_wrench(contact_sensor, T_base_sensor.inverse() * T_tool_measured_);
   applied_tool_.force = -contact_tool.force;
   applied_tool_.torque = -contact_tool.torque;
+}
+
+// The payload's centre of mass, its acceleration in the base frame: along the joints' measured
+// motion with the commanded acceleration.
+Eigen::Vector3d ArmController::payload_acceleration(const effector::JointState& j) const {
+  return kin_->flange_point_acceleration(
+      j.position, j.velocity, qdd_command_,
+      kin_->model().T_flange_sensor * compensator_.payload().com_sensor);
 }
 
 void ArmController::reset(const effector::ArmSensors& s) {
@@ -37,7 +45,7 @@ void ArmController::reset(const effector::ArmSensors& s) {
 void ArmController::tare(const effector::ArmSensors& s) {
   const Eigen::Isometry3d T_base_sensor =
       kin_->T_base_flange(s.joints.position) * kin_->model().T_flange_sensor;
-  compensator_.tare(s.wrist, T_base_sensor.rotation());
+  compensator_.tare(s.wrist, T_base_sensor.rotation(), payload_acceleration(s.joints));
   measure(s);
 }
 
@@ -106,7 +114,9 @@ effector::ArmCommand ArmController::update(const effector::ArmSensors& s, double
     pf_.reset(js.position);
     cmd.position = js.position;
     cmd.velocity = js.velocity;
+    qdd_command_ = js.acceleration;
   } else {
+    qdd_command_.setZero();
     if (motion_ == Motion::Cartesian) {
       const CartesianSample cs = cart_traj_.sample(t_motion_);
       pf_.set_reference(cs.pose, cs.linear_velocity, cs.angular_velocity);

@@ -256,7 +256,8 @@ void PlantCell::substep(double h) {
           std::clamp(kp * (s.command.position[j] - s.q[j]) + kd * (s.command.velocity[j] - s.qd[j]),
                      -limit, limit);
       s.effort[j] = tau;
-      s.qd[j] += h * (tau + tau_ext[j] - config_.joint_viscous_friction * s.qd[j]) / I;
+      s.qdd[j] = (tau + tau_ext[j] - config_.joint_viscous_friction * s.qd[j]) / I;
+      s.qd[j] += h * s.qdd[j];
       s.q[j] += h * s.qd[j];
     }
   }
@@ -322,17 +323,22 @@ void PlantCell::update_sensors() {
       out.gripper.jaw_normal_force_n[j] = s.pad_force[j];
       out.gripper.jaw_contact[j] = s.pad_force[j] > 0.2;
     }
-    // Wrist F/T: contact wrench and gripper weight, in F_s with moments about its origin.
+    // Wrist F/T: contact wrench and the gripper's m (g - a), in F_s with moments about its origin.
     const Eigen::Isometry3d T_wb = T_world_base_true(a);
     const Eigen::Isometry3d T_wf = T_wb * kin_[a].T_base_flange(s.q);
     const Eigen::Isometry3d T_ws = T_wf * cell_.arms[a].T_flange_sensor;
     const Eigen::Vector3d p_tool = (T_wf * cell_.arms[a].T_flange_tool).translation();
-    const Eigen::Vector3d weight(0, 0, -kGravity * config_.gripper_mass_kg);
+    const Eigen::Vector3d a_com =
+        T_wb.rotation() *
+        kin_[a].flange_point_acceleration(
+            s.q, s.qd, s.qdd, cell_.arms[a].T_flange_sensor * config_.gripper_com_sensor);
+    const Eigen::Vector3d load =
+        config_.gripper_mass_kg * (Eigen::Vector3d(0, 0, -kGravity) - a_com);
     const Eigen::Vector3d com = T_ws * config_.gripper_com_sensor;
-    const Eigen::Vector3d f = contact_[a].force + weight;
+    const Eigen::Vector3d f = contact_[a].force + load;
     const Eigen::Vector3d t = contact_[a].torque +
                               (p_tool - T_ws.translation()).cross(contact_[a].force) +
-                              (com - T_ws.translation()).cross(weight);
+                              (com - T_ws.translation()).cross(load);
     const Eigen::Matrix3d R_sw = T_ws.rotation().transpose();
     out.wrist.force = R_sw * f + config_.ft_bias[a].force;
     out.wrist.torque = R_sw * t + config_.ft_bias[a].torque;
@@ -359,8 +365,8 @@ std::vector<effector::CameraInfo> PlantCell::cameras() const {
     effector::CameraInfo eye;
     eye.name = std::string(effector::name(effector::kArms[static_cast<std::size_t>(a)])) + "_eye";
     eye.intrinsics = global.intrinsics;
-    eye.T_world_camera = T_world_base_true(a) * kin_[a].T_base_flange(arms_[a].q) *
-                         cell_.arms[a].T_flange_camera;
+    eye.T_world_camera =
+        T_world_base_true(a) * kin_[a].T_base_flange(arms_[a].q) * cell_.arms[a].T_flange_camera;
     all.push_back(eye);
   }
   return all;

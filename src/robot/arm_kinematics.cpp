@@ -81,6 +81,17 @@ std::array<Eigen::Isometry3d, 6> ArmKinematics::T_base_joints(const JointVector&
   return frames;
 }
 
+Eigen::Vector3d ArmKinematics::flange_point_acceleration(const JointVector& q,
+                                                         const JointVector& qd,
+                                                         const JointVector& qdd,
+                                                         const Eigen::Vector3d& p_flange) const {
+  constexpr double h = 0.01;
+  const auto at = [&](double t) -> Eigen::Vector3d {
+    return T_base_flange(q + t * qd + 0.5 * t * t * qdd) * p_flange;
+  };
+  return (at(h) - 2 * at(0) + at(-h)) / (h * h);
+}
+
 Eigen::Isometry3d ArmKinematics::T_base_flange(const JointVector& q) const {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 6; ++i) {

@@ -150,6 +150,58 @@ TEST(ArmController, CartesianMoveReachesTheGoalAndJointMoveTheJoints) {
   EXPECT_TRUE(s.joints.position.isApprox(q_goal, 1e-9));
 }
 
+// The reading of a 1.4 kg gripper on a fast joint move, no contact: its weight and its m a. The
+// controller removes both; gravity alone would leave m a, several newtons, as a false contact.
+TEST(ArmController, APayloadsInertiaInAFastMoveIsNoContact) {
+  const auto& kin = arm1();
+  ArmControllerConfig cfg;
+  cfg.payload = {1.4, Eigen::Vector3d(0, 0, 0.124)};
+  ArmController ctl(kin, cfg);
+  const JointVector q0 = q_front();
+  JointVector goal = q0;
+  goal[0] += 1.2;
+  goal[1] -= 0.3;
+  goal[4] += 0.8;
+  const JointLimits l = scaled_joint_limits(kin.model(), 1.0);
+  const JointTrajectory truth(q0, goal, l.velocity, l.acceleration);  // the same as the arm's
+  const auto com = [&](double t) -> Eigen::Vector3d {
+    const JointVector q = truth.sample(std::clamp(t, 0.0, truth.duration())).position;
+    return kin.T_base_flange(q) * kin.model().T_flange_sensor * cfg.payload.com_sensor;
+  };
+  const auto reading = [&](double t) {
+    constexpr double h = 1e-4;
+    const Eigen::Vector3d a = (com(t + h) - 2 * com(t) + com(t - h)) / (h * h);
+    const JointSample js = truth.sample(std::clamp(t, 0.0, truth.duration()));
+    effector::ArmSensors s;
+    s.joints.position = js.position;
+    s.joints.velocity = js.velocity;
+    const Eigen::Matrix3d R =
+        (kin.T_base_flange(js.position) * kin.model().T_flange_sensor).rotation();
+    const Eigen::Vector3d f = cfg.payload.mass_kg * (Eigen::Vector3d(0, 0, -9.81) - a);
+    s.wrist.force = R.transpose() * f;
+    s.wrist.torque = cfg.payload.com_sensor.cross(s.wrist.force);
+    return std::pair{s, cfg.payload.mass_kg * a.norm()};
+  };
+  ctl.reset(reading(0).first);
+  ctl.move_joints(goal);
+  constexpr double kDt = 0.002;
+  ctl.update(reading(0).first, kDt);
+  double worst_inertia = 0, worst_read = 0, sum_inertia = 0, sum_read = 0;
+  for (double t = kDt; t < truth.duration() - kDt; t += kDt) {
+    const auto [s, inertia] = reading(t);
+    ctl.update(s, kDt);
+    const double read = ctl.applied_wrench_tool().force.norm();
+    worst_inertia = std::max(worst_inertia, inertia);
+    worst_read = std::max(worst_read, read);
+    sum_inertia += inertia;
+    sum_read += read;
+  }
+  EXPECT_GT(worst_inertia, 3.0);  // what gravity compensation alone would read as a contact
+  // Where the profile switches its acceleration, one servo step reads the step's change.
+  EXPECT_LT(worst_read, 0.5 * worst_inertia) << "inertia " << worst_inertia << " N";
+  EXPECT_LT(sum_read, 0.02 * sum_inertia);
+}
+
 TEST(GripperController, RateLimitsTheWidthAndValidatesGoals) {
   robot::GripperModel model;
   GripperController g(model, 0.05);

@@ -45,6 +45,21 @@ TEST(ArmKinematics, JacobianMatchesFiniteDifferences) {
   }
 }
 
+// Joint 1 (about the base z) turning at 2 rad/s and speeding up at 3 rad/s^2: the tool point,
+// 1.11 m out, has the centripetal w^2 r inward and the tangential alpha r.
+TEST(ArmKinematics, AFlangePointsAccelerationIsCentripetalAndTangential) {
+  const ArmKinematics k = irp6();
+  JointVector qd = JointVector::Zero(), qdd = JointVector::Zero();
+  qd[0] = 2.0;
+  qdd[0] = 3.0;
+  const Eigen::Vector3d p_flange = k.model().T_flange_tool.translation();
+  const Eigen::Vector3d a = k.flange_point_acceleration(JointVector::Zero(), qd, qdd, p_flange);
+  const double r = k.T_base_tool(JointVector::Zero()).translation().x();
+  EXPECT_NEAR(a.x(), -4.0 * r, 1e-3);  // the 10 ms difference is second-order accurate
+  EXPECT_NEAR(a.y(), 3.0 * r, 1e-3);
+  EXPECT_NEAR(a.z(), 0.0, 1e-9);
+}
+
 TEST(ArmKinematics, ClosedFormBranchesAllReproduceThePose) {
   const ArmKinematics k = irp6();
   std::mt19937_64 rng(42);

@@ -47,7 +47,8 @@ class ArmController {
 
   [[nodiscard]] bool motion_done() const;
   [[nodiscard]] double motion_time_left() const;
-  // What the robot applies on its environment, tool frame, after bias and gravity removal.
+  // What the robot applies on its environment, tool frame, after bias, gravity and the payload's
+  // inertia are removed.
   [[nodiscard]] const Wrench& applied_wrench_tool() const { return applied_tool_; }
   [[nodiscard]] const Eigen::Isometry3d& T_base_tool_measured() const { return T_tool_measured_; }
   [[nodiscard]] Eigen::Isometry3d T_base_tool_commanded() const { return pf_.T_base_target(); }
@@ -56,6 +57,7 @@ class ArmController {
 
  private:
   void measure(const effector::ArmSensors& sensors);
+  [[nodiscard]] Eigen::Vector3d payload_acceleration(const effector::JointState& joints) const;
 
   enum class Motion { Hold, Joint, JointPath, Cartesian };
   const robot::ArmKinematics* kin_;
@@ -68,6 +70,7 @@ class ArmController {
   JointPathTrajectory path_traj_;
   CartesianTrajectory cart_traj_;
   double t_motion_ = 0.0;
+  JointVector qdd_command_ = JointVector::Zero();  // the last servo step's joint acceleration
   Wrench applied_tool_;
   Eigen::Isometry3d T_tool_measured_ = Eigen::Isometry3d::Identity();
 };

@@ -123,6 +123,7 @@ class PlantCell final : public effector::CellHardware {
   };
   struct ArmState {
     JointVector q = JointVector::Zero(), qd = JointVector::Zero(), effort = JointVector::Zero();
+    JointVector qdd = JointVector::Zero();  // of the last step (the wrist reads the gripper's m a)
     double width = 0.09, width_rate = 0.0, actuator_force = 0.0;
     std::array<double, 2> pad_force{0.0, 0.0};
     effector::ArmCommand command;

@@ -45,6 +45,13 @@ class ArmKinematics {
   // Pose of the tool frame F_e (jaw centre) in the arm's base frame F_b.
   [[nodiscard]] Eigen::Isometry3d T_base_tool(const JointVector& q) const;
   [[nodiscard]] Eigen::Isometry3d T_base_flange(const JointVector& q) const;
+  // The base-frame acceleration of a point fixed in the flange frame, the joints at q moving at qd
+  // and accelerating at qdd: J qdd + dJ/dt qd, as the second difference of the point's position
+  // along q + t qd + t^2 qdd / 2 over 10 ms either side.
+  [[nodiscard]] Eigen::Vector3d flange_point_acceleration(const JointVector& q,
+                                                          const JointVector& qd,
+                                                          const JointVector& qdd,
+                                                          const Eigen::Vector3d& p_flange) const;
   // Frame of each joint (after its rotation) in the base frame; [5] is the flange.
   [[nodiscard]] std::array<Eigen::Isometry3d, 6> T_base_joints(const JointVector& q) const;
   // Geometric Jacobian at the tool point, expressed in the base frame: [v; w] = J qdot.
