@@ -399,7 +399,12 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double cpu_s = common::process_cpu_s() - cpu0;
-  if (result.failure) out << "FAILED:    " << result.failure->to_string() << '\n';
+  if (result.failure) {
+    out << "FAILED:    " << result.failure->to_string() << '\n';
+    for (const sim::ContactTruth& c : cell.contacts())  // diagnosis: what touched at the end
+      out << fmt::format("contact:   {} / {}: {:.1f} N (ground truth)\n", c.geom1, c.geom2,
+                         c.normal_force_n);
+  }
   out << "check:     ground truth (independent of the run): " << truth.shown_facelets << " — "
       << (solved ? "solved" : "NOT solved") << ", " << truth.completed_quarter_turns
       << " quarter turns done\n";
@@ -480,6 +485,13 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
     summary["failure"] = {{"t_s", f.t_s},         {"stage", f.stage}, {"phase", f.phase},
                           {"process", f.process}, {"skill", f.skill}, {"guard", f.guard},
                           {"cause", f.cause}};
+    // Diagnosis only: what touched what when the run stopped (the simulator's contacts).
+    nlohmann::json contacts = nlohmann::json::array();
+    for (const sim::ContactTruth& c : cell.contacts())
+      contacts.push_back({{"geoms", {c.geom1, c.geom2}},
+                          {"distance_m", c.distance_m},
+                          {"normal_force_n", c.normal_force_n}});
+    summary["failure"]["contacts_truth"] = contacts;
   }
   std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
   if (!r.plan.is_null()) std::ofstream(dir / "plan.json") << r.plan.dump(2) << '\n';

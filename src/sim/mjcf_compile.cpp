@@ -1,5 +1,7 @@
 #include "sim/mjcf_compile.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -21,6 +23,12 @@ ModelPtr compile_mjcf(const std::string& xml, const std::string& what) {
   mj_deleteVFS(vfs.get());
   if (m == nullptr) throw std::runtime_error("MuJoCo rejected " + what + ": " + error);
   return ModelPtr(m);
+}
+
+std::string geom_name(const mjModel* m, int g) {
+  if (const char* n = mj_id2name(m, mjOBJ_GEOM, g); n != nullptr && *n != '\0') return n;
+  const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
+  return fmt::format("{} (geom {})", body != nullptr ? body : "world", g);
 }
 
 }  // namespace bimanip::sim

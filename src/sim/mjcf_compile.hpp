@@ -21,4 +21,7 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 // Throws std::runtime_error with MuJoCo's message (prefixed by `what`) if it rejects the XML.
 ModelPtr compile_mjcf(const std::string& xml, const std::string& what);
 
+// The geom's name, or its body's and its index when it has none (for messages).
+std::string geom_name(const mjModel* m, int g);
+
 }  // namespace bimanip::sim

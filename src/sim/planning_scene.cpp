@@ -28,12 +28,6 @@ constexpr int kCubeBit = 1;
 
 enum class Group { World, Arm1, Arm2, Cube };
 
-std::string geom_name(const mjModel* m, int g) {
-  if (const char* n = mj_id2name(m, mjOBJ_GEOM, g); n != nullptr && *n != '\0') return n;
-  const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
-  return fmt::format("{} (geom {})", body != nullptr ? body : "world", g);
-}
-
 // The box obstacles, appended to the world body of the generated MJCF.
 std::string with_boxes(std::string xml, const std::vector<ObstacleBox>& boxes) {
   std::string geoms;

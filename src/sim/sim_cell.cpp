@@ -337,6 +337,25 @@ effector::Wrench SimCell::gripper_gravity_wrench(Arm arm) const {
 std::array<int, 2> SimCell::contacts_and_constraints() const {
   return {impl_->d->ncon, impl_->d->nefc};
 }
+
+std::vector<ContactTruth> SimCell::contacts() const {
+  const mjModel* m = impl_->m.get();
+  mjData* d = impl_->d.get();
+  std::vector<ContactTruth> out;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    // One body tree with itself: the cube's layers on each other, an arm's jaws on each other.
+    if (m->body_rootid[m->geom_bodyid[con.geom1]] == m->body_rootid[m->geom_bodyid[con.geom2]])
+      continue;
+    mjtNum f[6];
+    mj_contactForce(m, d, c, f);
+    out.push_back({geom_name(m, con.geom1), geom_name(m, con.geom2), con.dist, f[0]});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return a.normal_force_n > b.normal_force_n; });
+  return out;
+}
+
 const std::string& SimCell::mjcf() const { return impl_->xml; }
 
 std::span<const double> SimCell::qpos() const {

@@ -163,6 +163,11 @@ TEST(RunCli, FailedStageIsNamedAndOutputsKept) {
   EXPECT_EQ(s["failure"]["stage"], "turn 1/1 R");
   EXPECT_EQ(s["failure"]["guard"], "jam_persists");
   EXPECT_EQ(s["quarter_turns_truth"], 0);
+  // For diagnosis, what touched when it stopped: the jaws still on the jammed cube.
+  const nlohmann::json& contacts = s["failure"]["contacts_truth"];
+  ASSERT_FALSE(contacts.empty());
+  EXPECT_THAT(contacts[0]["geoms"].dump(), HasSubstr("_pad"));
+  EXPECT_THAT(r.out, HasSubstr("contact:"));
   EXPECT_GT(count_lines(dir / "events.jsonl"), 0);
   // The kept event log is JSON line by line, and records the one failure the summary names.
   std::ifstream events(dir / "events.jsonl");

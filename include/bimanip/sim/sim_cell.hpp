@@ -27,6 +27,13 @@ struct CubeTruth {
   int jams = 0;  // how many turn starts jammed so far
 };
 
+// One contact of the last step, as MuJoCo has it (diagnosis only: a failed run lists what touched).
+struct ContactTruth {
+  std::string geom1, geom2;
+  double distance_m = 0;  // negative: penetration
+  double normal_force_n = 0;
+};
+
 class SimCell final : public effector::CellHardware {
  public:
   SimCell(const robot::CellModel& model, const SimConfig& config);
@@ -67,6 +74,8 @@ class SimCell final : public effector::CellHardware {
   [[nodiscard]] effector::Wrench gripper_gravity_wrench(effector::Arm arm) const;
   // MuJoCo's contact count and constraint rows of the last step (for benchmarks).
   [[nodiscard]] std::array<int, 2> contacts_and_constraints() const;
+  // The last step's contacts (diagnosis only), strongest first; the cube's own layers excluded.
+  [[nodiscard]] std::vector<ContactTruth> contacts() const;
   [[nodiscard]] const std::string& mjcf() const;
   // MuJoCo's whole position vector (replay and diagnosis: `bimanip run` records it), and the name
   // of each entry: the joint's for a 1-dof joint, "<joint>.<k>" for a free or ball joint's k-th.
