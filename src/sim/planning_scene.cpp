@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bimanip/robot/arm_kinematics.hpp"
 #include "sim/mjcf_compile.hpp"
 #include "sim/mjcf_generator.hpp"
 #include "sim/mjcf_names.hpp"
@@ -93,6 +94,7 @@ struct PlanningScene::Mujoco {
   std::set<std::pair<int, int>> allowed;   // geom pairs (low, high) of one arm that always touch
   std::array<std::vector<int>, 2> bodies;  // per arm, for moving_points
   std::array<int, 2> tool_site{};
+  std::vector<robot::ArmKinematics> kin;  // per arm: where an attached cube is
 
   // Puts one arm's joints into the scratch state (kinematics not run).
   void set_arm(Arm a, const effector::JointVector& q) {
@@ -109,6 +111,7 @@ PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions
   mj_->m = compile_mjcf(xml, "the planning scene's MJCF");
   mjModel* m = mj_->m.get();
   mj_->d.reset(mj_makeData(m));
+  for (const Arm a : {Arm::A1, Arm::A2}) mj_->kin.emplace_back(model_.arms[index(a)]);
 
   // Which group each geom belongs to: the subtree of an arm's base, of the cube, or the world.
   const auto root_group = [&](int body) {
@@ -159,10 +162,7 @@ PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions
   const int free = mj_name2id(m, mjOBJ_JOINT, "cube_free");
   mj_->cube_qpos = free >= 0 ? m->jnt_qposadr[free] : -1;
   for (int i = 0; i < m->nq; ++i) mj_->d->qpos[i] = m->qpos0[i];
-  for (const Arm a : {Arm::A1, Arm::A2})
-    for (int k = 0; k < 2; ++k)
-      if (const int adr = mj_->jaw_qpos[index(a)][static_cast<std::size_t>(k)]; adr >= 0)
-        mj_->d->qpos[adr] = options_.jaw_width_m / 2;
+  for (const Arm a : {Arm::A1, Arm::A2}) set_jaw_width(a, options_.jaw_width_m);
   set_cube_pose(model_.T_world_cube_home);
 
   // One arm's pairs that touch in its zero pose or in nearly every random pose are allowed.
@@ -217,6 +217,30 @@ const effector::JointVector& PlanningScene::joint_positions(Arm arm) const {
   return q_[static_cast<std::size_t>(index(arm))];
 }
 
+void PlanningScene::set_jaw_width(Arm arm, double width_m) {
+  for (const int adr : mj_->jaw_qpos[static_cast<std::size_t>(index(arm))])
+    if (adr >= 0) mj_->d->qpos[adr] = width_m / 2;
+}
+
+void PlanningScene::attach_cube(Arm holder, const Eigen::Isometry3d& T_tool_cube, bool meets_post) {
+  attached_ = Attached{holder, T_tool_cube};
+  set_world_meets_cube(true, meets_post);
+}
+
+void PlanningScene::detach_cube() {
+  attached_.reset();
+  set_world_meets_cube(false, false);
+}
+
+void PlanningScene::set_world_meets_cube(bool on, bool post_too) {
+  mjModel* m = mj_->m.get();
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (mj_->group[static_cast<std::size_t>(g)] != Group::World) continue;
+    const bool meets = on && (post_too || geom_name(m, g) != "pedestal");
+    m->geom_conaffinity[g] = meets ? (kArmBit | kCubeBit) : kArmBit;
+  }
+}
+
 void PlanningScene::set_cube_pose(const Eigen::Isometry3d& T) {
   if (mj_->cube_qpos < 0) return;
   mjtNum* q = mj_->d->qpos + mj_->cube_qpos;
@@ -239,13 +263,28 @@ std::optional<Collision> PlanningScene::collision(Arm arm, const effector::Joint
   mjData* d = mj_->d.get();
   for (const Arm a : {Arm::A1, Arm::A2})
     mj_->set_arm(a, a == arm ? q : q_[static_cast<std::size_t>(index(a))]);
+  if (attached_) {
+    const Arm h = attached_->holder;
+    const effector::JointVector& qh = h == arm ? q : q_[static_cast<std::size_t>(index(h))];
+    set_cube_pose(model_.T_world_base[index(h)] *
+                  mj_->kin[static_cast<std::size_t>(index(h))].T_base_tool(qh) *
+                  attached_->T_tool_cube);
+  }
   mj_kinematics(m, d);
   mj_collision(m, d);
+  const Group holder = !attached_                     ? Group::World
+                       : attached_->holder == Arm::A1 ? Group::Arm1
+                                                      : Group::Arm2;
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     if (con.dist >= padding) continue;
     const std::pair<int, int> p(std::min(con.geom1, con.geom2), std::max(con.geom1, con.geom2));
     if (mj_->allowed.count(p) != 0) continue;
+    const Group g1 = mj_->group[static_cast<std::size_t>(con.geom1)];
+    const Group g2 = mj_->group[static_cast<std::size_t>(con.geom2)];
+    if (attached_ && ((g1 == Group::Cube && g2 == holder) || (g2 == Group::Cube && g1 == holder)))
+      continue;
+    if (arms_only_ && (g1 == Group::World || g2 == Group::World)) continue;
     return Collision{geom_name(m, con.geom1), geom_name(m, con.geom2), con.dist};
   }
   return std::nullopt;

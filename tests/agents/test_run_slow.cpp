@@ -116,6 +116,17 @@ TEST(RunSlow, Arm2BaseOff2mmAndHalfADegreeEndsSolved) {
                     2);
 }
 
+// The cube 5 mm / 3 degrees off (campaign seed 48's cube_pose draw): the planned carry before turn
+// 3 met the other arm where its release left it (57 N at the carrier's wrist); checked against the
+// arm where it stands, it goes around it.
+TEST(RunSlow, ACarryThatWouldMeetTheOtherArmGoesAroundIt) {
+  const nlohmann::json s = solved_with(
+      "carry",
+      "cube: {position_m: [0.00305475887, -0.00395833908, 1.2], rpy_rad: [0, 0, -0.0523598776]}\n",
+      48);
+  EXPECT_GE(s["carries_rerouted"].get<int>(), 1);
+}
+
 // Half a degree of base error is 11 mm at the cube (1.3 m above the base): the hands sight the cube
 // with their eye cameras before each approach and reach it where it is, in four directions on the
 // arm without the localizing camera and one on the arm with it (which sees the cube 14.7 mm off).
@@ -128,8 +139,8 @@ TEST(RunSlow, EitherArmsBaseOffInAnyDirectionEndsSolved) {
       "arm1, position_m: [-0.0012, 0.0012, -0.0010], rpy_rad: [-0.005, 0.004, 0.006]"};
   int n = 0;
   for (const char* e : errors) {
-    const nlohmann::json s = solved_with("base-" + std::to_string(++n),
-                                         std::string("faults: {base_error: {arm: ") + e + "}}\n", 11);
+    const nlohmann::json s = solved_with(
+        "base-" + std::to_string(++n), std::string("faults: {base_error: {arm: ") + e + "}}\n", 11);
     EXPECT_TRUE(s["final_checks"]["on_post"].get<bool>()) << e;
   }
 }

@@ -48,6 +48,37 @@ TEST(PlanningScene, TheOtherArmIsAnObstacleWhereItWasSet) {
   EXPECT_FALSE(scene.collision_free(Arm::A1, *q));
 }
 
+TEST(PlanningScene, AnAttachedCubeMovesWithItsHolderWhoseJawsMayTouchIt) {
+  // Each arm's tool at the cube's centre on its post, approaching it along the base's y.
+  const auto tool_at_cube = [](Arm arm) {
+    const auto i = static_cast<std::size_t>(index(arm));
+    Eigen::Isometry3d T = model().T_world_base[i].inverse() * model().T_world_cube_home;
+    T.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    return robot::ArmKinematics(model().arms[i]).inverse_nearest(T, JointVector::Zero());
+  };
+  const auto q1 = tool_at_cube(Arm::A1), q2 = tool_at_cube(Arm::A2);
+  ASSERT_TRUE(q1 && q2);
+  PlanningScene scene(model());
+  const auto in_cube = scene.collision(Arm::A1, *q1);
+  ASSERT_TRUE(in_cube.has_value());
+  EXPECT_NE((in_cube->a + in_cube->b).find("cube_"), std::string::npos);
+  // Held by arm1 where its tool is, the cube is no obstacle to arm1...
+  const Eigen::Isometry3d T_tool_cube =
+      (model().T_world_base[0] * robot::ArmKinematics(model().arms[0]).T_base_tool(*q1)).inverse() *
+      model().T_world_cube_home;
+  scene.attach_cube(Arm::A1, T_tool_cube);
+  EXPECT_TRUE(scene.collision_free(Arm::A1, *q1));
+  // ...and goes where arm1 goes: at arm1's viewing pose it has left the post, where arm2's tool
+  // met it before.
+  scene.set_joint_positions(Arm::A1, above());
+  EXPECT_TRUE(scene.collision_free(Arm::A2, *q2));
+  scene.detach_cube();
+  scene.set_cube_pose(model().T_world_cube_home);
+  const auto c = scene.collision(Arm::A2, *q2);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NE((c->a + c->b).find("cube_"), std::string::npos) << c->a << " / " << c->b;
+}
+
 TEST(PlanningScene, ABoxFromTheConfigIsAnObstacle) {
   PlanningSceneOptions o;
   ObstacleBox box;

@@ -20,6 +20,27 @@
 
 namespace bimanip::agents {
 
+// A carry as the MP is about to send it: the carrier's measured joints and the plan's via-points,
+// the other arm where it stands now (measured: the plan had it elsewhere, or moving), both jaws'
+// measured openings, and the grip.
+struct CarryQuery {
+  Arm carrier = Arm::A1;
+  task::JointVector start = task::JointVector::Zero();
+  std::vector<task::JointVector> via;
+  task::JointVector other = task::JointVector::Zero();
+  double carrier_jaw_width_m = 0.0;
+  double other_jaw_width_m = 0.0;
+  Eigen::Isometry3d T_tool_cube = Eigen::Isometry3d::Identity();
+};
+// The via-points to send, whether they are not the plan's, and what the check found (empty: the
+// plan's path is clear).
+struct CarryPath {
+  std::vector<task::JointVector> via;
+  std::string detail;
+  bool rerouted = false;
+};
+using CarryChecker = std::function<CarryPath(const CarryQuery&)>;
+
 struct PlanExecutionOptions {
   double pre_grasp_offset_m = 0.06;  // where the step's route ends (task::ViaPointOptions)
   double grip_force_n = 40.0;        // the jaws' force set-point
@@ -36,6 +57,9 @@ struct PlanExecutionOptions {
   // turns are measured against (summary.png, the campaign), not set-points.
   double turn_torque_limit_nm = 2.5;
   double internal_force_limit_n = 15.0;
+  // Checks each carry against the other arm before it is sent (none: sent as planned). The app
+  // gives one on the cell's planning scene (sim::PlanningScene, the cube attached to the carrier).
+  CarryChecker carry_checker;
   // Below the layers' break-away torque, so backing off frees a jam without turning the layer
   // back (cube.breakaway_torque_nm is 0.6 N m in config/cell.yaml's cube).
   double wiggle_torque_nm = 0.4;
@@ -93,6 +117,8 @@ class PlanExecution final : public Task {
   [[nodiscard]] int turns_planned() const { return turns_planned_; }
   [[nodiscard]] int steps_started() const { return static_cast<int>(next_step_); }
   [[nodiscard]] int steps_planned() const { return static_cast<int>(steps_.size()); }
+  // Carries the checker sent another way than planned.
+  [[nodiscard]] int carries_rerouted() const { return carries_rerouted_; }
   // Called with one line per confirmed turn (for the run's console output).
   void on_turn(std::function<void(const TurnRecord&)> f) { on_turn_ = std::move(f); }
 
@@ -100,6 +126,7 @@ class PlanExecution final : public Task {
   Phase phase_for(const task::SkillStep& step);
   [[nodiscard]] SkillCommand command_for(const task::SkillStep& step) const;
   void count_looks(const PhaseOutcome& last);
+  void check_carry(const task::SkillStep& step, Phase& p);
   void end_turn(const PhaseOutcome& last);
   [[nodiscard]] std::string stage_of(const task::SkillStep& step) const;
 
@@ -118,6 +145,7 @@ class PlanExecution final : public Task {
       {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}};
   std::function<void(const TurnRecord&)> on_turn_;
   LookCounts looks_;
+  int carries_rerouted_ = 0;
 };
 
 }  // namespace bimanip::agents

@@ -51,6 +51,19 @@ class PlanningScene {
   void set_joint_positions(effector::Arm arm, const effector::JointVector& q);
   [[nodiscard]] const effector::JointVector& joint_positions(effector::Arm arm) const;
   void set_cube_pose(const Eigen::Isometry3d& T_world_cube);
+  // The arm's jaw opening (PlanningSceneOptions::jaw_width_m until set): an arm that has just
+  // released stands with its jaws wide open.
+  void set_jaw_width(effector::Arm arm, double width_m);
+  // The cube held by `holder` (MoveIt's attached object): it moves with that arm's tool at
+  // `T_tool_cube`, and the holder's own geoms may touch it (its jaws grip it); the other arm and
+  // the table may not, nor its post with `meets_post` (else it may: a carry lifts the cube off it
+  // and puts it back on it). A cube left standing meets only the arms.
+  void attach_cube(effector::Arm holder, const Eigen::Isometry3d& T_tool_cube,
+                   bool meets_post = false);
+  void detach_cube();
+  // Only the arms' pairs with each other (and with the attached cube) count: what a path planned
+  // without the other arm must be checked for.
+  void set_arms_only(bool on) { arms_only_ = on; }
 
   // The first collision of `arm` at `q` (the other arm where it was set), if any; closer than
   // `padding_m` + `extra_m` (extra_m within -padding_m, a penetration, and max_extra_padding_m).
@@ -72,8 +85,15 @@ class PlanningScene {
   robot::CellModel model_;
   PlanningSceneOptions options_;
   std::unique_ptr<Mujoco> mj_;
+  void set_world_meets_cube(bool on, bool post_too);
   std::array<effector::JointVector, 2> q_{effector::JointVector::Zero(),
-                                         effector::JointVector::Zero()};
+                                          effector::JointVector::Zero()};
+  struct Attached {
+    effector::Arm holder;
+    Eigen::Isometry3d T_tool_cube;
+  };
+  std::optional<Attached> attached_;
+  bool arms_only_ = false;
   long long checks_ = 0;
 };
 
