@@ -125,7 +125,9 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
                       effector::name(step.arm), task::purpose_name(step.purpose)),
           {{step.arm, command_for(step)}},
           {}};
-  if (step.skill == task::SkillKind::Transfer && options_.carry_checker) check_carry(step, p);
+  const bool transit = step.skill == task::SkillKind::Transfer ||
+                       (step.skill == task::SkillKind::Reach && !step.via.empty());
+  if (transit && options_.transit_checker) check_transit(step, p);
   // A half turn by one wrist is two quarter turns: each Turn folds its admittance offset into the
   // reference when it starts, and the offset is bounded (2 rad, PositionForceConfig).
   if (step.skill == task::SkillKind::Turn && std::abs(step.angle_rad) > M_PI / 2 + 1e-6) {
@@ -152,24 +154,33 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   return p;
 }
 
-// The plan checked its carries against nothing: the other arm stands where its last step left it,
-// which the plan did not know (it counts the other's next Reach as moving during the carry).
-void PlanExecution::check_carry(const task::SkillStep& step, Phase& p) {
-  CarryQuery q;
-  q.carrier = step.arm;
-  const effector::ArmSensors carrier = io_->hardware().read(step.arm);
+// The plan checked its transits against nothing: the other arm stands where its last step left
+// it, which the plan did not know (it counts the other's next Reach as moving during a carry).
+void PlanExecution::check_transit(const task::SkillStep& step, Phase& p) {
+  const bool carry = step.skill == task::SkillKind::Transfer;
+  const effector::ArmSensors mover = io_->hardware().read(step.arm);
   const effector::ArmSensors other_arm = io_->hardware().read(other(step.arm));
-  q.start = carrier.joints.position;
+  TransitQuery q;
+  q.arm = step.arm;
+  q.start = mover.joints.position;
   q.via = step.via;
   q.other = other_arm.joints.position;
-  q.carrier_jaw_width_m = carrier.gripper.width_m;
+  q.jaw_width_m = mover.gripper.width_m;
   q.other_jaw_width_m = other_arm.gripper.width_m;
-  q.T_tool_cube = step.T_world_tool.inverse() * step.T_world_cube;  // the grip held throughout
-  const CarryPath path = options_.carry_checker(q);
+  if (carry) {
+    q.cube = TransitQuery::Cube::Carried;
+    q.T_tool_cube = step.T_world_tool.inverse() * step.T_world_cube;  // the grip held throughout
+  } else if (holding_[other(step.arm)]) {
+    q.cube = TransitQuery::Cube::HeldByOther;  // where the holder's last step put its tool
+    q.T_tool_cube = planned_tool_[other(step.arm)].inverse() * step.T_world_cube;
+  } else {
+    q.T_world_cube = step.T_world_cube;
+  }
+  const TransitPath path = options_.transit_checker(q);
   if (!path.detail.empty()) p.name += " — " + path.detail;
   if (!path.rerouted) return;
   p.skills.front().command.parameters.set("path", config_path(path.via));
-  ++carries_rerouted_;
+  ++rerouted_[carry ? 0 : 1];
 }
 
 void PlanExecution::sample(const effector::CellHardware& hw) {

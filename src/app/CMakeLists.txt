@@ -10,11 +10,11 @@ target_include_directories(bimanip_cube_view_reader PUBLIC ${PROJECT_SOURCE_DIR}
 target_link_libraries(bimanip_cube_view_reader PUBLIC bimanip::agents bimanip::vision PRIVATE fmt::fmt)
 bimanip_warnings(bimanip_cube_view_reader)
 
-# The MP's carry check on the cell's planning scene, apart so that its test links it alone.
-add_library(bimanip_carry_check STATIC carry_check.cpp)
-target_include_directories(bimanip_carry_check PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(bimanip_carry_check PUBLIC bimanip::agents bimanip::planning PRIVATE fmt::fmt)
-bimanip_warnings(bimanip_carry_check)
+# The MP's transit check on the cell's planning scene, apart so that its test links it alone.
+add_library(bimanip_transit_check STATIC transit_check.cpp)
+target_include_directories(bimanip_transit_check PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bimanip_transit_check PUBLIC bimanip::agents bimanip::planning PRIVATE fmt::fmt)
+bimanip_warnings(bimanip_transit_check)
 
 # What the command shows of a run besides its files (the programs it drives, ffmpeg and gnuplot,
 # what it draws with them, the progress line), apart so that their tests link them alone.
@@ -72,7 +72,7 @@ if(TARGET bimanip_web)  # `bimanip view` serves the page: built with the command
   add_dependencies(bimanip_cli bimanip_web)
 endif()
 target_link_libraries(bimanip_cli PRIVATE bimanip_app_tools)
-target_link_libraries(bimanip_cli PRIVATE bimanip_carry_check)
+target_link_libraries(bimanip_cli PRIVATE bimanip_transit_check)
 bimanip_warnings(bimanip_cli)
 # Under the sanitizers the CLI's sources (CLI11-heavy) compile 2.5x slower at -O1 than at -O0
 # (g++: 49 s against 20 s for plan_commands.cpp), and the CLI tests spend their time in the

@@ -12,7 +12,6 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "app/carry_check.hpp"
 #include "app/cube_view_reader.hpp"
 #include "app/run_progress.hpp"
 #include "app/run_recording.hpp"
@@ -20,6 +19,7 @@
 #include "app/run_video.hpp"
 #include "app/sim_config_loading.hpp"
 #include "app/sticker_grid_localizer.hpp"
+#include "app/transit_check.hpp"
 #include "bimanip/agents/cube_task.hpp"
 #include "bimanip/agents/lock_step.hpp"
 #include "bimanip/common/clock.hpp"
@@ -367,10 +367,10 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   }
   tc.print = [&progress](const std::string& line) { progress.print(line); };
   tc.execution.turn_control = o.turn_control;
-  planning::seed_planner_rng(o.seed);  // a rerouted carry reproduces with its seed
-  CarryCheck carry_check(model);
-  tc.execution.carry_checker = [&carry_check](const agents::CarryQuery& q) {
-    return carry_check(q);
+  planning::seed_planner_rng(o.seed);  // a rerouted transit reproduces with its seed
+  TransitCheck transit_check(model);
+  tc.execution.transit_checker = [&transit_check](const agents::TransitQuery& q) {
+    return transit_check(q);
   };
   tc.strategy = o.strategy;
   agents::CubeTask task(io, task::load_planner_config(task::default_planner_config_path()), solver,
@@ -456,9 +456,11 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"turns_done", task.execution() ? task.execution()->turns().size() : 0},
       {"turn_limits", turn_limits_json(task.execution())},
       {"reach_looks", looks_json(task.execution())},
-      // Carries sent around the other arm (the plan's path met it where it stood).
+      // Transits sent around the other arm or the cube (the plan's path met them where they
+      // stood), and RRT-Connect's computing time for them.
       {"carries_rerouted", task.execution() != nullptr ? task.execution()->carries_rerouted() : 0},
-      {"carry_planning_ms", carry_check.planning_ms()},
+      {"reaches_rerouted", task.execution() != nullptr ? task.execution()->reaches_rerouted() : 0},
+      {"transit_planning_ms", transit_check.planning_ms()},
       {"final_look", r.final_look},
       {"final_vision_solved",
        r.final_vision_solved ? nlohmann::json(*r.final_vision_solved) : nlohmann::json()},

@@ -8,6 +8,7 @@
 // sensor confirmation are the Turn automaton's); Release opens compliant, retreats and leaves
 // through the step's via-points; Transfer is a Move of the held cube along its carry path.
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -20,26 +21,31 @@
 
 namespace bimanip::agents {
 
-// A carry as the MP is about to send it: the carrier's measured joints and the plan's via-points,
-// the other arm where it stands now (measured: the plan had it elsewhere, or moving), both jaws'
-// measured openings, and the grip.
-struct CarryQuery {
-  Arm carrier = Arm::A1;
+// A transit as the MP is about to send it (a carry, or a Reach's route to its pre-grasp pose): the
+// arm's measured joints and the plan's via-points, the other arm where it stands now (measured:
+// the plan had it elsewhere, or moving), both jaws' measured openings, and where the cube is.
+struct TransitQuery {
+  enum class Cube { Carried, HeldByOther, Standing };
+  Arm arm = Arm::A1;
   task::JointVector start = task::JointVector::Zero();
   std::vector<task::JointVector> via;
   task::JointVector other = task::JointVector::Zero();
-  double carrier_jaw_width_m = 0.0;
+  double jaw_width_m = 0.0;
   double other_jaw_width_m = 0.0;
+  Cube cube = Cube::Standing;
+  // Carried or held: the cube in its holder's tool frame; standing: where it stands. A carry's
+  // last via-point puts the cube down (its descent is checked against the other arm only).
   Eigen::Isometry3d T_tool_cube = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
 };
 // The via-points to send, whether they are not the plan's, and what the check found (empty: the
 // plan's path is clear).
-struct CarryPath {
+struct TransitPath {
   std::vector<task::JointVector> via;
   std::string detail;
   bool rerouted = false;
 };
-using CarryChecker = std::function<CarryPath(const CarryQuery&)>;
+using TransitChecker = std::function<TransitPath(const TransitQuery&)>;
 
 struct PlanExecutionOptions {
   double pre_grasp_offset_m = 0.06;  // where the step's route ends (task::ViaPointOptions)
@@ -57,9 +63,9 @@ struct PlanExecutionOptions {
   // turns are measured against (summary.png, the campaign), not set-points.
   double turn_torque_limit_nm = 2.5;
   double internal_force_limit_n = 15.0;
-  // Checks each carry against the other arm before it is sent (none: sent as planned). The app
-  // gives one on the cell's planning scene (sim::PlanningScene, the cube attached to the carrier).
-  CarryChecker carry_checker;
+  // Checks each carry and each Reach's route against the other arm and the cube before it is sent
+  // (none: sent as planned). The app gives one on the cell's planning scene (sim::PlanningScene).
+  TransitChecker transit_checker;
   // Below the layers' break-away torque, so backing off frees a jam without turning the layer
   // back (cube.breakaway_torque_nm is 0.6 N m in config/cell.yaml's cube).
   double wiggle_torque_nm = 0.4;
@@ -117,8 +123,9 @@ class PlanExecution final : public Task {
   [[nodiscard]] int turns_planned() const { return turns_planned_; }
   [[nodiscard]] int steps_started() const { return static_cast<int>(next_step_); }
   [[nodiscard]] int steps_planned() const { return static_cast<int>(steps_.size()); }
-  // Carries the checker sent another way than planned.
-  [[nodiscard]] int carries_rerouted() const { return carries_rerouted_; }
+  // Transits the checker sent another way than planned: carries, Reach routes.
+  [[nodiscard]] int carries_rerouted() const { return rerouted_[0]; }
+  [[nodiscard]] int reaches_rerouted() const { return rerouted_[1]; }
   // Called with one line per confirmed turn (for the run's console output).
   void on_turn(std::function<void(const TurnRecord&)> f) { on_turn_ = std::move(f); }
 
@@ -126,7 +133,7 @@ class PlanExecution final : public Task {
   Phase phase_for(const task::SkillStep& step);
   [[nodiscard]] SkillCommand command_for(const task::SkillStep& step) const;
   void count_looks(const PhaseOutcome& last);
-  void check_carry(const task::SkillStep& step, Phase& p);
+  void check_transit(const task::SkillStep& step, Phase& p);
   void end_turn(const PhaseOutcome& last);
   [[nodiscard]] std::string stage_of(const task::SkillStep& step) const;
 
@@ -145,7 +152,7 @@ class PlanExecution final : public Task {
       {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}};
   std::function<void(const TurnRecord&)> on_turn_;
   LookCounts looks_;
-  int carries_rerouted_ = 0;
+  std::array<int, 2> rerouted_{0, 0};  // carries, reaches
 };
 
 }  // namespace bimanip::agents

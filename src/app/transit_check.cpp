@@ -1,0 +1,117 @@
+#include "app/transit_check.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+
+#include "bimanip/control/joint_path_trajectory.hpp"
+
+namespace bimanip::app {
+
+using Cube = agents::TransitQuery::Cube;
+
+namespace {
+constexpr int kPlanTries = 3;           // RRT-Connect draws anew each try
+constexpr double kSampleStepS = 0.005;  // along the trajectory; the dense check fills in between
+}  // namespace
+
+TransitCheck::TransitCheck(const robot::CellModel& model)
+    : model_(model), scene_(model_), planner_(scene_) {}
+
+// A held cube meets the post only when asked: a carry lifts it off the post and puts it back, and
+// the other arm may hold it there.
+void TransitCheck::set_scene(const agents::TransitQuery& q, bool cube_meets_post) {
+  scene_.set_joint_positions(effector::other(q.arm), q.other);
+  scene_.set_jaw_width(q.arm, q.jaw_width_m);
+  scene_.set_jaw_width(effector::other(q.arm), q.other_jaw_width_m);
+  switch (q.cube) {
+    case Cube::Carried:
+      scene_.attach_cube(q.arm, q.T_tool_cube, cube_meets_post);
+      break;
+    case Cube::HeldByOther:
+      scene_.attach_cube(effector::other(q.arm), q.T_tool_cube, false);
+      break;
+    case Cube::Standing:
+      scene_.detach_cube();
+      scene_.set_cube_pose(q.T_world_cube);
+      break;
+  }
+}
+
+std::optional<std::string> TransitCheck::meets(const agents::TransitQuery& q,
+                                               const std::vector<effector::JointVector>& via,
+                                               bool whole_scene) {
+  std::vector<effector::JointVector> points{q.start};
+  points.insert(points.end(), via.begin(), via.end());
+  // The blends' shape depends on the via-points alone; the limits only time it.
+  const control::JointLimits l =
+      control::scaled_joint_limits(model_.arms[static_cast<std::size_t>(index(q.arm))], 1.0);
+  const control::JointPathTrajectory traj(points, l.velocity, l.acceleration);
+  // A carry's descent: heading for its last point, the placement.
+  const int descent = q.cube == Cube::Carried ? static_cast<int>(points.size()) - 1
+                                              : static_cast<int>(points.size());
+  std::array<planning::Path, 2> parts;  // before the descent, the descent
+  std::array<double, 2> t0{0, 0};
+  for (double t = 0; t < traj.duration(); t += kSampleStepS) {
+    const std::size_t k = traj.heading_for(t) < descent ? 0 : 1;
+    if (k == 1 && parts[1].empty()) {
+      t0[1] = t;
+      if (!parts[0].empty()) parts[1].push_back(parts[0].back());
+    }
+    parts[k].push_back(traj.sample(t).position);
+  }
+  parts[parts[1].empty() ? 0 : 1].push_back(traj.goal());
+  const planning::PlannerOptions checks;
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (parts[k].empty()) continue;
+    scene_.set_arms_only(k == 1 || !whole_scene);
+    const auto hit = planning::first_collision(scene_, q.arm, parts[k], checks.check_step_m,
+                                               checks.check_step_rad);
+    scene_.set_arms_only(false);
+    if (!hit) continue;
+    const double t = t0[k] + kSampleStepS * (static_cast<double>(hit->segment) + hit->fraction);
+    return fmt::format("{} / {} {:.2f} s into it, heading for via-point {}", hit->collision.a,
+                       hit->collision.b, t, traj.heading_for(t));
+  }
+  return std::nullopt;
+}
+
+// To the goal (for a carry the point above the placement, then its descent) in the whole scene;
+// the path as it will be followed checked again. A carry that starts from the post (its start
+// too near it) is planned with the post allowed.
+std::optional<std::vector<effector::JointVector>> TransitCheck::around(
+    const agents::TransitQuery& q) {
+  const bool carry = q.cube == Cube::Carried;
+  const effector::JointVector goal =
+      carry && q.via.size() >= 2 ? q.via[q.via.size() - 2] : q.via.back();
+  if (carry) {
+    set_scene(q, true);
+    if (!scene_.collision_free(q.arm, q.start)) set_scene(q, false);
+  }
+  for (int k = 0; k < kPlanTries; ++k) {
+    const planning::PathResult r = planner_.plan({q.arm, q.start, goal, 1.0});
+    planning_ms_ += r.planning_ms;
+    if (!r.success) return std::nullopt;
+    std::vector<effector::JointVector> via(r.path.begin() + 1, r.path.end());
+    if (carry) via.push_back(q.via.back());
+    if (!meets(q, via, true)) return via;
+  }
+  return std::nullopt;
+}
+
+agents::TransitPath TransitCheck::operator()(const agents::TransitQuery& q) {
+  if (q.via.empty()) return {q.via, ""};
+  set_scene(q, false);
+  agents::TransitPath out{q.via, ""};
+  if (const auto hit = meets(q, q.via, false)) {
+    const std::string found = "the planned path meets " + *hit;
+    if (const auto via = around(q))
+      out = {*via, found + fmt::format("; rerouted around it ({} via-points)", via->size()), true};
+    else
+      out.detail = found + "; no way around it found: as planned";
+  }
+  scene_.detach_cube();
+  return out;
+}
+
+}  // namespace bimanip::app
