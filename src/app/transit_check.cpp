@@ -11,8 +11,25 @@ namespace bimanip::app {
 using Cube = agents::TransitQuery::Cube;
 
 namespace {
-constexpr int kPlanTries = 3;           // RRT-Connect draws anew each try
-constexpr double kSampleStepS = 0.005;  // along the trajectory; the dense check fills in between
+constexpr int kPlanTries = 3;  // RRT-Connect draws anew each try
+// Samples along the trajectory (scanned every 0.5 ms) at most 0.01 rad of summed joint motion
+// apart: no point of the arm, within 1.5 m of every joint axis, moves more than 15 mm between two.
+// The quick pass needs each sample 8 mm clear beyond the padding (a point between two samples is
+// within 7.5 mm of one); only a part that fails it gets the dense check (1 mm / 0.5 deg).
+constexpr double kScanStepS = 0.0005;  // 5.5 mrad at the joints' summed top speeds
+constexpr double kSampleL1Rad = 0.01;
+constexpr double kQuickExtraM = 0.008;
+
+struct Samples {
+  planning::Path q;
+  std::vector<double> t;
+};
+
+bool quick_clear(sim::PlanningScene& scene, effector::Arm arm, const planning::Path& samples) {
+  for (const effector::JointVector& q : samples)
+    if (!scene.collision_free(arm, q, kQuickExtraM)) return false;
+  return true;
+}
 }  // namespace
 
 TransitCheck::TransitCheck(const robot::CellModel& model)
@@ -50,26 +67,44 @@ std::optional<std::string> TransitCheck::meets(const agents::TransitQuery& q,
   // A carry's descent: heading for its last point, the placement.
   const int descent = q.cube == Cube::Carried ? static_cast<int>(points.size()) - 1
                                               : static_cast<int>(points.size());
-  std::array<planning::Path, 2> parts;  // before the descent, the descent
-  std::array<double, 2> t0{0, 0};
-  for (double t = 0; t < traj.duration(); t += kSampleStepS) {
+  std::array<Samples, 2> parts;  // before the descent, the descent
+  effector::JointVector last = q.start;
+  const auto add = [&](std::size_t k, double t, const effector::JointVector& x) {
+    parts[k].q.push_back(x);
+    parts[k].t.push_back(t);
+    last = x;
+  };
+  // Each scan point kept where the next would be farther than the bound from the last one kept.
+  double t_prev = 0;
+  effector::JointVector prev = q.start;
+  std::size_t k_prev = 0;
+  add(0, 0, q.start);
+  for (double t = kScanStepS; t < traj.duration(); t += kScanStepS) {
     const std::size_t k = traj.heading_for(t) < descent ? 0 : 1;
-    if (k == 1 && parts[1].empty()) {
-      t0[1] = t;
-      if (!parts[0].empty()) parts[1].push_back(parts[0].back());
+    const effector::JointVector x = traj.sample(t).position;
+    if (k == 1 && parts[1].q.empty()) {
+      add(0, t_prev, prev);
+      add(1, t_prev, prev);
+    } else if ((x - last).lpNorm<1>() > kSampleL1Rad) {
+      add(k_prev, t_prev, prev);
     }
-    parts[k].push_back(traj.sample(t).position);
+    t_prev = t;
+    prev = x;
+    k_prev = k;
   }
-  parts[parts[1].empty() ? 0 : 1].push_back(traj.goal());
+  add(parts[1].q.empty() ? 0 : 1, traj.duration(), traj.goal());
   const planning::PlannerOptions checks;
   for (std::size_t k = 0; k < 2; ++k) {
-    if (parts[k].empty()) continue;
+    if (parts[k].q.empty()) continue;
     scene_.set_arms_only(k == 1 || !whole_scene);
-    const auto hit = planning::first_collision(scene_, q.arm, parts[k], checks.check_step_m,
-                                               checks.check_step_rad);
+    const bool quick = quick_clear(scene_, q.arm, parts[k].q);
+    const auto hit = quick ? std::nullopt
+                           : planning::first_collision(scene_, q.arm, parts[k].q,
+                                                       checks.check_step_m, checks.check_step_rad);
     scene_.set_arms_only(false);
     if (!hit) continue;
-    const double t = t0[k] + kSampleStepS * (static_cast<double>(hit->segment) + hit->fraction);
+    const std::vector<double>& ts = parts[k].t;
+    const double t = ts[hit->segment] + hit->fraction * (ts[hit->segment + 1] - ts[hit->segment]);
     return fmt::format("{} / {} {:.2f} s into it, heading for via-point {}", hit->collision.a,
                        hit->collision.b, t, traj.heading_for(t));
   }
