@@ -1,9 +1,9 @@
 #pragma once
 // The MP's transit check on the simulated cell's planning scene (agents::TransitChecker), for
 // carries and Reach routes. Each is checked as the arm will follow it, the blended trajectory
-// through the plan's via-points (control::JointPathTrajectory) sampled densely, against the other
-// arm where it stands (its jaws as measured) and the cube: attached to the carrier
-// (sim::PlanningScene::attach_cube), in the other arm's hand, or standing. A transit that meets
+// through the plan's via-points (control::JointPathTrajectory), against the other arm where it
+// stands (its jaws as measured) and the cube: attached to the carrier (attach_cube), in the other
+// arm's hand, or standing. A transit that meets
 // them is planned around them by RRT-Connect in the whole scene (for a carry to the point above
 // the placement, whose descent stays as planned); the new path is checked the same way before it
 // is sent. One with no way around goes as planned (its contact guard still stands), the finding
