@@ -158,8 +158,8 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
 // it, which the plan did not know (it counts the other's next Reach as moving during a carry).
 void PlanExecution::check_transit(const task::SkillStep& step, Phase& p) {
   const bool carry = step.skill == task::SkillKind::Transfer;
-  const effector::ArmSensors mover = io_->hardware().read(step.arm);
-  const effector::ArmSensors other_arm = io_->hardware().read(other(step.arm));
+  const effector::ArmSensors& mover = io_->hardware().read(step.arm);
+  const effector::ArmSensors& other_arm = io_->hardware().read(other(step.arm));
   TransitQuery q;
   q.arm = step.arm;
   q.start = mover.joints.position;

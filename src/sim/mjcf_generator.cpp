@@ -152,8 +152,8 @@ class Writer {
       if (top > 0.01) {
         Eigen::Vector3d c = T_cube.translation();
         c.z() = top / 2;
-        os_ << "<geom name=\"pedestal\" type=\"box\" size=\"" << kPedestalHalf << " "
-            << kPedestalHalf << " " << top / 2 << "\" pos=\"" << vec(c)
+        os_ << "<geom name=\"" << names::kPedestal << "\" type=\"box\" size=\"" << kPedestalHalf
+            << " " << kPedestalHalf << " " << top / 2 << "\" pos=\"" << vec(c)
             << "\" rgba=\"0.3 0.3 0.35 1\" contype=\"" << names::kStaticBit << "\" conaffinity=\""
             << names::kCubeBit << "\"/>\n";
       }

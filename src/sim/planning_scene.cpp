@@ -90,8 +90,9 @@ struct PlanningScene::Mujoco {
   std::array<std::array<int, kArmDof>, 2> qpos{};
   std::array<std::array<int, 2>, 2> jaw_qpos{};
   int cube_qpos = -1;
-  std::vector<Group> group;                // per geom
-  std::set<std::pair<int, int>> allowed;   // geom pairs (low, high) of one arm that always touch
+  int pedestal = -1;                      // the post's geom: a held cube may be allowed to touch it
+  std::vector<Group> group;               // per geom
+  std::set<std::pair<int, int>> allowed;  // geom pairs (low, high) of one arm that always touch
   std::array<std::vector<int>, 2> bodies;  // per arm, for moving_points
   std::array<int, 2> tool_site{};
   std::vector<robot::ArmKinematics> kin;  // per arm: where an attached cube is
@@ -161,6 +162,7 @@ PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions
   }
   const int free = mj_name2id(m, mjOBJ_JOINT, "cube_free");
   mj_->cube_qpos = free >= 0 ? m->jnt_qposadr[free] : -1;
+  mj_->pedestal = mj_name2id(m, mjOBJ_GEOM, names::kPedestal);
   for (int i = 0; i < m->nq; ++i) mj_->d->qpos[i] = m->qpos0[i];
   for (const Arm a : {Arm::A1, Arm::A2}) set_jaw_width(a, options_.jaw_width_m);
   set_cube_pose(model_.T_world_cube_home);
@@ -236,7 +238,7 @@ void PlanningScene::set_world_meets_cube(bool on, bool post_too) {
   mjModel* m = mj_->m.get();
   for (int g = 0; g < m->ngeom; ++g) {
     if (mj_->group[static_cast<std::size_t>(g)] != Group::World) continue;
-    const bool meets = on && (post_too || geom_name(m, g) != "pedestal");
+    const bool meets = on && (post_too || g != mj_->pedestal);
     m->geom_conaffinity[g] = meets ? (kArmBit | kCubeBit) : kArmBit;
   }
 }
