@@ -151,7 +151,41 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
   if (step.skill == task::SkillKind::Grasp) holding_[step.arm] = true;
   if (step.skill == task::SkillKind::Release) holding_[step.arm] = false;
   planned_tool_[step.arm] = step.T_world_tool;
-  return p;
+  if (!lifts_off_post(step)) return p;
+  pending_.push_back(std::move(p));
+  pending_.push_back(post_lift(step, true));
+  return post_lift(step, false);
+}
+
+bool PlanExecution::lifts_off_post(const task::SkillStep& step) const {
+  return step.skill == task::SkillKind::Turn && step.supported && options_.post_lift_m > 0 &&
+         holding_[other(step.arm)] && std::abs(step.axis_world.normalized().z()) < 0.5;
+}
+
+// Both hands move the cube straight up (down): the holder position-controlled, the turner
+// compliant with the same move as its feed-forward (the same profile: a different one loads the
+// chain through the turner's damping). Setting down, both aim 2 mm below where the cube stood; the
+// holder stops where the post takes it, looking for that only in the last 6 mm.
+Phase PlanExecution::post_lift(const task::SkillStep& step, bool down) const {
+  const Arm holder = other(step.arm);
+  const double h = options_.post_lift_m;
+  const auto lift = [&](bool leads) {
+    SkillCommand c;
+    c.skill = "lift";
+    c.label = down ? "set the cube down on the post" : "lift the cube off the post";
+    c.timeout_s = options_.skill_timeout_s;
+    c.parameters.set("height_m", down ? -(h + 0.002) : h)
+        .set("compliant", !leads)
+        .set("place", down && leads)
+        .set("place_after_m", down && leads ? std::max(0.0, h - 0.004) : 0.0)
+        .set("max_force_n", options_.max_contact_force_n);
+    return c;
+  };
+  return {stage_of(step),
+          fmt::format("{} {} and {} ({})", next_step_, down ? "set down" : "lift off the post",
+                      effector::name(holder), effector::name(step.arm)),
+          {{holder, lift(true)}, {step.arm, lift(false)}},
+          {}};
 }
 
 // The plan checked its transits against nothing: the other arm stands where its last step left
@@ -203,6 +237,17 @@ void PlanExecution::sample(const effector::CellHardware& hw) {
       std::max(r.peak_internal_force_n, 0.5 * (f[Arm::A1] - f[Arm::A2]).norm());
 }
 
+void PlanExecution::tally_turn(const PhaseOutcome& last) {
+  TurnRecord& r = turns_.back();
+  for (const SkillReport& k : last.skills) {
+    if (k.skill != "turn") continue;
+    // Each detection leads to a wiggle or a re-seat, or (the last) ends the turn as jammed.
+    r.jams_recovered += fired(k, "jam_retry") + fired(k, "jam_reseat");
+    r.jams_detected += fired(k, "jam_retry") + fired(k, "jam_reseat") + fired(k, "jam_persists");
+    r.confirmed = k.status == skill::Status::Succeeded;
+  }
+}
+
 void PlanExecution::end_turn(const PhaseOutcome& last) {
   in_turn_ = false;
   TurnRecord& r = turns_.back();
@@ -210,14 +255,6 @@ void PlanExecution::end_turn(const PhaseOutcome& last) {
   const effector::ArmSensors& s = io_->hardware().read(r.turner);
   r.measured_rad = s.joints.position[5] - q6_start_;
   r.width_change_m = s.gripper.width_m - width_start_;
-  r.confirmed = true;
-  for (const SkillReport& k : last.skills) {
-    if (k.skill != "turn") continue;
-    // Each detection leads to a wiggle or a re-seat, or (the last) ends the turn as jammed.
-    r.jams_recovered += fired(k, "jam_retry") + fired(k, "jam_reseat");
-    r.jams_detected += fired(k, "jam_retry") + fired(k, "jam_reseat") + fired(k, "jam_persists");
-    r.confirmed = r.confirmed && k.status == skill::Status::Succeeded;
-  }
   if (on_turn_) on_turn_(r);
 }
 
@@ -233,6 +270,12 @@ void PlanExecution::count_looks(const PhaseOutcome& last) {
 
 std::optional<Phase> PlanExecution::next(const PhaseOutcome* last) {
   if (last != nullptr) count_looks(*last);
+  if (last != nullptr && in_turn_) tally_turn(*last);
+  if (!pending_.empty()) {
+    Phase p = std::move(pending_.front());
+    pending_.pop_front();
+    return p;
+  }
   if (last != nullptr && in_turn_) end_turn(*last);
   if (next_step_ >= steps_.size()) return std::nullopt;
   return phase_for(steps_[next_step_++]);

@@ -339,7 +339,7 @@ class Writer {
       return vec(h);
     };
     os_ << "<body name=\"" << names::kCube << "\" " << pose_attrs(cube_start()) << ">\n"
-        << "<freejoint name=\"cube_free\"/>\n"
+        << "<freejoint name=\"" << names::kCubeFree << "\"/>\n"
         << "<inertial pos=\"0 0 0\" mass=\"" << m / 2 << "\" diaginertia=\""
         << vec(Eigen::Vector3d::Constant(m / 2 * s * s / 6)) << "\"/>\n";
     // The middle slab of each axis; only the active axis's one collides (see cube_mechanism).

@@ -44,6 +44,7 @@ inline constexpr const char* kCellCamera = "cell";
 inline constexpr const char* kCloseupCamera = "closeup";
 
 inline constexpr const char* kCube = "cube";
+inline constexpr const char* kCubeFree = "cube_free";  // the cube's free joint
 inline constexpr const char* kPedestal = "pedestal";  // the cube's post
 inline constexpr const char* kCubeSkin =
     "cube_skin";  // the cubies and stickers: seen, never touched

@@ -160,7 +160,7 @@ PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions
     }
     mj_->tool_site[i] = mj_name2id(m, mjOBJ_SITE, names::tool_site(a).c_str());
   }
-  const int free = mj_name2id(m, mjOBJ_JOINT, "cube_free");
+  const int free = mj_name2id(m, mjOBJ_JOINT, names::kCubeFree);
   mj_->cube_qpos = free >= 0 ? m->jnt_qposadr[free] : -1;
   mj_->pedestal = mj_name2id(m, mjOBJ_GEOM, names::kPedestal);
   for (int i = 0; i < m->nq; ++i) mj_->d->qpos[i] = m->qpos0[i];

@@ -290,6 +290,16 @@ void SimCell::set_joint_positions(Arm arm, const effector::JointVector& q) {
   s.read_sensors(arm);
 }
 
+void SimCell::set_cube_position(const Eigen::Vector3d& position) {
+  Impl& s = *impl_;
+  const int joint = mj_name2id(s.m.get(), mjOBJ_JOINT, names::kCubeFree);
+  if (joint < 0) throw std::logic_error("set_cube_position: the model has no cube free joint");
+  const int q = s.m->jnt_qposadr[joint], v = s.m->jnt_dofadr[joint];
+  for (int i = 0; i < 3; ++i) s.d->qpos[q + i] = position[i];
+  for (int i = 0; i < 6; ++i) s.d->qvel[v + i] = 0.0;
+  mj_forward(s.m.get(), s.d.get());
+}
+
 void SimCell::scramble(std::span<const cube::FaceTurn> turns) {
   for (const cube::FaceTurn& t : turns) impl_->cube->apply_turn(t);
 }

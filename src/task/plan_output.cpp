@@ -87,7 +87,8 @@ nlohmann::json plan_to_json(const PlanningCell& cell, const ManipulationPlan& pl
       step["turn"] = {{"move", turn_text(s.move)},
                       {"axis_world", vec(s.axis_world)},
                       {"angle_rad", s.angle_rad},
-                      {"with_previous", s.with_previous}};
+                      {"with_previous", s.with_previous},
+                      {"supported", s.supported}};
     if (s.skill == SkillKind::Transfer) step["T_world_cube"] = pose(s.T_world_cube);
     list.push_back(step);
   }

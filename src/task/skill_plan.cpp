@@ -29,12 +29,13 @@ class SkillWriter {
   void turn(const PlannedTurn& t) {
     const TurnOption& o = t.option;
     const auto& motion = cell_.motion();
+    const int placement = cell_.state(t.before.state[o.turner]).placement;
     emit(wrist_turn(t.move, o.turner, o.q_from, o.q_to, o.signed_quarters,
-                    motion.turn_s(o.turner, o.q_from, o.q_to)));
+                    motion.turn_s(o.turner, o.q_from, o.q_to), placement));
     if (!o.split()) return;
     SkillStep partner =
         wrist_turn(t.move, other(o.turner), o.partner_from, o.partner_to, o.partner_quarters,
-                   motion.turn_s(other(o.turner), o.partner_from, o.partner_to));
+                   motion.turn_s(other(o.turner), o.partner_from, o.partner_to), placement);
     partner.with_previous = true;
     emit(partner, true);
   }
@@ -119,7 +120,8 @@ class SkillWriter {
   double op_start_ = 0.0;    // the current operation's first step's start
 
   SkillStep wrist_turn(cube::FaceTurn move, Arm arm, const JointVector& q_from,
-                       const JointVector& q_to, int signed_quarters, double duration) const {
+                       const JointVector& q_to, int signed_quarters, double duration,
+                       int placement) const {
     SkillStep s;
     s.skill = SkillKind::Turn;
     s.arm = arm;
@@ -130,6 +132,8 @@ class SkillWriter {
     s.move = move;
     s.axis_world = cell_.oracle().forward(arm, q_from).linear().col(2);
     s.angle_rad = signed_quarters * M_PI / 2.0;
+    s.T_world_cube = cell_.T_world_cube(placement);
+    s.supported = cell_.supported(placement);
     return s;
   }
 

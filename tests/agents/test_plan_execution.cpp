@@ -6,6 +6,7 @@
 // tests/agents/test_run_cli.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -29,11 +30,11 @@ const robot::CellModel& model() {
   return m;
 }
 
-// The plan of `moves` for the sim's cube, which starts unrotated at home.
-task::PlanResult plan_for(const std::string& moves) {
+// The plan of `moves` for the sim's cube, which starts unrotated at home (`cell`'s).
+task::PlanResult plan_for(const std::string& moves, const robot::CellModel& cell = model()) {
   task::PlannerConfig planner = task::load_planner_config(task::default_planner_config_path());
   planner.start_orientation = 0;
-  const task::PlannerSetup setup(model(), planner);
+  const task::PlannerSetup setup(cell, planner);
   cube::TwoPhaseSolver solver;
   task::PlanRequest request;
   request.moves = turns(moves);
@@ -80,6 +81,66 @@ TEST(PlanExecution, ShortSequenceTurnsTheSimulatedCube) {
     EXPECT_TRUE(t.confirmed) << t.move;
     EXPECT_NEAR(t.measured_rad, t.planned_rad, 0.05) << t.move;
   }
+}
+
+// The cube 3.5 mm off-centre on its 16 mm post along the R layer's axis puts that layer's bottom
+// over the post (the middle slice is 19 mm wide): turned where it stands, the layer levers the
+// cube up against the holder (campaign seed 74: 10 mm up, 37 N between the hands). Lifted off the
+// post by both hands, turned and set down, the chain stays unloaded and the cube is back on it.
+struct OffCentreTurn {
+  double peak_internal_force_n = 0.0;
+  double highest_cube_z_m = 0.0;
+  int lift_phases = 0;
+  bool turned = false;
+  double cube_z_m = 0.0;
+};
+OffCentreTurn turn_off_centre(double post_lift_m) {
+  // The controller knows where the cube stands (as a run's sightings tell it): its cell model's
+  // home is the cube's pose; the sim's post stays under the nominal home.
+  robot::CellModel known = model();
+  known.T_world_cube_home = Eigen::Translation3d(-0.0035, 0, 0) * model().T_world_cube_home;
+  const task::PlanResult plan = plan_for("R", known);
+  EXPECT_TRUE(plan.plan.feasible) << plan.plan.reason;
+  sim::SimCell cell(model(), run_config());
+  cell.set_cube_position(known.T_world_cube_home.translation());
+  skill::library::CellIo io(cell, known);
+  io.initialize();
+  PlanExecutionOptions options;
+  options.post_lift_m = post_lift_m;
+  PlanExecution execution(io, plan.steps, options);
+  LockStep system(io, execution, {10, 120.0});
+  OffCentreTurn out;
+  system.edp().set_sampler([&](const effector::CellHardware& hw) {
+    execution.sample(hw);
+    if (!execution.turns().empty() && out.cube_z_m == 0.0)
+      out.highest_cube_z_m =
+          std::max(out.highest_cube_z_m, cell.cube_truth().T_world_cube.translation().z());
+  });
+  const MpResult& r = system.run();
+  EXPECT_TRUE(r.success) << (r.failure ? r.failure->to_string() : "");
+  for (const TurnRecord& t : execution.turns())
+    out.peak_internal_force_n = std::max(out.peak_internal_force_n, t.peak_internal_force_n);
+  for (const auto& l : system.log().lines())
+    if (l.find("lift off the post") != std::string::npos) ++out.lift_phases;
+  cube::CubieCube expected;
+  cube::apply(expected, turns("R")[0]);
+  const sim::CubeTruth truth = cell.cube_truth();
+  out.turned = truth.state == expected;
+  out.cube_z_m = truth.T_world_cube.translation().z();
+  return out;
+}
+
+TEST(PlanExecution, AnEndLayerOverThePostIsTurnedWithTheCubeLiftedOffIt) {
+  const double home_z = model().T_world_cube_home.translation().z();
+  const OffCentreTurn lifted = turn_off_centre(PlanExecutionOptions{}.post_lift_m);
+  EXPECT_TRUE(lifted.turned);
+  EXPECT_GE(lifted.lift_phases, 1);
+  EXPECT_LT(lifted.peak_internal_force_n, 10.0);
+  EXPECT_NEAR(lifted.cube_z_m, home_z, 0.002) << "the cube should be set down on its post";
+  const OffCentreTurn standing = turn_off_centre(0.0);
+  EXPECT_EQ(standing.lift_phases, 0);
+  EXPECT_GT(standing.highest_cube_z_m - home_z, 0.005) << "the layer no longer levers the cube up";
+  EXPECT_GT(standing.peak_internal_force_n, 15.0);
 }
 
 // A jammed layer (the sim's jam fault, far beyond the turn's torque limit): the Turn sees the jam

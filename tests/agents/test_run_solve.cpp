@@ -60,7 +60,7 @@ TEST(RunSolve, Seed11EndsSolvedWithTheLibrarySkillsAndTheTurnsMeasured) {
     const auto e = nlohmann::json::parse(line);
     if (e["event"] == "skill_start") started.insert(e["skill"].get<std::string>());
   }
-  EXPECT_EQ(started, (std::set<std::string>{"grasp", "move", "reach", "release", "turn"}));
+  EXPECT_EQ(started, (std::set<std::string>{"grasp", "lift", "move", "reach", "release", "turn"}));
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST(SkillsCommand, ExportsDotMermaidAndJson) {
   const auto json = run_cli("skills --json");
   ASSERT_EQ(json.exit_code, 0);
   const auto j = nlohmann::json::parse(json.out);
-  ASSERT_EQ(j.size(), 6u);  // localize, reach, grasp, turn, release, move
+  ASSERT_EQ(j.size(), 7u);  // localize, reach, grasp, turn, release, move, lift
   EXPECT_EQ(j[3]["name"], "turn");
   EXPECT_FALSE(j[3]["automaton"]["edges"].empty());
   // The exports draw the automata the JSON lists, every mode and edge named; the DOT one is
@@ -77,7 +77,7 @@ TEST(SkillsCommand, UnknownSkillIsAnErrorNamingIt) {
   const auto r = run_cli("skills --dot fly");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find(
-                "error: no skill named 'fly' (known: localize, reach, grasp, turn, release, move)"),
+                "error: no skill named 'fly' (known: localize, reach, grasp, turn, release, move, lift)"),
             std::string::npos)
       << r.out;
 }

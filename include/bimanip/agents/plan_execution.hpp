@@ -9,6 +9,7 @@
 // through the step's via-points; Transfer is a Move of the held cube along its carry path.
 
 #include <array>
+#include <deque>
 #include <functional>
 #include <optional>
 #include <string>
@@ -85,6 +86,12 @@ struct PlanExecutionOptions {
   // third of it). 0.15 was the skill's default; 0.3 saves about 1.2 s a Reach (issue 17).
   double reach_speed_mps = 0.3;
   double skill_timeout_s = 60.0;  // the ECP halts a skill after this much sim time
+  // A turn about a horizontal axis on the post is made with the cube lifted this far off it and
+  // set down after, both hands lifting (the holder position-controlled, the turner compliant):
+  // the turned end layer's edges sweep 11.8 mm below the cube, and a cube 1.5 mm off-centre along
+  // the axis has that layer over the 16 mm post (campaign seed 74: the layer levered the cube 10
+  // mm up, 37 N between the hands). 0: turned where it stands.
+  double post_lift_m = 0.015;
 };
 
 // How the Reaches' looks went over the run (edges of the Reach skill, counted): sighted; looked
@@ -134,6 +141,10 @@ class PlanExecution final : public Task {
   [[nodiscard]] SkillCommand command_for(const task::SkillStep& step) const;
   void count_looks(const PhaseOutcome& last);
   void check_transit(const task::SkillStep& step, Phase& p);
+  // The turn's phases: the cube lifted off the post (if it must be), turned, set down.
+  [[nodiscard]] bool lifts_off_post(const task::SkillStep& step) const;
+  [[nodiscard]] Phase post_lift(const task::SkillStep& step, bool down) const;
+  void tally_turn(const PhaseOutcome& last);
   void end_turn(const PhaseOutcome& last);
   [[nodiscard]] std::string stage_of(const task::SkillStep& step) const;
 
@@ -153,6 +164,7 @@ class PlanExecution final : public Task {
   std::function<void(const TurnRecord&)> on_turn_;
   LookCounts looks_;
   std::array<int, 2> rerouted_{0, 0};  // carries, reaches
+  std::deque<Phase> pending_;          // the rest of the step's phases
 };
 
 }  // namespace bimanip::agents

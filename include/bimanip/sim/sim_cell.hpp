@@ -59,6 +59,9 @@ class SimCell final : public effector::CellHardware {
 
   // Puts the arm at q at rest, with its servo reference there too (set-up, not physics).
   void set_joint_positions(effector::Arm arm, const effector::JointVector& q);
+  // Puts the cube at rest at `position`, its orientation kept (set-up, not physics: e.g. off
+  // centre on its post, where a run's grasps can push it; the post stays under the start pose).
+  void set_cube_position(const Eigen::Vector3d& position);
   // Applies face turns to the cube instantly (a scramble before a run).
   void scramble(std::span<const cube::FaceTurn> turns);
 

@@ -53,8 +53,10 @@ struct SkillStep {
   // (the other arm, same start_s), the face turning by the sum; made after it instead, the
   // result is the same.
   bool with_previous = false;
+  // Turn: the cube rests on a support meanwhile (the post at home, CubeSite::supported).
+  bool supported = false;
   // Where the cube is planned to be at the step's end (Transfer: where the holder puts it; Reach:
-  // where its goal expects the cube).
+  // where its goal expects the cube; Turn: where it is turned).
   Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
   // Joint via-points of the step's motion (via_points.hpp; empty until add_via_points).
   std::vector<JointVector> via;

@@ -1,4 +1,4 @@
-# The skill library (Localize, Reach, Grasp, Turn, Release, Move) over the control programs; the
+# The skill library (Localize, Reach, Grasp, Turn, Release, Move, Lift) over the control programs; the
 # engine (bimanip::skill) itself knows nothing of arms or cubes.
 bimanip_layer(skill_library
   SOURCES
@@ -10,6 +10,7 @@ bimanip_layer(skill_library
     turn.cpp
     release.cpp
     move.cpp
+    lift.cpp
     joint_path.cpp
     jaw_setting.cpp
     reach_look.cpp

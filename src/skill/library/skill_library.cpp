@@ -6,7 +6,8 @@ namespace bimanip::skill::library {
 
 const std::vector<SkillDefinition>& skill_library() {
   static const std::vector<SkillDefinition> all{localize_skill(), reach_skill(), grasp_skill(),
-                                                turn_skill(), release_skill(), move_skill()};
+                                                turn_skill(), release_skill(), move_skill(),
+                                                lift_skill()};
   return all;
 }
 

@@ -4,6 +4,7 @@
 
 #include <numbers>
 
+#include "bimanip/effector/per_arm.hpp"
 #include "bimanip/robot/cell_loader.hpp"
 #include "bimanip/skill/executor.hpp"
 
@@ -93,11 +94,20 @@ ScenarioResult run(Rig& rig, const AutomatonPtr& task, double seconds,
   opt.trace = &trace;
   skill::Executor ex(task, &rig.io, opt);
   ex.start();
+  ScenarioResult r;
   while (!skill::is_terminal(ex.status()) && ex.time_s() < seconds) {
     if (during) during(ex);
     ex.step();
+    effector::PerArm<Eigen::Vector3d> f;
+    for (Arm a : effector::kArms) {
+      const Eigen::Matrix3d R = model().T_world_base[index(a)].linear() *
+                                rig.io.controller(a).T_base_tool_measured().linear();
+      f[a] = R * rig.io.controller(a).applied_wrench_tool().force;
+    }
+    r.peak_internal_force_n =
+        std::max(r.peak_internal_force_n, 0.5 * (f[Arm::A1] - f[Arm::A2]).norm());
+    r.highest_cube_z_m = std::max(r.highest_cube_z_m, rig.plant.T_world_cube().translation().z());
   }
-  ScenarioResult r;
   r.status = ex.status();
   if (ex.failure()) {
     r.failure = ex.failure()->to_string();
@@ -441,6 +451,30 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
       }
     });
   });
+  // Both hands lift the cube off its support and set it down again, the holder (arm1) leading.
+  // `follow`: arm2 lifts compliant with the same move; otherwise it holds still, stiff.
+  for (const bool follow : {true, false}) {
+    s.emplace_back(follow ? "lift_with_both_hands" : "lift_against_a_stiff_hand", [follow] {
+      plant::PlantConfig cfg;
+      cfg.table_height_m = model().T_world_cube_home.translation().z() - 0.5 * model().cube_size_m;
+      Rig rig(cfg);
+      rig.place(Arm::A1, grasp(Arm::A1));
+      rig.place(Arm::A2, grasp(Arm::A2));
+      const auto lift = [&](Arm arm, double h, bool compliant, bool place) {
+        return rig.skill(
+            "lift", arm,
+            ParameterSet().set("height_m", h).set("compliant", compliant).set("place", place));
+      };
+      auto task = skill::parallel_phases(
+          "lift_task", {{rig.skill("grasp", Arm::A1),
+                         rig.skill("grasp", Arm::A2, ParameterSet().set("compliant", true))},
+                        {lift(Arm::A1, 0.015, false, false),
+                         follow ? lift(Arm::A2, 0.015, true, false) : nullptr},
+                        {lift(Arm::A1, -0.017, false, true),
+                         follow ? lift(Arm::A2, -0.017, true, false) : nullptr}});
+      return run(rig, task, 12.0);
+    });
+  }
   s.emplace_back("grasp_then_release", [] {
     Rig rig;
     rig.place(Arm::A1, grasp(Arm::A1));

@@ -30,6 +30,8 @@ struct ScenarioResult {
   Eigen::Vector3d arm1_frame_offset = Eigen::Vector3d::Zero(),
                   arm1_relative_offset = Eigen::Vector3d::Zero();
   std::string placed_in_frame_of;  // CellIo::placed_in_frame_of at the end: "arm1", "arm2", "none"
+  double peak_internal_force_n = 0.0;  // largest |f1 - f2| / 2 (world) the controllers measured
+  double highest_cube_z_m = 0.0;
   std::string summary;
 };
 

@@ -289,6 +289,32 @@ TEST(Release, StuckJawsLeaveTheObjectAttached) {
   EXPECT_EQ(r.failure_what, "still_attached") << r.failure;
 }
 
+// The holder lifts, the other hand follows compliant with the same move as its feed-forward: the
+// chain stays unloaded, and setting down ends where the support takes the cube.
+TEST(Lift, BothHandsLiftTheCubeAndSetItDownWithoutLoadingTheChain) {
+  const auto r = run_scenario("lift_with_both_hands");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  const double home_z = bimanip::robot::load_cell_model(bimanip::robot::default_cell_path())
+                            .T_world_cube_home.translation()
+                            .z();
+  EXPECT_NEAR(r.highest_cube_z_m - home_z, 0.015, 0.002);
+  EXPECT_TRUE(fired(r, "arm1.lift:move->lifted"));
+  EXPECT_TRUE(fired(r, "arm1.lift:move->placed"));
+  EXPECT_TRUE(fired(r, "arm2.lift:move->lifted"));
+  EXPECT_NEAR(r.cube_position.z(), home_z, 0.003) << "the cube should be back on its support";
+  EXPECT_LT(r.peak_internal_force_n, 5.0);
+  EXPECT_TRUE(r.arm1_holding && r.arm2_holding);
+}
+
+// Lifting against a hand that holds still loads the chain until the holder's contact guard ends
+// the lift: what the follower's compliance is for.
+TEST(Lift, LiftingAgainstAStiffHandIsAnUnexpectedContact) {
+  const auto r = run_scenario("lift_against_a_stiff_hand");
+  ASSERT_EQ(r.status, Status::Failed) << r.summary;
+  EXPECT_TRUE(fired(r, "arm1.lift:move->unexpected_contact")) << r.failure;
+  EXPECT_GT(r.peak_internal_force_n, 7.0);
+}
+
 TEST(SkillCoverage, EverySkillEdgeIsTakenByOneOfTheScenarios) {
   std::set<std::string> declared, taken;
   for (auto& [name, scenario] : all_scenarios()) {

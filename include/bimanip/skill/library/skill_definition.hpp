@@ -32,8 +32,9 @@ SkillDefinition grasp_skill();
 SkillDefinition turn_skill();
 SkillDefinition release_skill();
 SkillDefinition move_skill();
+SkillDefinition lift_skill();
 
-// Localize, Reach, Grasp, Turn, Release, Move.
+// Localize, Reach, Grasp, Turn, Release, Move, Lift.
 const std::vector<SkillDefinition>& skill_library();
 // Throws std::invalid_argument listing the known skills if `name` is not one.
 const SkillDefinition& find_skill(const std::string& name);
