@@ -56,9 +56,12 @@ SkillDefinition turn_skill() {
         .real("grip_force_n", "N", 40.0, 1.0, 200.0, "grip force of the re-seated grasp")
         .real("tolerance_rad", "rad", 0.08, 0.001, 0.5,
               "angle short of the goal at which settling starts")
-        .real("click_gap_m", "m", 0.003, 0.0, 0.01,
+        .real("click_gap_m", "m", 0.005, 0.0, 0.01,
               "position_force: how far the jaws ease open before the settle, so that the layer's "
-              "lock clicks it into place alone (0: settle gripped)")
+              "lock clicks it into place alone (0: settle gripped). The lock catches 2 deg short "
+              "of the quarter and snaps the rest in ~30 ms; 3 mm on the face diagonal leaves "
+              "the jaws 2.1 deg of play, and a stiff lock then drags both hands (2.9 N m, 23 N: "
+              "campaign seed 507); 5 mm leaves 3.6 deg")
         .real("settle_speed_radps", "rad/s", 1.0, 0.05, 6.0, "turn rate of the settle")
         .real("timeout_s", "s", 20.0, 0.1, 300.0, "longest time in each mode")
         .choice("control", {"position_force", "position"}, std::string("position_force"),
