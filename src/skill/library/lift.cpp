@@ -1,7 +1,9 @@
 // Lift: a straight vertical move of the held object, its orientation kept, by one hand or, in a
 // closed chain, by both at once: the holder position-controlled, the other hand compliant in
-// x y z with the same move as its feed-forward (same height and limits, so the same profile; its
-// admittance takes up what differs). Setting down ends where the support takes the object's
+// x y z and about its approach axis with the same move as its feed-forward (same height and
+// limits, so the same profile; its admittance takes up what differs). Stiff about that axis, the
+// follower twisted the layer it holds against its lock (2.7 N m spikes every 0.26 s, campaign
+// seed 47, a base 0.47 deg off). Setting down ends where the support takes the object's
 // weight; an unexpected contact or a pad losing contact ends it as a failure.
 #include <fmt/format.h>
 
@@ -26,8 +28,8 @@ SkillDefinition lift_skill() {
         .real("speed_mps", "m/s", 0.05, 0.001, 0.2, "the move's top speed")
         .real("acceleration_mps2", "m/s^2", 0.1, 0.01, 1.0, "the move's acceleration")
         .boolean("compliant", false,
-                 "compliant in x y z, the move a feed-forward: the other hand lifts the object "
-                 "too, position-controlled, with the same height and limits")
+                 "compliant in x y z and about z (zero torque), the move a feed-forward: the other "
+                 "hand lifts the object too, position-controlled, with the same height and limits")
         .boolean("place", false,
                  "the move puts the object down on a support: an upward force on the hand over "
                  "place_force_n more than at the start means it has landed (stop, success)")
@@ -58,8 +60,9 @@ SkillDefinition lift_skill() {
                                     "the tool's height when the move began");
     auto a = std::make_shared<Automaton>(fmt::format("{}.lift", prefix), io.space(),
                                          "straight vertical move of the held object");
-    a->mode("move", compliant ? "Cartesian move up, compliant in x y z (the other hand leads)"
-                              : "Cartesian move up, all axes position")
+    a->mode("move", compliant
+                        ? "Cartesian move up, compliant in x y z and Tz (the other hand leads)"
+                        : "Cartesian move up, all axes position")
         .mode("stop", "halting: hold where the command is")
         .terminal("lifted", ModeKind::Success)
         .terminal("unexpected_contact", ModeKind::Failure)
@@ -73,7 +76,7 @@ SkillDefinition lift_skill() {
     const control::CartesianLimits limits{p.real("speed_mps"), p.real("acceleration_mps2"), 0.5,
                                           1.0};
     a->flow("move", {fmt::format("Cartesian move {:+g} m along world z{}", height,
-                                 compliant ? ", compliant in x y z" : ""),
+                                 compliant ? ", compliant in x y z and Tz" : ""),
                      {start_up, start_z},
                      [=](skill::FlowContext& c) {
                        if (!c.entered) return;
@@ -85,7 +88,7 @@ SkillDefinition lift_skill() {
                        T.translation().z() += height;
                        iop->move_tool_world(
                            arm, T, limits,
-                           compliant ? control::compliant_translation() : control::all_position());
+                           compliant ? control::compliant_turn(0.0) : control::all_position());
                      }});
     a->flow("stop", {"hold", {}, [=](skill::FlowContext& c) {
                        if (c.entered) iop->controller(arm).hold();
