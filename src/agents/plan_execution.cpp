@@ -125,8 +125,10 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
                       effector::name(step.arm), task::purpose_name(step.purpose)),
           {{step.arm, command_for(step)}},
           {}};
-  const bool transit = step.skill == task::SkillKind::Transfer ||
-                       (step.skill == task::SkillKind::Reach && !step.via.empty());
+  const bool transit =
+      step.skill == task::SkillKind::Transfer ||
+      ((step.skill == task::SkillKind::Reach || step.skill == task::SkillKind::Release) &&
+       !step.via.empty());
   if (transit && options_.transit_checker) check_transit(step, p);
   // A half turn by one wrist is two quarter turns: each Turn folds its admittance offset into the
   // reference when it starts, and the offset is bounded (2 rad, PositionForceConfig).
@@ -188,18 +190,28 @@ Phase PlanExecution::post_lift(const task::SkillStep& step, bool down) const {
           {}};
 }
 
+// Where a Release's way out starts: its retreat's end, solved nearest the joints now (the joints
+// now if it has no solution: the check is then of a path a little longer than the arm's).
+task::JointVector PlanExecution::retreat_end(Arm arm, const task::JointVector& q) const {
+  const robot::ArmKinematics& kin = io_->controller(arm).kinematics();
+  const Eigen::Isometry3d T =
+      kin.T_base_tool(q) * Eigen::Translation3d(0, 0, -options_.pre_grasp_offset_m);
+  return kin.inverse_nearest(T, q).value_or(q);
+}
+
 // The plan checked its transits against nothing: the other arm stands where its last step left
 // it, which the plan did not know (it counts the other's next Reach as moving during a carry).
 void PlanExecution::check_transit(const task::SkillStep& step, Phase& p) {
   const bool carry = step.skill == task::SkillKind::Transfer;
+  const bool release = step.skill == task::SkillKind::Release;
   const effector::ArmSensors& mover = io_->hardware().read(step.arm);
   const effector::ArmSensors& other_arm = io_->hardware().read(other(step.arm));
   TransitQuery q;
   q.arm = step.arm;
-  q.start = mover.joints.position;
+  q.start = release ? retreat_end(step.arm, mover.joints.position) : mover.joints.position;
   q.via = step.via;
   q.other = other_arm.joints.position;
-  q.jaw_width_m = mover.gripper.width_m;
+  q.jaw_width_m = release ? options_.open_width_m : mover.gripper.width_m;
   q.other_jaw_width_m = other_arm.gripper.width_m;
   if (carry) {
     q.cube = TransitQuery::Cube::Carried;
@@ -211,10 +223,11 @@ void PlanExecution::check_transit(const task::SkillStep& step, Phase& p) {
     q.T_world_cube = step.T_world_cube;
   }
   const TransitPath path = options_.transit_checker(q);
+  if (path.blocked) throw TaskFailure(p.stage, "collision_free_path", p.name + ": " + path.detail);
   if (!path.detail.empty()) p.name += " — " + path.detail;
   if (!path.rerouted) return;
   p.skills.front().command.parameters.set("path", config_path(path.via));
-  ++rerouted_[carry ? 0 : 1];
+  ++rerouted_[carry ? 0 : release ? 2 : 1];
 }
 
 void PlanExecution::sample(const effector::CellHardware& hw) {

@@ -368,7 +368,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   tc.print = [&progress](const std::string& line) { progress.print(line); };
   tc.execution.turn_control = o.turn_control;
   planning::seed_planner_rng(o.seed);  // a rerouted transit reproduces with its seed
-  TransitCheck transit_check(model);
+  TransitCheck transit_check(model, config.obstacles);
   tc.execution.transit_checker = [&transit_check](const agents::TransitQuery& q) {
     return transit_check(q);
   };
@@ -460,6 +460,8 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       // stood), and RRT-Connect's computing time for them.
       {"carries_rerouted", task.execution() != nullptr ? task.execution()->carries_rerouted() : 0},
       {"reaches_rerouted", task.execution() != nullptr ? task.execution()->reaches_rerouted() : 0},
+      {"releases_rerouted",
+       task.execution() != nullptr ? task.execution()->releases_rerouted() : 0},
       {"transit_planning_ms", transit_check.planning_ms()},
       {"final_look", r.final_look},
       {"final_vision_solved",

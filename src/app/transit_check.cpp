@@ -19,6 +19,7 @@ constexpr int kPlanTries = 3;  // RRT-Connect draws anew each try
 constexpr double kScanStepS = 0.0005;  // 5.5 mrad at the joints' summed top speeds
 constexpr double kSampleL1Rad = 0.01;
 constexpr double kQuickExtraM = 0.008;
+constexpr double kHitM = 0.0001;  // closer than this is a hit, not a near miss
 
 struct Samples {
   planning::Path q;
@@ -32,8 +33,8 @@ bool quick_clear(sim::PlanningScene& scene, effector::Arm arm, const planning::P
 }
 }  // namespace
 
-TransitCheck::TransitCheck(const robot::CellModel& model)
-    : model_(model), scene_(model_), planner_(scene_) {}
+TransitCheck::TransitCheck(const robot::CellModel& model, std::vector<sim::ObstacleBox> boxes)
+    : model_(model), scene_(model_, {.boxes = std::move(boxes)}), planner_(scene_) {}
 
 // A held cube meets the post only when asked: a carry lifts it off the post and puts it back, and
 // the other arm may hold it there.
@@ -55,9 +56,9 @@ void TransitCheck::set_scene(const agents::TransitQuery& q, bool cube_meets_post
   }
 }
 
-std::optional<std::string> TransitCheck::meets(const agents::TransitQuery& q,
-                                               const std::vector<effector::JointVector>& via,
-                                               bool whole_scene) {
+std::optional<TransitCheck::Finding> TransitCheck::meets(
+    const agents::TransitQuery& q, const std::vector<effector::JointVector>& via,
+    bool whole_scene) {
   std::vector<effector::JointVector> points{q.start};
   points.insert(points.end(), via.begin(), via.end());
   // The blends' shape depends on the via-points alone; the limits only time it.
@@ -105,8 +106,15 @@ std::optional<std::string> TransitCheck::meets(const agents::TransitQuery& q,
     if (!hit) continue;
     const std::vector<double>& ts = parts[k].t;
     const double t = ts[hit->segment] + hit->fraction * (ts[hit->segment + 1] - ts[hit->segment]);
-    return fmt::format("{} / {} {:.2f} s into it, heading for via-point {}", hit->collision.a,
-                       hit->collision.b, t, traj.heading_for(t));
+    // Would it hit, not only come within the padding? Some sample penetrating says so.
+    bool penetrates = hit->collision.distance_m < 0;
+    scene_.set_arms_only(k == 1 || !whole_scene);
+    for (std::size_t i = 0; i < parts[k].q.size() && !penetrates; ++i)
+      penetrates = !scene_.collision_free(q.arm, parts[k].q[i], kHitM - scene_.padding_m());
+    scene_.set_arms_only(false);
+    return Finding{fmt::format("{} / {} {:.2f} s into it, heading for via-point {}",
+                               hit->collision.a, hit->collision.b, t, traj.heading_for(t)),
+                   penetrates};
   }
   return std::nullopt;
 }
@@ -139,11 +147,15 @@ agents::TransitPath TransitCheck::operator()(const agents::TransitQuery& q) {
   set_scene(q, false);
   agents::TransitPath out{q.via, ""};
   if (const auto hit = meets(q, q.via, false)) {
-    const std::string found = "the planned path meets " + *hit;
-    if (const auto via = around(q))
+    const std::string found = "the planned path meets " + hit->text;
+    if (const auto via = around(q)) {
       out = {*via, found + fmt::format("; rerouted around it ({} via-points)", via->size()), true};
-    else
-      out.detail = found + "; no way around it found: as planned";
+    } else if (hit->penetrates) {
+      out.detail = "no collision-free path: " + found + ", and RRT-Connect found no way around it";
+      out.blocked = true;
+    } else {
+      out.detail = found + " within the padding; no way around it found: as planned";
+    }
   }
   scene_.detach_cube();
   return out;

@@ -158,6 +158,15 @@ class Writer {
             << names::kCubeBit << "\"/>\n";
       }
     }
+    // Fixed boxes: the cube and the jaws meet them (the arms' links meet nothing here).
+    for (const ObstacleBox& b : config_.obstacles) {
+      const Eigen::Quaterniond q(b.T_world_box.linear());
+      os_ << "<geom name=\"" << b.name << "\" type=\"box\" size=\"" << vec(b.half_extents_m)
+          << "\" pos=\"" << vec(b.T_world_box.translation()) << "\" quat=\"" << q.w() << " "
+          << q.x() << " " << q.y() << " " << q.z() << "\" rgba=\"0.75 0.55 0.25 1\" contype=\""
+          << names::kStaticBit << "\" conaffinity=\"" << (names::kCubeBit | names::kJawBit)
+          << "\"/>\n";
+    }
     // The global camera looks at the cube's home from the front, above.
     const Eigen::Vector3d home = model_.T_world_cube_home.translation();
     camera(names::kGlobalCamera, look_at(home + Eigen::Vector3d(0.0, -0.9, 0.55), home),

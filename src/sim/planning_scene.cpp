@@ -96,6 +96,9 @@ struct PlanningScene::Mujoco {
   std::array<std::vector<int>, 2> bodies;  // per arm, for moving_points
   std::array<int, 2> tool_site{};
   std::vector<robot::ArmKinematics> kin;  // per arm: where an attached cube is
+  std::set<int> boxes;                    // the obstacle boxes' geoms
+
+  [[nodiscard]] bool is_box(int geom) const { return boxes.count(geom) > 0; }
 
   // Puts one arm's joints into the scratch state (kinematics not run).
   void set_arm(Arm a, const effector::JointVector& q) {
@@ -163,6 +166,8 @@ PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions
   const int free = mj_name2id(m, mjOBJ_JOINT, names::kCubeFree);
   mj_->cube_qpos = free >= 0 ? m->jnt_qposadr[free] : -1;
   mj_->pedestal = mj_name2id(m, mjOBJ_GEOM, names::kPedestal);
+  for (const ObstacleBox& b : options_.boxes)
+    mj_->boxes.insert(mj_name2id(m, mjOBJ_GEOM, b.name.c_str()));
   for (int i = 0; i < m->nq; ++i) mj_->d->qpos[i] = m->qpos0[i];
   for (const Arm a : {Arm::A1, Arm::A2}) set_jaw_width(a, options_.jaw_width_m);
   set_cube_pose(model_.T_world_cube_home);
@@ -286,7 +291,9 @@ std::optional<Collision> PlanningScene::collision(Arm arm, const effector::Joint
     const Group g2 = mj_->group[static_cast<std::size_t>(con.geom2)];
     if (attached_ && ((g1 == Group::Cube && g2 == holder) || (g2 == Group::Cube && g1 == holder)))
       continue;
-    if (arms_only_ && (g1 == Group::World || g2 == Group::World)) continue;
+    if (arms_only_ && ((g1 == Group::World && !mj_->is_box(con.geom1)) ||
+                       (g2 == Group::World && !mj_->is_box(con.geom2))))
+      continue;
     return Collision{geom_name(m, con.geom1), geom_name(m, con.geom2), con.dist};
   }
   return std::nullopt;

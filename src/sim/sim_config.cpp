@@ -69,10 +69,10 @@ class Reader {
 };
 
 void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
-  r.expect_keys(
-      n, "cube",
-      {"breakaway_torque_nm", "detent_torque_nm", "friction_torque_nm", "jam_probability",
-       "jammed_turns", "jam_breakaway_factor", "mass_kg", "size_error_m", "on_pedestal", "position_m", "rpy_rad"});
+  r.expect_keys(n, "cube",
+                {"breakaway_torque_nm", "detent_torque_nm", "friction_torque_nm", "jam_probability",
+                 "jammed_turns", "jam_breakaway_factor", "mass_kg", "size_error_m", "on_pedestal",
+                 "position_m", "rpy_rad"});
   if (!n) return;
   r.number(n["breakaway_torque_nm"], "cube.breakaway_torque_nm", c.breakaway_torque_nm, 1e-4, 100);
   r.number(n["detent_torque_nm"], "cube.detent_torque_nm", c.detent_torque_nm, 0, 100);
@@ -99,6 +99,27 @@ void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
     r.vector3(n["position_m"], "cube.position_m", p, 100);
     r.vector3(n["rpy_rad"], "cube.rpy_rad", rpy, 10);
     c.T_world_cube = robot::pose_from_xyz_rpy(p, rpy);
+  }
+}
+
+// obstacles: a list of {position_m: [x, y, z], size_m: [sx, sy, sz], rpy_rad: [r, p, y]} (rpy
+// optional), named obstacle0, obstacle1, ...
+void read_obstacles(const Reader& r, const YAML::Node& n, std::vector<ObstacleBox>& out) {
+  if (!n) return;
+  if (!n.IsSequence()) r.fail("obstacles", "expected a list of boxes");
+  out.clear();
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string path = "obstacles[" + std::to_string(i) + "]";
+    r.expect_keys(n[i], path, {"position_m", "size_m", "rpy_rad"});
+    if (!n[i]["position_m"] || !n[i]["size_m"]) r.fail(path, "a box needs position_m and size_m");
+    Eigen::Vector3d p = Eigen::Vector3d::Zero(), size = Eigen::Vector3d::Zero(),
+                    rpy = Eigen::Vector3d::Zero();
+    r.vector3(n[i]["position_m"], path + ".position_m", p, 100);
+    r.vector3(n[i]["size_m"], path + ".size_m", size, 100);
+    r.vector3(n[i]["rpy_rad"], path + ".rpy_rad", rpy, 10);
+    for (int k = 0; k < 3; ++k)
+      if (!(size[k] >= 0.001)) r.fail(path + ".size_m", "every edge must be at least 1 mm");
+    out.push_back({"obstacle" + std::to_string(i), robot::pose_from_xyz_rpy(p, rpy), 0.5 * size});
   }
 }
 
@@ -168,9 +189,10 @@ SimConfig parse_sim_config(const std::string& yaml_text, const std::string& sour
   }
   SimConfig c = base;
   if (root.IsNull()) return c;
-  r.expect_keys(root, "",
-                {"seed", "servo_period_s", "image_width", "image_height", "camera_fovy_rad",
-                 "gripper_mass_kg", "jaw_mass_kg", "pad_friction", "servo", "cube", "faults"});
+  r.expect_keys(
+      root, "",
+      {"seed", "servo_period_s", "image_width", "image_height", "camera_fovy_rad",
+       "gripper_mass_kg", "jaw_mass_kg", "pad_friction", "servo", "cube", "faults", "obstacles"});
   double seed = static_cast<double>(c.seed);
   r.number(root["seed"], "seed", seed, 0, 9.0e15);
   c.seed = static_cast<std::uint64_t>(seed);
@@ -187,6 +209,7 @@ SimConfig parse_sim_config(const std::string& yaml_text, const std::string& sour
   read_servo(r, root["servo"], c.servo);
   read_cube(r, root["cube"], c.cube);
   read_faults(r, root["faults"], c.faults);
+  read_obstacles(r, root["obstacles"], c.obstacles);
   return c;
 }
 

@@ -21,4 +21,5 @@ bimanip_add_test(test_app_tools
 bimanip_add_test(test_run_video_cli SOURCES test_run_video_cli.cpp
   LIBS nlohmann_json::nlohmann_json LABELS cli RUNS_CLI)
 # The MP's transit check on the planning scene (MuJoCo's collision detection, OMPL).
-bimanip_add_test(test_transit_check SOURCES test_transit_check.cpp LIBS bimanip_transit_check)
+bimanip_add_test(test_transit_check SOURCES test_transit_check.cpp
+  LIBS bimanip_transit_check bimanip::agents bimanip::sim bimanip::task bimanip::cube)

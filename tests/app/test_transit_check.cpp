@@ -1,9 +1,15 @@
 #include <gtest/gtest.h>
 
 #include "app/transit_check.hpp"
+#include "bimanip/agents/lock_step.hpp"
 #include "bimanip/control/joint_path_trajectory.hpp"
+#include "bimanip/cube/move.hpp"
+#include "bimanip/cube/two_phase_solver.hpp"
 #include "bimanip/robot/arm_kinematics.hpp"
 #include "bimanip/robot/cell_loader.hpp"
+#include "bimanip/sim/sim_cell.hpp"
+#include "bimanip/task/plan_request.hpp"
+#include "bimanip/task/via_points.hpp"
 
 using namespace bimanip;
 using effector::Arm;
@@ -134,4 +140,117 @@ TEST(TransitCheck, ARouteThroughTheStandingCubeGoesAroundIt) {
   EXPECT_TRUE(p.via.back().isApprox(*b));
   EXPECT_FALSE(followed_path_clear(q, q.via, true));  // the plan's route, as followed
   EXPECT_TRUE(followed_path_clear(q, p.via, true));   // clear of the cube, post, table and arm2
+}
+
+namespace {
+
+// The plan of "R" for the cell's cube, unrotated at home, with its via-points as a run has them.
+task::PlanResult plan_r() {
+  task::PlannerConfig planner = task::load_planner_config(task::default_planner_config_path());
+  planner.start_orientation = 0;
+  const task::PlannerSetup setup(model(), planner);
+  cube::TwoPhaseSolver solver;
+  task::PlanRequest request;
+  request.moves = cube::to_face_turns(cube::parse_moves("R"));
+  task::PlanResult r = task::make_plan(setup, solver, request);
+  if (r.plan.feasible) task::add_via_points(model(), r.steps);
+  return r;
+}
+
+// A 4 cm box on the first routed Reach, `at` of the way from the arm's zero pose (where the run
+// starts) to the route's first point (1: on it): the plan, which never saw the box, sends the arm
+// through it.
+sim::ObstacleBox box_on_a_route(const std::vector<task::SkillStep>& steps, double at) {
+  for (const task::SkillStep& s : steps) {
+    if (s.skill != task::SkillKind::Reach || s.via.empty()) continue;
+    const robot::ArmKinematics kin(model().arms[index(s.arm)]);
+    const auto tool = [&](const JointVector& q) -> Eigen::Vector3d {
+      return (model().T_world_base[index(s.arm)] * kin.T_base_tool(q)).translation();
+    };
+    const JointVector mid = at * s.via.front();
+    return {"obstacle0", Eigen::Isometry3d(Eigen::Translation3d(tool(mid))),
+            Eigen::Vector3d::Constant(0.02)};
+  }
+  ADD_FAILURE() << "no routed Reach";
+  return {"obstacle0", Eigen::Isometry3d::Identity(), Eigen::Vector3d::Constant(0.02)};
+}
+
+struct BoxRun {
+  bool success = false;
+  std::string failed_check;  // the guard or check a failed run ended on
+  int reaches_rerouted = 0;
+  int samples_in_box = 0;  // of the arms' joints every 10 ms, by an independent scene
+  int samples = 0;
+};
+
+// The plan executed on the MuJoCo cell with the box in it (the cube and the jaws collide with it;
+// the arms' links, which collide with nothing in the simulation, are checked against it here).
+BoxRun run_with_box(const task::PlanResult& plan, const sim::ObstacleBox& box, bool checked) {
+  sim::SimConfig config;
+  config.obstacles = {box};
+  sim::SimCell cell(model(), config);
+  skill::library::CellIo io(cell, model());
+  io.initialize();
+  app::TransitCheck check(model(), config.obstacles);
+  agents::PlanExecutionOptions options;
+  if (checked)
+    options.transit_checker = [&check](const agents::TransitQuery& q) { return check(q); };
+  agents::PlanExecution execution(io, plan.steps, options);
+  agents::LockStep system(io, execution, {10, 120.0});
+  std::vector<std::array<JointVector, 2>> qs;
+  int step = 0;
+  system.edp().set_sampler([&](const effector::CellHardware& hw) {
+    execution.sample(hw);
+    if (step++ % 5 == 0)
+      qs.push_back({hw.read(Arm::A1).joints.position, hw.read(Arm::A2).joints.position});
+  });
+  BoxRun out;
+  const agents::MpResult& r = system.run();
+  out.success = r.success;
+  if (r.failure) out.failed_check = r.failure->guard;
+  out.reaches_rerouted = execution.reaches_rerouted();
+  sim::PlanningScene scene(model(), {.boxes = {box}});
+  scene.set_cube_pose(Eigen::Isometry3d(Eigen::Translation3d(0, 0, -5)));  // the box's pairs only
+  for (const auto& q : qs) {
+    bool in_box = false;
+    for (const Arm a : {Arm::A1, Arm::A2}) {
+      scene.set_joint_positions(effector::other(a), q[index(effector::other(a))]);
+      const auto c = scene.collision(a, q[index(a)], -0.004);  // closer than 1 mm
+      in_box = in_box || (c && (c->a == box.name || c->b == box.name));
+    }
+    out.samples_in_box += in_box ? 1 : 0;
+  }
+  out.samples = static_cast<int>(qs.size());
+  return out;
+}
+
+}  // namespace
+
+// Issue 16's obstacle: a box in the cell on a route the plan chose without it. The run's transit
+// check sends that Reach around it, and an independent check of the arms' joints every 10 ms finds
+// them never within 1 mm of it (0 of 1612 samples); with the check off, the same plan drives an
+// arm through it (32 of 1618 samples) and, the links colliding with nothing in the simulation,
+// nothing else would tell.
+TEST(TransitCheck, ARunGoesAroundAnObstacleBoxOnItsRoute) {
+  const task::PlanResult plan = plan_r();
+  ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
+  const sim::ObstacleBox box = box_on_a_route(plan.steps, 0.5);
+  const BoxRun checked = run_with_box(plan, box, true);
+  EXPECT_TRUE(checked.success);
+  EXPECT_GE(checked.reaches_rerouted, 1);
+  EXPECT_EQ(checked.samples_in_box, 0) << "of " << checked.samples;
+  const BoxRun unchecked = run_with_box(plan, box, false);
+
+  EXPECT_GT(unchecked.samples_in_box, 0) << "the box is not on the planned route";
+}
+
+// A box where the route must go (its first point, the pre-approach pose): no way around it, so the
+// transit is never sent and the run ends there, naming it; the arm never came near the box.
+TEST(TransitCheck, ARouteIntoABoxIsNeverSent) {
+  const task::PlanResult plan = plan_r();
+  ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
+  const BoxRun blocked = run_with_box(plan, box_on_a_route(plan.steps, 1.0), true);
+  EXPECT_FALSE(blocked.success);
+  EXPECT_EQ(blocked.failed_check, "collision_free_path");
+  EXPECT_EQ(blocked.samples_in_box, 0);
 }

@@ -79,6 +79,19 @@ TEST(SimConfig, ReadsTheJawServo) {
   EXPECT_DOUBLE_EQ(parse_sim_config("").servo.gripper_kp, ServoConfig{}.gripper_kp);
 }
 
+TEST(SimConfig, ReadsObstacleBoxes) {
+  const SimConfig c = parse_sim_config(R"(
+obstacles:
+  - {position_m: [0.1, 0.2, 1.3], size_m: [0.04, 0.06, 0.08]}
+  - {position_m: [0, 0, 1], size_m: [0.1, 0.1, 0.1], rpy_rad: [0, 0, 0.5]}
+)");
+  ASSERT_EQ(c.obstacles.size(), 2u);
+  EXPECT_EQ(c.obstacles[1].name, "obstacle1");
+  EXPECT_TRUE(c.obstacles[0].T_world_box.translation().isApprox(Eigen::Vector3d(0.1, 0.2, 1.3)));
+  EXPECT_TRUE(c.obstacles[0].half_extents_m.isApprox(Eigen::Vector3d(0.02, 0.03, 0.04)));
+  EXPECT_NEAR(Eigen::AngleAxisd(c.obstacles[1].T_world_box.linear()).angle(), 0.5, 1e-9);
+}
+
 void expect_error(const std::string& yaml, const std::string& key) {
   try {
     parse_sim_config(yaml);
@@ -101,6 +114,12 @@ TEST(SimConfig, ErrorsNameTheKey) {
   expect_error("faults: {hand_eye: {rpy_rad: [0, 0, 1]}}", "faults.hand_eye.rpy_rad[2]");
   expect_error("cube: {size_error_m: 0.01}", "cube.size_error_m");
   expect_error("[1, 2", "not valid YAML");
+  expect_error("obstacles: {position_m: [0, 0, 1]}", "obstacles");
+  expect_error("obstacles: [{position_m: [0, 0, 1]}]", "obstacles[0]");
+  expect_error("obstacles: [{position_m: [0, 0, 1], size_m: [0.1, 0, 0.1]}]",
+               "obstacles[0].size_m");
+  expect_error("obstacles: [{position_m: [0, 0, 1], size_m: [0.1, 0.1, 0.1], colour: red}]",
+               "obstacles[0].colour");
 }
 
 }  // namespace

@@ -22,9 +22,10 @@
 
 namespace bimanip::agents {
 
-// A transit as the MP is about to send it (a carry, or a Reach's route to its pre-grasp pose): the
-// arm's measured joints and the plan's via-points, the other arm where it stands now (measured:
-// the plan had it elsewhere, or moving), both jaws' measured openings, and where the cube is.
+// A transit as the MP is about to send it (a carry, a Reach's route to its pre-grasp pose, or a
+// Release's way out from the end of its retreat): the arm's joints and the plan's via-points, the
+// other arm where it stands now (measured: the plan had it elsewhere, or moving), both jaws'
+// measured openings, and where the cube is.
 struct TransitQuery {
   enum class Cube { Carried, HeldByOther, Standing };
   Arm arm = Arm::A1;
@@ -40,11 +41,13 @@ struct TransitQuery {
   Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
 };
 // The via-points to send, whether they are not the plan's, and what the check found (empty: the
-// plan's path is clear).
+// plan's path is clear). A blocked transit (it would hit something, and no way around it was
+// found) is never sent: the run ends there, naming it.
 struct TransitPath {
   std::vector<task::JointVector> via;
   std::string detail;
   bool rerouted = false;
+  bool blocked = false;
 };
 using TransitChecker = std::function<TransitPath(const TransitQuery&)>;
 
@@ -130,9 +133,10 @@ class PlanExecution final : public Task {
   [[nodiscard]] int turns_planned() const { return turns_planned_; }
   [[nodiscard]] int steps_started() const { return static_cast<int>(next_step_); }
   [[nodiscard]] int steps_planned() const { return static_cast<int>(steps_.size()); }
-  // Transits the checker sent another way than planned: carries, Reach routes.
+  // Transits the checker sent another way than planned: carries, Reach routes, Release way-outs.
   [[nodiscard]] int carries_rerouted() const { return rerouted_[0]; }
   [[nodiscard]] int reaches_rerouted() const { return rerouted_[1]; }
+  [[nodiscard]] int releases_rerouted() const { return rerouted_[2]; }
   // Called with one line per confirmed turn (for the run's console output).
   void on_turn(std::function<void(const TurnRecord&)> f) { on_turn_ = std::move(f); }
 
@@ -141,6 +145,7 @@ class PlanExecution final : public Task {
   [[nodiscard]] SkillCommand command_for(const task::SkillStep& step) const;
   void count_looks(const PhaseOutcome& last);
   void check_transit(const task::SkillStep& step, Phase& p);
+  [[nodiscard]] task::JointVector retreat_end(Arm arm, const task::JointVector& q) const;
   // The turn's phases: the cube lifted off the post (if it must be), turned, set down.
   [[nodiscard]] bool lifts_off_post(const task::SkillStep& step) const;
   [[nodiscard]] Phase post_lift(const task::SkillStep& step, bool down) const;
@@ -163,8 +168,8 @@ class PlanExecution final : public Task {
       {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}};
   std::function<void(const TurnRecord&)> on_turn_;
   LookCounts looks_;
-  std::array<int, 2> rerouted_{0, 0};  // carries, reaches
-  std::deque<Phase> pending_;          // the rest of the step's phases
+  std::array<int, 3> rerouted_{0, 0, 0};  // carries, reaches, releases
+  std::deque<Phase> pending_;             // the rest of the step's phases
 };
 
 }  // namespace bimanip::agents

@@ -17,14 +17,9 @@
 
 #include "bimanip/effector/cell_hardware.hpp"
 #include "bimanip/robot/arm_model.hpp"
+#include "bimanip/sim/obstacle_box.hpp"
 
 namespace bimanip::sim {
-
-struct ObstacleBox {
-  std::string name;
-  Eigen::Isometry3d T_world_box = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d half_extents_m = Eigen::Vector3d::Zero();
-};
 
 struct PlanningSceneOptions {
   double padding_m = 0.005;            // clearance every pair must keep
@@ -61,8 +56,8 @@ class PlanningScene {
   void attach_cube(effector::Arm holder, const Eigen::Isometry3d& T_tool_cube,
                    bool meets_post = false);
   void detach_cube();
-  // Only the arms' pairs with each other (and with the attached cube) count: what a path planned
-  // without the other arm must be checked for.
+  // Only the pairs a plan made without them may meet count: the arms' with each other, with the
+  // attached cube, and with the obstacle boxes (not the table and the post, which a plan knows).
   void set_arms_only(bool on) { arms_only_ = on; }
 
   // The first collision of `arm` at `q` (the other arm where it was set), if any; closer than
@@ -77,6 +72,7 @@ class PlanningScene {
   std::vector<Eigen::Vector3d> moving_points(effector::Arm arm, const effector::JointVector& q);
 
   [[nodiscard]] const robot::CellModel& model() const { return model_; }
+  [[nodiscard]] double padding_m() const { return options_.padding_m; }
   [[nodiscard]] int allowed_pairs() const;
   [[nodiscard]] long long checks() const { return checks_; }
 

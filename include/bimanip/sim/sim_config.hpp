@@ -9,8 +9,10 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bimanip/effector/cell_hardware.hpp"
+#include "bimanip/sim/obstacle_box.hpp"
 
 namespace bimanip::sim {
 
@@ -34,7 +36,7 @@ struct CubeConfig {
   double jam_breakaway_factor = 6.0;  // a jammed layer needs this many times the break-away torque
   double mass_kg = 0.1;
   double size_error_m = 0.0;  // the real cube is this much larger than the model's cube_size_m
-  bool on_pedestal = true;  // a fixed post under the cube's start pose holds it
+  bool on_pedestal = true;    // a fixed post under the cube's start pose holds it
   std::optional<Eigen::Isometry3d> T_world_cube;  // start pose; the model's home pose if unset
 };
 
@@ -89,6 +91,8 @@ struct SimConfig {
   ServoConfig servo;
   CubeConfig cube;
   Faults faults;
+  // Fixed boxes in the cell ("obstacle0", ...): the run's planning scene knows them too.
+  std::vector<ObstacleBox> obstacles;
 };
 
 // Parses YAML text onto `base`: each key the text names replaces base's value, every other value
