@@ -2,11 +2,12 @@
 // The MP's task for a manipulation plan (task::SkillStep list with its via-points,
 // docs/plan-schema.md): each step is one phase running one skill of the library on its arm, sent
 // as the skill's name and parameters. Reach opens the jaws, goes through the step's route and
-// approaches to the jaw tips at the face; Grasp inserts and closes (compliant in x y z when the
-// other hand holds the cube, so closing the chain does not load it); Turn turns the layer under
-// position-force control, torque-limited, the other hand holding (its jam recovery and its
-// sensor confirmation are the Turn automaton's); Release opens compliant, retreats and leaves
-// through the step's via-points; Transfer is a Move of the held cube along its carry path.
+// approaches to the jaw tips at the face; Grasp inserts and closes (compliant in x y z and about
+// the approach axis when the other hand holds the cube, so closing the chain does not load it);
+// Turn turns the layer under position-force control, torque-limited, the other hand holding (its
+// jam recovery and its sensor confirmation are the Turn automaton's); Release opens compliant,
+// retreats and leaves through the step's via-points; Transfer is a Move of the held cube along its
+// carry path.
 
 #include <array>
 #include <deque>

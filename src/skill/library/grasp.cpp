@@ -30,7 +30,10 @@ SkillDefinition grasp_skill() {
         .real("lift_m", "m", 0.0, 0.0, 0.2, "lift to test the grasp (0: no lift)")
         .real("slip_ratio", "", 0.8, 0.05, 1.0,
               "tangential load over friction capacity that means slip")
-        .boolean("compliant", false, "close compliant in x, y, z (the object is held elsewhere)")
+        .boolean("compliant", false,
+                 "close compliant in x, y, z and about the approach axis (the object is held "
+                 "elsewhere): a hand whose frame is off would otherwise twist the layer it closes "
+                 "on past its lock's break-away")
         .choice("grasp_type", {"f1", "f2"}, std::string("f1"),
                 "layers the jaws immobilise: f1 one, f2 two (sets the insertion depth)")
         .boolean("insert", false,
@@ -62,7 +65,7 @@ SkillDefinition grasp_skill() {
                                                 io.cell().cube_size_m, gm, p.real("clearance_m"))
                             : 0.0;
     const control::AxisSettings axes =
-        compliant ? control::compliant_translation() : control::all_position();
+        compliant ? control::compliant_turn(0.0) : control::all_position();
     auto a = std::make_shared<Automaton>(fmt::format("{}.grasp", prefix), io.space(),
                                          "grasp the object");
     a->mode("preshape", "open the jaws to the preshape width");
@@ -82,7 +85,7 @@ SkillDefinition grasp_skill() {
                if (c.entered) iop->controller(arm).gripper().open(preshape);
              }});
     a->flow("close", {fmt::format("gripper close at {:g} N, arm {}", force,
-                                  compliant ? "compliant in x y z" : "holds"),
+                                  compliant ? "compliant in x y z and Tz" : "holds"),
                       {},
                       [=](skill::FlowContext& c) {
                         if (!c.entered) return;
