@@ -183,11 +183,12 @@ Phase PlanExecution::post_lift(const task::SkillStep& step, bool down) const {
         .set("max_force_n", options_.max_contact_force_n);
     return c;
   };
-  return {stage_of(step),
-          fmt::format("{} {} and {} ({})", next_step_, down ? "set down" : "lift off the post",
-                      effector::name(holder), effector::name(step.arm)),
-          {{holder, lift(true)}, {step.arm, lift(false)}},
-          {}};
+  return {
+      stage_of(step),
+      fmt::format("{} Lift {} and {} ({})", next_step_, effector::name(holder),
+                  effector::name(step.arm), down ? "set down on the post" : "lift off the post"),
+      {{holder, lift(true)}, {step.arm, lift(false)}},
+      {}};
 }
 
 // Where a Release's way out starts: its retreat's end, solved nearest the joints now (the joints
