@@ -102,16 +102,14 @@ std::optional<TransitCheck::Finding> TransitCheck::meets(
     const auto hit = quick ? std::nullopt
                            : planning::first_collision(scene_, q.arm, parts[k].q,
                                                        checks.check_step_m, checks.check_step_rad);
+    // Would it hit, not only come within the padding? Some sample penetrating says so.
+    bool penetrates = hit && hit->collision.distance_m < 0;
+    for (std::size_t i = 0; hit && i < parts[k].q.size() && !penetrates; ++i)
+      penetrates = !scene_.collision_free(q.arm, parts[k].q[i], kHitM - scene_.padding_m());
     scene_.set_arms_only(false);
     if (!hit) continue;
     const std::vector<double>& ts = parts[k].t;
     const double t = ts[hit->segment] + hit->fraction * (ts[hit->segment + 1] - ts[hit->segment]);
-    // Would it hit, not only come within the padding? Some sample penetrating says so.
-    bool penetrates = hit->collision.distance_m < 0;
-    scene_.set_arms_only(k == 1 || !whole_scene);
-    for (std::size_t i = 0; i < parts[k].q.size() && !penetrates; ++i)
-      penetrates = !scene_.collision_free(q.arm, parts[k].q[i], kHitM - scene_.padding_m());
-    scene_.set_arms_only(false);
     return Finding{fmt::format("{} / {} {:.2f} s into it, heading for via-point {}",
                                hit->collision.a, hit->collision.b, t, traj.heading_for(t)),
                    penetrates};

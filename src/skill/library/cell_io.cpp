@@ -128,4 +128,16 @@ skill::Guard within_time(const std::string& name, double seconds) {
   return (!skill::Guard::after(name, seconds)).named(name);
 }
 
+skill::Flow hold_flow(CellIo& io, Arm arm) {
+  CellIo* iop = &io;
+  return {"hold", {}, [iop, arm](skill::FlowContext& c) {
+            if (c.entered) iop->controller(arm).hold();
+          }};
+}
+
+skill::Reset hold_reset(CellIo& io, Arm arm, std::string name) {
+  CellIo* iop = &io;
+  return {std::move(name), {}, [iop, arm](skill::State&) { iop->controller(arm).hold(); }};
+}
+
 }  // namespace bimanip::skill::library

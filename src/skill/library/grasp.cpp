@@ -144,9 +144,7 @@ SkillDefinition grasp_skill() {
     // without loading it; left compliant, it would drift under the object's weight once the other
     // hand lets go.
     a->edge("squeeze", lift > 0 ? "lift" : "held", Guard::after("settled", p.real("settle_s")),
-            skill::Reset{"hold: all axes position where the grip settled",
-                         {},
-                         [iop, arm](skill::State&) { iop->controller(arm).hold(); }});
+            hold_reset(io, arm, "hold: all axes position where the grip settled"));
     if (lift > 0) {
       a->edge("lift", "lost_contact", lost);
       a->edge("lift", "slip", slip);

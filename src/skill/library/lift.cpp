@@ -90,13 +90,10 @@ SkillDefinition lift_skill() {
                            arm, T, limits,
                            compliant ? control::compliant_turn(0.0) : control::all_position());
                      }});
-    a->flow("stop", {"hold", {}, [=](skill::FlowContext& c) {
-                       if (c.entered) iop->controller(arm).hold();
-                     }});
+    a->flow("stop", hold_flow(io, arm));
     // Ended: the hand stiffens where it is (a compliant one would drift under the object's weight
     // once the other hand lets go).
-    const skill::Reset stiffen{
-        "hold: all axes position", {}, [iop, arm](skill::State&) { iop->controller(arm).hold(); }};
+    const skill::Reset stiffen = hold_reset(io, arm);
     if (place) {
       const double landed_at = p.real("place_force_n"), after = p.real("place_after_m");
       const auto pose = s.tool_pose;

@@ -103,9 +103,7 @@ SkillDefinition move_skill() {
                       "stop");
     }
     a->flow("move", path.flow());
-    a->flow("stop", {"hold", {}, [=](skill::FlowContext& c) {
-                       if (c.entered) iop->controller(arm).hold();
-                     }});
+    a->flow("stop", hold_flow(io, arm));
     // Where a carry leaves the cube, in whose frame: the localize camera's when corrected. Made
     // in the resets (the flag and the arm captured): g++ 12 warns on a captured optional<Arm>.
     const auto placed_in = [correct, arm] {

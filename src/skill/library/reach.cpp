@@ -70,11 +70,12 @@ SkillDefinition reach_skill() {
     const control::CartesianLimits transit_limits{speed, 2 * speed, 4 * speed, 8 * speed};
     const auto cube = io.cube_pose();
     const double width = p.real("open_width_m");
-    if (width >= 0) check_jaw_width(io.cell().arms[index(arm)].gripper, "reach", "open_width_m", width);
-    const JointPath route(io, arm, p.path("path"),
-                          io.space()->declare<double>(prefix + "/reach/point", "",
-                                                      SignalOrigin::Internal,
-                                                      "the route via-point the arm is heading for"));
+    if (width >= 0)
+      check_jaw_width(io.cell().arms[index(arm)].gripper, "reach", "open_width_m", width);
+    const JointPath route(
+        io, arm, p.path("path"),
+        io.space()->declare<double>(prefix + "/reach/point", "", SignalOrigin::Internal,
+                                    "the route via-point the arm is heading for"));
     auto a = std::make_shared<Automaton>(fmt::format("{}.reach", prefix), io.space(),
                                          "reach the object");
     if (width >= 0) a->mode("open", "open the jaws");
@@ -101,13 +102,11 @@ SkillDefinition reach_skill() {
     a->flow("transit",
             {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m){}, all axes position", back,
                          look ? " (looking: to the first look pose in reach)" : ""),
-             transit_writes,
-             [=](skill::FlowContext& c) {
+             transit_writes, [=](skill::FlowContext& c) {
                if (!c.entered) return;
                const Eigen::Isometry3d T_goal = relative ? c.x.get(cube) * goal : goal;
                if (looker) {
-                 iop->move_tool_world(arm, looker->start(c.x, T_goal),
-                                      transit_limits);
+                 iop->move_tool_world(arm, looker->start(c.x, T_goal), transit_limits);
                  return;
                }
                c.x.set(goal_sig, T_goal);
@@ -121,9 +120,7 @@ SkillDefinition reach_skill() {
                if (c.entered)
                  iop->move_tool_world(arm, c.x.get(goal_sig), {speed / 3, speed, speed, 2 * speed});
              }});
-    a->flow("stop", {"hold", {}, [=](skill::FlowContext& c) {
-                       if (c.entered) iop->controller(arm).hold();
-                     }});
+    a->flow("stop", hold_flow(io, arm));
     const Guard contact = Guard::above("contact", s.force_norm, p.real("contact_force_n"));
     const char* first_motion = route.empty() ? "transit" : "route";
     if (width >= 0) {

@@ -40,10 +40,10 @@ SkillDefinition release_skill() {
     const ArmSignals& s = io.signals(arm);
     const std::string prefix(effector::name(arm));
     const double retreat = p.real("retreat_m");
-    const JointPath leave(io, arm, p.path("path"),
-                          io.space()->declare<double>(prefix + "/release/point", "",
-                                                      SignalOrigin::Internal,
-                                                      "the way-out via-point the arm is heading for"));
+    const JointPath leave(
+        io, arm, p.path("path"),
+        io.space()->declare<double>(prefix + "/release/point", "", SignalOrigin::Internal,
+                                    "the way-out via-point the arm is heading for"));
     auto a = std::make_shared<Automaton>(fmt::format("{}.release", prefix), io.space(),
                                          "release the object");
     a->mode("open", "open the jaws, compliant in x y z")
@@ -77,8 +77,7 @@ SkillDefinition release_skill() {
             (Guard::above("opened", s.width, width - 0.002) &&
              Guard::is_false("pads_free", s.any_contact))
                 .named("let_go"),
-            skill::Reset{"hold: all axes position", {},
-                         [iop, arm](skill::State&) { iop->controller(arm).hold(); }});
+            hold_reset(io, arm));
     a->edge("open", "still_attached",
             (Guard::after("open_timeout", p.real("open_timeout_s")) &&
              Guard::is_true("pad_contact", s.any_contact))

@@ -369,8 +369,7 @@ SkillDefinition turn_skill() {
     }
     // Turned: the hand stiffens where it is (left compliant, it would drift under the cube's weight
     // once the other hand lets go).
-    const skill::Reset stiffen{
-        "hold: all axes position", {}, [iop, arm](skill::State&) { iop->controller(arm).hold(); }};
+    const skill::Reset stiffen = hold_reset(io, arm);
     if (click_gap > 0) {
       a->mode("grip_again", "close the jaws on the layer where its lock put it");
       a->flow("grip_again",

@@ -36,7 +36,7 @@ struct ArmSignals {
 struct CellIoConfig {
   // Admittance bounds, speeds; a payload of 0 kg (the default) means the cell model's gripper.
   control::ArmControllerConfig controller;
-  double friction_estimate = 0.8;           // mu assumed by the slip ratio
+  double friction_estimate = 0.8;  // mu assumed by the slip ratio
 };
 
 class CellIo final : public skill::Environment {
@@ -83,7 +83,9 @@ class CellIo final : public skill::Environment {
   [[nodiscard]] const std::optional<Eigen::Vector3d>& frame_offset(Arm arm) const {
     return frame_offset_[index(arm)];
   }
-  void set_frame_offset(Arm arm, const Eigen::Vector3d& offset) { frame_offset_[index(arm)] = offset; }
+  void set_frame_offset(Arm arm, const Eigen::Vector3d& offset) {
+    frame_offset_[index(arm)] = offset;
+  }
   [[nodiscard]] const std::optional<Eigen::Vector3d>& relative_offset(Arm arm) const {
     return relative_offset_[index(arm)];
   }
@@ -120,5 +122,9 @@ class CellIo final : public skill::Environment {
 skill::Guard motion_finished(const CellIo& io, Arm arm, const std::string& name);
 // Invariant: the mode has not run longer than `seconds`.
 skill::Guard within_time(const std::string& name, double seconds);
+// The arm stiffens where its command is (every axis position-controlled, admittance offsets
+// folded in): a halting path's flow, and a reset ending a motion a compliant hand made.
+skill::Flow hold_flow(CellIo& io, Arm arm);
+skill::Reset hold_reset(CellIo& io, Arm arm, std::string name = "hold: all axes position");
 
 }  // namespace bimanip::skill::library
