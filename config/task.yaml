@@ -4,14 +4,15 @@ planner:
   # seconds; joint motions come from the arms' velocity/acceleration limits. The search's model,
   # its gripper and guarded-move times measured on the executed skills (`bimanip bench run`, seeds
   # 1..20, 2026-12-24; the gripper and a Turn 2026-12-24, seed 401: Release opens in 0.48 s;
-  # Reach's transit, look and approach and Grasp's insertion 2.72 s; a quarter turn 2.06 s). It
-  # still counts a carry's concurrent Reach as overlapped,
-  # which the MP does not do: the executed estimate is execution_times'.
+  # a quarter turn 2.06 s; 2026-12-25, seed 1, with Reach's and the retreat's accelerations and
+  # the faster insertion: Reach's transit, look and approach and Grasp's insertion 1.86 s, the
+  # retreat 0.39 s). Like the MP, it counts a carry's concurrent Reach as overlapped (the MP runs
+  # the route during the carry where the two paths keep clear: 27 of 33 on seed 1).
   times:
     gripper_open_s: 0.48
     gripper_close_s: 0.82     # includes the force-controlled squeeze
-    approach_s: 2.72          # transit, look with the eye camera, guarded approach, insertion
-    retract_s: 0.73           # out along the approach line after opening
+    approach_s: 1.86          # transit, look with the eye camera, guarded approach, insertion
+    retract_s: 0.39           # out along the approach line after opening
     slide_s: 0.4              # shift one layer along the axis with the jaws open
     turn_overhead_s: 0.56     # compliant start and stop of a face turn
     turn_speed_scale: 0.5     # fraction of the wrist's limits used while turning (closed chain)
@@ -19,9 +20,9 @@ planner:
   # via-points by the arm's trajectory generator, plus these, each skill's other parts as measured
   # (seed 1's time by skill less the motions, checked over seeds 1..20 by `bimanip bench run`).
   execution_times:
-    reach_s: 2.02             # open, transit, look with the eye camera, approach
-    grasp_s: 1.52             # insert, close (fast to 5 mm above the cube), squeeze
-    release_s: 1.21           # open compliant, retreat
+    reach_s: 1.44             # open, transit, look with the eye camera, approach
+    grasp_s: 1.24             # insert, close (fast to 5 mm above the cube), squeeze
+    release_s: 0.87           # open compliant, retreat
     turn_s: 2.06              # a quarter turn: rotate torque-limited, ease the jaws, settle, grip
     transfer_s: 0.0
     joint_speed_scale: 1.0    # the controller's (control::ArmControllerConfig)

@@ -234,8 +234,12 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   report_.plan_model_s = plan.plan.estimated_time_s;
   effector::PerArm<task::JointVector> start;
   for (const Arm a : effector::kArms) start[a] = io_->hardware().read(a).joints.position;
+  task::ExecutionTimes times = planner_.execution;
+  // The MP runs routes during carries only with a transit checker (it checks them together).
+  times.routes_during_carry =
+      config_.execution.reach_during_carry && config_.execution.transit_checker != nullptr;
   const task::ExecutionEstimate estimate =
-      task::estimate_execution(io_->cell().arms, plan.steps, start, planner_.execution);
+      task::estimate_execution(io_->cell().arms, plan.steps, start, times);
   report_.plan_estimated_s = estimate.total_s;
   for (const auto& [kind, t] : estimate.by_skill_s)
     report_.plan_estimated_by_skill_s[std::string(task::skill_name(kind))] = t;

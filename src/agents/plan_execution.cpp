@@ -58,8 +58,9 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
       c.parameters.set("goal", step.T_world_tool * Eigen::Translation3d(0, 0, -insertion))
           .set("approach_distance_m", options_.pre_grasp_offset_m - insertion)
           .set("open_width_m", options_.open_width_m)
-          .set("path", config_path(step.via))
+          .set("path", route_sent_ ? skill::ConfigPath{} : config_path(step.via))
           .set("max_speed_mps", options_.reach_speed_mps)
+          .set("max_acceleration_mps2", options_.reach_acceleration_mps2)
           .set("contact_force_n", options_.max_contact_force_n)
           .set("look", options_.look_before_grasp && io_->localizer() != nullptr)
           .set("cube_planned", step.T_world_cube);
@@ -80,6 +81,8 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
           .set("object_width_m",
                robot::make_grasp(step.grasp, robot::GraspGeometry(cell)).jaw_opening_m)
           .set("grip_force_n", options_.grip_force_n)
+          .set("insert_speed_mps", options_.insert_speed_mps)
+          .set("insert_acceleration_mps2", options_.insert_acceleration_mps2)
           .set("compliant", holding_[other(step.arm)]);
       break;
     case task::SkillKind::Turn:
@@ -101,6 +104,8 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
       c.label = "release " + grasp;
       c.parameters.set("open_width_m", options_.open_width_m)
           .set("retreat_m", options_.pre_grasp_offset_m)
+          .set("retreat_speed_mps", options_.retreat_speed_mps)
+          .set("retreat_acceleration_mps2", options_.retreat_acceleration_mps2)
           .set("path", config_path(step.via))
           .set("attached_force_n", options_.max_contact_force_n)
           .set("max_force_n", options_.max_contact_force_n);
@@ -125,11 +130,16 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
                       effector::name(step.arm), task::purpose_name(step.purpose)),
           {{step.arm, command_for(step)}},
           {}};
+  const bool route_sent = step.skill == task::SkillKind::Reach && route_sent_;
+  route_sent_ = false;
   const bool transit =
       step.skill == task::SkillKind::Transfer ||
       ((step.skill == task::SkillKind::Reach || step.skill == task::SkillKind::Release) &&
-       !step.via.empty());
+       !step.via.empty() && !route_sent);
   if (transit && options_.transit_checker) check_transit(step, p);
+  if (step.skill == task::SkillKind::Transfer && options_.transit_checker &&
+      options_.reach_during_carry)
+    route_during_carry(step, p);
   // A half turn by one wrist is two quarter turns: each Turn folds its admittance offset into the
   // reference when it starts, and the offset is bounded (2 rad, PositionForceConfig).
   if (step.skill == task::SkillKind::Turn && std::abs(step.angle_rad) > M_PI / 2 + 1e-6) {
@@ -229,6 +239,44 @@ void PlanExecution::check_transit(const task::SkillStep& step, Phase& p) {
   if (!path.rerouted) return;
   p.skills.front().command.parameters.set("path", config_path(path.via));
   ++rerouted_[carry ? 0 : release ? 2 : 1];
+}
+
+// The plan's next step, the other arm's Reach, has its route run with the carry when the two
+// timed paths keep clear of each other (the carry as it will be sent, the cube in its hand). The
+// route is a Move; the Reach then starts at its end, and its look sees the cube placed.
+void PlanExecution::route_during_carry(const task::SkillStep& carry, Phase& p) {
+  if (next_step_ >= steps_.size()) return;
+  const task::SkillStep& next = steps_[next_step_];
+  if (next.skill != task::SkillKind::Reach || next.arm == carry.arm || next.via.empty()) return;
+  const effector::ArmSensors& carrier = io_->hardware().read(carry.arm);
+  const effector::ArmSensors& mover = io_->hardware().read(next.arm);
+  TransitQuery q;
+  q.arm = next.arm;
+  q.start = mover.joints.position;
+  q.via = next.via;
+  q.other = carrier.joints.position;
+  for (const Eigen::VectorXd& x : p.skills.front().command.parameters.path("path"))
+    q.other_via.emplace_back(x);
+  q.jaw_width_m = mover.gripper.width_m;
+  q.other_jaw_width_m = carrier.gripper.width_m;
+  q.cube = TransitQuery::Cube::HeldByOther;
+  q.T_tool_cube = carry.T_world_tool.inverse() * carry.T_world_cube;
+  const TransitPath together = options_.transit_checker(q);
+  if (together.blocked) {
+    ++during_carry_[1];
+    p.name +=
+        fmt::format(" — {}'s next route after it: {}", effector::name(next.arm), together.detail);
+    return;
+  }
+  SkillCommand c;
+  c.skill = "move";
+  c.label = "route during the carry";
+  c.timeout_s = options_.skill_timeout_s;
+  c.parameters.set("path", config_path(next.via)).set("max_force_n", options_.max_contact_force_n);
+  p.skills.push_back({next.arm, std::move(c)});
+  p.name += fmt::format(", with {}'s route to its next Reach", effector::name(next.arm));
+  route_sent_ = true;
+  ++during_carry_[0];
 }
 
 void PlanExecution::sample(const effector::CellHardware& hw) {

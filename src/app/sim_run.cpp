@@ -463,6 +463,11 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"releases_rerouted",
        task.execution() != nullptr ? task.execution()->releases_rerouted() : 0},
       {"transit_planning_ms", transit_check.planning_ms()},
+      // Reach routes run during the other arm's carry, and those kept for after it.
+      {"routes_during_carry",
+       task.execution() != nullptr ? task.execution()->routes_during_carry() : 0},
+      {"routes_after_carry",
+       task.execution() != nullptr ? task.execution()->routes_after_carry() : 0},
       {"final_look", r.final_look},
       {"final_vision_solved",
        r.final_vision_solved ? nlohmann::json(*r.final_vision_solved) : nlohmann::json()},

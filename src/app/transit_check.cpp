@@ -20,6 +20,10 @@ constexpr double kScanStepS = 0.0005;  // 5.5 mrad at the joints' summed top spe
 constexpr double kSampleL1Rad = 0.01;
 constexpr double kQuickExtraM = 0.008;
 constexpr double kHitM = 0.0001;  // closer than this is a hit, not a near miss
+// How late or early either of two arms moving together may run against the other (their skills
+// start on the same servo step and follow the same trajectory generator; the lag of position
+// control is a few servo steps).
+constexpr double kTogetherSlackS = 0.1;
 
 struct Samples {
   planning::Path q;
@@ -30,6 +34,39 @@ bool quick_clear(sim::PlanningScene& scene, effector::Arm arm, const planning::P
   for (const effector::JointVector& q : samples)
     if (!scene.collision_free(arm, q, kQuickExtraM)) return false;
   return true;
+}
+
+// The trajectory's scan points, each kept where the next would be farther than the bound from the
+// last one kept, split where it heads for via-point `descent` (a carry's descent; none: all in the
+// first part).
+std::array<Samples, 2> sampled(const control::JointPathTrajectory& traj,
+                               const effector::JointVector& start, int descent) {
+  std::array<Samples, 2> parts;  // before the descent, the descent
+  effector::JointVector last = start;
+  const auto add = [&](std::size_t k, double t, const effector::JointVector& x) {
+    parts[k].q.push_back(x);
+    parts[k].t.push_back(t);
+    last = x;
+  };
+  double t_prev = 0;
+  effector::JointVector prev = start;
+  std::size_t k_prev = 0;
+  add(0, 0, start);
+  for (double t = kScanStepS; t < traj.duration(); t += kScanStepS) {
+    const std::size_t k = traj.heading_for(t) < descent ? 0 : 1;
+    const effector::JointVector x = traj.sample(t).position;
+    if (k == 1 && parts[1].q.empty()) {
+      add(0, t_prev, prev);
+      add(1, t_prev, prev);
+    } else if ((x - last).lpNorm<1>() > kSampleL1Rad) {
+      add(k_prev, t_prev, prev);
+    }
+    t_prev = t;
+    prev = x;
+    k_prev = k;
+  }
+  add(parts[1].q.empty() ? 0 : 1, traj.duration(), traj.goal());
+  return parts;
 }
 }  // namespace
 
@@ -56,44 +93,26 @@ void TransitCheck::set_scene(const agents::TransitQuery& q, bool cube_meets_post
   }
 }
 
-std::optional<TransitCheck::Finding> TransitCheck::meets(
-    const agents::TransitQuery& q, const std::vector<effector::JointVector>& via,
-    bool whole_scene) {
-  std::vector<effector::JointVector> points{q.start};
+// The blended trajectory the arm will follow from `start` through `via`, at the arm's limits.
+control::JointPathTrajectory TransitCheck::trajectory(
+    effector::Arm arm, const effector::JointVector& start,
+    const std::vector<effector::JointVector>& via) const {
+  std::vector<effector::JointVector> points{start};
   points.insert(points.end(), via.begin(), via.end());
   // The blends' shape depends on the via-points alone; the limits only time it.
   const control::JointLimits l =
-      control::scaled_joint_limits(model_.arms[static_cast<std::size_t>(index(q.arm))], 1.0);
-  const control::JointPathTrajectory traj(points, l.velocity, l.acceleration);
+      control::scaled_joint_limits(model_.arms[static_cast<std::size_t>(index(arm))], 1.0);
+  return {points, l.velocity, l.acceleration};
+}
+
+std::optional<TransitCheck::Finding> TransitCheck::meets(
+    const agents::TransitQuery& q, const std::vector<effector::JointVector>& via,
+    bool whole_scene) {
+  const control::JointPathTrajectory traj = trajectory(q.arm, q.start, via);
   // A carry's descent: heading for its last point, the placement.
-  const int descent = q.cube == Cube::Carried ? static_cast<int>(points.size()) - 1
-                                              : static_cast<int>(points.size());
-  std::array<Samples, 2> parts;  // before the descent, the descent
-  effector::JointVector last = q.start;
-  const auto add = [&](std::size_t k, double t, const effector::JointVector& x) {
-    parts[k].q.push_back(x);
-    parts[k].t.push_back(t);
-    last = x;
-  };
-  // Each scan point kept where the next would be farther than the bound from the last one kept.
-  double t_prev = 0;
-  effector::JointVector prev = q.start;
-  std::size_t k_prev = 0;
-  add(0, 0, q.start);
-  for (double t = kScanStepS; t < traj.duration(); t += kScanStepS) {
-    const std::size_t k = traj.heading_for(t) < descent ? 0 : 1;
-    const effector::JointVector x = traj.sample(t).position;
-    if (k == 1 && parts[1].q.empty()) {
-      add(0, t_prev, prev);
-      add(1, t_prev, prev);
-    } else if ((x - last).lpNorm<1>() > kSampleL1Rad) {
-      add(k_prev, t_prev, prev);
-    }
-    t_prev = t;
-    prev = x;
-    k_prev = k;
-  }
-  add(parts[1].q.empty() ? 0 : 1, traj.duration(), traj.goal());
+  const int descent =
+      q.cube == Cube::Carried ? static_cast<int>(via.size()) : static_cast<int>(via.size()) + 1;
+  const std::array<Samples, 2> parts = sampled(traj, q.start, descent);
   const planning::PlannerOptions checks;
   for (std::size_t k = 0; k < 2; ++k) {
     if (parts[k].q.empty()) continue;
@@ -140,9 +159,47 @@ std::optional<std::vector<effector::JointVector>> TransitCheck::around(
   return std::nullopt;
 }
 
+// Both arms moving from now: each of the mover's samples against every sample of the other's
+// within kTogetherSlackS of it in time (and the one before that window: the other is between the
+// two), so that either arm running that much late or early keeps clear. The other arm stands at
+// its path's end once there, and so does the mover. Both samplings' gaps are covered: each sample
+// twice the quick pass's distance clear beyond the padding. The arms and the cube only, as the
+// plan's paths are checked.
+std::optional<std::string> TransitCheck::together(const agents::TransitQuery& q) {
+  const effector::Arm other = effector::other(q.arm);
+  const control::JointPathTrajectory mine = trajectory(q.arm, q.start, q.via);
+  const control::JointPathTrajectory theirs = trajectory(other, q.other, q.other_via);
+  const Samples a = sampled(mine, q.start, static_cast<int>(q.via.size()) + 1)[0];
+  const Samples b = sampled(theirs, q.other, static_cast<int>(q.other_via.size()) + 1)[0];
+  scene_.set_arms_only(true);
+  std::optional<std::string> found;
+  std::size_t first = 0;  // b's first sample that may fall in the window
+  for (std::size_t i = 0; i < a.q.size() && !found; ++i) {
+    const double lo = a.t[i] - kTogetherSlackS;
+    const double hi = i + 1 == a.q.size() ? theirs.duration() : a.t[i] + kTogetherSlackS;
+    while (first + 1 < b.q.size() && b.t[first + 1] < lo) ++first;
+    for (std::size_t j = first; j < b.q.size() && b.t[j] <= hi; ++j) {
+      scene_.set_joint_positions(other, b.q[j]);
+      const auto c = scene_.collision(q.arm, a.q[i], 2 * kQuickExtraM);
+      if (!c) continue;
+      found = fmt::format("{} / {}, {} {:.2f} s into its path, {} {:.2f} s into the carry", c->a,
+                          c->b, effector::name(q.arm), a.t[i], effector::name(other), b.t[j]);
+      break;
+    }
+  }
+  scene_.set_arms_only(false);
+  scene_.set_joint_positions(other, q.other);
+  return found;
+}
+
 agents::TransitPath TransitCheck::operator()(const agents::TransitQuery& q) {
   if (q.via.empty()) return {q.via, ""};
   set_scene(q, false);
+  if (!q.other_via.empty()) {
+    const std::optional<std::string> near = together(q);
+    scene_.detach_cube();
+    return {q.via, near ? "too near the carry: " + *near : "", false, near.has_value()};
+  }
   agents::TransitPath out{q.via, ""};
   if (const auto hit = meets(q, q.via, false)) {
     const std::string found = "the planned path meets " + hit->text;

@@ -10,6 +10,7 @@
 // (its contact guard still stands), the finding in the phase's name; one that would hit is blocked.
 
 #include "bimanip/agents/plan_execution.hpp"
+#include "bimanip/control/joint_path_trajectory.hpp"
 #include "bimanip/planning/joint_path_planner.hpp"
 #include "bimanip/robot/arm_model.hpp"
 #include "bimanip/sim/planning_scene.hpp"
@@ -36,6 +37,11 @@ class TransitCheck {
   std::optional<Finding> meets(const agents::TransitQuery& q,
                                const std::vector<effector::JointVector>& via, bool whole_scene);
   std::optional<std::vector<effector::JointVector>> around(const agents::TransitQuery& q);
+  // Two arms moving at once (TransitQuery::other_via): what they would come too near, if anything.
+  std::optional<std::string> together(const agents::TransitQuery& q);
+  [[nodiscard]] control::JointPathTrajectory trajectory(
+      effector::Arm arm, const effector::JointVector& start,
+      const std::vector<effector::JointVector>& via) const;
 
   robot::CellModel model_;
   sim::PlanningScene scene_;

@@ -1,5 +1,6 @@
 #include "bimanip/task/execution_time.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -44,13 +45,19 @@ ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
         .duration();
   };
   ExecutionEstimate e;
+  const SkillStep* carry = nullptr;  // the step before, if a carry
+  double carry_s = 0.0;
   for (const SkillStep& s : steps) {
     double t = 0.0;
     switch (s.skill) {
-      case SkillKind::Reach:
-        t = motion(s.arm, s.via) + times.reach_s;
+      case SkillKind::Reach: {
+        const bool during =
+            times.routes_during_carry && carry != nullptr && carry->arm != s.arm && !s.via.empty();
+        const double route = motion(s.arm, s.via);
+        t = (during ? std::max(0.0, route - carry_s) : route) + times.reach_s;
         q[s.arm] = s.q_target;
         break;
+      }
       case SkillKind::Grasp:
         t = times.grasp_s;
         break;
@@ -67,6 +74,8 @@ ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
         q[s.arm] = s.q_target;
         break;
     }
+    carry = s.skill == SkillKind::Transfer ? &s : nullptr;
+    carry_s = t;
     e.by_skill_s[s.skill] += t;
     e.total_s += t;
   }

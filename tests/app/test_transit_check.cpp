@@ -144,14 +144,15 @@ TEST(TransitCheck, ARouteThroughTheStandingCubeGoesAroundIt) {
 
 namespace {
 
-// The plan of "R" for the cell's cube, unrotated at home, with its via-points as a run has them.
-task::PlanResult plan_r() {
+// The plan of `moves` for the cell's cube, unrotated at home, with its via-points as a run has
+// them.
+task::PlanResult plan_of(const char* moves) {
   task::PlannerConfig planner = task::load_planner_config(task::default_planner_config_path());
   planner.start_orientation = 0;
   const task::PlannerSetup setup(model(), planner);
   cube::TwoPhaseSolver solver;
   task::PlanRequest request;
-  request.moves = cube::to_face_turns(cube::parse_moves("R"));
+  request.moves = cube::to_face_turns(cube::parse_moves(moves));
   task::PlanResult r = task::make_plan(setup, solver, request);
   if (r.plan.feasible) task::add_via_points(model(), r.steps);
   return r;
@@ -178,21 +179,27 @@ sim::ObstacleBox box_on_a_route(const std::vector<task::SkillStep>& steps, doubl
 struct BoxRun {
   bool success = false;
   std::string failed_check;  // the guard or check a failed run ended on
+  std::string failure;       // in words
   int reaches_rerouted = 0;
-  int samples_in_box = 0;  // of the arms' joints every 10 ms, by an independent scene
+  int routes_during_carry = 0;
+  int samples_in_box = 0;     // of the arms' joints every 10 ms, by an independent scene
+  int samples_arms_near = 0;  // the two arms within 1 mm of each other (or an arm of itself)
   int samples = 0;
+  double end_s = 0;  // sim time at the plan's end
 };
 
 // The plan executed on the MuJoCo cell with the box in it (the cube and the jaws collide with it;
 // the arms' links, which collide with nothing in the simulation, are checked against it here).
-BoxRun run_with_box(const task::PlanResult& plan, const sim::ObstacleBox& box, bool checked) {
+BoxRun run_with_box(const task::PlanResult& plan, const std::optional<sim::ObstacleBox>& box,
+                    bool checked, bool during_carry = true) {
   sim::SimConfig config;
-  config.obstacles = {box};
+  if (box) config.obstacles = {*box};
   sim::SimCell cell(model(), config);
   skill::library::CellIo io(cell, model());
   io.initialize();
   app::TransitCheck check(model(), config.obstacles);
   agents::PlanExecutionOptions options;
+  options.reach_during_carry = during_carry;
   if (checked)
     options.transit_checker = [&check](const agents::TransitQuery& q) { return check(q); };
   agents::PlanExecution execution(io, plan.steps, options);
@@ -208,17 +215,24 @@ BoxRun run_with_box(const task::PlanResult& plan, const sim::ObstacleBox& box, b
   const agents::MpResult& r = system.run();
   out.success = r.success;
   if (r.failure) out.failed_check = r.failure->guard;
+  if (r.failure) out.failure = r.failure->to_string();
   out.reaches_rerouted = execution.reaches_rerouted();
-  sim::PlanningScene scene(model(), {.boxes = {box}});
-  scene.set_cube_pose(Eigen::Isometry3d(Eigen::Translation3d(0, 0, -5)));  // the box's pairs only
+  out.routes_during_carry = execution.routes_during_carry();
+  out.end_s = cell.time_s();
+  sim::PlanningScene scene(model(), {.boxes = config.obstacles});
+  scene.set_cube_pose(Eigen::Isometry3d(Eigen::Translation3d(0, 0, -5)));  // the arms' pairs only
+  scene.set_arms_only(true);
   for (const auto& q : qs) {
-    bool in_box = false;
+    bool in_box = false, near = false;
     for (const Arm a : {Arm::A1, Arm::A2}) {
       scene.set_joint_positions(effector::other(a), q[index(effector::other(a))]);
       const auto c = scene.collision(a, q[index(a)], -0.004);  // closer than 1 mm
-      in_box = in_box || (c && (c->a == box.name || c->b == box.name));
+      const bool with_box = c && box && (c->a == box->name || c->b == box->name);
+      in_box = in_box || with_box;
+      near = near || (c && !with_box);  // the table, the post and the cube are left out
     }
     out.samples_in_box += in_box ? 1 : 0;
+    out.samples_arms_near += near ? 1 : 0;
   }
   out.samples = static_cast<int>(qs.size());
   return out;
@@ -232,25 +246,119 @@ BoxRun run_with_box(const task::PlanResult& plan, const sim::ObstacleBox& box, b
 // arm through it (32 of 1618 samples) and, the links colliding with nothing in the simulation,
 // nothing else would tell.
 TEST(TransitCheck, ARunGoesAroundAnObstacleBoxOnItsRoute) {
-  const task::PlanResult plan = plan_r();
+  const task::PlanResult plan = plan_of("R");
   ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
   const sim::ObstacleBox box = box_on_a_route(plan.steps, 0.5);
   const BoxRun checked = run_with_box(plan, box, true);
-  EXPECT_TRUE(checked.success);
+  EXPECT_TRUE(checked.success) << checked.failure;
   EXPECT_GE(checked.reaches_rerouted, 1);
   EXPECT_EQ(checked.samples_in_box, 0) << "of " << checked.samples;
   const BoxRun unchecked = run_with_box(plan, box, false);
-
   EXPECT_GT(unchecked.samples_in_box, 0) << "the box is not on the planned route";
 }
 
 // A box where the route must go (its first point, the pre-approach pose): no way around it, so the
 // transit is never sent and the run ends there, naming it; the arm never came near the box.
 TEST(TransitCheck, ARouteIntoABoxIsNeverSent) {
-  const task::PlanResult plan = plan_r();
+  const task::PlanResult plan = plan_of("R");
   ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
   const BoxRun blocked = run_with_box(plan, box_on_a_route(plan.steps, 1.0), true);
   EXPECT_FALSE(blocked.success);
   EXPECT_EQ(blocked.failed_check, "collision_free_path");
   EXPECT_EQ(blocked.samples_in_box, 0);
+}
+
+namespace {
+// Seed 48's carry by arm2 with arm1 moving at the same time from where it stood, along `route`.
+agents::TransitQuery arm1_during_seed48_carry(const std::vector<JointVector>& route) {
+  const agents::TransitQuery carry = seed48_carry();
+  agents::TransitQuery q = carry;
+  q.arm = Arm::A1;
+  q.start = carry.other;
+  q.via = route;
+  q.other = carry.start;
+  q.other_via = carry.via;
+  q.jaw_width_m = carry.other_jaw_width_m;
+  q.other_jaw_width_m = carry.jaw_width_m;
+  q.cube = agents::TransitQuery::Cube::HeldByOther;  // in arm2's hand, moving with it
+  return q;
+}
+
+// An independent check of two arms moving at once: both blended trajectories at 1 ms, arm1's
+// running `lag_s` behind arm2's (negative: ahead), each standing at its end once there; the arms'
+// and the carried cube's pairs.
+bool followed_together_clear(const agents::TransitQuery& q, double lag_s) {
+  sim::PlanningScene scene(model());
+  scene.set_jaw_width(q.arm, q.jaw_width_m);
+  scene.set_jaw_width(effector::other(q.arm), q.other_jaw_width_m);
+  scene.attach_cube(effector::other(q.arm), q.T_tool_cube);
+  scene.set_arms_only(true);
+  const auto timed = [](Arm a, const JointVector& start, const std::vector<JointVector>& via) {
+    std::vector<JointVector> points{start};
+    points.insert(points.end(), via.begin(), via.end());
+    const control::JointLimits l =
+        control::scaled_joint_limits(model().arms[static_cast<std::size_t>(index(a))], 1.0);
+    return control::JointPathTrajectory(points, l.velocity, l.acceleration);
+  };
+  const auto mine = timed(q.arm, q.start, q.via);
+  const auto theirs = timed(effector::other(q.arm), q.other, q.other_via);
+  const double end = std::max(mine.duration() + lag_s, theirs.duration()) + 0.001;
+  for (double t = 0; t <= end; t += 0.001) {
+    scene.set_joint_positions(effector::other(q.arm), theirs.sample(t).position);
+    if (!scene.collision_free(q.arm, mine.sample(std::max(0.0, t - lag_s)).position)) return false;
+  }
+  return true;
+}
+}  // namespace
+
+// Arm1 standing where seed 48 had it: arm2's carry comes through it, so arm1's route (a small
+// motion there) is not run with the carry.
+TEST(TransitCheck, ARouteInTheCarrysWayIsNotRunWithIt) {
+  JointVector stay = seed48_carry().other;
+  stay[5] += 0.05;
+  const agents::TransitQuery q = arm1_during_seed48_carry({stay});
+  ASSERT_FALSE(followed_together_clear(q, 0.0));
+  app::TransitCheck check(model());
+  const agents::TransitPath p = check(q);
+  EXPECT_TRUE(p.blocked);
+  EXPECT_FALSE(p.rerouted);
+  EXPECT_NE(p.detail.find("into the carry"), std::string::npos) << p.detail;
+}
+
+// Arm1 leaving that place at once: standing, arm2 would meet it a second into the carry, but
+// arm1 is gone by then. Run together, the two paths keep clear with arm1 up to 0.1 s late or
+// early, as an independent check at 1 ms finds.
+TEST(TransitCheck, ARouteThatLeavesTheCarrysWayInTimeRunsWithIt) {
+  JointVector away = seed48_carry().other;
+  away[0] += 1.0;  // the base turned away from the cube
+  away[1] -= 0.3;
+  const agents::TransitQuery q = arm1_during_seed48_carry({away});
+  app::TransitCheck check(model());
+  const agents::TransitPath p = check(q);
+  EXPECT_FALSE(p.blocked) << p.detail;
+  for (const double lag : {-0.1, -0.05, 0.0, 0.05, 0.1})
+    EXPECT_TRUE(followed_together_clear(q, lag)) << "arm1 " << lag << " s late";
+  // Standing still instead, or leaving 1.2 s late, arm1 would be met.
+  const agents::TransitQuery standing = seed48_carry();
+  EXPECT_FALSE(followed_path_clear(standing, standing.via));
+  EXPECT_FALSE(followed_together_clear(q, 1.2));
+}
+
+// Issue 17: the plan of "R U" has the free arm reach during the carry. The MP runs that route with
+// the carry (the two timed paths checked together), and the plan ends sooner than with the route
+// after the carry; an independent check of both arms' joints every 10 ms finds them never within
+// 1 mm of each other.
+TEST(TransitCheck, ARouteRunsDuringTheCarryAndTheArmsKeepApart) {
+  const task::PlanResult plan = plan_of("R U");
+  ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
+  const BoxRun together = run_with_box(plan, std::nullopt, true);
+  EXPECT_TRUE(together.success) << together.failure;
+  EXPECT_GE(together.routes_during_carry, 1);
+  EXPECT_EQ(together.samples_arms_near, 0) << "of " << together.samples;
+  const BoxRun after = run_with_box(plan, std::nullopt, true, false);
+  EXPECT_TRUE(after.success) << after.failure;
+  EXPECT_EQ(after.routes_during_carry, 0);
+  EXPECT_LT(together.end_s, after.end_s - 0.5);
+  std::printf("plan of R U: %.2f s with %d route(s) during the carry, %.2f s after it\n",
+              together.end_s, together.routes_during_carry, after.end_s);
 }

@@ -68,6 +68,39 @@ TEST(ExecutionTime, MotionsStartWhereEachArmsLastStepLeftIt) {
   EXPECT_LE(slow, 2.0 * (reach - t.reach_s) + 1e-9);
 }
 
+// The other arm's Reach right after a carry runs its route during it: only the route's part that
+// outlasts the carry adds to the time; its other parts (look, approach) follow the carry.
+TEST(ExecutionTime, AReachRouteRightAfterACarryRunsDuringIt) {
+  using effector::Arm;
+  const effector::PerArm<JointVector> start{q(0, 0), q(0.1, 0.1)};
+  const JointVector g2 = q(0.4, -0.2), g1 = q(0.5, 0.2);
+  const auto plan = [&](const JointVector& short_or_long) {
+    return std::vector<SkillStep>{
+        step(SkillKind::Transfer, Arm::A2, g2, {q(-0.6, -0.4), g2}),
+        step(SkillKind::Reach, Arm::A1, g1, {short_or_long, g1}),
+    };
+  };
+  const ExecutionTimes t;
+  const double carry = path_s(Arm::A2, {start[Arm::A2], q(-0.6, -0.4), g2}) + t.transfer_s;
+  // A route longer than the carry: its excess counts.
+  const JointVector far = q(-1.5, 0.9);
+  const double route = path_s(Arm::A1, {start[Arm::A1], far, g1});
+  ASSERT_GT(route, carry);
+  const ExecutionEstimate e = estimate_execution(model().arms, plan(far), start, t);
+  EXPECT_NEAR(e.by_skill_s.at(SkillKind::Reach), route - carry + t.reach_s, 1e-9);
+  EXPECT_NEAR(e.total_s, route + t.reach_s, 1e-9);
+  // A route within the carry adds nothing but the Reach's other parts.
+  const JointVector near = q(0.45, 0.2);
+  ASSERT_LT(path_s(Arm::A1, {start[Arm::A1], near, g1}), carry);
+  EXPECT_NEAR(estimate_execution(model().arms, plan(near), start, t).total_s, carry + t.reach_s,
+              1e-9);
+  // Not run together (no transit checker in the MP): one after the other.
+  ExecutionTimes serial = t;
+  serial.routes_during_carry = false;
+  EXPECT_NEAR(estimate_execution(model().arms, plan(far), start, serial).total_s,
+              carry + route + t.reach_s, 1e-9);
+}
+
 TEST(ExecutionTime, BadTimesAreNamedByKey) {
   EXPECT_EQ(load_execution_times(YAML::Load("{reach_s: 4.5}")).reach_s, 4.5);
   try {

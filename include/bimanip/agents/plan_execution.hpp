@@ -36,6 +36,11 @@ struct TransitQuery {
   double jaw_width_m = 0.0;
   double other_jaw_width_m = 0.0;
   Cube cube = Cube::Standing;
+  // Non-empty: the other arm moves at the same time, from `other` through these via-points (a
+  // carry, the cube in its hand: HeldByOther), both paths starting together. The check is then of
+  // the two timed paths against each other (the arms and the cube), never rerouted: `blocked`
+  // says they would come too near at some moment, or too near it.
+  std::vector<task::JointVector> other_via;
   // Carried or held: the cube in its holder's tool frame; standing: where it stands. A carry's
   // last via-point puts the cube down (its descent is checked against the other arm only).
   Eigen::Isometry3d T_tool_cube = Eigen::Isometry3d::Identity();
@@ -89,6 +94,18 @@ struct PlanExecutionOptions {
   // Reach's transit speed (m/s; its look and approach take their limits from it, the approach a
   // third of it). 0.15 was the skill's default; 0.3 saves about 1.2 s a Reach (issue 17).
   double reach_speed_mps = 0.3;
+  // Its transit's, look's and approach's acceleration (m/s^2; the skill's defaults are twice the
+  // speed and the speed per second). 1.2 saves about 0.6 s a Reach (seed 1: 41 Reaches, 103 ->
+  // 79 arm-s), the free hand's wrist reading at most 5.4 N on the way (15 N is a contact).
+  double reach_acceleration_mps2 = 1.2;
+  // Release's retreat, straight back from the cube with the jaws open (the skill's defaults are
+  // 0.1 m/s and 0.5 m/s^2).
+  double retreat_speed_mps = 0.3;
+  double retreat_acceleration_mps2 = 1.2;
+  // Grasp's insertion of the open jaws along the sighted approach (12 mm clear of the cube on
+  // each side; the skill's defaults are 0.05 m/s and 0.2 m/s^2).
+  double insert_speed_mps = 0.1;
+  double insert_acceleration_mps2 = 0.5;
   double skill_timeout_s = 60.0;  // the ECP halts a skill after this much sim time
   // A turn about a horizontal axis on the post is made with the cube lifted this far off it and
   // set down after, both hands lifting (the holder position-controlled, the turner compliant):
@@ -96,6 +113,11 @@ struct PlanExecutionOptions {
   // the axis has that layer over the 16 mm post (campaign seed 74: the layer levered the cube 10
   // mm up, 37 N between the hands). 0: turned where it stands.
   double post_lift_m = 0.015;
+  // The plan schedules a Reach by the free arm during the other's carry: its route runs at the
+  // same time as the carry when the checker finds the two timed paths clear of each other (then
+  // the Reach starts at its route's end, and looks at the cube once it is placed). Off, or not
+  // clear: after the carry, as before.
+  bool reach_during_carry = true;
 };
 
 // How the Reaches' looks went over the run (edges of the Reach skill, counted): sighted; looked
@@ -138,6 +160,9 @@ class PlanExecution final : public Task {
   [[nodiscard]] int carries_rerouted() const { return rerouted_[0]; }
   [[nodiscard]] int reaches_rerouted() const { return rerouted_[1]; }
   [[nodiscard]] int releases_rerouted() const { return rerouted_[2]; }
+  // Reach routes run during the other arm's carry, and those the check kept for after it.
+  [[nodiscard]] int routes_during_carry() const { return during_carry_[0]; }
+  [[nodiscard]] int routes_after_carry() const { return during_carry_[1]; }
   // Called with one line per confirmed turn (for the run's console output).
   void on_turn(std::function<void(const TurnRecord&)> f) { on_turn_ = std::move(f); }
 
@@ -146,6 +171,7 @@ class PlanExecution final : public Task {
   [[nodiscard]] SkillCommand command_for(const task::SkillStep& step) const;
   void count_looks(const PhaseOutcome& last);
   void check_transit(const task::SkillStep& step, Phase& p);
+  void route_during_carry(const task::SkillStep& carry, Phase& p);
   [[nodiscard]] task::JointVector retreat_end(Arm arm, const task::JointVector& q) const;
   // The turn's phases: the cube lifted off the post (if it must be), turned, set down.
   [[nodiscard]] bool lifts_off_post(const task::SkillStep& step) const;
@@ -169,8 +195,10 @@ class PlanExecution final : public Task {
       {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}};
   std::function<void(const TurnRecord&)> on_turn_;
   LookCounts looks_;
-  std::array<int, 3> rerouted_{0, 0, 0};  // carries, reaches, releases
-  std::deque<Phase> pending_;             // the rest of the step's phases
+  std::array<int, 3> rerouted_{0, 0, 0};   // carries, reaches, releases
+  std::deque<Phase> pending_;              // the rest of the step's phases
+  std::array<int, 2> during_carry_{0, 0};  // Reach routes during the carry, after it
+  bool route_sent_ = false;                // the next Reach's route ran during the carry
 };
 
 }  // namespace bimanip::agents

@@ -1,10 +1,11 @@
 #pragma once
 // The robot time of a skill plan as the cell executes it, the estimate `bimanip run` reports: one
-// step at a time (the MP runs each step as its own phase), every motion through its via-points
-// timed by the arm's own trajectory generator (control::JointPathTrajectory at the joint limits,
-// from where the arm's previous step left it), and each skill's gripper, sensing and guarded
-// moves at their measured durations (ExecutionTimes, from `bimanip bench run`'s time by skill).
-// The planner's search costs transitions by its MotionTimeModel; this re-times the plan it chose.
+// step at a time (the MP runs each step as its own phase; a route during a carry, below), every
+// motion through its via-points timed by the arm's own trajectory generator
+// (control::JointPathTrajectory at the joint limits, from where the arm's previous step left it),
+// and each skill's gripper, sensing and guarded moves at their measured durations (ExecutionTimes,
+// from `bimanip bench run`'s time by skill). The planner's search costs transitions by its
+// MotionTimeModel; this re-times the plan it chose.
 
 #include <yaml-cpp/yaml.h>
 
@@ -19,12 +20,17 @@ namespace bimanip::task {
 
 // Each skill's time besides its joint motion through the step's via-points (seconds).
 struct ExecutionTimes {
-  double reach_s = 2.02;           // open the jaws, transit, look with the eye camera, approach
-  double grasp_s = 1.52;           // insert, close, squeeze to the grip force
-  double release_s = 1.21;         // open compliant, retreat along the approach
+  double reach_s = 1.44;           // open the jaws, transit, look with the eye camera, approach
+  double grasp_s = 1.24;           // insert, close, squeeze to the grip force
+  double release_s = 0.87;         // open compliant, retreat along the approach
   double turn_s = 2.06;            // per quarter turn: rotate torque-limited, ease, settle, grip
   double transfer_s = 0.0;         // a carry is its path
   double joint_speed_scale = 1.0;  // of the joints' limits (control::ArmControllerConfig's)
+  // A Reach by the other arm right after a carry runs its route during the carry
+  // (agents::PlanExecutionOptions::reach_during_carry): only what outlasts the carry counts. The
+  // MP keeps a route for after the carry where the two paths would come near each other (6 of 33
+  // on seed 1), which this does not know.
+  bool routes_during_carry = true;
 };
 // The `planner.execution_times` section; std::invalid_argument naming a bad or unknown key.
 ExecutionTimes load_execution_times(const YAML::Node& section);

@@ -18,8 +18,8 @@ namespace bimanip::task {
 struct MotionTimes {
   double gripper_open_s = 0.48;
   double gripper_close_s = 0.82;  // includes the force-controlled squeeze
-  double approach_s = 2.72;       // transit, look, guarded approach to contact, insertion
-  double retract_s = 0.73;        // move out along the approach line after opening
+  double approach_s = 1.86;       // transit, look, guarded approach to contact, insertion
+  double retract_s = 0.39;        // move out along the approach line after opening
   double slide_s = 0.4;           // shifting one layer along the axis with the jaws open
   double turn_overhead_s = 0.56;  // compliant start/stop of a face turn (jams, settling)
   double turn_speed_scale = 0.5;  // fraction of the wrist's velocity limit used while turning

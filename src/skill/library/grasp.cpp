@@ -40,6 +40,8 @@ SkillDefinition grasp_skill() {
                  "start with the jaw tips at the face and advance them to the grasp type's depth")
         .real("clearance_m", "m", robot::kLayerClearanceM, 0.0, 0.01,
               "insertion stops this short of the next layer")
+        .real("insert_speed_mps", "m/s", 0.05, 0.005, 0.5, "the insertion's top speed")
+        .real("insert_acceleration_mps2", "m/s^2", 0.2, 0.02, 5.0, "the insertion's acceleration")
         .real("timeout_s", "s", 3.0, 0.05, 60.0, "longest time in each mode");
     return s;
   };
@@ -59,6 +61,8 @@ SkillDefinition grasp_skill() {
     const ArmSignals& s = io.signals(arm);
     const std::string prefix(effector::name(arm));
     const double lift = p.real("lift_m");
+    const control::CartesianLimits insert_limits{p.real("insert_speed_mps"),
+                                                 p.real("insert_acceleration_mps2"), 0.5, 1.0};
     const bool compliant = p.boolean("compliant");
     const double insertion =
         p.boolean("insert") ? grasp_insertion_m(robot::parse_grasp_type(p.choice("grasp_type")),
@@ -106,7 +110,7 @@ SkillDefinition grasp_skill() {
                                Eigen::Translation3d(0, 0, insertion);
                            // Position-controlled even for a compliant grasp: the open jaws touch
                            // nothing yet, and a zero-force axis would not move at all.
-                           iop->move_tool_world(arm, T, {0.05, 0.2, 0.5, 1.0});
+                           iop->move_tool_world(arm, T, insert_limits);
                          }});
     }
     if (lift > 0) {

@@ -38,6 +38,9 @@ SkillDefinition reach_skill() {
         .real("contact_force_n", "N", 5.0, 0.5, 200.0, "contact threshold on the wrist force")
         .real("max_speed_mps", "m/s", 0.15, 0.01, 1.0,
               "transit speed (the approach goes at a third of it)")
+        .real("max_acceleration_mps2", "m/s^2", -1.0, -1.0, 5.0,
+              "transit acceleration (the look's moves and the approach too; negative: twice the "
+              "speed per second, the approach's the speed per second)")
         .real("open_width_m", "m", -1.0, -1.0, 1.0,
               "open the jaws to this width first (negative: leave them)")
         .path("path", "rad", effector::kArmDof, skill::ConfigPath{},
@@ -67,7 +70,10 @@ SkillDefinition reach_skill() {
     const bool expect = p.boolean("contact_expected");
     const double back = p.real("approach_distance_m");
     const double speed = p.real("max_speed_mps");
-    const control::CartesianLimits transit_limits{speed, 2 * speed, 4 * speed, 8 * speed};
+    const bool accel_given = p.real("max_acceleration_mps2") > 0;
+    const double accel = accel_given ? p.real("max_acceleration_mps2") : 2 * speed;
+    const double approach_accel = accel_given ? accel : speed;
+    const control::CartesianLimits transit_limits{speed, accel, 4 * speed, 8 * speed};
     const auto cube = io.cube_pose();
     const double width = p.real("open_width_m");
     if (width >= 0)
@@ -113,13 +119,13 @@ SkillDefinition reach_skill() {
                iop->move_tool_world(arm, T_goal * Eigen::Translation3d(0, 0, -back),
                                     transit_limits);
              }});
-    a->flow("approach",
-            {"Cartesian straight line to the goal at a third of the speed",
-             {},
-             [=](skill::FlowContext& c) {
-               if (c.entered)
-                 iop->move_tool_world(arm, c.x.get(goal_sig), {speed / 3, speed, speed, 2 * speed});
-             }});
+    a->flow("approach", {"Cartesian straight line to the goal at a third of the speed",
+                         {},
+                         [=](skill::FlowContext& c) {
+                           if (c.entered)
+                             iop->move_tool_world(arm, c.x.get(goal_sig),
+                                                  {speed / 3, approach_accel, speed, 2 * speed});
+                         }});
     a->flow("stop", hold_flow(io, arm));
     const Guard contact = Guard::above("contact", s.force_norm, p.real("contact_force_n"));
     const char* first_motion = route.empty() ? "transit" : "route";

@@ -22,6 +22,8 @@ SkillDefinition release_skill() {
     ParameterSchema s("release");
     s.real("open_width_m", "m", 0.09, 0.0, 1.0, "jaw opening")
         .real("retreat_m", "m", 0.08, 0.0, 0.5, "retreat along -approach after opening")
+        .real("retreat_speed_mps", "m/s", 0.1, 0.01, 1.0, "the retreat's top speed")
+        .real("retreat_acceleration_mps2", "m/s^2", 0.5, 0.05, 5.0, "the retreat's acceleration")
         .real("open_timeout_s", "s", 2.0, 0.05, 30.0, "time for the jaws to let go")
         .real("attached_force_n", "N", 5.0, 0.5, 200.0,
               "wrist force during the retreat that means dragging")
@@ -40,6 +42,8 @@ SkillDefinition release_skill() {
     const ArmSignals& s = io.signals(arm);
     const std::string prefix(effector::name(arm));
     const double retreat = p.real("retreat_m");
+    const control::CartesianLimits retreat_limits{p.real("retreat_speed_mps"),
+                                                  p.real("retreat_acceleration_mps2"), 0.5, 1.0};
     const JointPath leave(
         io, arm, p.path("path"),
         io.space()->declare<double>(prefix + "/release/point", "", SignalOrigin::Internal,
@@ -71,7 +75,7 @@ SkillDefinition release_skill() {
                           const Eigen::Isometry3d T = iop->cell().T_world_base[index(arm)] *
                                                       iop->controller(arm).T_base_tool_commanded() *
                                                       Eigen::Translation3d(0, 0, -retreat);
-                          iop->move_tool_world(arm, T, {0.1, 0.5, 0.5, 1.0});
+                          iop->move_tool_world(arm, T, retreat_limits);
                         }});
     a->edge("open", "retreat",
             (Guard::above("opened", s.width, width - 0.002) &&
