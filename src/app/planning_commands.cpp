@@ -22,7 +22,9 @@ void add_planning_commands(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   sub->add_option("--pairs", o->pairs, "start/goal pairs")->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", o->seed, "seed of the poses and of the planner");
-  sub->add_option("--timeout", o->timeout_s, "planning budget per pair (s)")
+  sub->add_option("--max-checks", o->max_checks, "planning budget per pair (collision checks)")
+      ->check(CLI::Range(1LL, 1000000000LL));
+  sub->add_option("--timeout", o->timeout_s, "wall-clock cap per pair (s)")
       ->check(CLI::Range(0.001, 60.0));
   sub->add_flag("--json", *json, "print JSON");
   on_run(sub, [o, json] {
@@ -43,6 +45,7 @@ void add_planning_commands(CLI::App& app) {
                            {"mean_path_length_rad", r.mean_length_rad},
                            {"mean_via_points", r.mean_via_points},
                            {"mean_collision_checks", r.mean_checks},
+                           {"max_collision_checks", r.max_checks},
                            {"tool_poses_sampled", r.poses_sampled},
                            {"cpu_s", cpu_s},
                            {"failures", r.failures}};
@@ -56,7 +59,8 @@ void add_planning_commands(CLI::App& app) {
                 << r.max_ms << " ms; RRT-Connect requests median " << r.planned_median_ms
                 << " ms, p99 " << r.planned_p99_ms << " ms\n"
                 << "paths: mean length " << r.mean_length_rad << " rad, " << r.mean_via_points
-                << " via-points; " << r.mean_checks << " collision checks per request\n";
+                << " via-points; " << r.mean_checks << " collision checks per request (at most "
+                << r.max_checks << ")\n";
       for (const auto& f : r.failures) std::cout << "  failed " << f << '\n';
     }
     return r.dense_check_collisions > 0 ? 3 : 0;

@@ -84,7 +84,7 @@ std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
     for (int attempt = 0; attempt < 4; ++attempt) {
       const bool up = attempt % 2 == 0;
       scene.set_joint_positions(other, up ? *above[1 - i].q : *below[1 - i]);
-      p = planner.plan({arm, *above[i].q, *below[i], 1.0});
+      p = planner.plan({arm, *above[i].q, *below[i]});
       if (!p.success) {
         why = p.failure;
         continue;

@@ -149,7 +149,7 @@ std::optional<std::vector<effector::JointVector>> TransitCheck::around(
     if (!scene_.collision_free(q.arm, q.start)) set_scene(q, false);
   }
   for (int k = 0; k < kPlanTries; ++k) {
-    const planning::PathResult r = planner_.plan({q.arm, q.start, goal, 1.0});
+    const planning::PathResult r = planner_.plan({q.arm, q.start, goal});
     planning_ms_ += r.planning_ms;
     if (!r.success) return std::nullopt;
     std::vector<effector::JointVector> via(r.path.begin() + 1, r.path.end());

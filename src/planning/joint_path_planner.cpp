@@ -153,14 +153,20 @@ PathResult JointPathPlanner::plan(const PathRequest& r) {
   ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
   // A path the dense check refuses (it ran within a few mm of the padding where the planner's
   // coarser checks did not look) is planned again, a fresh tree each time, while budget is left.
+  const auto budget_spent = [&] { return scene_->checks() - checks0 >= r.max_checks; };
+  const ob::PlannerTerminationCondition ptc(
+      [&] { return budget_spent() || elapsed_ms(t0) >= 1000.0 * r.timeout_s; });
   for (int attempt = 1;; ++attempt) {
-    const double left_s = r.timeout_s - elapsed_ms(t0) / 1000.0;
-    const ob::PlannerStatus status = ss.solve(std::max(left_s, 0.0));
+    // OMPL looks at the condition between iterations only: none once it holds.
+    const ob::PlannerStatus status =
+        ptc() ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : ss.solve(ptc);
     if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-      out.failure = out.failure.empty()
-                        ? fmt::format("no collision-free path found in {:.2f} s ({})", r.timeout_s,
-                                      status.asString())
-                        : out.failure + fmt::format("; no other path in {:.2f} s", r.timeout_s);
+      const std::string budget = budget_spent() ? fmt::format("{} collision checks", r.max_checks)
+                                                : fmt::format("{:.2f} s", r.timeout_s);
+      out.failure =
+          out.failure.empty()
+              ? fmt::format("no collision-free path found in {} ({})", budget, status.asString())
+              : out.failure + fmt::format("; no other path in {}", budget);
       return done(out);
     }
     // Without a time limit (OMPL's simplifyMax): a time-limited simplification would give another

@@ -90,10 +90,11 @@ ReachBenchmarkResult run_reach_benchmark(const robot::CellModel& model,
   for (int i = 0; i < o.pairs; ++i) {
     const JointVector start = random_config(model, scene, rng, r.poses_sampled);
     const JointVector goal = random_config(model, scene, rng, r.poses_sampled);
-    const PathResult p = planner.plan({Arm::A1, start, goal, o.timeout_s});
+    const PathResult p = planner.plan({Arm::A1, start, goal, o.max_checks, o.timeout_s});
     ++r.pairs;
     all_ms.push_back(p.planning_ms);
     checks += static_cast<double>(p.checks);
+    r.max_checks = std::max(r.max_checks, p.checks);
     if (!p.success) {
       if (r.failures.size() < 10) r.failures.push_back(fmt::format("pair {}: {}", i, p.failure));
       continue;

@@ -4,7 +4,6 @@
 // impossible requests named.
 #include <gtest/gtest.h>
 
-
 #include "bimanip/planning/joint_path_planner.hpp"
 #include "bimanip/robot/camera_view.hpp"
 #include "bimanip/robot/cell_loader.hpp"
@@ -29,7 +28,7 @@ TEST(JointPathPlanner, TakesTheStraightLineWhenItIsFree) {
   JointPathPlanner planner(scene);
   JointVector rolled = above();
   rolled[5] += 0.5;  // the wrist rolls in place
-  const PathResult r = planner.plan({Arm::A1, above(), rolled, 1.0});
+  const PathResult r = planner.plan({Arm::A1, above(), rolled});
   ASSERT_TRUE(r.success) << r.failure;
   EXPECT_TRUE(r.direct);
   EXPECT_EQ(r.path.size(), 2U);
@@ -43,7 +42,7 @@ TEST(JointPathPlanner, GoesAroundTheCubeAndThePathPassesTheDenseCheck) {
   JointPathPlanner planner(scene);
   ASSERT_TRUE(first_collision(scene, Arm::A1, {above(), below()}, 0.001, 0.5 * M_PI / 180))
       << "the straight line is free: the test needs one that is not";
-  const PathResult r = planner.plan({Arm::A1, above(), below(), 2.0});
+  const PathResult r = planner.plan({Arm::A1, above(), below()});
   ASSERT_TRUE(r.success) << r.failure;
   EXPECT_FALSE(r.direct);
   EXPECT_GE(r.path.size(), 3U);
@@ -58,24 +57,30 @@ TEST(JointPathPlanner, NamesAStartInCollisionAndAGoalOutOfLimits) {
   JointVector down = JointVector::Zero();
   down[1] = 40 * M_PI / 180;
   down[2] = 85 * M_PI / 180;
-  PathResult r = planner.plan({Arm::A1, down, above(), 0.5});
+  PathResult r = planner.plan({Arm::A1, down, above()});
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.failure.find("start in collision: "), std::string::npos) << r.failure;
   JointVector far = above();
   far[1] = 1.2;  // joint2's limit is 40 degrees
-  r = planner.plan({Arm::A1, above(), far, 0.5});
+  r = planner.plan({Arm::A1, above(), far});
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.failure.find("goal: joint2 at 68.8 deg is outside its limits"), std::string::npos)
       << r.failure;
 }
 
 TEST(JointPathPlanner, NoPathWithinTheBudgetIsNamed) {
-  // Above the cube to below it needs a way around (see above); no planner finds one in 1 us.
+  // Above the cube to below it needs a way around (see above); the straight line's checks spend a
+  // budget of 100 before RRT-Connect starts, and 1 us is gone as soon.
   sim::PlanningScene scene(model());
   JointPathPlanner planner(scene);
-  const PathResult r = planner.plan({Arm::A1, above(), below(), 1e-6});
+  PathResult r = planner.plan({Arm::A1, above(), below(), 100});
   EXPECT_FALSE(r.success);
   EXPECT_TRUE(r.path.empty());
+  EXPECT_NE(r.failure.find("no collision-free path found in 100 collision checks"),
+            std::string::npos)
+      << r.failure;
+  r = planner.plan({Arm::A1, above(), below(), PathRequest{}.max_checks, 1e-6});
+  EXPECT_FALSE(r.success);
   EXPECT_NE(r.failure.find("no collision-free path found in 0.00 s"), std::string::npos)
       << r.failure;
 }

@@ -23,7 +23,12 @@ struct PathRequest {
   effector::Arm arm = effector::Arm::A1;
   effector::JointVector start = effector::JointVector::Zero();
   effector::JointVector goal = effector::JointVector::Zero();
-  double timeout_s = 1.0;  // RRT-Connect's budget, then simplification's share of what is left
+  // The request's budget in collision checks (the line's, RRT-Connect's, the re-checks'): a seed
+  // gives the same path, or the same failure, on a loaded machine as on an idle one. 15 times the
+  // most of 300 random pairs (`bimanip bench reach --pairs 300`: 13212); about 1 s on an idle core.
+  long long max_checks = 200000;
+  // A wall-clock cap besides, for a machine far slower than this one.
+  double timeout_s = 10.0;
 };
 
 struct PathResult {

@@ -15,7 +15,8 @@ namespace bimanip::planning {
 struct ReachBenchmarkOptions {
   int pairs = 1000;
   std::uint64_t seed = 1;
-  double timeout_s = 1.0;  // per request
+  long long max_checks = 200000;  // per request (PathRequest's)
+  double timeout_s = 10.0;
 };
 
 struct ReachBenchmarkResult {
@@ -26,6 +27,7 @@ struct ReachBenchmarkResult {
   double planned_median_ms = 0, planned_p99_ms = 0;  // of the requests RRT-Connect planned
   double mean_length_rad = 0, mean_via_points = 0;   // of the solved paths
   double mean_checks = 0;                            // collision checks per request
+  long long max_checks = 0;                          // the most one request made
   int poses_sampled = 0;                             // tool poses tried to find the configs
   std::vector<std::string> failures;                 // the first few, by pair
 };
