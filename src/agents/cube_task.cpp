@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "bimanip/cube/facelet_cube.hpp"
 #include "bimanip/cube/move.hpp"
 #include "bimanip/task/plan_output.hpp"
@@ -182,62 +184,64 @@ cube::CubieCube CubeTask::identified_state(double t_s, const std::string& seen) 
 
 void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   const cube::CubieCube state = identified_state(t_s, seen);
-  // The first solution: deterministic (a wall-clock budget for better ones would not be).
-  cube::SolveOptions so;
-  so.target_length = so.max_length;
-  so.time_limit_ms = 1000;
-  cube::Solution s;
-  if (config_.given_moves.empty()) {
-    s = solver_->solve(state, so);
-  } else {
-    s.turns = config_.given_moves;
-  }
-  report_.solution = s.turns;
-  report_.solve_ms = s.elapsed_ms;
-  stage({"solve", t_s, t_s, false,
-         config_.given_moves.empty()
-             ? fmt::format("{} ({} moves, {:.1f} ms)", cube::format_moves(s.turns), s.turns.size(),
-                           s.elapsed_ms)
-             : fmt::format("{} (given, not solved)", cube::format_moves(s.turns))});
-  if (s.turns.empty()) {  // already solved: nothing to plan or execute
+  const bool solve = config_.given_moves.empty();
+  if (solve && state.is_solved()) {  // nothing to plan or execute
+    stage({"solve", t_s, t_s, false, "already solved"});
     execution_ =
         std::make_unique<PlanExecution>(*io_, std::vector<task::SkillStep>{}, config_.execution);
     t_execute_start_ = t_s;
     return;
   }
-  task::PlanRequest request;
-  request.moves = s.turns;
-  request.strategy = config_.strategy;
-  task::PlanResult plan = task::make_plan(*setup_, *solver_, request);
-  if (!plan.plan.feasible && config_.given_moves.empty()) {
-    // Other near-shortest solutions may start with a face the arms can reach from the cube's
-    // orientation (the solver's alternatives, within its budget).
-    request.moves.clear();
-    request.cube = state;
-    plan = task::make_plan(*setup_, *solver_, request);
-    if (plan.plan.feasible) report_.solution = plan.plan.moves;
-  }
-  if (!plan.plan.feasible)
-    throw TaskFailure("plan", "feasible", "no feasible plan: " + plan.plan.reason);
-  report_.plan_steps = static_cast<int>(plan.steps.size());
-  if (report_.solution != s.turns)
-    stage({"solve", t_s, t_s, false,
-           fmt::format("the first solution has no feasible plan from this orientation; planned "
-                       "alternative {} of {}: {} ({} moves)",
-                       plan.chosen + 1, plan.candidates, cube::format_moves(report_.solution),
-                       report_.solution.size())});
-  try {
-    task::add_via_points(io_->cell(), plan.steps, config_.via);
-  } catch (const task::ViaPointError& e) {
-    throw TaskFailure("plan", e.check(), e.what());
-  }
-  report_.plan_model_s = plan.plan.estimated_time_s;
   effector::PerArm<task::JointVector> start;
   for (const Arm a : effector::kArms) start[a] = io_->hardware().read(a).joints.position;
   task::ExecutionTimes times = planner_.execution;
   // The MP runs routes during carries only with a transit checker (it checks them together).
   times.routes_during_carry =
       config_.execution.reach_during_carry && config_.execution.transit_checker != nullptr;
+  task::PlanRequest request;
+  request.strategy = config_.strategy;
+  // The candidates compared by the time the cell takes (their steps through their via-points),
+  // not by the search's model of it; one whose poses the arms cannot reach comes last.
+  request.executed_time = [&](const task::ManipulationPlan& p) {
+    std::vector<task::SkillStep> steps = task::to_skills(setup_->cell(), p);
+    try {
+      task::add_via_points(io_->cell(), steps, config_.via);
+    } catch (const task::ViaPointError&) {
+      return std::numeric_limits<double>::infinity();
+    }
+    return task::estimate_execution(io_->cell().arms, steps, start, times).total_s;
+  };
+  if (solve) {
+    // The solver's near-shortest solutions, each planned from the cube's orientation, the
+    // fastest kept (also the way round a first solution the arms cannot start).
+    request.cube = state;
+    request.alternatives = config_.solver_alternatives;
+    request.solver_max_nodes = config_.solver_max_nodes;
+    request.solver_time_ms = config_.solver_time_cap_ms;
+  } else {
+    request.moves = config_.given_moves;
+  }
+  task::PlanResult plan = task::make_plan(*setup_, *solver_, request);
+  report_.solution = plan.plan.feasible ? plan.plan.moves : plan.shortest;
+  report_.solve_ms = plan.solver_ms;
+  stage({"solve", t_s, t_s, false,
+         solve ? fmt::format("{} ({} moves: the fastest plan of the solver's {} near-shortest "
+                             "solutions, number {}, {:.1f} s faster than the shortest's ({} "
+                             "moves); {:.1f} ms)",
+                             cube::format_moves(report_.solution), report_.solution.size(),
+                             plan.candidates, plan.chosen + 1,
+                             plan.shortest_time_s - plan.chosen_time_s, plan.shortest.size(),
+                             plan.planning_ms)
+               : fmt::format("{} (given, not solved)", cube::format_moves(report_.solution))});
+  if (!plan.plan.feasible)
+    throw TaskFailure("plan", "feasible", "no feasible plan: " + plan.plan.reason);
+  report_.plan_steps = static_cast<int>(plan.steps.size());
+  try {
+    task::add_via_points(io_->cell(), plan.steps, config_.via);
+  } catch (const task::ViaPointError& e) {
+    throw TaskFailure("plan", e.check(), e.what());
+  }
+  report_.plan_model_s = plan.plan.estimated_time_s;
   const task::ExecutionEstimate estimate =
       task::estimate_execution(io_->cell().arms, plan.steps, start, times);
   report_.plan_estimated_s = estimate.total_s;

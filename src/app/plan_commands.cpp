@@ -37,7 +37,7 @@ int run_plan(const PlanArgs& args) {
   const auto setup = task::PlannerSetup::load(args.cell_path, args.planner_path);
   cube::TwoPhaseSolver solver;
   const task::PlanResult r = task::make_plan(*setup, solver, request);
-  const double saving = r.shortest_time_s - r.plan.estimated_time_s;
+  const double saving = r.shortest_time_s - r.chosen_time_s;
   if (args.json) {
     nlohmann::json j = task::plan_to_json(setup->cell(), r.plan, r.steps);
     j["planning_time_ms"] = r.planning_ms;

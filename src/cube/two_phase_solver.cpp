@@ -295,7 +295,7 @@ Solution verified(const CubieCube& cube, std::vector<FaceTurn> turns, const Sear
 [[noreturn]] void no_solution(int max_length, const SearchBudget& budget) {
   if (budget.exhausted()) {
     throw SolveError("no solution of at most " + std::to_string(max_length) +
-                     " moves found within the time limit");
+                     " moves found within the budget (time or search nodes)");
   }
   throw SolveError("no solution of at most " + std::to_string(max_length) + " moves exists");
 }
@@ -304,7 +304,7 @@ Solution verified(const CubieCube& cube, std::vector<FaceTurn> turns, const Sear
 Solution TwoPhaseSolver::solve(const CubieCube& cube, const SolveOptions& options) {
   check_request(options.max_length, options.time_limit_ms);
   if (options.optimal) return OptimalSolver(tables_).solve(cube, options);
-  SearchBudget budget(options.time_limit_ms, options.budget_clock);
+  SearchBudget budget(options.time_limit_ms, options.budget_clock, options.max_nodes);
   const bool exhausted =
       search_->run(cube, options.max_length, options.target_length, -1, 1, budget);
   if (search_->found.empty()) no_solution(options.max_length, budget);
@@ -313,11 +313,11 @@ Solution TwoPhaseSolver::solve(const CubieCube& cube, const SolveOptions& option
 
 std::vector<Solution> TwoPhaseSolver::alternatives(const CubieCube& cube, int count,
                                                    int max_extra_moves, double time_limit_ms,
-                                                   int max_length) {
+                                                   int max_length, long long max_nodes) {
   check_request(max_length, time_limit_ms);
   if (count < 1 || max_extra_moves < 0)
     throw SolveError("alternatives: count must be >= 1 and extra moves >= 0");
-  SearchBudget budget(time_limit_ms);
+  SearchBudget budget(time_limit_ms, BudgetClock::Wall, max_nodes);
   const bool exhausted = search_->run(cube, max_length, 0, max_extra_moves, count, budget);
   auto& found = search_->found;
   if (found.empty()) no_solution(max_length, budget);

@@ -28,12 +28,13 @@ PlanResult make_plan(const PlannerSetup& setup, cube::TwoPhaseSolver& solver,
     const int count = request.strategy == "fixed" ? 1 : request.alternatives;
     try {
       for (auto& s : solver.alternatives(*request.cube, count, request.max_extra_moves,
-                                         request.solver_time_ms))
+                                         request.solver_time_ms, 21, request.solver_max_nodes))
         candidates.push_back(std::move(s.turns));
     } catch (const cube::SolveError&) {
       // A loaded machine can miss the short budget: one plain solve with a generous one.
       cube::SolveOptions options;
       options.time_limit_ms = 20 * request.solver_time_ms;
+      options.max_nodes = 20 * request.solver_max_nodes;
       candidates.push_back(solver.solve(*request.cube, options).turns);
     }
     if (candidates.empty()) throw std::runtime_error("the solver found no solution in its budget");
@@ -44,13 +45,14 @@ PlanResult make_plan(const PlannerSetup& setup, cube::TwoPhaseSolver& solver,
   out.shortest = candidates.front();
   if (request.strategy == "fixed") {
     out.plan = plan_fixed(setup.cell(), candidates.front());
-    out.shortest_time_s = out.plan.estimated_time_s;
+    out.shortest_time_s = out.chosen_time_s = out.plan.estimated_time_s;
   } else {
-    CoOptimized best = choose_fastest(setup.cell(), candidates);
+    CoOptimized best = choose_fastest(setup.cell(), candidates, request.executed_time);
     out.plan = std::move(best.best);
     out.candidates = best.candidates;
     out.chosen = std::max(0, best.best_index);
     out.shortest_time_s = best.first_time_s;
+    out.chosen_time_s = best.best_time_s;
   }
   out.steps = to_skills(setup.cell(), out.plan);
   out.planning_ms = ms_since(t0);

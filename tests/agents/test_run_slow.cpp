@@ -1,5 +1,5 @@
-// `bimanip run --seed 1` end to end (about 450 s of sim time, ~35 s of wall time): localize,
-// solve (20 moves), plan (32 transfers), execute every skill on the MuJoCo cell and end with the
+// `bimanip run --seed 1` end to end (about 330 s of sim time, ~40 s of wall time): localize,
+// solve (18 moves), plan (24 transfers), execute every skill on the MuJoCo cell and end with the
 // cube solved by the simulator's ground truth, back on its post. The same with the cube (and its
 // post) 5 mm / 3 degrees off the handling pose: the first grasps are planned on the localized
 // pose.

@@ -144,5 +144,28 @@ TEST(TwoPhaseSolver, AlternativesAreDistinctVerifiedAndShortestFirst) {
   EXPECT_GT(alts.size(), 1U);
 }
 
+TEST(TwoPhaseSolver, ANodeBudgetGivesTheSameAlternativesWhateverTheClock) {
+  // The budget in nodes ends the search, never the (far) time limit: the same solutions on a
+  // loaded machine as on an idle one. A larger budget finds none longer.
+  TwoPhaseSolver solver;
+  const CubieCube c = random_cube(std::uint64_t{31});
+  const auto keys = [](const std::vector<Solution>& alts) {
+    std::vector<std::vector<int>> out;
+    for (const Solution& s : alts) {
+      out.emplace_back();
+      for (FaceTurn t : s.turns) out.back().push_back(move_index(t));
+    }
+    return out;
+  };
+  const std::vector<Solution> a = solver.alternatives(c, 8, 2, 60000, 21, 200000);
+  const std::vector<Solution> b = solver.alternatives(c, 8, 2, 60000, 21, 200000);
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a.front().stopped_on_budget);
+  EXPECT_EQ(a.front().nodes, 200000);
+  EXPECT_EQ(keys(a), keys(b));
+  const std::vector<Solution> more = solver.alternatives(c, 8, 2, 60000, 21, 2000000);
+  EXPECT_LE(more.front().turns.size(), a.front().turns.size());
+}
+
 }  // namespace
 }  // namespace bimanip::cube

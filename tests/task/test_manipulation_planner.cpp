@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "bimanip/task/co_optimizer.hpp"
 #include "bimanip/task/manipulation_planner.hpp"
 #include "bimanip/task/planner_setup.hpp"
 #include "bimanip/task/skill_plan.hpp"
@@ -129,6 +130,23 @@ TEST(ManipulationPlanner, UnreachableFaceIsInfeasibleWithAReason) {
   const ManipulationPlan plan = plan_optimal(cell, random_turns(3, 1));
   EXPECT_FALSE(plan.feasible);
   EXPECT_NE(plan.reason.find("out of reach"), std::string::npos) << plan.reason;
+}
+
+TEST(ManipulationPlanner, CoOptimizationKeepsTheCandidateTheGivenTimeFavours) {
+  // By the search's model the shortest sequence wins; a time that counts it slow (as the cell's
+  // execution may) picks the other, and the saving is counted in that time.
+  const auto oracle = ToyArmOracle::facing();
+  const auto cell = test::toy_cell(oracle);
+  const std::vector<std::vector<cube::FaceTurn>> candidates{random_turns(2, 1), random_turns(4, 2)};
+  const CoOptimized by_model = choose_fastest(cell, candidates);
+  ASSERT_EQ(by_model.best_index, 0);
+  EXPECT_DOUBLE_EQ(by_model.best_time_s, by_model.best.estimated_time_s);
+  const CoOptimized by_time = choose_fastest(cell, candidates, [](const ManipulationPlan& p) {
+    return 100.0 - static_cast<double>(p.moves.size());
+  });
+  EXPECT_EQ(by_time.best_index, 1);
+  EXPECT_EQ(by_time.best.moves.size(), 4U);
+  EXPECT_DOUBLE_EQ(by_time.saving_s(), 2.0);
 }
 
 }  // namespace

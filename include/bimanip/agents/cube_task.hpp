@@ -63,6 +63,12 @@ struct CubeTaskConfig {
   // handling pose unrotated (reported as not physical).
   bool assume_home = false;
   std::string strategy = "optimal";  // the manipulation planner's (task::PlanRequest)
+  // The optimal strategy plans this many of the solver's near-shortest solutions and executes the
+  // fastest; the solver's budget for them is in search nodes, so a seed repeats on any machine
+  // (about 0.1 s of one core; the wall-clock cap is for a machine far slower).
+  int solver_alternatives = 8;
+  long long solver_max_nodes = 1000000;
+  double solver_time_cap_ms = 5000;
   // Turns to execute instead of the solver's solution (empty: solve).
   std::vector<cube::FaceTurn> given_moves;
   // Without read_cube (no cameras: tests, --no-localize), the state the solver gets and where it

@@ -35,6 +35,9 @@ struct SolveOptions {
   // What time_limit_ms counts: wall-clock time, or the solving thread's CPU time (for
   // benchmarks on a shared machine: what the wall budget would buy on an idle core).
   BudgetClock budget_clock = BudgetClock::Wall;
+  // The two-phase search's budget in nodes besides the time (0: none): with it, and a time limit
+  // it never reaches, a cube gets the same solution on a loaded machine as on an idle one.
+  long long max_nodes = 0;
 };
 
 struct Solution {
@@ -63,9 +66,11 @@ class TwoPhaseSolver {
   Solution solve(const CubieCube& cube, const SolveOptions& options = {});
 
   // Up to `count` distinct verified solutions at most `max_extra_moves` longer than the
-  // shortest found, shortest first (ties in the order found), within the time budget.
+  // shortest found, shortest first (ties in the order found), within the time budget (and
+  // `max_nodes` search nodes, if positive: SolveOptions::max_nodes).
   std::vector<Solution> alternatives(const CubieCube& cube, int count, int max_extra_moves,
-                                     double time_limit_ms, int max_length = 21);
+                                     double time_limit_ms, int max_length = 21,
+                                     long long max_nodes = 0);
 
  private:
   class Search;

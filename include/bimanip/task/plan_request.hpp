@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bimanip/cube/two_phase_solver.hpp"
+#include "bimanip/task/co_optimizer.hpp"
 #include "bimanip/task/planner_setup.hpp"
 #include "bimanip/task/skill_plan.hpp"
 
@@ -19,7 +20,10 @@ struct PlanRequest {
   std::string strategy = "optimal";     // "optimal" or "fixed"
   int alternatives = 8;                 // solver solutions compared (optimal strategy)
   int max_extra_moves = 2;              // how much longer than the shortest they may be
-  double solver_time_ms = 30.0;         // the solver's budget for the alternatives
+  double solver_time_ms = 30.0;         // the solver's budget for the alternatives...
+  long long solver_max_nodes = 0;       // ...and in search nodes (0: none; SolveOptions')
+  // The optimal strategy keeps the candidate this times fastest (default: the search's model).
+  PlanTime executed_time;
 };
 
 struct PlanResult {
@@ -28,7 +32,8 @@ struct PlanResult {
   int candidates = 1;  // solutions planned
   int chosen = 0;      // which one won (0: the solver's shortest)
   std::vector<cube::FaceTurn> shortest;
-  double shortest_time_s = 0.0;  // robot time of the shortest solution's optimal plan
+  double shortest_time_s = 0.0;  // robot time of the shortest solution's optimal plan...
+  double chosen_time_s = 0.0;    // ...and of the chosen one's (as the choice timed them)
   double solver_ms = 0.0;
   double planning_ms = 0.0;      // wall clock, solver included
   double planning_cpu_ms = 0.0;  // the planning thread's CPU time, solver included
