@@ -7,8 +7,11 @@ bimanip_layer(agents
     event_log.cpp
     lock_step.cpp
     mp.cpp
+    pick_up_task.cpp
     plan_execution.cpp
     skill_times.cpp
+    stage_record.cpp
+    view_point.cpp
     vsp.cpp
   PUBLIC_DEPS bimanip::effector bimanip::skill_library bimanip::task nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt

@@ -39,9 +39,7 @@ CubeTask::CubeTask(skill::library::CellIo& io, task::PlannerConfig planner,
 CubeTask::~CubeTask() = default;
 
 void CubeTask::stage(StageRecord r) {
-  if (config_.print)
-    config_.print(fmt::format("[{:8.3f} s] {:<10} {}{}", r.t_end_s, r.name, r.detail,
-                              r.physical ? "" : "  (not physical)"));
+  if (config_.print) config_.print(stage_line(r));
   report_.stages.push_back(std::move(r));
 }
 
@@ -52,23 +50,7 @@ std::vector<ViewPoint> CubeTask::first_views() const {
 }
 
 Phase CubeTask::view_phase(const std::string& stage) {
-  return motion_phase(stage, "to the viewing poses", first_views());
-}
-
-Phase CubeTask::motion_phase(const std::string& stage, const std::string& name,
-                             const std::vector<ViewPoint>& views) {
-  Phase p{stage, name, {}, {}};
-  for (const ViewPoint& v : views) {
-    if (!v.q) continue;
-    // The jaws narrowed first: wide open they sweep the cube off its post on the way.
-    const double narrow = io_->cell().arms[index(v.arm)].gripper.min_width_m + 0.003;
-    skill::ConfigPath path(v.via.begin(), v.via.end());
-    path.emplace_back(*v.q);
-    SkillCommand move{0, "move", name, {}, 30.0};
-    move.parameters.set("path", path).set("jaw_width_m", narrow);
-    p.skills.push_back({v.arm, move});
-  }
-  return p;
+  return views_phase(io_->cell(), stage, "to the viewing poses", first_views());
 }
 
 Phase CubeTask::more_views_phase(bool back) {
@@ -81,8 +63,8 @@ Phase CubeTask::more_views_phase(bool back) {
   } else {
     views = more_views_;
   }
-  return motion_phase("identify", back ? "back to the viewing poses" : "to the views from below",
-                      views);
+  return views_phase(io_->cell(), "identify",
+                     back ? "back to the viewing poses" : "to the views from below", views);
 }
 
 Phase CubeTask::more_looks_phase() {
@@ -307,6 +289,14 @@ void CubeTask::after_look(const PhaseOutcome& last) {
 std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
   if (last != nullptr) report_.skill_times.add(*last);
   switch (step_) {
+    case Step::PickingUp:
+      if (config_.pick_up != nullptr) {
+        if (auto p = config_.pick_up->next(last)) return p;
+        const auto& stages = config_.pick_up->report().stages;
+        report_.stages.insert(report_.stages.begin(), stages.begin(), stages.end());
+      }
+      step_ = Step::Start;
+      [[fallthrough]];
     case Step::Start:
       if (config_.assume_home) {
         stage({"localize", 0.0, 0.0, false,

@@ -30,10 +30,14 @@ class LogTrace final : public skill::TraceSink {
   LogTrace(EventLog& log, std::string process, double t0)
       : log_(&log), process_(std::move(process)), t0_(t0) {}
   void record(const skill::TraceEvent& e) override {
-    if (e.kind == skill::TraceEvent::Kind::Edge) ++edges_fired[e.edge];
+    if (e.kind == skill::TraceEvent::Kind::Edge) {
+      ++edges_fired[e.edge];
+      edges_last_s[e.edge] = t0_ + e.t;
+    }
     log_->record_skill_event(process_, t0_, e);
   }
   std::map<std::string, int> edges_fired;
+  std::map<std::string, double> edges_last_s;
 
  private:
   EventLog* log_;
@@ -99,13 +103,16 @@ bool Ecp::start(SkillCommand command, double t_s, Mailbox<SkillReport>& reports)
     SkillReport r{command.id, arm_, command.skill, command.label, skill::Status::Failed,
                   t_s,        t_s,  "parameters",  refused,       {}};
     log_->record(t_s, name_, "skill_end",
-                 {{"id", r.id}, {"skill", r.skill}, {"status", "failed"}, {"guard", r.guard},
+                 {{"id", r.id},
+                  {"skill", r.skill},
+                  {"status", "failed"},
+                  {"guard", r.guard},
                   {"failure", r.failure}});
     reports.post(std::move(r));
     return false;
   }
-  running_ = std::make_unique<Running>(std::move(command), std::move(automaton), t_s, *io_,
-                                       *log_, name_, servo_steps_);
+  running_ = std::make_unique<Running>(std::move(command), std::move(automaton), t_s, *io_, *log_,
+                                       name_, servo_steps_);
   return true;
 }
 
@@ -117,8 +124,16 @@ void Ecp::tick(double t_s, Mailbox<SkillReport>& reports) {
     }
     // Skills not yet started end as halted without running.
     while (auto c = commands.take()) {
-      reports.post({c->id, arm_, c->skill, c->label, skill::Status::Halted, t_s, t_s, h->reason,
-                    "halted before it started: " + h->reason, {}});
+      reports.post({c->id,
+                    arm_,
+                    c->skill,
+                    c->label,
+                    skill::Status::Halted,
+                    t_s,
+                    t_s,
+                    h->reason,
+                    "halted before it started: " + h->reason,
+                    {}});
     }
   }
   if (!running_) {
@@ -142,6 +157,7 @@ void Ecp::finish(double t_s, Mailbox<SkillReport>& reports) {
   r.skill = running_->command.skill;
   r.label = running_->command.label;
   r.edges_fired = running_->trace.edges_fired;
+  r.edges_last_s = running_->trace.edges_last_s;
   r.status = ex.status();
   r.t_start_s = running_->t_start;
   r.t_end_s = t_s;

@@ -73,14 +73,14 @@ void Mp::collect(double t_s, std::array<Ecp*, 2> ecps) {
     --outstanding_;
     ++result_.skills_done;
     if (r->status != skill::Status::Succeeded && !pending_failure_) {
-      pending_failure_ = RunFailure{r->t_end_s,
-                                    current_->phase.stage,
-                                    current_->phase.name,
-                                    fmt::format("ecp{}", index(r->arm) + 1),
-                                    r->label.empty() ? r->skill
-                                                     : fmt::format("{} ({})", r->skill, r->label),
-                                    r->guard,
-                                    r->failure};
+      pending_failure_ =
+          RunFailure{r->t_end_s,
+                     current_->phase.stage,
+                     current_->phase.name,
+                     fmt::format("ecp{}", index(r->arm) + 1),
+                     r->label.empty() ? r->skill : fmt::format("{} ({})", r->skill, r->label),
+                     r->guard,
+                     r->failure};
       // The other arm lets go through its halting path before the run ends.
       for (Ecp* e : ecps)
         if (e->busy() || !e->commands.empty()) e->halts.post({fmt::format("{} failed", r->skill)});

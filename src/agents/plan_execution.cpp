@@ -63,6 +63,7 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
           .set("max_acceleration_mps2", options_.reach_acceleration_mps2)
           .set("contact_force_n", options_.max_contact_force_n)
           .set("look", options_.look_before_grasp && io_->localizer() != nullptr)
+          .set("servo", options_.servo_before_grasp)
           .set("cube_planned", step.T_world_cube);
       // The holder has not moved since its last step: its planned tool pose there and this
       // step's cube pose give its grip.
@@ -136,9 +137,12 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
       step.skill == task::SkillKind::Transfer ||
       ((step.skill == task::SkillKind::Reach || step.skill == task::SkillKind::Release) &&
        !step.via.empty() && !route_sent);
-  if (transit && options_.transit_checker) check_transit(step, p);
+  const bool clear = !(transit && options_.transit_checker) || check_transit(step, p);
+  // A carry that met the other arm where it stands keeps it standing: its way around was planned
+  // with the other arm there (seed 3 from the table: a rerouted carry and the other arm's route
+  // at once met, 75 N).
   if (step.skill == task::SkillKind::Transfer && options_.transit_checker &&
-      options_.reach_during_carry)
+      options_.reach_during_carry && clear)
     route_during_carry(step, p);
   // A half turn by one wrist is two quarter turns: each Turn folds its admittance offset into the
   // reference when it starts, and the offset is bounded (2 rad, PositionForceConfig).
@@ -212,7 +216,7 @@ task::JointVector PlanExecution::retreat_end(Arm arm, const task::JointVector& q
 
 // The plan checked its transits against nothing: the other arm stands where its last step left
 // it, which the plan did not know (it counts the other's next Reach as moving during a carry).
-void PlanExecution::check_transit(const task::SkillStep& step, Phase& p) {
+bool PlanExecution::check_transit(const task::SkillStep& step, Phase& p) {
   const bool carry = step.skill == task::SkillKind::Transfer;
   const bool release = step.skill == task::SkillKind::Release;
   const effector::ArmSensors& mover = io_->hardware().read(step.arm);
@@ -236,9 +240,10 @@ void PlanExecution::check_transit(const task::SkillStep& step, Phase& p) {
   const TransitPath path = options_.transit_checker(q);
   if (path.blocked) throw TaskFailure(p.stage, "collision_free_path", p.name + ": " + path.detail);
   if (!path.detail.empty()) p.name += " — " + path.detail;
-  if (!path.rerouted) return;
+  if (!path.rerouted) return path.detail.empty();
   p.skills.front().command.parameters.set("path", config_path(path.via));
   ++rerouted_[carry ? 0 : release ? 2 : 1];
+  return false;
 }
 
 // The plan's next step, the other arm's Reach, has its route run with the carry when the two
@@ -327,6 +332,14 @@ void PlanExecution::count_looks(const PhaseOutcome& last) {
     looks_.looked_again += fired(k, "look_again");
     looks_.not_sighted += fired(k, "not_sighted");
     looks_.out_of_reach += fired(k, "look_out_of_reach");
+    const auto sighted = k.edges_last_s.find("sighted");
+    const auto settled = k.edges_last_s.find("converged");
+    if (sighted != k.edges_last_s.end() && settled != k.edges_last_s.end()) {
+      const double t = settled->second - sighted->second;
+      ++looks_.servo_settled;
+      looks_.servo_s += t;
+      looks_.servo_max_s = std::max(looks_.servo_max_s, t);
+    }
   }
 }
 

@@ -37,6 +37,7 @@ add_executable(bimanip_cli
   run_video.cpp
   sticker_grid_localizer.cpp
   sim_config_loading.cpp
+  pick_up_setup.cpp
   skill_commands.cpp
   robot_commands.cpp
   sim_commands.cpp

@@ -52,6 +52,10 @@ void add_run_command(CLI::App& app) {
   sub->add_option("--faults", o->faults_path,
                   "Sim config YAML laid over --config's, key by key (what it names replaces the "
                   "config's value)");
+  sub->add_option("--cube-pose", o->cube_pose,
+                  "Where the cube starts: post (on its post at the handling pose, the config's "
+                  "default), random (lying on the table at the seed's pose: either arm's side, "
+                  "any face down, any yaw) or \"x y z roll pitch yaw\" on the table (m, rad)");
   sub->add_option("--out", o->out_dir, "Output directory (default run-out)");
   sub->add_option("--max-sim-time", o->max_sim_time_s, "Sim-time budget in s (default 900)")
       ->check(CLI::PositiveNumber);

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "app/cube_view_reader.hpp"
+#include "app/pick_up_setup.hpp"
 #include "app/run_progress.hpp"
 #include "app/run_recording.hpp"
 #include "app/run_summary_plot.hpp"
@@ -58,7 +59,7 @@ agents::ViewPoint eye_view(const robot::CellModel& model, effector::Arm arm) {
 // between the two could sweep the jaws through the cube), free of the other arm at both of its
 // views, since both arms move at once. None if either arm has no such view or path (identify
 // then refuses an open reading by name).
-std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
+std::vector<agents::ViewPoint> low_views(const robot::CellModel& model, const sim::SimConfig& world,
                                          const std::array<agents::ViewPoint, 2>& above,
                                          const std::function<void(const std::string&)>& print) {
   std::array<std::optional<effector::JointVector>, 2> below{
@@ -70,6 +71,8 @@ std::vector<agents::ViewPoint> low_views(const robot::CellModel& model,
   // clear of the cube.
   sim::PlanningSceneOptions clear;
   clear.padding_m = 0.02;
+  clear.boxes = world.obstacles;  // the cell's fixed boxes and its table, as the run knows them
+  clear.table = world.table;
   sim::PlanningScene scene(model, clear);
   planning::JointPathPlanner planner(scene);
   std::vector<agents::ViewPoint> views;
@@ -181,6 +184,32 @@ nlohmann::json skill_times_json(const agents::SkillTimes& t) {
   return {{"skills", skills}, {"both_arms_s", t.both_arms_s()}, {"phases_s", t.phases_s()}};
 }
 
+// The pick-up's two localize steps against where the world put the cube (diagnosis only: the run
+// never reads it), and what it did.
+nlohmann::json pick_up_json(const agents::PickUpReport& r, const Eigen::Isometry3d& truth) {
+  const auto xyz = [](const Eigen::Vector3d& p) { return nlohmann::json{p.x(), p.y(), p.z()}; };
+  nlohmann::json j = {{"start_position_truth_m", xyz(truth.translation())},
+                      {"refine_camera", r.refine_camera}};
+  if (r.found) {
+    j["found_position_m"] = xyz(*r.found);
+    j["found_error_m"] = (*r.found - truth.translation()).norm();
+  }
+  if (r.refined) {
+    j["refined_position_m"] = xyz(r.refined->translation());
+    j["refined_error_m"] = (r.refined->translation() - truth.translation()).norm();
+    j["refined_error_deg"] =
+        Eigen::AngleAxisd(truth.linear().transpose() * r.refined->linear()).angle() * 180 / M_PI;
+  }
+  if (r.plan) {
+    j["arm"] = effector::name(r.plan->arm);
+    j["grasp"] = task::grasp_name(r.plan->grasp);
+    j["orientation_on_post"] = r.plan->orientation;
+  }
+  j["servo_settled"] = r.looks.servo_settled > 0;
+  j["servo_s"] = r.looks.servo_s;
+  return j;
+}
+
 nlohmann::json looks_json(const agents::PlanExecution* e) {
   const agents::LookCounts l = e != nullptr ? e->looks() : agents::LookCounts{};
   return {{"sighted", l.sighted},
@@ -256,7 +285,7 @@ class TruthCsv {
   TruthCsv(const std::filesystem::path& path, const sim::SimCell& cell, int every)
       : out_(path), cell_(cell), every_(every) {
     if (!out_) throw std::runtime_error("cannot write '" + path.string() + "'");
-    out_ << "t_s,x_m,y_m,z_m,turning_face,quarter_turns";
+    out_ << "t_s,x_m,y_m,z_m,qw,qx,qy,qz,turning_face,quarter_turns";
     for (const char f : std::string_view("URFDLB")) out_ << ",angle_" << f << "_deg";
     out_ << '\n';
   }
@@ -264,7 +293,9 @@ class TruthCsv {
     if (n_++ % every_ != 0) return;
     const sim::CubeTruth t = cell_.cube_truth();
     const Eigen::Vector3d p = t.T_world_cube.translation();
-    out_ << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{},{}", cell_.time_s(), p.x(), p.y(), p.z(),
+    const Eigen::Quaterniond q(t.T_world_cube.linear());
+    out_ << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{},{}",
+                        cell_.time_s(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(),
                         t.turning_face < 0 ? '-' : "URFDLB"[t.turning_face],
                         t.completed_quarter_turns);
     for (const double a : t.layer_angle_rad) out_ << fmt::format(",{:.1f}", a * 180 / M_PI);
@@ -294,6 +325,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   const robot::CellModel model = robot::load_cell_model(cell_path);
   sim::SimConfig config = load_sim_config_with_faults(o.config_path, o.faults_path);
   config.seed = o.seed;
+  set_cube_pose(config, o.cube_pose, o.seed, model.cube_size_m);
   cube::TwoPhaseSolver solver;
   const std::vector<cube::FaceTurn> given = cube::to_face_turns(cube::parse_moves(o.moves));
   const cube::CubieCube target = given.empty() ? cube::random_cube(o.seed) : cube::CubieCube();
@@ -351,9 +383,11 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   if (tc.view.q)
     if (agents::ViewPoint other = eye_view(model, effector::Arm::A2); other.q) {
       tc.other_views.push_back(other);
-      tc.more_views = [&model, &progress, above = std::array{tc.view, other}, seed = o.seed] {
+      tc.more_views = [&model, &config, &progress, above = std::array{tc.view, other},
+                       seed = o.seed] {
         planning::seed_planner_rng(seed);
-        return low_views(model, above, [&progress](const std::string& l) { progress.print(l); });
+        return low_views(model, config, above,
+                         [&progress](const std::string& l) { progress.print(l); });
       };
     }
   tc.assume_home = o.no_localize;
@@ -368,13 +402,21 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
   tc.print = [&progress](const std::string& line) { progress.print(line); };
   tc.execution.turn_control = o.turn_control;
   planning::seed_planner_rng(o.seed);  // a rerouted transit reproduces with its seed
-  TransitCheck transit_check(model, config.obstacles);
+  TransitCheck transit_check(model, config.obstacles, config.table);
   tc.execution.transit_checker = [&transit_check](const agents::TransitQuery& q) {
     return transit_check(q);
   };
   tc.strategy = o.strategy;
-  agents::CubeTask task(io, task::load_planner_config(task::default_planner_config_path()), solver,
-                        tc);
+  const task::PlannerConfig planner_config =
+      task::load_planner_config(task::default_planner_config_path());
+  std::optional<agents::PickUpTask> pick_up;  // the cube starts on the table: brought to the post
+  if (config.cube.on_table) {
+    agents::PickUpTaskConfig pc =
+        pick_up_config(model, *config.table, tc.execution, planner_config.pre_grasp_offset_m);
+    pc.print = tc.print;
+    tc.pick_up = &pick_up.emplace(io, std::move(pc));
+  }
+  agents::CubeTask task(io, planner_config, solver, tc);
   agents::LockStepOptions lo;
   lo.max_sim_time_s = o.max_sim_time_s;
   lo.max_wall_time_s = o.max_wall_time_s;
@@ -399,8 +441,11 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
 
   // The independent final check: the simulator's ground truth, never used by the run itself.
   const sim::CubeTruth truth = cell.cube_truth();
-  const FinalChecks checks = final_checks(
-      truth, config.cube.T_world_cube.value_or(model.T_world_cube_home), task.report());
+  // The post's pose: where the cube started on it, or the handling pose it is brought to.
+  const Eigen::Isometry3d post = config.cube.on_table
+                                     ? model.T_world_cube_home
+                                     : config.cube.T_world_cube.value_or(model.T_world_cube_home);
+  const FinalChecks checks = final_checks(truth, post, task.report());
   const bool solved = checks.solved;
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -415,7 +460,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       << (solved ? "solved" : "NOT solved") << ", " << truth.completed_quarter_turns
       << " quarter turns done\n";
   out << fmt::format(
-      "check:     layers {} (worst {:.2f} deg), cube {} ({:.1f} mm from where it started), final "
+      "check:     layers {} (worst {:.2f} deg), cube {} ({:.1f} mm from the post's pose), final "
       "look {}\n",
       checks.layers_aligned ? "locked and aligned" : "NOT locked and aligned",
       checks.worst_layer_deg, checks.on_post ? "on its post" : "NOT on its post",
@@ -492,6 +537,7 @@ int run_simulated(const SimRunOptions& o, std::ostream& out) {
       {"real_time_factor_cpu", sim_s / cpu_s},
       {"macro_steps", system.macro_steps()}};
   if (video) summary["video"] = video_record;
+  if (pick_up) summary["pick_up"] = pick_up_json(pick_up->report(), *config.cube.T_world_cube);
   if (r.localized) {
     const Eigen::Vector3d p = r.localized->translation();
     summary["localized_position_m"] = {p.x(), p.y(), p.z()};

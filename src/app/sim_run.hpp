@@ -13,6 +13,7 @@ struct SimRunOptions {
   std::uint64_t seed = 2026;
   std::string cell_path;    // robot model (config/cell.yaml when empty)
   std::string config_path;  // sim config YAML (nominal when empty)
+  std::string cube_pose;    // set_cube_pose's: "post", "random", "x y z roll pitch yaw" (m, rad)
   std::string faults_path;  // sim config YAML whose `faults` replace the config's
   std::string out_dir = "run-out";
   double max_sim_time_s = 900.0;
@@ -22,8 +23,8 @@ struct SimRunOptions {
   bool no_localize = false;  // development: skip localize (reported as not physical)
   std::string turn_control = "position_force";  // the Turn skill's: or "position" (rigid)
   std::string strategy = "optimal";  // the manipulation planner's: or "fixed" (the baseline)
-  std::string video_path;    // an H.264 video of the run when set (app/run_video.hpp)
-  double video_speed = 1.0;  // sim seconds per video second
+  std::string video_path;            // an H.264 video of the run when set (app/run_video.hpp)
+  double video_speed = 1.0;          // sim seconds per video second
   int video_width = 640, video_height = 360;
   bool terminal = false;  // the output is a terminal: a progress line rewritten in place
 };

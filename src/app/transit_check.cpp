@@ -70,8 +70,11 @@ std::array<Samples, 2> sampled(const control::JointPathTrajectory& traj,
 }
 }  // namespace
 
-TransitCheck::TransitCheck(const robot::CellModel& model, std::vector<sim::ObstacleBox> boxes)
-    : model_(model), scene_(model_, {.boxes = std::move(boxes)}), planner_(scene_) {}
+TransitCheck::TransitCheck(const robot::CellModel& model, std::vector<sim::ObstacleBox> boxes,
+                           std::optional<sim::ObstacleBox> table)
+    : model_(model),
+      scene_(model_, {.boxes = std::move(boxes), .table = std::move(table)}),
+      planner_(scene_) {}
 
 // A held cube meets the post only when asked: a carry lifts it off the post and puts it back, and
 // the other arm may hold it there.

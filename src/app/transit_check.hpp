@@ -20,7 +20,9 @@ namespace bimanip::app {
 class TransitCheck {
  public:
   // `boxes`: the cell's fixed obstacles (sim::SimConfig::obstacles), part of the scene.
-  explicit TransitCheck(const robot::CellModel& model, std::vector<sim::ObstacleBox> boxes = {});
+  // `table`: the table under the workspace, a support like the post (sim::SimConfig::table).
+  explicit TransitCheck(const robot::CellModel& model, std::vector<sim::ObstacleBox> boxes = {},
+                        std::optional<sim::ObstacleBox> table = std::nullopt);
   agents::TransitPath operator()(const agents::TransitQuery& query);
   // RRT-Connect's time over the run's reroutes (computing, not robot time: the sim stands still).
   [[nodiscard]] double planning_ms() const { return planning_ms_; }

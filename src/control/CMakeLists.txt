@@ -4,6 +4,7 @@ bimanip_layer(control
     joint_trajectory.cpp
     joint_path_trajectory.cpp
     cartesian_trajectory.cpp
+    pose_servo.cpp
     wrench_compensation.cpp
     position_force_controller.cpp
     gripper_controller.cpp

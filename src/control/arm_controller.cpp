@@ -86,6 +86,15 @@ void ArmController::move_tool(const Eigen::Isometry3d& T_base_goal, const Cartes
   motion_ = Motion::Cartesian;
 }
 
+void ArmController::servo_tool(const Eigen::Isometry3d& T_base_goal, const PoseServoGains& gains) {
+  pf_.reset(pf_.q_command());
+  pf_.set_axes(all_position());
+  servo_ = PoseServo(pf_.T_base_reference(), gains);
+  servo_.set_goal(T_base_goal);
+  t_motion_ = 0.0;
+  motion_ = Motion::Servo;
+}
+
 void ArmController::set_axes(const AxisSettings& axes) { pf_.set_axes(axes); }
 
 bool ArmController::motion_done() const { return motion_time_left() <= 0.0; }
@@ -100,6 +109,11 @@ double ArmController::motion_time_left() const {
       return std::max(0.0, path_traj_.duration() - t_motion_);
     case Motion::Cartesian:
       return std::max(0.0, cart_traj_.duration() - t_motion_);
+    case Motion::Servo: {
+      const bool still = servo_.error_m() < 1e-4 && servo_.error_rad() < 1.7e-4 &&
+                         servo_.speed_mps() < 1e-4 && servo_.angular_speed_rps() < 1.7e-4;
+      return still ? 0.0 : servo_.error_m() / std::max(servo_.speed_mps(), 1e-3);
+    }
   }
   return 0.0;
 }
@@ -117,8 +131,9 @@ effector::ArmCommand ArmController::update(const effector::ArmSensors& s, double
     qdd_command_ = js.acceleration;
   } else {
     qdd_command_.setZero();
-    if (motion_ == Motion::Cartesian) {
-      const CartesianSample cs = cart_traj_.sample(t_motion_);
+    if (motion_ == Motion::Cartesian || motion_ == Motion::Servo) {
+      const CartesianSample cs =
+          motion_ == Motion::Cartesian ? cart_traj_.sample(t_motion_) : servo_.step(dt);
       pf_.set_reference(cs.pose, cs.linear_velocity, cs.angular_velocity);
     }
     pf_.update(applied_tool_, dt);

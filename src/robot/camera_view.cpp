@@ -23,13 +23,15 @@ std::optional<JointVector> camera_view_joints(const CellModel& cell, effector::A
   const auto a = static_cast<std::size_t>(index(arm));
   const ArmModel& model = cell.arms.at(a);
   const ArmKinematics kin(model);
-  for (const Eigen::Vector3d& dir : directions) {
-    const Eigen::Isometry3d T_world_tool = camera_looking_at(target, dir, distance_m) *
-                                           model.T_flange_camera.inverse() * model.T_flange_tool;
-    if (auto q =
-            kin.inverse_nearest(cell.T_world_base[a].inverse() * T_world_tool, JointVector::Zero()))
-      return q;
-  }
+  for (const Eigen::Vector3d& dir : directions)
+    for (const double roll : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {  // image x horizontal first
+      const Eigen::Isometry3d T_world_tool = camera_looking_at(target, dir, distance_m) *
+                                             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()) *
+                                             model.T_flange_camera.inverse() * model.T_flange_tool;
+      if (auto q = kin.inverse_nearest(cell.T_world_base[a].inverse() * T_world_tool,
+                                       JointVector::Zero()))
+        return q;
+    }
   return std::nullopt;
 }
 

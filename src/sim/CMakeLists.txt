@@ -14,6 +14,7 @@ bimanip_layer(sim
     sim_bench.cpp
     sim_config.cpp
     sticker_cube.cpp
+    table_pose.cpp
     two_hand_turn.cpp
   PUBLIC_DEPS bimanip::effector bimanip::cube bimanip::robot Eigen3::Eigen
   PRIVATE_DEPS bimanip::common mujoco::mujoco OpenGL::EGL yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json fmt::fmt

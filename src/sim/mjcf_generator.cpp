@@ -146,7 +146,14 @@ class Writer {
     os_ << "<geom name=\"floor\" type=\"plane\" size=\"4 4 0.1\" rgba=\"0.55 0.55 0.5 1\" "
            "contype=\""
         << names::kStaticBit << "\" conaffinity=\"" << names::kCubeBit << "\"/>\n";
-    const Eigen::Isometry3d T_cube = cube_start();
+    if (config_.cube.on_table) {
+      if (!config_.table) throw std::invalid_argument("cube.on_table: the config has no table");
+      check_rests_on_table(cube_start(), *config_.table, cube_size(), "cube.position_m");
+    }
+    // The post stands under the cube's start, or under the handling pose where a cube that
+    // starts on the table is brought.
+    const Eigen::Isometry3d T_cube =
+        config_.cube.on_table ? model_.T_world_cube_home : cube_start();
     if (config_.cube.on_pedestal) {
       const double top = T_cube.translation().z() - cube_size() / 2;
       if (top > 0.01) {
@@ -158,6 +165,25 @@ class Writer {
             << names::kCubeBit << "\"/>\n";
       }
     }
+    if (config_.table) {  // static like the floor and the post: the cube rests on it
+      // Grey: on a tan one the eye cameras lost an orange face's outline against it (6 of 20 final
+      // looks read no pose). Its top collides as a plane: MuJoCo's box-box collider gave the cube
+      // on a table box contacts a metre deep at some yaws (seed 5: the cube shot 15 m up). Nothing
+      // in the cell goes below the top, so the plane's extent beyond the table changes nothing; the
+      // slab under it is seen, never touched.
+      const ObstacleBox& t = *config_.table;
+      const Eigen::Vector3d top =
+          t.T_world_box.translation() + Eigen::Vector3d(0, 0, t.half_extents_m.z());
+      os_ << "<geom name=\"" << names::kTable << "\" type=\"plane\" size=\"" << t.half_extents_m.x()
+          << ' ' << t.half_extents_m.y() << " 0.1\" pos=\"" << vec(top)
+          << "\" rgba=\"0.42 0.44 0.46 1\" contype=\"" << names::kStaticBit << "\" conaffinity=\""
+          << (names::kCubeBit | names::kJawBit) << "\"/>\n";
+      os_ << "<geom name=\"" << names::kTable << "_slab\" type=\"box\" size=\""
+          << t.half_extents_m.x() << ' ' << t.half_extents_m.y() << ' '
+          << t.half_extents_m.z() - 0.0005 << "\" pos=\""
+          << vec(t.T_world_box.translation() - Eigen::Vector3d(0, 0, 0.0005))
+          << "\" rgba=\"0.42 0.44 0.46 1\" contype=\"0\" conaffinity=\"0\"/>\n";
+    }
     // Fixed boxes: the cube and the jaws meet them (the arms' links meet nothing here).
     for (const ObstacleBox& b : config_.obstacles) {
       const Eigen::Quaterniond q(b.T_world_box.linear());
@@ -167,10 +193,18 @@ class Writer {
           << names::kStaticBit << "\" conaffinity=\"" << (names::kCubeBit | names::kJawBit)
           << "\"/>\n";
     }
-    // The global camera looks at the cube's home from the front, above.
+    // The global camera looks at the cube's home from the front, above; with a table, at the
+    // table's middle from 1.1 m in front and 1.2 m above its top, the whole table in view.
     const Eigen::Vector3d home = model_.T_world_cube_home.translation();
-    camera(names::kGlobalCamera, look_at(home + Eigen::Vector3d(0.0, -0.9, 0.55), home),
-           config_.camera_fovy_rad);
+    if (config_.table) {
+      const Eigen::Vector3d top = config_.table->T_world_box.translation() +
+                                  Eigen::Vector3d(0.0, 0.0, config_.table->half_extents_m.z());
+      camera(names::kGlobalCamera, look_at(top + Eigen::Vector3d(0.0, -1.1, 1.2), top),
+             config_.camera_fovy_rad);
+    } else {
+      camera(names::kGlobalCamera, look_at(home + Eigen::Vector3d(0.0, -0.9, 0.55), home),
+             config_.camera_fovy_rad);
+    }
     // Observers for a video, no sensors: the cell camera frames both arms whole (bases, columns,
     // elbows; 16:9 at this fovy) from the front, 12 degrees up; the close-up frames the cube at
     // home and at the turning site 12 cm above it, from the front, 35 degrees up.

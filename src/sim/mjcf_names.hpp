@@ -45,7 +45,8 @@ inline constexpr const char* kCloseupCamera = "closeup";
 
 inline constexpr const char* kCube = "cube";
 inline constexpr const char* kCubeFree = "cube_free";  // the cube's free joint
-inline constexpr const char* kPedestal = "pedestal";  // the cube's post
+inline constexpr const char* kPedestal = "pedestal";   // the cube's post
+inline constexpr const char* kTable = "table";         // the table under the workspace
 inline constexpr const char* kCubeSkin =
     "cube_skin";  // the cubies and stickers: seen, never touched
 inline std::string rotor(cube::Face f) { return std::string("cube_") + cube::face_letter(f); }

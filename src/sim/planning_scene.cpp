@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "bimanip/robot/arm_kinematics.hpp"
 #include "sim/mjcf_compile.hpp"
@@ -97,6 +98,10 @@ struct PlanningScene::Mujoco {
   std::array<int, 2> tool_site{};
   std::vector<robot::ArmKinematics> kin;  // per arm: where an attached cube is
   std::set<int> boxes;                    // the obstacle boxes' geoms
+  // The table's top, a plane as in the simulated cell, which there meets the cube and the
+  // grippers but not the links (they meet its box, the table as it stands).
+  int table_plane = -1;
+  std::set<int> links;
 
   [[nodiscard]] bool is_box(int geom) const { return boxes.count(geom) > 0; }
 
@@ -110,8 +115,15 @@ struct PlanningScene::Mujoco {
 PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions options)
     : model_(model), options_(std::move(options)), mj_(std::make_unique<Mujoco>()) {
   SimConfig nominal;  // the model as the controller knows it: no faults
-  const std::string xml =
-      boxes_as_meshes(with_boxes(generate_mjcf(model_, nominal), options_.boxes));
+  // The table twice: the simulated cell's plane (for the cube and the grippers, which meet it
+  // wherever they go down to it, as in the cell) and its box (for every part of the arms).
+  nominal.table = options_.table;
+  std::vector<ObstacleBox> world_boxes = options_.boxes;
+  if (options_.table) {
+    world_boxes.push_back(*options_.table);
+    world_boxes.back().name = std::string(names::kTable) + "_box";
+  }
+  const std::string xml = boxes_as_meshes(with_boxes(generate_mjcf(model_, nominal), world_boxes));
   mj_->m = compile_mjcf(xml, "the planning scene's MJCF");
   mjModel* m = mj_->m.get();
   mj_->d.reset(mj_makeData(m));
@@ -166,6 +178,12 @@ PlanningScene::PlanningScene(const robot::CellModel& model, PlanningSceneOptions
   const int free = mj_name2id(m, mjOBJ_JOINT, names::kCubeFree);
   mj_->cube_qpos = free >= 0 ? m->jnt_qposadr[free] : -1;
   mj_->pedestal = mj_name2id(m, mjOBJ_GEOM, names::kPedestal);
+  mj_->table_plane = options_.table ? mj_name2id(m, mjOBJ_GEOM, names::kTable) : -1;
+  for (int g = 0; g < m->ngeom; ++g) {  // the links' geoms, on their bodies ("arm1_link3")
+    const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
+    if (body != nullptr && std::string_view(body).find("_link") != std::string_view::npos)
+      mj_->links.insert(g);
+  }
   for (const ObstacleBox& b : options_.boxes)
     mj_->boxes.insert(mj_name2id(m, mjOBJ_GEOM, b.name.c_str()));
   for (int i = 0; i < m->nq; ++i) mj_->d->qpos[i] = m->qpos0[i];
@@ -287,6 +305,9 @@ std::optional<Collision> PlanningScene::collision(Arm arm, const effector::Joint
     if (con.dist >= padding) continue;
     const std::pair<int, int> p(std::min(con.geom1, con.geom2), std::max(con.geom1, con.geom2));
     if (mj_->allowed.count(p) != 0) continue;
+    if (mj_->table_plane >= 0 && (p.first == mj_->table_plane || p.second == mj_->table_plane) &&
+        (mj_->links.count(p.first) != 0 || mj_->links.count(p.second) != 0))
+      continue;
     const Group g1 = mj_->group[static_cast<std::size_t>(con.geom1)];
     const Group g2 = mj_->group[static_cast<std::size_t>(con.geom2)];
     if (attached_ && ((g1 == Group::Cube && g2 == holder) || (g2 == Group::Cube && g1 == holder)))

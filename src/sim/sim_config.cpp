@@ -2,6 +2,7 @@
 // fault name is an error rather than a silently fault-free run.
 #include "bimanip/sim/sim_config.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -60,6 +61,15 @@ class Reader {
       number(node[i], path + "[" + std::to_string(i) + "]", out[i], -bound, bound);
   }
 
+  void flag(const YAML::Node& node, const std::string& key, bool& out) const {
+    if (!node) return;
+    try {
+      out = node.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected true or false");
+    }
+  }
+
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }
@@ -72,7 +82,7 @@ void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
   r.expect_keys(n, "cube",
                 {"breakaway_torque_nm", "detent_torque_nm", "friction_torque_nm", "jam_probability",
                  "jammed_turns", "jam_breakaway_factor", "mass_kg", "size_error_m", "on_pedestal",
-                 "position_m", "rpy_rad"});
+                 "on_table", "position_m", "rpy_rad"});
   if (!n) return;
   r.number(n["breakaway_torque_nm"], "cube.breakaway_torque_nm", c.breakaway_torque_nm, 1e-4, 100);
   r.number(n["detent_torque_nm"], "cube.detent_torque_nm", c.detent_torque_nm, 0, 100);
@@ -87,13 +97,8 @@ void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
   r.number(n["jam_breakaway_factor"], "cube.jam_breakaway_factor", c.jam_breakaway_factor, 1, 1e3);
   r.number(n["mass_kg"], "cube.mass_kg", c.mass_kg, 1e-3, 10);
   r.number(n["size_error_m"], "cube.size_error_m", c.size_error_m, -0.005, 0.005);
-  if (n["on_pedestal"]) {
-    try {
-      c.on_pedestal = n["on_pedestal"].as<bool>();
-    } catch (const YAML::Exception&) {
-      r.fail("cube.on_pedestal", "expected true or false");
-    }
-  }
+  r.flag(n["on_pedestal"], "cube.on_pedestal", c.on_pedestal);
+  r.flag(n["on_table"], "cube.on_table", c.on_table);
   if (n["position_m"] || n["rpy_rad"]) {
     Eigen::Vector3d p = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
     r.vector3(n["position_m"], "cube.position_m", p, 100);
@@ -104,6 +109,19 @@ void read_cube(const Reader& r, const YAML::Node& n, CubeConfig& c) {
 
 // obstacles: a list of {position_m: [x, y, z], size_m: [sx, sy, sz], rpy_rad: [r, p, y]} (rpy
 // optional), named obstacle0, obstacle1, ...
+// table: {position_m: [x, y, z], size_m: [sx, sy, sz]}, its centre and edges, axis-aligned.
+void read_table(const Reader& r, const YAML::Node& n, std::optional<ObstacleBox>& out) {
+  if (!n) return;
+  r.expect_keys(n, "table", {"position_m", "size_m"});
+  if (!n["position_m"] || !n["size_m"]) r.fail("table", "needs position_m and size_m");
+  Eigen::Vector3d p = Eigen::Vector3d::Zero(), size = Eigen::Vector3d::Zero();
+  r.vector3(n["position_m"], "table.position_m", p, 100);
+  r.vector3(n["size_m"], "table.size_m", size, 100);
+  for (int k = 0; k < 3; ++k)
+    if (!(size[k] >= 0.001)) r.fail("table.size_m", "every edge must be at least 1 mm");
+  out = ObstacleBox{"table", Eigen::Isometry3d(Eigen::Translation3d(p)), 0.5 * size};
+}
+
 void read_obstacles(const Reader& r, const YAML::Node& n, std::vector<ObstacleBox>& out) {
   if (!n) return;
   if (!n.IsSequence()) r.fail("obstacles", "expected a list of boxes");
@@ -189,10 +207,10 @@ SimConfig parse_sim_config(const std::string& yaml_text, const std::string& sour
   }
   SimConfig c = base;
   if (root.IsNull()) return c;
-  r.expect_keys(
-      root, "",
-      {"seed", "servo_period_s", "image_width", "image_height", "camera_fovy_rad",
-       "gripper_mass_kg", "jaw_mass_kg", "pad_friction", "servo", "cube", "faults", "obstacles"});
+  r.expect_keys(root, "",
+                {"seed", "servo_period_s", "image_width", "image_height", "camera_fovy_rad",
+                 "gripper_mass_kg", "jaw_mass_kg", "pad_friction", "servo", "cube", "faults",
+                 "obstacles", "table"});
   double seed = static_cast<double>(c.seed);
   r.number(root["seed"], "seed", seed, 0, 9.0e15);
   c.seed = static_cast<std::uint64_t>(seed);
@@ -210,7 +228,47 @@ SimConfig parse_sim_config(const std::string& yaml_text, const std::string& sour
   read_cube(r, root["cube"], c.cube);
   read_faults(r, root["faults"], c.faults);
   read_obstacles(r, root["obstacles"], c.obstacles);
+  read_table(r, root["table"], c.table);
+  if (c.cube.on_table) {
+    if (!c.table) c.table = default_table();
+    if (!c.cube.T_world_cube)
+      r.fail("cube.on_table", "needs the cube's pose on it (cube.position_m and cube.rpy_rad)");
+  }
   return c;
+}
+
+ObstacleBox default_table() {
+  return {"table", Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.73)),
+          Eigen::Vector3d(0.65, 0.2, 0.02)};
+}
+
+double resting_height(const ObstacleBox& table, double cube_size_m) {
+  return table.T_world_box.translation().z() + table.half_extents_m.z() + 0.5 * cube_size_m;
+}
+
+void check_rests_on_table(const Eigen::Isometry3d& T_world_cube, const ObstacleBox& table,
+                          double cube_size_m, const std::string& key) {
+  const Eigen::Vector3d p = T_world_cube.translation();
+  const double z = resting_height(table, cube_size_m);
+  if (std::abs(p.z() - z) > 0.001)
+    throw std::invalid_argument(fmt::format(
+        "{}: the cube's centre is at z {:.4f} m; resting on the table it is at {:.4f} m", key,
+        p.z(), z));
+  const Eigen::Vector3d local = table.T_world_box.inverse() * p;
+  const Eigen::Vector3d& h = table.half_extents_m;
+  if (std::abs(local.x()) > h.x() || std::abs(local.y()) > h.y())
+    throw std::invalid_argument(fmt::format(
+        "{}: the cube at ({:.3f}, {:.3f}) m is off the table ({:.3f}..{:.3f} x {:.3f}..{:.3f} m)",
+        key, p.x(), p.y(), table.T_world_box.translation().x() - h.x(),
+        table.T_world_box.translation().x() + h.x(), table.T_world_box.translation().y() - h.y(),
+        table.T_world_box.translation().y() + h.y()));
+  double best = 1.0;  // |cos| of the most vertical cube axis
+  for (int k = 0; k < 3; ++k)
+    best = std::min(best, 1.0 - std::abs(T_world_cube.linear().col(k).z()));
+  if (std::acos(1.0 - best) > M_PI / 180.0)
+    throw std::invalid_argument(fmt::format(
+        "{}: the cube does not rest on a face: its most vertical axis is {:.1f} deg from vertical",
+        key, std::acos(1.0 - best) * 180.0 / M_PI));
 }
 
 SimConfig load_sim_config(const std::string& path, const SimConfig& base) {

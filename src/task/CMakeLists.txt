@@ -2,6 +2,7 @@ bimanip_layer(task
   SOURCES
     cube_orientation.cpp
     grasp.cpp
+    pick_up.cpp
     motion_time_model.cpp
     planning_cell.cpp
     turn_option.cpp

@@ -14,6 +14,7 @@ bimanip_layer(vision
     image_conversion.cpp
     posed_views_reader.cpp
     sticker_sampler.cpp
+    table_cube_finder.cpp
   PUBLIC_DEPS bimanip::effector bimanip::cube Eigen3::Eigen ${OpenCV_LIBS}
-  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp fmt::fmt
 )

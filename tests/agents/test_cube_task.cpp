@@ -112,7 +112,7 @@ TEST(CubeTask, RefusesACubeBeyondTheHomeToleranceNamingTheBound) {
     EXPECT_EQ(e.stage(), "localize");
     EXPECT_EQ(e.check(), "at_handling_pose");
     EXPECT_NE(std::string(e.what()).find("24.0 mm / 0.00 deg from the handling pose, beyond the "
-                                         "20.0 mm / 5.73 deg"),
+                                         "20.0 mm / 8.59 deg"),
               std::string::npos)
         << e.what();
   }

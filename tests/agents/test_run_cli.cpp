@@ -193,6 +193,40 @@ TEST(RunCli, AWallTimeBudgetEndsTheRunNamed) {
   EXPECT_THAT(s["failure"]["cause"].get<std::string>(), HasSubstr("wall time budget of 0.2 s"));
 }
 
+// A cube lying on the table (issue 16): found by the global camera, refined by an eye camera,
+// picked up from above under a settled visual servo, put on the post, then the given turns.
+TEST(RunCli, GivenTurnsOnACubeFromTheTableEndSolvedBackOnThePost) {
+  const auto dir = fresh_dir("table");
+  const auto r = run_cli("run --cube-pose random --seed 1 --moves \"R U\" --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json s = read_json(dir / "summary.json");
+  EXPECT_TRUE(s["final_checks"]["on_post"].get<bool>()) << s["final_checks"].dump();
+  std::vector<std::string> first;
+  for (const auto& st : s["stages"]) {
+    if (first.size() == 4) break;
+    first.push_back(st["name"].get<std::string>());
+    EXPECT_TRUE(st["physical"].get<bool>()) << st.dump();
+  }
+  EXPECT_THAT(first, ::testing::ElementsAre("find", "refine", "pick up", "localize"));
+  // Against the world's ground truth (diagnosis only): the issue's centimetre, and 2 mm / 1 deg.
+  const nlohmann::json& p = s["pick_up"];
+  EXPECT_LT(p["found_error_m"].get<double>(), 0.01) << p.dump();
+  EXPECT_LT(p["refined_error_m"].get<double>(), 0.002) << p.dump();
+  EXPECT_LT(p["refined_error_deg"].get<double>(), 1.0) << p.dump();
+  EXPECT_TRUE(p["servo_settled"].get<bool>()) << p.dump();
+  EXPECT_GT(p["servo_s"].get<double>(), 0.0);
+}
+
+TEST(RunCli, ACubePoseNotOnTheTableIsNamed) {
+  const auto dir = fresh_dir("table-bad");
+  const auto high = run_cli("run --cube-pose \"-0.35 0 0.9 0 0 0\" --out " + dir.string());
+  EXPECT_EQ(high.exit_code, 1) << high.out;
+  EXPECT_THAT(high.out, HasSubstr("--cube-pose: the cube's centre is at z 0.9000 m"));
+  const auto words = run_cli("run --cube-pose table --out " + dir.string());
+  EXPECT_EQ(words.exit_code, 1) << words.out;
+  EXPECT_THAT(words.out, HasSubstr("--cube-pose: expected post, random or 6 numbers"));
+}
+
 TEST(RunCli, SymbolicJobStillVerifies) { expect_symbolic_run_verifies(5); }
 
 }  // namespace

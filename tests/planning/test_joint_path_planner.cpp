@@ -70,14 +70,15 @@ TEST(JointPathPlanner, NamesAStartInCollisionAndAGoalOutOfLimits) {
 
 TEST(JointPathPlanner, NoPathWithinTheBudgetIsNamed) {
   // Above the cube to below it needs a way around (see above); the straight line's checks spend a
-  // budget of 100 before RRT-Connect starts, and 1 us is gone as soon.
+  // budget of one check before RRT-Connect starts, and 1 us is gone as soon. (With 100, the line
+  // left RRT-Connect some 90, in which its sampling, seeded by the clock here, once found a way:
+  // the AddressSanitizer job, 2026-12-25.)
   sim::PlanningScene scene(model());
   JointPathPlanner planner(scene);
-  PathResult r = planner.plan({Arm::A1, above(), below(), 100});
+  PathResult r = planner.plan({Arm::A1, above(), below(), 1});
   EXPECT_FALSE(r.success);
   EXPECT_TRUE(r.path.empty());
-  EXPECT_NE(r.failure.find("no collision-free path found in 100 collision checks"),
-            std::string::npos)
+  EXPECT_NE(r.failure.find("no collision-free path found in 1 collision checks"), std::string::npos)
       << r.failure;
   r = planner.plan({Arm::A1, above(), below(), PathRequest{}.max_checks, 1e-6});
   EXPECT_FALSE(r.success);

@@ -7,6 +7,7 @@ bimanip_add_test(test_sim
     test_rendering.cpp
     test_sim_cell.cpp
     test_sim_config.cpp
+    test_table_pose.cpp
     test_sticker_cube.cpp
     test_two_hand_turn.cpp
   LIBS bimanip::sim bimanip::robot)

@@ -3,6 +3,7 @@ bimanip_add_test(test_task
     test_manipulation_planner.cpp
     test_real_cell.cpp
     test_via_points.cpp
+    test_pick_up.cpp
     test_execution_time.cpp
   LIBS bimanip::task)
 

@@ -16,3 +16,5 @@ bimanip_add_test(test_vision_sim_localize_slow SOURCES test_sim_localize_slow.cp
   LIBS bimanip::vision bimanip::sim LABELS slow)
 bimanip_add_test(test_vision_face_photos SOURCES test_face_reader_photos.cpp single_thread.cpp
   LIBS bimanip::vision)
+bimanip_add_test(test_vision_table_finder SOURCES test_table_cube_finder.cpp single_thread.cpp
+  LIBS bimanip::vision bimanip::sim)

@@ -14,23 +14,17 @@
 #include <string>
 #include <vector>
 
+#include "bimanip/agents/pick_up_task.hpp"
 #include "bimanip/agents/plan_execution.hpp"
 #include "bimanip/agents/skill_times.hpp"
+#include "bimanip/agents/stage_record.hpp"
+#include "bimanip/agents/view_point.hpp"
 #include "bimanip/cube/two_phase_solver.hpp"
 #include "bimanip/task/execution_time.hpp"
 #include "bimanip/task/planner_setup.hpp"
 #include "bimanip/task/via_points.hpp"
 
 namespace bimanip::agents {
-
-// Where a camera looks from: an eye-in-hand camera after its arm moved to `q` (no motion when
-// `q` is empty, e.g. the global camera).
-struct ViewPoint {
-  std::string camera = "global";
-  Arm arm = Arm::A1;
-  std::optional<effector::JointVector> q;
-  std::vector<effector::JointVector> via;  // visited on the way to q (and back, reversed)
-};
 
 // What the views of one stage read together: all 54 facelets (URFDLB, faces named by their centre
 // colours) resolved under the cube's constraints, or why not.
@@ -59,6 +53,9 @@ struct CubeTaskConfig {
   // The colours of every image taken since the last call, resolved together: the identify stage
   // ("identify") and the final look ("look"). When set, the solver gets only what it reads.
   std::function<CubeReading(const std::string& stage)> read_cube;
+  // A cube that starts on the table: this task brings it to the post first (its stages are the
+  // run's first), and the run goes on from the post as for a cube that starts there.
+  PickUpTask* pick_up = nullptr;
   // Development only: skip localize and the final look, take the cube as standing at the
   // handling pose unrotated (reported as not physical).
   bool assume_home = false;
@@ -80,19 +77,15 @@ struct CubeTaskConfig {
   // planner plans the first grasps on the localized pose and puts the cube back there, on its
   // post; a cube localized farther is refused. The run is tested up to 5 mm / 3 degrees, seen
   // through the localizing arm's kinematics: its base off by 2 mm / 0.5 degree moves the cube
-  // it sees by up to 13 mm (0.5 degree over the 1.3 m from its base), hence 20 mm.
+  // it sees by up to 13 mm (0.5 degree over the 1.3 m from its base), hence 20 mm. A cube put
+  // on the post by the pick-up from the table stands up to 7.1 degrees off (its release on the
+  // 16 mm post turns it: seeds 1..20 of --cube-pose random), and the runs from there solved
+  // (seeds 2, 3, 4, 16 at 6 to 7.1 degrees), hence 0.15 rad (8.6 degrees).
   double home_tolerance_m = 0.02;
-  double home_tolerance_rad = 0.1;
+  double home_tolerance_rad = 0.15;
   PlanExecutionOptions execution;
   task::ViaPointOptions via;                      // its pre_grasp_offset_m is the planner's
   std::function<void(const std::string&)> print;  // one line per stage and per turn
-};
-
-struct StageRecord {
-  std::string name;
-  double t_start_s = 0.0, t_end_s = 0.0;
-  bool physical = false;  // ran on the cell with its sensors
-  std::string detail;
 };
 
 // clang-tidy 14 flags the implicit move constructor without naming a member that can throw;
@@ -140,6 +133,7 @@ class CubeTask final : public Task {
 
  private:
   enum class Step {
+    PickingUp,
     Start,
     Viewing,
     Localizing,
@@ -153,8 +147,6 @@ class CubeTask final : public Task {
   };
   [[nodiscard]] std::vector<ViewPoint> first_views() const;  // `view` and `other_views`
   Phase view_phase(const std::string& stage);
-  Phase motion_phase(const std::string& stage, const std::string& name,
-                     const std::vector<ViewPoint>& views);
   Phase more_views_phase(bool back);
   Phase more_looks_phase();
   [[nodiscard]] bool has_viewing_motion() const;
@@ -172,7 +164,7 @@ class CubeTask final : public Task {
   task::PlannerConfig planner_;
   cube::TwoPhaseSolver* solver_;
   CubeTaskConfig config_;
-  Step step_ = Step::Start;
+  Step step_ = Step::PickingUp;
   std::unique_ptr<task::PlannerSetup> setup_;
   std::unique_ptr<PlanExecution> execution_;
   double t_execute_start_ = 0.0;

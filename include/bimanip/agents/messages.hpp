@@ -47,6 +47,7 @@ struct SkillReport {
   // How often each edge of the skill fired, by its guard's name ("jam_retry": 2): what the task
   // counts (jams detected and recovered).
   std::map<std::string, int> edges_fired;
+  std::map<std::string, double> edges_last_s{};  // sim time each edge last fired
 };
 
 // What a vision job makes of one image: a pose, facelets, or why not.

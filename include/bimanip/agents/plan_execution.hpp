@@ -91,6 +91,10 @@ struct PlanExecutionOptions {
   // Reach sights the cube with the hand's eye camera before each approach (needs the CellIo's
   // localizer): half a degree of base error puts the hand 11 mm off at the cube.
   bool look_before_grasp = true;
+  // Reach's look as a position-based visual servo that settles before the approach (the Reach
+  // skill's `servo`): the pick-up from the table's. Off for the plans' reaches, whose cube the
+  // hands have just put down where they measured it (a servo adds its settling to each).
+  bool servo_before_grasp = false;
   // Reach's transit speed (m/s; its look and approach take their limits from it, the approach a
   // third of it). 0.15 was the skill's default; 0.3 saves about 1.2 s a Reach (issue 17).
   double reach_speed_mps = 0.3;
@@ -125,6 +129,10 @@ struct PlanExecutionOptions {
 // in reach. The last two approach with the hand's last sighted correction.
 struct LookCounts {
   int sighted = 0, looked_again = 0, not_sighted = 0, out_of_reach = 0;
+  // Reaches whose visual servo settled (servo_before_grasp), their time from the first sighting
+  // to settled, summed, and the longest.
+  int servo_settled = 0;
+  double servo_s = 0.0, servo_max_s = 0.0;
 };
 
 // What the sensors showed for one face turn (the controller's gravity-compensated wrenches).
@@ -170,7 +178,8 @@ class PlanExecution final : public Task {
   Phase phase_for(const task::SkillStep& step);
   [[nodiscard]] SkillCommand command_for(const task::SkillStep& step) const;
   void count_looks(const PhaseOutcome& last);
-  void check_transit(const task::SkillStep& step, Phase& p);
+  // Whether the planned path was clear (false: rerouted, or sent within the padding).
+  bool check_transit(const task::SkillStep& step, Phase& p);
   void route_during_carry(const task::SkillStep& carry, Phase& p);
   [[nodiscard]] task::JointVector retreat_end(Arm arm, const task::JointVector& q) const;
   // The turn's phases: the cube lifted off the post (if it must be), turned, set down.

@@ -9,6 +9,7 @@
 #include "bimanip/control/gripper_controller.hpp"
 #include "bimanip/control/joint_path_trajectory.hpp"
 #include "bimanip/control/joint_trajectory.hpp"
+#include "bimanip/control/pose_servo.hpp"
 #include "bimanip/control/position_force_controller.hpp"
 #include "bimanip/control/wrench_compensation.hpp"
 
@@ -40,6 +41,12 @@ class ArmController {
   void move_tool(const Eigen::Isometry3d& T_base_goal, const CartesianLimits& limits,
                  const AxisSettings& axes = all_position());
   void set_axes(const AxisSettings& axes);
+  // A visual servo's motion (PoseServo) from where the command is, all axes position-controlled;
+  // set_servo_goal moves its goal (base frame) as the camera sees the target. Done once its error
+  // and speed have vanished (under 0.1 mm, 0.01 degree, 0.1 mm/s); the skill decides sooner.
+  void servo_tool(const Eigen::Isometry3d& T_base_goal, const PoseServoGains& gains);
+  void set_servo_goal(const Eigen::Isometry3d& T_base_goal) { servo_.set_goal(T_base_goal); }
+  [[nodiscard]] const PoseServo& servo() const { return servo_; }
   GripperController& gripper() { return gripper_; }
 
   // One servo period.
@@ -59,7 +66,7 @@ class ArmController {
   void measure(const effector::ArmSensors& sensors);
   [[nodiscard]] Eigen::Vector3d payload_acceleration(const effector::JointState& joints) const;
 
-  enum class Motion { Hold, Joint, JointPath, Cartesian };
+  enum class Motion { Hold, Joint, JointPath, Cartesian, Servo };
   const robot::ArmKinematics* kin_;
   ArmControllerConfig config_;
   PositionForceController pf_;
@@ -69,6 +76,7 @@ class ArmController {
   JointTrajectory joint_traj_;
   JointPathTrajectory path_traj_;
   CartesianTrajectory cart_traj_;
+  PoseServo servo_;
   double t_motion_ = 0.0;
   JointVector qdd_command_ = JointVector::Zero();  // the last servo step's joint acceleration
   Wrench applied_tool_;

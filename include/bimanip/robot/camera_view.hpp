@@ -17,7 +17,9 @@ namespace bimanip::robot {
 Eigen::Isometry3d camera_looking_at(const Eigen::Vector3d& target, const Eigen::Vector3d& direction,
                                     double distance_m);
 
-// The first direction whose camera pose the arm reaches, as joints; nullopt if none.
+// The first direction whose camera pose the arm reaches, as joints, with image x horizontal or,
+// where the wrist cannot, the camera turned about its axis by a quarter or half turn; nullopt if
+// none.
 std::optional<JointVector> camera_view_joints(const CellModel& cell, effector::Arm arm,
                                               const Eigen::Vector3d& target, double distance_m,
                                               std::span<const Eigen::Vector3d> directions);

@@ -25,6 +25,7 @@ struct PlanningSceneOptions {
   double padding_m = 0.005;            // clearance every pair must keep
   double max_extra_padding_m = 0.008;  // what a planner may add to keep farther while planning
   std::vector<ObstacleBox> boxes;
+  std::optional<ObstacleBox> table = std::nullopt;  // a support like the post (SimConfig::table)
   double jaw_width_m = 0.056;      // the jaws' opening while moving (narrowed, as the run moves)
   int allowed_pair_samples = 200;  // random poses to find one arm's always-touching pairs
 };

@@ -37,6 +37,9 @@ struct CubeConfig {
   double mass_kg = 0.1;
   double size_error_m = 0.0;  // the real cube is this much larger than the model's cube_size_m
   bool on_pedestal = true;    // a fixed post under the cube's start pose holds it
+  // The cube starts lying on the table (SimConfig::table) at T_world_cube, which must rest on it
+  // on a face; the post (with on_pedestal) stands under the handling pose, where the cube goes.
+  bool on_table = false;
   std::optional<Eigen::Isometry3d> T_world_cube;  // start pose; the model's home pose if unset
 };
 
@@ -93,7 +96,24 @@ struct SimConfig {
   Faults faults;
   // Fixed boxes in the cell ("obstacle0", ...): the run's planning scene knows them too.
   std::vector<ObstacleBox> obstacles;
+  // A table under the arms' workspace ("table"): like the post, a support the plans know (the
+  // cube may rest on it), part of the world and of the planning scene. The global camera then
+  // looks at the table instead of the handling pose.
+  std::optional<ObstacleBox> table;
 };
+
+// The table a run with the cube on it uses unless the config gives one: 1.3 x 0.4 m, its top
+// 0.75 m up, the post through its middle. From above, arm1 reaches the cube at x -0.6..-0.1 m,
+// arm2 at 0.1..0.6 m (closed-form IK, any yaw): the 1.05 m from a column to the middle is out of
+// either arm's reach from above. Lower and narrower, it keeps clear of the arms' forearms at their
+// views of the handling pose (0.6 m wide and 0.8 m up, arm2's came within 13 mm of it).
+ObstacleBox default_table();
+// Where the cube's centre is when it rests on `table` (its top plus half the cube's edge).
+double resting_height(const ObstacleBox& table, double cube_size_m);
+// Throws std::invalid_argument naming `key` unless T_world_cube rests on the table on a face
+// (centre within 1 mm of resting_height, a face within 1 degree of straight down) over its top.
+void check_rests_on_table(const Eigen::Isometry3d& T_world_cube, const ObstacleBox& table,
+                          double cube_size_m, const std::string& key);
 
 // Parses YAML text onto `base`: each key the text names replaces base's value, every other value
 // stays base's (an empty text is `base`); `source` names the text in error messages. A config and

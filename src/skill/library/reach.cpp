@@ -49,6 +49,9 @@ SkillDefinition reach_skill() {
                  "at the pre-approach pose, sight the cube with this hand's eye camera and move "
                  "the goal as far as the cube's centre is from where expected (the hand's own "
                  "base error and the other hand's grip error cancel)")
+        .boolean("servo", false,
+                 "look: once sighted, servo the look pose on the cube as the eye camera sees it "
+                 "(position-based visual servo, 10 Hz) until it settles, then the approach")
         .pose("cube_planned", Eigen::Isometry3d::Identity(),
               "look: where the plan has the cube for this goal (world)")
         .choice("holder", {"none", "arm1", "arm2"}, std::string("none"),
@@ -93,7 +96,10 @@ SkillDefinition reach_skill() {
       if (p.choice("holder") != "none")
         holder = CubeHolder{p.choice("holder") == "arm1" ? Arm::A1 : Arm::A2,
                             p.pose("holder_T_tool_cube")};
-      looker.emplace(io, arm, goal_sig, p.pose("cube_planned"), holder, back, transit_limits);
+      ServoSettings servo;
+      servo.on = p.boolean("servo");
+      looker.emplace(io, arm, goal_sig, p.pose("cube_planned"), holder, back, transit_limits,
+                     servo);
     }
     a->mode("transit", "position-controlled move to the pre-approach pose (looking: a look pose)")
         .mode("approach", "straight line along the approach axis to the goal")
@@ -165,9 +171,10 @@ SkillDefinition reach_skill() {
       a->edge("approach", "reached", motion_finished(io, arm, "at_goal"));
     }
     a->edge("stop", "halted", Guard::after("stopped", 0.1));
-    for (const char* m : {"transit", "look", "next_look", "align", "approach"}) {
+    for (const char* m : {"transit", "look", "next_look", "align", "servo", "approach"}) {
       const std::string_view v(m);
       if (!look && (v == "look" || v == "next_look" || v == "align")) continue;
+      if (!(look && p.boolean("servo")) && v == "servo") continue;
       a->invariant(m, within_time("in_time", p.real("timeout_s")));
       a->halt_path(m, "stop");
     }

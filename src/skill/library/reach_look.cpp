@@ -16,9 +16,9 @@ bool line_in_reach(CellIo& io, Arm arm, const Eigen::Isometry3d& T_world_goal) {
   constexpr double kMargin = 0.05;  // rad
   const robot::ArmKinematics& kin = io.controller(arm).kinematics();
   const effector::JointVector q = io.hardware().read(arm).joints.position;
-  const auto line = robot::straight_line_ik(kin, io.T_world_base(arm),
-                                            io.T_world_base(arm) * kin.T_base_tool(q), T_world_goal,
-                                            q, 10, true, 0.35);
+  const auto line =
+      robot::straight_line_ik(kin, io.T_world_base(arm), io.T_world_base(arm) * kin.T_base_tool(q),
+                              T_world_goal, q, 10, true, 0.35);
   if (!line) return false;
   for (const effector::JointVector& p : *line)
     for (int j = 0; j < effector::kArmDof; ++j) {
@@ -32,9 +32,15 @@ bool line_in_reach(CellIo& io, Arm arm, const Eigen::Isometry3d& T_world_goal) {
 
 ReachLook::ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
                      const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder,
-                     double back_m, const control::CartesianLimits& limits)
-    : io_(&io), arm_(arm), goal_(goal), cube_planned_(cube_planned), holder_(holder),
-      back_m_(back_m), limits_(limits) {
+                     double back_m, const control::CartesianLimits& limits, ServoSettings servo)
+    : io_(&io),
+      arm_(arm),
+      goal_(goal),
+      cube_planned_(cube_planned),
+      holder_(holder),
+      back_m_(back_m),
+      limits_(limits),
+      servo_(servo) {
   const robot::ArmModel& am = io.cell().arms[effector::index(arm)];
   const Eigen::Vector3d cam = (am.T_flange_tool.inverse() * am.T_flange_camera).translation();
   const Eigen::Vector3d side(-cam.x(), -cam.y(), 0.0);  // puts the camera on the axis
@@ -56,15 +62,40 @@ ReachLook::ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
                                 "how far the sighting moved the goal");
   tilt_rad_ = sp.declare<double>(prefix + "/reach/seen_tilt_rad", "rad", SignalOrigin::Internal,
                                  "the sighted cube's rotation from the expected one");
+  if (!servo_.on) return;
+  aimed_ = sp.declare<Eigen::Isometry3d>(prefix + "/reach/aimed_goal", "", SignalOrigin::Internal,
+                                         "the goal on the cube where expected");
+  servo_error_m_ = sp.declare<double>(prefix + "/reach/servo_error_m", "m", SignalOrigin::Internal,
+                                      "the visual servo's translation error");
+  servo_error_rad_ =
+      sp.declare<double>(prefix + "/reach/servo_error_rad", "rad", SignalOrigin::Internal,
+                         "the visual servo's rotation error (theta-u angle)");
+  servo_speed_ = sp.declare<double>(prefix + "/reach/servo_speed_mps", "m/s",
+                                    SignalOrigin::Internal, "the visual servo's tool speed");
+  servo_change_m_ =
+      sp.declare<double>(prefix + "/reach/servo_change_m", "m", SignalOrigin::Internal,
+                         "how far the last capture moved the servo's goal");
+  servo_settled_ = sp.declare<double>(prefix + "/reach/servo_settled", "", SignalOrigin::Internal,
+                                      "captures in a row within the servo's limits");
+  servo_misses_ = sp.declare<double>(prefix + "/reach/servo_misses", "", SignalOrigin::Internal,
+                                     "captures in a row that did not find the cube");
+  servo_captures_ = sp.declare<double>(prefix + "/reach/servo_captures", "", SignalOrigin::Internal,
+                                       "the servo's captures so far");
+  servo_next_s_ = sp.declare<double>(prefix + "/reach/servo_next_capture_s", "s",
+                                     SignalOrigin::Internal, "when the servo captures next");
 }
 
-std::vector<skill::SignalRef> ReachLook::start_writes() const { return {goal_, expected_, index_}; }
+std::vector<skill::SignalRef> ReachLook::start_writes() const {
+  if (servo_.on) return {goal_, expected_, index_, aimed_};
+  return {goal_, expected_, index_};
+}
 
 Eigen::Isometry3d ReachLook::start(skill::State& x, const Eigen::Isometry3d& planned_goal) const {
   const Eigen::Isometry3d expected =
       holder_ ? x.get(io_->signals(holder_->arm).tool_pose) * holder_->T_tool_cube : cube_planned_;
   x.set(expected_, expected);
   const Eigen::Isometry3d goal = expected * cube_planned_.inverse() * planned_goal;
+  if (servo_.on) x.set(aimed_, goal);
   const int i = reachable_from(goal, 0);
   x.set(index_, static_cast<double>(i));
   x.set(goal_, i >= 0 ? goal : unsighted(goal));
@@ -133,6 +164,90 @@ void ReachLook::capture(skill::State& x) const {
         Eigen::AngleAxisd(expected.linear().transpose() * seen->T_world_cube.linear()).angle());
 }
 
+void ReachLook::servo_capture(skill::State& x) const {
+  CellIo& io = *io_;
+  effector::CameraInfo info;
+  const effector::Image img = io.capture(std::string(effector::name(arm_)) + "_eye", &info);
+  const Eigen::Isometry3d expected = x.get(expected_);
+  const auto seen = io.localizer()->locate(img, info, expected);
+  x.set(servo_captures_, x.get(servo_captures_) + 1);
+  control::ArmController& arm = io.controller(arm_);
+  if (!seen) {
+    x.set(servo_misses_, x.get(servo_misses_) + 1);
+    x.set(servo_settled_, 0.0);
+    return;
+  }
+  x.set(servo_misses_, 0.0);
+  // The goal moves with the seen centre and turns with the seen rotation about the approach.
+  const Eigen::Isometry3d aimed = x.get(aimed_);
+  const Eigen::Vector3d axis = aimed.linear().col(2);
+  const Eigen::AngleAxisd turn(seen->T_world_cube.linear() * expected.linear().transpose());
+  const double about_axis = (turn.angle() * turn.axis()).dot(axis);
+  const Eigen::Vector3d c0 = expected.translation(), c1 = seen->T_world_cube.translation();
+  const Eigen::Isometry3d seen_goal = Eigen::Translation3d(c1) *
+                                      Eigen::AngleAxisd(about_axis, axis) *
+                                      Eigen::Translation3d(-c0) * aimed;
+  // Each capture's centre is off by up to a millimetre along the view (one face face-on): the
+  // goal takes `smoothing` of the way to the seen one.
+  const Eigen::Isometry3d last = x.get(goal_);
+  Eigen::Isometry3d goal = last;
+  const double k = servo_.smoothing;
+  goal.translation() += k * (seen_goal.translation() - last.translation());
+  goal.linear() = Eigen::Quaterniond(last.linear())
+                      .slerp(k, Eigen::Quaterniond(seen_goal.linear()))
+                      .toRotationMatrix();
+  const double change = (goal.translation() - last.translation()).norm();
+  x.set(goal_, goal);
+  const int i = std::max(0, static_cast<int>(x.get(index_)));
+  arm.set_servo_goal(io.T_world_base(arm_).inverse() * pose(goal, i));
+  const control::PoseServo& s = arm.servo();
+  x.set(servo_error_m_, s.error_m());
+  x.set(servo_error_rad_, s.error_rad());
+  x.set(servo_speed_, s.speed_mps());
+  x.set(servo_change_m_, change);
+  const bool within = s.error_m() <= servo_.max_error_m && s.error_rad() <= servo_.max_error_rad &&
+                      s.speed_mps() <= servo_.max_speed_mps && change <= servo_.max_error_m;
+  x.set(servo_settled_, within ? x.get(servo_settled_) + 1 : 0.0);
+  x.set(shift_m_, (c1 - c0).norm());
+}
+
+void ReachLook::add_servo(Automaton& a, const skill::Guard& contact,
+                          const skill::Reset& stop) const {
+  a.mode("servo", "position-based visual servo of the look pose on the cube as seen")
+      .terminal("cube_lost", ModeKind::Failure, "the servo's captures no longer find the cube");
+  const ReachLook self = *this;
+  a.flow("servo",
+         {fmt::format("on entry servo the tool to the look pose (gain {:g}/s); every {:g} s "
+                      "capture '{}_eye' and move the goal with the seen centre and its rotation "
+                      "about the approach axis",
+                      servo_.gains.gain_per_s, servo_.period_s, effector::name(arm_)),
+          {goal_, servo_error_m_, servo_error_rad_, servo_speed_, servo_change_m_, servo_settled_,
+           servo_misses_, servo_captures_, servo_next_s_, shift_m_},
+          [self](skill::FlowContext& c) {
+            CellIo& io = *self.io_;
+            if (c.entered) {
+              const int i = std::max(0, static_cast<int>(c.x.get(self.index_)));
+              io.controller(self.arm_).servo_tool(
+                  io.T_world_base(self.arm_).inverse() * self.pose(c.x.get(self.goal_), i),
+                  self.servo_.gains);
+              c.x.set(self.servo_settled_, 0.0);
+              c.x.set(self.servo_misses_, 0.0);
+              c.x.set(self.servo_captures_, 0.0);
+              c.x.set(self.servo_next_s_, c.time_in_mode + self.servo_.period_s);
+              return;
+            }
+            if (c.time_in_mode < c.x.get(self.servo_next_s_)) return;
+            c.x.set(self.servo_next_s_, c.time_in_mode + self.servo_.period_s);
+            self.servo_capture(c.x);
+          }});
+  a.edge("servo", "align",
+         Guard::above("servo_settled", servo_settled_, servo_.settled - 0.5).named("converged"));
+  a.edge("servo", "cube_lost",
+         Guard::above("servo_misses", servo_misses_, servo_.lost - 0.5).named("cube_lost"), stop);
+  a.edge("servo", "unexpected_contact", contact.named("unexpected_contact"), stop);
+  a.invariant("servo", within_time("servo_in_time", servo_.timeout_s));
+}
+
 void ReachLook::add_modes(Automaton& a, const std::string& after, const skill::Guard& contact,
                           const skill::Reset& stop) const {
   a.mode("look", "sight the cube with the eye camera; the goal follows it")
@@ -157,15 +272,15 @@ void ReachLook::add_modes(Automaton& a, const std::string& after, const skill::G
                          self.io_->move_tool_world(self.arm_, self.pose(c.x.get(self.goal_), i),
                                                    self.limits_);
                        }});
-  a.flow("align", {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m), all axes position",
-                               back_m_),
-                   {},
-                   [self](skill::FlowContext& c) {
-                     if (!c.entered) return;
-                     const Eigen::Isometry3d pre =
-                         c.x.get(self.goal_) * Eigen::Translation3d(0, 0, -self.back_m_);
-                     self.io_->move_tool_world(self.arm_, pre, self.limits_);
-                   }});
+  a.flow("align",
+         {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m), all axes position", back_m_),
+          {},
+          [self](skill::FlowContext& c) {
+            if (!c.entered) return;
+            const Eigen::Isometry3d pre =
+                c.x.get(self.goal_) * Eigen::Translation3d(0, 0, -self.back_m_);
+            self.io_->move_tool_world(self.arm_, pre, self.limits_);
+          }});
   const Guard captured = Guard::after("captured", 1e-6);
   const Guard another = Guard::above("another_look_pose", next_, -0.5);
   // Reads the correction too, so that the edge's report shows what the camera measured.
@@ -174,7 +289,8 @@ void ReachLook::add_modes(Automaton& a, const std::string& after, const skill::G
       "sighted", fmt::format("{} (moving the goal by {})", sighted_.name(), shift_m_.name()),
       {sighted_, shift_m_, tilt_rad_},
       [sighted](const skill::GuardContext& c) { return c.x.get(sighted); });
-  a.edge("look", "align", (captured && found).named("sighted"));
+  if (servo_.on) add_servo(a, contact, stop);
+  a.edge("look", servo_.on ? "servo" : "align", (captured && found).named("sighted"));
   a.edge("look", "next_look",
          (captured && Guard::is_false("unseen", sighted_) && another).named("look_again"));
   // Not found from any look pose in reach: the goal has moved by the hands' frame offsets.

@@ -97,6 +97,12 @@ class CellIo final : public skill::Environment {
   // frame-corrected carry). Move sets it; a Reach for a cube no hand holds expects it there.
   [[nodiscard]] const std::optional<Arm>& placed_in_frame_of() const { return placed_in_frame_of_; }
   void set_placed_in_frame_of(std::optional<Arm> arm) { placed_in_frame_of_ = arm; }
+  // Back to none measured (a new localize camera's frame starts them again).
+  void forget_frame_offsets() {
+    frame_offset_ = {};
+    relative_offset_ = {};
+    placed_in_frame_of_.reset();
+  }
 
   // Convenience for flows: Cartesian goals in the world frame.
   void move_tool_world(Arm arm, const Eigen::Isometry3d& T_world_tool,
