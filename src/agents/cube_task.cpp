@@ -291,9 +291,17 @@ std::optional<Phase> CubeTask::next(const PhaseOutcome* last) {
   switch (step_) {
     case Step::PickingUp:
       if (config_.pick_up != nullptr) {
-        if (auto p = config_.pick_up->next(last)) return p;
-        const auto& stages = config_.pick_up->report().stages;
-        report_.stages.insert(report_.stages.begin(), stages.begin(), stages.end());
+        // Its stages are the report's first, kept as they end (a run that fails in the pick-up
+        // keeps those before).
+        std::optional<Phase> p;
+        try {
+          p = config_.pick_up->next(last);
+        } catch (const TaskFailure&) {
+          report_.stages = config_.pick_up->report().stages;
+          throw;
+        }
+        report_.stages = config_.pick_up->report().stages;
+        if (p) return p;
       }
       step_ = Step::Start;
       [[fallthrough]];

@@ -70,6 +70,10 @@ void add_campaign_commands(CLI::App& app) {
                   "r mod the list's length");
   sub->add_option("--faults", o->run.spec.faults_path,
                   "Sim config YAML under every run's drawn faults (each run's --config)");
+  auto cube_pose = std::make_shared<std::string>();
+  sub->add_option("--cube-pose", *cube_pose,
+                  "Every run's `run --cube-pose`: random starts each run's cube on the table at "
+                  "its seed's pose (the cube_pose class's post offset is then not used)");
   sub->add_option("--shard", o->run.shard, "Run only the i-th of K disjoint ranges of runs (i/K)");
   sub->add_option("--jobs", o->run.jobs, "Parallel runs (default: the cores)")
       ->check(CLI::PositiveNumber);
@@ -92,8 +96,9 @@ void add_campaign_commands(CLI::App& app) {
   sub->add_option("--video-speed", o->run.video_speed,
                   "Sim seconds per second of the runs' videos (default 1)")
       ->check(CLI::PositiveNumber);
-  on_run(sub, [o] {
+  on_run(sub, [o, cube_pose] {
     if (o->run.out_dir.empty()) throw std::invalid_argument("campaign: --out DIR is required");
+    if (!cube_pose->empty()) o->run.spec.run_args = {"--cube-pose", *cube_pose};
     o->run.spec.classes = parse_classes(o->classes);
     const nlohmann::json c = run_campaign(o->run);
     if (o->json)

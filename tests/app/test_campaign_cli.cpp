@@ -104,6 +104,20 @@ TEST(CampaignCli, AFailedRunIsReproducedByItsOwnCommand) {
   EXPECT_EQ(nlohmann::json::parse(read(run / "summary.json"))["failure"].dump(), summary_failure);
 }
 
+// `--cube-pose random` goes on every run's command line, and its failures' commands (cut short by
+// the budget: each run has found the cube on the table first).
+TEST(CampaignCli, EveryRunStartsFromTheTableWithCubePoseRandom) {
+  const fs::path dir = fresh_dir("table");
+  ASSERT_EQ(run_cli(kCampaign + "--fault-classes none --cube-pose random --out " + dir.string())
+                .exit_code,
+            0);
+  const nlohmann::json c = nlohmann::json::parse(read(dir / "campaign.json"));
+  EXPECT_THAT(c["failures"][0]["reproduce"].get<std::string>(), HasSubstr("--cube-pose random"));
+  const nlohmann::json s = nlohmann::json::parse(read(dir / "runs/seed-40/summary.json"));
+  ASSERT_FALSE(s["stages"].empty());
+  EXPECT_EQ(s["stages"][0]["name"], "find");
+}
+
 // `bench run` runs the seeds as a campaign of the nominal cell with the chosen planner, and lists
 // each run; cut short by the budget here, none is solved and none has figures.
 TEST(BenchRunCli, RunsEachSeedWithThePlannerAndTabulatesThem) {

@@ -349,6 +349,9 @@ TEST(TransitCheck, ARouteThatLeavesTheCarrysWayInTimeRunsWithIt) {
 // after the carry; an independent check of both arms' joints every 10 ms finds them never within
 // 1 mm of each other.
 TEST(TransitCheck, ARouteRunsDuringTheCarryAndTheArmsKeepApart) {
+  // Seeded: a carry RRT-Connect reroutes keeps the other arm standing, and the clock-seeded
+  // sampling rerouted the one carry with a route in some runs.
+  planning::seed_planner_rng(11);
   const task::PlanResult plan = plan_of("R U");
   ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
   const BoxRun together = run_with_box(plan, std::nullopt, true);
