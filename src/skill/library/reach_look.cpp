@@ -49,40 +49,34 @@ ReachLook::ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
     offsets_.push_back(sideways * side + Eigen::Vector3d(0, 0, -back_m - further));
   const std::string prefix(effector::name(arm));
   auto& sp = *io.space();
-  expected_ = sp.declare<Eigen::Isometry3d>(
-      prefix + "/reach/cube_expected", "", SignalOrigin::Internal,
-      "where the cube is expected: the holder's measured pose and grip, or the plan's");
-  index_ = sp.declare<double>(prefix + "/reach/look_pose", "", SignalOrigin::Internal,
-                              "the look pose in use (-1: none reachable)");
-  next_ = sp.declare<double>(prefix + "/reach/next_look_pose", "", SignalOrigin::Internal,
-                             "the next reachable look pose after a miss (-1: none)");
-  sighted_ = sp.declare<bool>(prefix + "/reach/sighted", "", SignalOrigin::Internal,
-                              "the eye camera found the cube near where expected");
-  shift_m_ = sp.declare<double>(prefix + "/reach/goal_shift_m", "m", SignalOrigin::Internal,
-                                "how far the sighting moved the goal");
-  tilt_rad_ = sp.declare<double>(prefix + "/reach/seen_tilt_rad", "rad", SignalOrigin::Internal,
-                                 "the sighted cube's rotation from the expected one");
+  // Reach's internal variables, "arm1/reach/<name>".
+  const auto internal = [&]<typename T>(T, const char* name, const char* unit, const char* what) {
+    return sp.declare<T>(prefix + "/reach/" + name, unit, SignalOrigin::Internal, what);
+  };
+  const Eigen::Isometry3d pose{};
+  expected_ = internal(pose, "cube_expected", "",
+                       "where the cube is expected: the holder's measured pose and grip, or the "
+                       "plan's");
+  index_ = internal(0.0, "look_pose", "", "the look pose in use (-1: none reachable)");
+  next_ =
+      internal(0.0, "next_look_pose", "", "the next reachable look pose after a miss (-1: none)");
+  sighted_ = internal(false, "sighted", "", "the eye camera found the cube near where expected");
+  shift_m_ = internal(0.0, "goal_shift_m", "m", "how far the sighting moved the goal");
+  tilt_rad_ =
+      internal(0.0, "seen_tilt_rad", "rad", "the sighted cube's rotation from the expected one");
   if (!servo_.on) return;
-  aimed_ = sp.declare<Eigen::Isometry3d>(prefix + "/reach/aimed_goal", "", SignalOrigin::Internal,
-                                         "the goal on the cube where expected");
-  servo_error_m_ = sp.declare<double>(prefix + "/reach/servo_error_m", "m", SignalOrigin::Internal,
-                                      "the visual servo's translation error");
+  aimed_ = internal(pose, "aimed_goal", "", "the goal on the cube where expected");
+  servo_error_m_ = internal(0.0, "servo_error_m", "m", "the visual servo's translation error");
   servo_error_rad_ =
-      sp.declare<double>(prefix + "/reach/servo_error_rad", "rad", SignalOrigin::Internal,
-                         "the visual servo's rotation error (theta-u angle)");
-  servo_speed_ = sp.declare<double>(prefix + "/reach/servo_speed_mps", "m/s",
-                                    SignalOrigin::Internal, "the visual servo's tool speed");
+      internal(0.0, "servo_error_rad", "rad", "the visual servo's rotation error (theta-u angle)");
+  servo_speed_ = internal(0.0, "servo_speed_mps", "m/s", "the visual servo's tool speed");
   servo_change_m_ =
-      sp.declare<double>(prefix + "/reach/servo_change_m", "m", SignalOrigin::Internal,
-                         "how far the last capture moved the servo's goal");
-  servo_settled_ = sp.declare<double>(prefix + "/reach/servo_settled", "", SignalOrigin::Internal,
-                                      "captures in a row within the servo's limits");
-  servo_misses_ = sp.declare<double>(prefix + "/reach/servo_misses", "", SignalOrigin::Internal,
-                                     "captures in a row that did not find the cube");
-  servo_captures_ = sp.declare<double>(prefix + "/reach/servo_captures", "", SignalOrigin::Internal,
-                                       "the servo's captures so far");
-  servo_next_s_ = sp.declare<double>(prefix + "/reach/servo_next_capture_s", "s",
-                                     SignalOrigin::Internal, "when the servo captures next");
+      internal(0.0, "servo_change_m", "m", "how far the last capture moved the servo's goal");
+  servo_settled_ =
+      internal(0.0, "servo_settled", "", "captures in a row within the servo's limits");
+  servo_misses_ = internal(0.0, "servo_misses", "", "captures in a row that did not find the cube");
+  servo_captures_ = internal(0.0, "servo_captures", "", "the servo's captures so far");
+  servo_next_s_ = internal(0.0, "servo_next_capture_s", "s", "when the servo captures next");
 }
 
 std::vector<skill::SignalRef> ReachLook::start_writes() const {
