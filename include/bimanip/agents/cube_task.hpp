@@ -80,7 +80,7 @@ struct CubeTaskConfig {
   // it sees by up to 13 mm (0.5 degree over the 1.3 m from its base), hence 20 mm. A cube put
   // on the post by the pick-up from the table stands up to 7.1 degrees off (its release on the
   // 16 mm post turns it: seeds 1..20 of --cube-pose random), and the runs from there solved
-  // (seeds 2, 3, 4, 16 at 6 to 7.1 degrees), hence 0.15 rad (8.6 degrees).
+  // (seeds 2, 3, 16 at 6.0, 7.1, 6.4 degrees), hence 0.15 rad (8.6 degrees).
   double home_tolerance_m = 0.02;
   double home_tolerance_rad = 0.15;
   PlanExecutionOptions execution;
