@@ -2,13 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 #include <optional>
 
 #include "bimanip/robot/arm_kinematics.hpp"
-#include "bimanip/robot/straight_line_ik.hpp"
 #include "bimanip/task/cube_orientation.hpp"
 #include "bimanip/task/grasp.hpp"
 
@@ -89,13 +86,7 @@ std::vector<JointVector> carry_path(const ArmReach& r, const SkillStep& grasp,
   JointVector q = grasp.q_target;
   const auto line = [&](const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
                         const char* what) {
-    const Eigen::Quaterniond r0(from.linear()), r1(to.linear());
-    const int n =
-        std::max(1, static_cast<int>(std::max(
-                        std::ceil(r0.angularDistance(r1) / (M_PI / 9)),
-                        std::ceil((to.translation() - from.translation()).norm() / 0.03))));
-    const auto points = robot::straight_line_ik(r.kin, r.cell.T_world_base[index(r.arm)], from, to,
-                                                q, n, true, 0.5);
+    const auto points = carry_line(r.kin, r.cell.T_world_base[index(r.arm)], from, to, q, true);
     if (!points)
       throw PickUpError(
           fmt::format("{}: the carry {} is out of reach", effector::name(r.arm), what));
@@ -138,20 +129,23 @@ std::optional<PickUpPlan> try_arm(const ArmReach& r, const Eigen::Isometry3d& T_
     p.T_world_cube_placed = r.cell.T_world_cube_home;
     p.T_world_cube_placed.linear() = orientation_matrix(place->first);
     const Eigen::Isometry3d T_place = p.T_world_cube_placed * T_cube_tool(g, geometry);
+    // The plans' via-points for the Reach's route and the Release's way out (the carry, which
+    // add_via_points would make a straight line, has its own path round the post).
     p.steps = {
         step(SkillKind::Reach, StepPurpose::FirstGrasp, r.arm, g, *q_grasp, T_grasp, T_world_cube),
         step(SkillKind::Grasp, StepPurpose::FirstGrasp, r.arm, g, *q_grasp, T_grasp, T_world_cube),
-        step(SkillKind::Transfer, StepPurpose::Transfer, r.arm, g, place->second, T_place,
-             p.T_world_cube_placed),
         step(SkillKind::Release, StepPurpose::Release, r.arm, g, place->second, T_place,
              p.T_world_cube_placed)};
+    SkillStep carry = step(SkillKind::Transfer, StepPurpose::Transfer, r.arm, g, place->second,
+                           T_place, p.T_world_cube_placed);
     try {
       add_via_points(r.cell, p.steps, options.via);
-      p.steps[2].via = carry_path(r, p.steps[1], p.steps[2], options);
+      carry.via = carry_path(r, p.steps[1], carry, options);
     } catch (const std::runtime_error& e) {  // ViaPointError, PickUpError
       last = fmt::format("{}: {}", grasp_name(g), e.what());
       continue;
     }
+    p.steps.insert(p.steps.begin() + 2, std::move(carry));
     p.steps.back().via.push_back(q_now);  // back to where it started, out of the plans' way
     return p;
   }

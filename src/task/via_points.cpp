@@ -59,8 +59,8 @@ class ViaPlanner {
   [[nodiscard]] std::optional<JointVector> ik(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                               const JointVector& seed,
                                               robot::IkFailure* failure = nullptr) const {
-    return kin_[arm].inverse_nearest(cell_->T_world_base[index(arm)].inverse() * T_world_tool,
-                                     seed, failure);
+    return kin_[arm].inverse_nearest(cell_->T_world_base[index(arm)].inverse() * T_world_tool, seed,
+                                     failure);
   }
 
   [[nodiscard]] JointVector require(Arm arm, const Eigen::Isometry3d& T, const JointVector& seed,
@@ -68,9 +68,9 @@ class ViaPlanner {
     robot::IkFailure failure{};
     const auto q = ik(arm, T, seed, &failure);
     if (!q)
-      throw ViaPointError(step_, check,
-                          fmt::format("step {}: {}: {}: {}", step_, check, effector::name(arm),
-                                      failure.message));
+      throw ViaPointError(
+          step_, check,
+          fmt::format("step {}: {}: {}: {}", step_, check, effector::name(arm), failure.message));
     return *q;
   }
 
@@ -110,7 +110,8 @@ class ViaPlanner {
         T.linear() = R * Eigen::AngleAxisd(roll * M_PI / 6, Eigen::Vector3d::UnitZ());
         T.translation() = centre - o_.reach_far_m * R.col(2);
         const auto next = ik(s.arm, T, q);
-        if (next && (!best || (*next - q).cwiseAbs().maxCoeff() < (*best - q).cwiseAbs().maxCoeff()))
+        if (next &&
+            (!best || (*next - q).cwiseAbs().maxCoeff() < (*best - q).cwiseAbs().maxCoeff()))
           best = next;
       }
       if (!best) return;
@@ -129,12 +130,8 @@ class ViaPlanner {
       const JointVector q0 = require(s.arm, T0, from->q_target, "lift_reachable");
       s.via.push_back(q0);
       const Eigen::Isometry3d T1 = up * s.T_world_tool;
-      const Eigen::Quaterniond r0(T0.linear()), r1(T1.linear());
-      const int n = static_cast<int>(
-          std::max(std::ceil(r0.angularDistance(r1) / (M_PI / 9)),
-                   std::ceil((T1.translation() - T0.translation()).norm() / 0.03)));
-      const auto path = robot::straight_line_ik(kin_[s.arm], cell_->T_world_base[index(s.arm)], T0,
-                                                T1, q0, n, false, 0.5);
+      const auto path =
+          carry_line(kin_[s.arm], cell_->T_world_base[index(s.arm)], T0, T1, q0, false);
       if (path) s.via.insert(s.via.end(), path->begin(), path->end());
     }
     s.via.push_back(require(s.arm, up * s.T_world_tool, s.q_target, "carry_reachable"));
@@ -149,6 +146,20 @@ class ViaPlanner {
 };
 
 }  // namespace
+
+std::optional<std::vector<JointVector>> carry_line(const robot::ArmKinematics& kin,
+                                                   const Eigen::Isometry3d& T_world_base,
+                                                   const Eigen::Isometry3d& from,
+                                                   const Eigen::Isometry3d& to,
+                                                   const JointVector& q_from, bool include_end) {
+  const Eigen::Quaterniond r0(from.linear()), r1(to.linear());
+  const int n =
+      static_cast<int>(std::max(std::ceil(r0.angularDistance(r1) / (M_PI / 9)),
+                                std::ceil((to.translation() - from.translation()).norm() / 0.03)));
+  // At least the end itself where it is asked for (the motion may be a turn of no length).
+  return robot::straight_line_ik(kin, T_world_base, from, to, q_from,
+                                 include_end ? std::max(1, n) : n, include_end, 0.5);
+}
 
 void add_via_points(const robot::CellModel& cell, std::vector<SkillStep>& steps,
                     const ViaPointOptions& options) {

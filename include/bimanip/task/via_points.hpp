@@ -13,10 +13,12 @@
 //   line between the lifted poses (every 3 cm or 20 degrees), and down onto the placement
 //   (q_target last): a cube slid across its support would be dragged out of the jaws.
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bimanip/robot/arm_kinematics.hpp"
 #include "bimanip/robot/arm_model.hpp"
 #include "bimanip/task/skill_plan.hpp"
 
@@ -42,6 +44,15 @@ class ViaPointError : public std::runtime_error {
   std::size_t step_;
   std::string check_;
 };
+
+// The joints along a carry's straight tool motion from `from` to `to` (`to` too with
+// `include_end`), a point every 3 cm or 20 degrees, each IK solution nearest the last from
+// `q_from` (no joint moving over 0.5 rad between points); nullopt where a point is out of reach.
+std::optional<std::vector<JointVector>> carry_line(const robot::ArmKinematics& kin,
+                                                   const Eigen::Isometry3d& T_world_base,
+                                                   const Eigen::Isometry3d& from,
+                                                   const Eigen::Isometry3d& to,
+                                                   const JointVector& q_from, bool include_end);
 
 // Fills every step's `via`. Throws ViaPointError where a pose the step cannot do without is out
 // of reach (a pre-grasp pose, a carry's lifted pose); optional waypoints out of reach are left
