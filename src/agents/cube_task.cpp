@@ -34,6 +34,8 @@ CubeTask::CubeTask(skill::library::CellIo& io, task::PlannerConfig planner,
   // The planner kept only grasps whose pre-grasp pose at this distance is reachable.
   config_.execution.pre_grasp_offset_m = planner_.pre_grasp_offset_m;
   config_.via.pre_grasp_offset_m = planner_.pre_grasp_offset_m;
+  // A Reach that looks goes to the look pose first: its route ends there.
+  config_.via.route_to_look_pose = config_.execution.look_before_grasp && io.localizer() != nullptr;
 }
 
 CubeTask::~CubeTask() = default;

@@ -57,6 +57,7 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
       c.label = "reach " + grasp;
       c.parameters.set("goal", step.T_world_tool * Eigen::Translation3d(0, 0, -insertion))
           .set("approach_distance_m", options_.pre_grasp_offset_m - insertion)
+          .set("approach_m", options_.reach_approach_m)
           .set("open_width_m", options_.open_width_m)
           .set("path", route_sent_ ? skill::ConfigPath{} : config_path(step.via))
           .set("max_speed_mps", options_.reach_speed_mps)
@@ -104,6 +105,7 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
       c.skill = "release";
       c.label = "release " + grasp;
       c.parameters.set("open_width_m", options_.open_width_m)
+          .set("open_fast", holding_[other(step.arm)])
           .set("retreat_m", options_.pre_grasp_offset_m)
           .set("retreat_speed_mps", options_.retreat_speed_mps)
           .set("retreat_acceleration_mps2", options_.retreat_acceleration_mps2)

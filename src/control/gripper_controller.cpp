@@ -26,7 +26,7 @@ void GripperController::reset(double measured_width_m) {
   closing_ = false;
 }
 
-void GripperController::open(double width_m) {
+void GripperController::open(double width_m, bool fast) {
   if (!(width_m >= model_.min_width_m && width_m <= model_.max_width_m)) {
     throw std::invalid_argument(
         fmt::format("gripper: width {:.4f} m is outside the jaw range [{:.3f}, {:.3f}] m", width_m,
@@ -39,6 +39,7 @@ void GripperController::open(double width_m) {
         std::max(width_cmd_, std::clamp(measured_, model_.min_width_m, model_.max_width_m));
   target_ = width_m;
   closing_ = false;
+  fast_open_ = fast;
 }
 
 void GripperController::close(double grip_force_n, double fast_until_m) {
@@ -55,7 +56,7 @@ void GripperController::close(double grip_force_n, double fast_until_m) {
 }
 
 void GripperController::update(double dt) {
-  const bool fast = closing_ && fast_until_ > 0 && width_cmd_ > fast_until_;
+  const bool fast = closing_ ? fast_until_ > 0 && width_cmd_ > fast_until_ : fast_open_;
   const double step = (fast ? fast_speed_ : speed_) * dt;
   width_cmd_ += std::clamp(target_ - width_cmd_, -step, step);
 }

@@ -17,6 +17,11 @@ Eigen::Isometry3d camera_looking_at(const Eigen::Vector3d& target, const Eigen::
   return T_world_camera;
 }
 
+Eigen::Vector3d eye_on_approach_axis(const ArmModel& arm) {
+  const Eigen::Vector3d cam = (arm.T_flange_tool.inverse() * arm.T_flange_camera).translation();
+  return {-cam.x(), -cam.y(), 0.0};
+}
+
 std::optional<JointVector> camera_view_joints(const CellModel& cell, effector::Arm arm,
                                               const Eigen::Vector3d& target, double distance_m,
                                               std::span<const Eigen::Vector3d> directions) {

@@ -25,4 +25,20 @@ std::optional<std::vector<JointVector>> straight_line_ik(const ArmKinematics& ki
   return points;
 }
 
+std::optional<JointVector> straight_line_in_reach(const ArmKinematics& kin,
+                                                  const Eigen::Isometry3d& T_world_base,
+                                                  const JointVector& q_from,
+                                                  const Eigen::Isometry3d& T_world_to,
+                                                  double margin_rad) {
+  const auto line = straight_line_ik(kin, T_world_base, T_world_base * kin.T_base_tool(q_from),
+                                     T_world_to, q_from, 10, true, 0.35);
+  if (!line) return std::nullopt;
+  for (const JointVector& p : *line)
+    for (int j = 0; j < p.size(); ++j) {
+      const JointModel& jm = kin.model().joints[static_cast<std::size_t>(j)];
+      if (p[j] < jm.lower_rad + margin_rad || p[j] > jm.upper_rad - margin_rad) return std::nullopt;
+    }
+  return line->back();
+}
+
 }  // namespace bimanip::robot

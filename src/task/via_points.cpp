@@ -7,7 +7,9 @@
 #include <optional>
 
 #include "bimanip/robot/arm_kinematics.hpp"
+#include "bimanip/robot/camera_view.hpp"
 #include "bimanip/robot/straight_line_ik.hpp"
+#include "bimanip/task/cell_grasp_oracle.hpp"
 
 namespace bimanip::task {
 namespace {
@@ -19,7 +21,9 @@ class ViaPlanner {
   ViaPlanner(const robot::CellModel& cell, const ViaPointOptions& o)
       : cell_(&cell),
         o_(o),
-        kin_{{robot::ArmKinematics(cell.arms[0]), robot::ArmKinematics(cell.arms[1])}} {}
+        kin_{{robot::ArmKinematics(cell.arms[0]), robot::ArmKinematics(cell.arms[1])}},
+        cell_kinematics_(cell),
+        oracle_(cell_kinematics_, kLookClearanceM) {}
 
   void fill(std::vector<SkillStep>& steps) {
     for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -34,8 +38,7 @@ class ViaPlanner {
           // point swept the gripper through the other arm holding the cube at the turning site.
           if (!last) add_if_reachable(s, 2 * o_.reach_far_m);
           add_far_point(s);
-          s.via.push_back(require(s.arm, back_off(s, o_.pre_grasp_offset_m), s.q_target,
-                                  "pre_grasp_reachable"));
+          s.via.push_back(route_end(s));
           break;
         case SkillKind::Release:
           if (s.purpose != StepPurpose::Slide) add_far_point(s);
@@ -48,6 +51,8 @@ class ViaPlanner {
           break;
       }
       last_[s.arm] = s;
+      standing_[s.arm] =
+          s.skill == SkillKind::Release && !s.via.empty() ? s.via.back() : s.q_target;
     }
   }
 
@@ -72,6 +77,25 @@ class ViaPlanner {
           step_, check,
           fmt::format("step {}: {}: {}: {}", step_, check, effector::name(arm), failure.message));
     return *q;
+  }
+
+  // The pre-grasp pose, which the step cannot do without, or the look pose beside it.
+  [[nodiscard]] JointVector route_end(const SkillStep& s) const {
+    const Eigen::Isometry3d T_pre = back_off(s, o_.pre_grasp_offset_m);
+    const JointVector pre = require(s.arm, T_pre, s.q_target, "pre_grasp_reachable");
+    if (!o_.route_to_look_pose) return pre;
+    // Where Reach's look would go from the pre-grasp pose: well inside the limits on the way, and
+    // clear of the other arm where its last step left it (arm1's look pose met arm2's gripper on
+    // seed 1 where the look from the pre-grasp pose was out of reach).
+    const Eigen::Translation3d side(robot::eye_on_approach_axis(cell_->arms[index(s.arm)]));
+    const auto look = robot::straight_line_in_reach(kin_[s.arm], cell_->T_world_base[index(s.arm)],
+                                                    pre, T_pre * side);
+    if (!look) return pre;
+    const std::optional<JointVector>& other = standing_[effector::other(s.arm)];
+    if (!other) return *look;
+    const bool clear = s.arm == Arm::A1 ? oracle_.arms_clear(*look, *other, nullptr)
+                                        : oracle_.arms_clear(*other, *look, nullptr);
+    return clear ? *look : pre;
   }
 
   bool add_if_reachable(SkillStep& s, double d) {
@@ -138,10 +162,17 @@ class ViaPlanner {
     s.via.push_back(s.q_target);
   }
 
+  // A look pose keeps this far from the other arm (the capsule model; the run's transit check
+  // pads the real geometry by less).
+  static constexpr double kLookClearanceM = 0.03;
+
   const robot::CellModel* cell_;
   ViaPointOptions o_;
   PerArm<robot::ArmKinematics> kin_;
+  robot::CellKinematics cell_kinematics_;
+  CellGraspOracle oracle_;
   PerArm<std::optional<SkillStep>> last_;
+  PerArm<std::optional<JointVector>> standing_;  // where each arm's last step left it
   std::size_t step_ = 0;
 };
 

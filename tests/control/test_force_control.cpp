@@ -235,4 +235,15 @@ TEST(GripperController, RateLimitsTheWidthAndValidatesGoals) {
   EXPECT_NEAR(g.width_command(), 0.079, 1e-12);  // then 5 cm/s
   EXPECT_THROW(GripperController(model, 0.05, 0.01), std::invalid_argument);
   EXPECT_THROW(g.close(500.0), std::invalid_argument);
+  // Opening fast (letting go, or empty jaws) runs at 0.15 m/s all the way; the next plain opening
+  // is gentle again.
+  g.reset(0.06);
+  g.open(0.08, true);
+  g.update(0.1);
+  EXPECT_NEAR(g.width_command(), 0.075, 1e-12);
+  g.update(0.1);
+  EXPECT_NEAR(g.width_command(), 0.08, 1e-12);
+  g.open(0.07);
+  g.update(0.1);
+  EXPECT_NEAR(g.width_command(), 0.075, 1e-12);
 }

@@ -33,5 +33,23 @@ TEST(StraightLineIk, EveryPointLiesOnTheLineAtItsFraction) {
   EXPECT_FALSE(straight_line_ik(kin, T_wb, from, to, q0, 5, true, 1e-4).has_value());
 }
 
+// In reach only well inside the limits: the end joints where every point keeps the margin, none
+// where the line's end is nearer a limit than the margin (joint 2 driven to 0.02 rad of it).
+TEST(StraightLineIk, InReachKeepsEveryJointTheMarginInsideItsLimits) {
+  const CellModel& cell = test::repo_cell();
+  const ArmKinematics kin(cell.arms[0]);
+  const Eigen::Isometry3d& T_wb = cell.T_world_base[0];
+  const JointVector q0 = (JointVector() << 0.1, -0.3, 0.4, 0.2, 0.5, 0.3).finished();
+  JointVector q1 = q0;
+  q1[1] = -0.35;
+  const auto end = straight_line_in_reach(kin, T_wb, q0, T_wb * kin.T_base_tool(q1));
+  ASSERT_TRUE(end.has_value());
+  EXPECT_LT((*end - q1).cwiseAbs().maxCoeff(), 1e-6);
+  JointVector q2 = q0;
+  q2[1] = kin.model().joints[1].lower_rad + 0.02;
+  EXPECT_FALSE(straight_line_in_reach(kin, T_wb, q0, T_wb * kin.T_base_tool(q2)).has_value());
+  EXPECT_TRUE(straight_line_in_reach(kin, T_wb, q0, T_wb * kin.T_base_tool(q2), 0.01).has_value());
+}
+
 }  // namespace
 }  // namespace bimanip::robot

@@ -25,7 +25,8 @@ std::vector<SkillStep> planned_steps(std::uint32_t seed) {
 
 Eigen::Isometry3d tool_at(Arm arm, const JointVector& q) {
   const robot::CellModel& model = setup().kinematics().model();
-  return model.T_world_base[index(arm)] * robot::ArmKinematics(model.arms[index(arm)]).T_base_tool(q);
+  return model.T_world_base[index(arm)] *
+         robot::ArmKinematics(model.arms[index(arm)]).T_base_tool(q);
 }
 
 TEST(ViaPoints, ReachEndsAtItsPreGraspPoseAndCarriesEndAtThePlacement) {
@@ -38,7 +39,8 @@ TEST(ViaPoints, ReachEndsAtItsPreGraspPoseAndCarriesEndAtThePlacement) {
       if (s.skill == SkillKind::Reach) {
         ++reaches;
         ASSERT_FALSE(s.via.empty());
-        const Eigen::Isometry3d pre = s.T_world_tool * Eigen::Translation3d(0, 0, -o.pre_grasp_offset_m);
+        const Eigen::Isometry3d pre =
+            s.T_world_tool * Eigen::Translation3d(0, 0, -o.pre_grasp_offset_m);
         const Eigen::Isometry3d end = tool_at(s.arm, s.via.back());
         EXPECT_LT((end.translation() - pre.translation()).norm(), 1e-6);
         EXPECT_LT(Eigen::AngleAxisd(end.linear().transpose() * pre.linear()).angle(), 1e-6);
@@ -61,6 +63,37 @@ TEST(ViaPoints, ReachEndsAtItsPreGraspPoseAndCarriesEndAtThePlacement) {
   }
 }
 
+// Ending at the look pose, the eye camera's centre is on the approach line, the pre-grasp
+// offset back from the face; the pre-grasp pose stays where the look pose is out of reach.
+TEST(ViaPoints, AReachThatLooksRoutesToWhereItsEyeCameraIsOnTheApproachLine) {
+  ViaPointOptions o;
+  o.route_to_look_pose = true;
+  const robot::CellModel& model = setup().kinematics().model();
+  int looks = 0, pre = 0;
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    std::vector<SkillStep> steps = planned_steps(seed);
+    add_via_points(model, steps, o);
+    for (const SkillStep& s : steps) {
+      if (s.skill != SkillKind::Reach) continue;
+      const Eigen::Isometry3d T_pre =
+          s.T_world_tool * Eigen::Translation3d(0, 0, -o.pre_grasp_offset_m);
+      const Eigen::Isometry3d end = tool_at(s.arm, s.via.back());
+      if ((end.translation() - T_pre.translation()).norm() < 1e-6) {
+        ++pre;
+        continue;
+      }
+      const robot::ArmModel& am = model.arms[index(s.arm)];
+      const Eigen::Vector3d eye =
+          (end * am.T_flange_tool.inverse() * am.T_flange_camera).translation();
+      const Eigen::Vector3d along = T_pre.inverse() * eye;  // in the pre-grasp tool frame
+      EXPECT_LT(along.head<2>().norm(), 1e-6) << along.transpose();
+      EXPECT_LT(Eigen::AngleAxisd(end.linear().transpose() * T_pre.linear()).angle(), 1e-6);
+      ++looks;
+    }
+  }
+  EXPECT_GT(looks, 2 * pre) << looks << " look poses, " << pre << " pre-grasp poses";
+}
+
 TEST(ViaPoints, AReleaseLeavesToItsFarPointUnlessItIsASlide) {
   const ViaPointOptions o;
   std::vector<SkillStep> steps = planned_steps(2);
@@ -74,7 +107,8 @@ TEST(ViaPoints, AReleaseLeavesToItsFarPointUnlessItIsASlide) {
     }
     ASSERT_EQ(s.via.size(), 1U);
     // Straight back along the approach, reach_far_m (or halfway to the pre-grasp offset).
-    const Eigen::Vector3d back = s.T_world_tool.translation() - tool_at(s.arm, s.via[0]).translation();
+    const Eigen::Vector3d back =
+        s.T_world_tool.translation() - tool_at(s.arm, s.via[0]).translation();
     const double d = back.norm();
     EXPECT_TRUE(std::abs(d - o.reach_far_m) < 1e-6 ||
                 std::abs(d - (o.reach_far_m + o.pre_grasp_offset_m) / 2) < 1e-6)

@@ -102,6 +102,10 @@ struct PlanExecutionOptions {
   // speed and the speed per second). 1.2 saves about 0.6 s a Reach (seed 1: 41 Reaches, 103 ->
   // 79 arm-s), the free hand's wrist reading at most 5.4 N on the way (15 N is a contact).
   double reach_acceleration_mps2 = 1.2;
+  // Reach's approach, at a third of its speed, is the last this much before the jaw tips reach
+  // the face (the look poses and the route's end stay at pre_grasp_offset_m): its align or
+  // transit goes diagonally to there, 2 cm clear of the cube.
+  double reach_approach_m = 0.02;
   // Release's retreat, straight back from the cube with the jaws open (the skill's defaults are
   // 0.1 m/s and 0.5 m/s^2).
   double retreat_speed_mps = 0.3;

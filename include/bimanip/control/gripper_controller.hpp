@@ -2,7 +2,8 @@
 // Gripper width and force control: opening to a width, or closing with a grip-force set-point
 // (the width reference runs past the object and the travel's closed end, and the driver's force
 // limit sets the squeeze). The width reference moves at a bounded speed so the jaws meet the object
-// gently; a close told the object's width runs fast down to a margin above it.
+// gently; a close told the object's width runs fast down to a margin above it, and an opening
+// that lets go or moves empty jaws may run fast throughout.
 
 #include "bimanip/robot/arm_model.hpp"
 
@@ -14,7 +15,9 @@ class GripperController {
                              double fast_speed_mps = 0.15);
 
   void reset(double measured_width_m);
-  void open(double width_m);  // throws naming the width if outside the jaw range
+  // Throws naming the width if outside the jaw range. `fast`: the reference moves at the fast
+  // speed, for jaws that hold nothing or let go (nothing to meet gently).
+  void open(double width_m, bool fast = false);
   // Throws if the force is not in (0, max_force]. Above `fast_until_m` (the object's width plus a
   // margin; 0: unknown) the reference moves at the fast speed, below it at the gentle one.
   void close(double grip_force_n, double fast_until_m = 0.0);
@@ -37,6 +40,7 @@ class GripperController {
   double speed_;
   double fast_speed_;
   double fast_until_ = 0.0;
+  bool fast_open_ = false;
   double width_cmd_;
   double target_;
   double force_;

@@ -14,8 +14,12 @@
 namespace bimanip::control {
 
 struct JointPathOptions {
-  double max_deviation_rad = 0.01;  // how far a blend may pass from its via-point
-  double step_rad = 0.001;          // the timing grid along the path
+  // How far a blend may pass from its via-point. 0.01 made each via-point of a route nearly a stop
+  // (a 30-degree corner taken at about 0.3 rad/s); 0.05 saved 9.5 s of seed 1's 304 s (issue 17).
+  // A blend takes at most half of each segment beside it, so a carry's short descent onto its
+  // placement stays nearly straight.
+  double max_deviation_rad = 0.05;
+  double step_rad = 0.001;  // the timing grid along the path
 };
 
 class JointPathTrajectory {

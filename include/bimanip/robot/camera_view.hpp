@@ -17,6 +17,10 @@ namespace bimanip::robot {
 Eigen::Isometry3d camera_looking_at(const Eigen::Vector3d& target, const Eigen::Vector3d& direction,
                                     double distance_m);
 
+// The shift, in the tool frame and across the approach axis, that puts the eye camera's centre on
+// the line the jaw centre approaches along: where a hand looks at what it is about to grasp from.
+Eigen::Vector3d eye_on_approach_axis(const ArmModel& arm);
+
 // The first direction whose camera pose the arm reaches, as joints, with image x horizontal or,
 // where the wrist cannot, the camera turned about its axis by a quarter or half turn; nullopt if
 // none.

@@ -20,4 +20,14 @@ std::optional<std::vector<JointVector>> straight_line_ik(const ArmKinematics& ki
                                                          const JointVector& q_from, int steps,
                                                          bool include_end, double max_step_rad);
 
+// Whether the tool goes straight from where joints `q_from` put it to `T_world_to` on one branch
+// (ten steps, no joint moving over 0.35 rad between them) with every joint at least `margin_rad`
+// inside its limits all the way: a joint at its limit stops the arm with a jolt the wrist reads as
+// a contact (16 N, arm2's joint 3 at a look pose on seed 11). Returns the joints at the end.
+std::optional<JointVector> straight_line_in_reach(const ArmKinematics& kin,
+                                                  const Eigen::Isometry3d& T_world_base,
+                                                  const JointVector& q_from,
+                                                  const Eigen::Isometry3d& T_world_to,
+                                                  double margin_rad = 0.05);
+
 }  // namespace bimanip::robot

@@ -5,8 +5,8 @@
 // - Reach: from the arm's previous grasp round to the far point of the new one (waypoints at
 //   reach_far_m from a centre moving between the two grasp points, about every 30 degrees of
 //   tool rotation), then the far point, then the pre-grasp pose (pre_grasp_offset_m back along
-//   the approach) last. A single joint motion between two grasps of different sides swings the
-//   open jaws through the cube.
+//   the approach) or the look pose beside it last. A single joint motion between two grasps of
+//   different sides swings the open jaws through the cube.
 // - Release: after the retreat to the pre-grasp pose, the far point (out of the way of a carry
 //   by the other arm); none for a slide, which comes straight back.
 // - Transfer: up from where the cube is (carry_lift_m), across by waypoints on the straight
@@ -30,6 +30,11 @@ struct ViaPointOptions {
   double reach_far_m = 0.15;
   double pre_grasp_offset_m = 0.06;  // the planner's pre_grasp_offset (task.yaml)
   double carry_lift_m = 0.03;        // a Transfer leaves and arrives this much higher
+  // Reach's route ends where the hand's eye camera looks from: the pre-grasp pose shifted so the
+  // camera is on the approach axis (robot::eye_on_approach_axis; the pre-grasp pose where that
+  // is out of reach). A Reach that looks goes there anyway before it aligns: without it the
+  // route stopped at the pre-grasp pose and the transit went 7 cm sideways from it.
+  bool route_to_look_pose = false;
 };
 
 // A pose a step needs is out of the arm's reach: which step, which pose, and the IK's reason.

@@ -1,6 +1,7 @@
 #pragma once
 // A mode that sets the jaws to a width before a motion (Move's "jaws", Reach's "open"): commands
-// the width on entry, ends at `next` when `set` holds, within 5 s, and halts to `stop`.
+// the width on entry (at the gripper's fast speed: the jaws hold nothing), ends at `next` when
+// `set` holds, within 5 s, and halts to `stop`.
 
 #include <string>
 

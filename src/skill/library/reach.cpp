@@ -34,6 +34,9 @@ SkillDefinition reach_skill() {
         .boolean("relative_to_cube", false, "goal is in the cube frame (cube/pose, from Localize)")
         .real("approach_distance_m", "m", 0.08, 0.0, 0.5,
               "pre-approach offset back along the approach axis")
+        .real("approach_m", "m", -1.0, -1.0, 0.5,
+              "the approach's length: the transit (or the look's align) ends this far back from "
+              "the goal (negative: approach_distance_m)")
         .boolean("contact_expected", false, "the approach should end in contact")
         .real("contact_force_n", "N", 5.0, 0.5, 200.0, "contact threshold on the wrist force")
         .real("max_speed_mps", "m/s", 0.15, 0.01, 1.0,
@@ -72,6 +75,9 @@ SkillDefinition reach_skill() {
     const bool relative = p.boolean("relative_to_cube");
     const bool expect = p.boolean("contact_expected");
     const double back = p.real("approach_distance_m");
+    // The slow guarded stretch need not be all of the pre-approach distance, which places the
+    // look poses (seen from there) and the route's end.
+    const double approach = p.real("approach_m") < 0 ? back : std::min(back, p.real("approach_m"));
     const double speed = p.real("max_speed_mps");
     const bool accel_given = p.real("max_acceleration_mps2") > 0;
     const double accel = accel_given ? p.real("max_acceleration_mps2") : 2 * speed;
@@ -98,8 +104,8 @@ SkillDefinition reach_skill() {
                             p.pose("holder_T_tool_cube")};
       ServoSettings servo;
       servo.on = p.boolean("servo");
-      looker.emplace(io, arm, goal_sig, p.pose("cube_planned"), holder, back, transit_limits,
-                     servo);
+      looker.emplace(io, arm, goal_sig, p.pose("cube_planned"), holder, back, approach,
+                     transit_limits, servo);
     }
     a->mode("transit", "position-controlled move to the pre-approach pose (looking: a look pose)")
         .mode("approach", "straight line along the approach axis to the goal")
@@ -112,8 +118,8 @@ SkillDefinition reach_skill() {
     const std::vector<skill::SignalRef> transit_writes =
         looker ? looker->start_writes() : std::vector<skill::SignalRef>{goal_sig};
     a->flow("transit",
-            {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m){}, all axes position", back,
-                         look ? " (looking: to the first look pose in reach)" : ""),
+            {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m){}, all axes position",
+                         approach, look ? " (looking: to the first look pose in reach)" : ""),
              transit_writes, [=](skill::FlowContext& c) {
                if (!c.entered) return;
                const Eigen::Isometry3d T_goal = relative ? c.x.get(cube) * goal : goal;
@@ -122,7 +128,7 @@ SkillDefinition reach_skill() {
                  return;
                }
                c.x.set(goal_sig, T_goal);
-               iop->move_tool_world(arm, T_goal * Eigen::Translation3d(0, 0, -back),
+               iop->move_tool_world(arm, T_goal * Eigen::Translation3d(0, 0, -approach),
                                     transit_limits);
              }});
     a->flow("approach", {"Cartesian straight line to the goal at a third of the speed",

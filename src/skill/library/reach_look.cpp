@@ -2,48 +2,36 @@
 
 #include <fmt/format.h>
 
+#include "bimanip/robot/camera_view.hpp"
 #include "bimanip/robot/straight_line_ik.hpp"
 #include "bimanip/skill/library/skill_definition.hpp"
 
 namespace bimanip::skill::library {
 namespace {
 
-// Whether the hand can go straight from where it is to `T_world_goal` with every joint at least
-// 0.05 rad inside its limits (IK along the line, each step near the last: no branch change). A
-// joint at its limit stops the arm with a jolt the wrist reads as a 16 N contact (arm2's joint 3
-// at a look pose on seed 11).
+// Whether the hand can go straight from where it is to `T_world_goal`, well inside its limits.
 bool line_in_reach(CellIo& io, Arm arm, const Eigen::Isometry3d& T_world_goal) {
-  constexpr double kMargin = 0.05;  // rad
-  const robot::ArmKinematics& kin = io.controller(arm).kinematics();
-  const effector::JointVector q = io.hardware().read(arm).joints.position;
-  const auto line =
-      robot::straight_line_ik(kin, io.T_world_base(arm), io.T_world_base(arm) * kin.T_base_tool(q),
-                              T_world_goal, q, 10, true, 0.35);
-  if (!line) return false;
-  for (const effector::JointVector& p : *line)
-    for (int j = 0; j < effector::kArmDof; ++j) {
-      const robot::JointModel& jm = kin.model().joints[static_cast<std::size_t>(j)];
-      if (p[j] < jm.lower_rad + kMargin || p[j] > jm.upper_rad - kMargin) return false;
-    }
-  return true;
+  return robot::straight_line_in_reach(io.controller(arm).kinematics(), io.T_world_base(arm),
+                                       io.hardware().read(arm).joints.position, T_world_goal)
+      .has_value();
 }
 
 }  // namespace
 
 ReachLook::ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
                      const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder,
-                     double back_m, const control::CartesianLimits& limits, ServoSettings servo)
+                     double back_m, double approach_m, const control::CartesianLimits& limits,
+                     ServoSettings servo)
     : io_(&io),
       arm_(arm),
       goal_(goal),
       cube_planned_(cube_planned),
       holder_(holder),
       back_m_(back_m),
+      approach_m_(approach_m),
       limits_(limits),
       servo_(servo) {
-  const robot::ArmModel& am = io.cell().arms[effector::index(arm)];
-  const Eigen::Vector3d cam = (am.T_flange_tool.inverse() * am.T_flange_camera).translation();
-  const Eigen::Vector3d side(-cam.x(), -cam.y(), 0.0);  // puts the camera on the axis
+  const Eigen::Vector3d side = robot::eye_on_approach_axis(io.cell().arms[effector::index(arm)]);
   for (const auto& [sideways, further] :
        {std::pair{1.0, 0.0}, {1.0, 0.05}, {0.5, 0.05}, {0.5, 0.10}, {0.0, 0.12}})
     offsets_.push_back(sideways * side + Eigen::Vector3d(0, 0, -back_m - further));
@@ -93,7 +81,7 @@ Eigen::Isometry3d ReachLook::start(skill::State& x, const Eigen::Isometry3d& pla
   const int i = reachable_from(goal, 0);
   x.set(index_, static_cast<double>(i));
   x.set(goal_, i >= 0 ? goal : unsighted(goal));
-  return i >= 0 ? pose(goal, i) : x.get(goal_) * Eigen::Translation3d(0, 0, -back_m_);
+  return i >= 0 ? pose(goal, i) : x.get(goal_) * Eigen::Translation3d(0, 0, -approach_m_);
 }
 
 std::optional<Arm> ReachLook::expected_by() const {
@@ -267,12 +255,12 @@ void ReachLook::add_modes(Automaton& a, const std::string& after, const skill::G
                                                    self.limits_);
                        }});
   a.flow("align",
-         {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m), all axes position", back_m_),
+         {fmt::format("Cartesian trajectory to goal * Tz(-{:g} m), all axes position", approach_m_),
           {},
           [self](skill::FlowContext& c) {
             if (!c.entered) return;
             const Eigen::Isometry3d pre =
-                c.x.get(self.goal_) * Eigen::Translation3d(0, 0, -self.back_m_);
+                c.x.get(self.goal_) * Eigen::Translation3d(0, 0, -self.approach_m_);
             self.io_->move_tool_world(self.arm_, pre, self.limits_);
           }});
   const Guard captured = Guard::after("captured", 1e-6);

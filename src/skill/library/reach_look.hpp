@@ -59,10 +59,12 @@ struct CubeHolder {
 class ReachLook {
  public:
   // `goal`: Reach's world tool goal (the look moves it); `cube_planned`: where the plan put the
-  // cube for that goal; `back_m`: the pre-approach distance; `limits`: Reach's transit limits.
+  // cube for that goal; `back_m`: the pre-approach distance, which places the look poses;
+  // `approach_m`: how far back from the goal the approach starts (the align goes there);
+  // `limits`: Reach's transit limits.
   ReachLook(CellIo& io, Arm arm, skill::Signal<Eigen::Isometry3d> goal,
             const Eigen::Isometry3d& cube_planned, std::optional<CubeHolder> holder, double back_m,
-            const control::CartesianLimits& limits, ServoSettings servo = {});
+            double approach_m, const control::CartesianLimits& limits, ServoSettings servo = {});
 
   // On the transit's entry: sets the expected cube and the goal on it, and the look pose in use;
   // returns where the transit goes (that look pose, or the pre-approach pose of the goal moved by
@@ -99,6 +101,7 @@ class ReachLook {
   Eigen::Isometry3d cube_planned_;
   std::optional<CubeHolder> holder_;
   double back_m_;
+  double approach_m_;
   control::CartesianLimits limits_;
   std::vector<Eigen::Vector3d> offsets_;  // look poses: tool-frame offsets from the goal
   skill::Signal<double> index_, next_;

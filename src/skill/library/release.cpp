@@ -1,8 +1,8 @@
 // Release: the opposite of Grasp. Open the jaws (compliant, so letting go does not yank the
-// object), then retreat along the approach axis, then leave through the plan's joint via-points if
-// any (out of the other arm's way). Failure edges: the object is still attached (a pad touches
-// when the jaws should be open; the wrist is loaded while retreating), unexpected contact on the
-// way out.
+// object; fast where the other hand holds it), then retreat along the approach axis, then leave
+// through the plan's joint via-points if any (out of the other arm's way). Failure edges: the
+// object is still attached (a pad touches when the jaws should be open; the wrist is loaded while
+// retreating), unexpected contact on the way out.
 #include <fmt/format.h>
 
 #include "bimanip/skill/library/skill_definition.hpp"
@@ -24,6 +24,9 @@ SkillDefinition release_skill() {
         .real("retreat_m", "m", 0.08, 0.0, 0.5, "retreat along -approach after opening")
         .real("retreat_speed_mps", "m/s", 0.1, 0.01, 1.0, "the retreat's top speed")
         .real("retreat_acceleration_mps2", "m/s^2", 0.5, 0.05, 5.0, "the retreat's acceleration")
+        .boolean("open_fast", false,
+                 "open at the gripper's fast speed: for an object the other hand holds (one "
+                 "resting on a support was knocked off its post)")
         .real("open_timeout_s", "s", 2.0, 0.05, 30.0, "time for the jaws to let go")
         .real("attached_force_n", "N", 5.0, 0.5, 200.0,
               "wrist force during the retreat that means dragging")
@@ -38,6 +41,7 @@ SkillDefinition release_skill() {
     const ParameterSet p = schema().validate(given);
     const auto& gm = io.cell().arms[index(arm)].gripper;
     const double width = p.real("open_width_m");
+    const bool fast = p.boolean("open_fast");
     check_jaw_width(gm, "release", "open_width_m", width);
     const ArmSignals& s = io.signals(arm);
     const std::string prefix(effector::name(arm));
@@ -59,11 +63,12 @@ SkillDefinition release_skill() {
           .terminal("unexpected_contact", ModeKind::Failure);
     }
     CellIo* iop = &io;
-    a->flow("open", {fmt::format("gripper width -> {:g} m; admittance Fx = Fy = Fz = 0", width),
+    a->flow("open", {fmt::format("gripper width -> {:g} m{}; admittance Fx = Fy = Fz = 0", width,
+                                 fast ? ", fast" : ""),
                      {},
                      [=](skill::FlowContext& c) {
                        if (!c.entered) return;
-                       iop->controller(arm).gripper().open(width);
+                       iop->controller(arm).gripper().open(width, fast);
                        iop->controller(arm).hold();
                        iop->controller(arm).set_axes(control::compliant_translation());
                      }});

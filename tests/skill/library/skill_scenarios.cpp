@@ -291,6 +291,11 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
     Rig rig;
     return run(rig, rig.skill("reach", Arm::A1, reach_goal(grasp(Arm::A1))), 10.0);
   });
+  s.emplace_back("reach_free_short_approach", [] {
+    Rig rig;
+    return run(rig, rig.skill("reach", Arm::A1, reach_goal(grasp(Arm::A1)).set("approach_m", 0.02)),
+               10.0);
+  });
   s.emplace_back("reach_hits_displaced_cube", [] {
     Rig rig;
     rig.plant.place_cube(model().T_world_cube_home.translation() + Eigen::Vector3d(0, 0.035, 0));
@@ -480,6 +485,14 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
     rig.place(Arm::A1, grasp(Arm::A1));
     auto task = skill::sequence("pick_and_let_go",
                                 {rig.skill("grasp", Arm::A1), rig.skill("release", Arm::A1)});
+    return run(rig, task, 10.0);
+  });
+  s.emplace_back("grasp_then_release_fast", [] {
+    Rig rig;
+    rig.place(Arm::A1, grasp(Arm::A1));
+    auto task = skill::sequence(
+        "pick_and_let_go", {rig.skill("grasp", Arm::A1),
+                            rig.skill("release", Arm::A1, ParameterSet().set("open_fast", true))});
     return run(rig, task, 10.0);
   });
   s.emplace_back("release_stuck", [] {

@@ -135,6 +135,17 @@ TEST(Reach, ReachesTheGraspPoseAroundTheCubeWithoutTouchingIt) {
   EXPECT_LT((r.cube_position - Eigen::Vector3d(0, 0, 1.2)).norm(), 1e-3);  // not pushed
 }
 
+// The slow guarded approach shortened to its last 2 cm: the same goal, still untouched, sooner.
+TEST(Reach, AShortApproachReachesTheSameGoalSooner) {
+  const auto full = run_scenario("reach_free");
+  const auto r = run_scenario("reach_free_short_approach");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_TRUE(fired(r, "arm1.reach:approach->reached"));
+  EXPECT_LT((r.cube_position - Eigen::Vector3d(0, 0, 1.2)).norm(), 1e-3);  // not pushed
+  EXPECT_LT((r.arm1_tool.translation() - full.arm1_tool.translation()).norm(), 1e-3);
+  EXPECT_LT(r.end_time, full.end_time - 0.1) << full.end_time;
+}
+
 TEST(Reach, UnexpectedContactOnApproach) {
   const auto r = run_scenario("reach_hits_displaced_cube");
   EXPECT_EQ(r.status, Status::Failed);
@@ -281,6 +292,17 @@ TEST(Release, OpensAndRetreats) {
   ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
   EXPECT_FALSE(r.arm1_holding);
   EXPECT_LT((r.cube_position - Eigen::Vector3d(0, 0, 1.2)).norm(), 0.003);  // left in the holder
+}
+
+// Opening at the gripper's fast speed lets go as cleanly (the object stays in the holder),
+// sooner.
+TEST(Release, OpeningFastLetsGoSooner) {
+  const auto gentle = run_scenario("grasp_then_release");
+  const auto r = run_scenario("grasp_then_release_fast");
+  ASSERT_EQ(r.status, Status::Succeeded) << r.failure << r.summary;
+  EXPECT_FALSE(r.arm1_holding);
+  EXPECT_LT((r.cube_position - Eigen::Vector3d(0, 0, 1.2)).norm(), 0.003);
+  EXPECT_LT(r.end_time, gentle.end_time - 0.2) << gentle.end_time;
 }
 
 TEST(Release, StuckJawsLeaveTheObjectAttached) {
