@@ -93,6 +93,7 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
       c.parameters.set("angle_rad", step.angle_rad)
           .set("holder", std::string(effector::name(other(step.arm))))
           .set("torque_nm", options_.turn_torque_nm)
+          .set("damping", options_.turn_damping_nms)
           .set("jam_torque_nm", options_.jam_torque_nm)
           .set("wiggle_torque_nm", options_.wiggle_torque_nm)
           .set("max_retries", static_cast<long>(options_.jam_retries))

@@ -97,21 +97,26 @@ void TransitCheck::set_scene(const agents::TransitQuery& q, bool cube_meets_post
 }
 
 // The blended trajectory the arm will follow from `start` through `via`, at the arm's limits.
-control::JointPathTrajectory TransitCheck::trajectory(
-    effector::Arm arm, const effector::JointVector& start,
-    const std::vector<effector::JointVector>& via) const {
+control::JointPathTrajectory TransitCheck::trajectory(effector::Arm arm,
+                                                      const effector::JointVector& start,
+                                                      const std::vector<effector::JointVector>& via,
+                                                      bool carry) const {
   std::vector<effector::JointVector> points{start};
   points.insert(points.end(), via.begin(), via.end());
-  // The blends' shape depends on the via-points alone; the limits only time it.
+  // The blends' shape depends on the via-points alone; the limits only time it. A carry comes
+  // straight down onto its placement (Move's `place`).
   const control::JointLimits l =
       control::scaled_joint_limits(model_.arms[static_cast<std::size_t>(index(arm))], 1.0);
-  return {points, l.velocity, l.acceleration};
+  control::JointPathOptions options;
+  options.exact_last_segment = carry;
+  return {points, l.velocity, l.acceleration, options};
 }
 
 std::optional<TransitCheck::Finding> TransitCheck::meets(
     const agents::TransitQuery& q, const std::vector<effector::JointVector>& via,
     bool whole_scene) {
-  const control::JointPathTrajectory traj = trajectory(q.arm, q.start, via);
+  const control::JointPathTrajectory traj =
+      trajectory(q.arm, q.start, via, q.cube == Cube::Carried);
   // A carry's descent: heading for its last point, the placement.
   const int descent =
       q.cube == Cube::Carried ? static_cast<int>(via.size()) : static_cast<int>(via.size()) + 1;
@@ -170,8 +175,8 @@ std::optional<std::vector<effector::JointVector>> TransitCheck::around(
 // plan's paths are checked.
 std::optional<std::string> TransitCheck::together(const agents::TransitQuery& q) {
   const effector::Arm other = effector::other(q.arm);
-  const control::JointPathTrajectory mine = trajectory(q.arm, q.start, q.via);
-  const control::JointPathTrajectory theirs = trajectory(other, q.other, q.other_via);
+  const control::JointPathTrajectory mine = trajectory(q.arm, q.start, q.via, false);
+  const control::JointPathTrajectory theirs = trajectory(other, q.other, q.other_via, true);
   const Samples a = sampled(mine, q.start, static_cast<int>(q.via.size()) + 1)[0];
   const Samples b = sampled(theirs, q.other, static_cast<int>(q.other_via.size()) + 1)[0];
   scene_.set_arms_only(true);

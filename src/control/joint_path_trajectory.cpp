@@ -33,25 +33,30 @@ JointPathTrajectory::JointPathTrajectory(const std::vector<JointVector>& points,
       point_index_.push_back(static_cast<int>(i));
     }
   goal_ = points.back();
-  add_pieces(p, options.max_deviation_rad);
+  add_pieces(p, options.max_deviation_rad, options.exact_last_segment);
   time_path(max_velocity, max_acceleration, options.step_rad);
 }
 
 // Lines between the points, each corner cut by the arc tangent to both lines `l` from it: the arc
 // of radius l / tan(a/2) for a turn by a passes l (1 - cos(a/2)) / sin(a/2) from the corner.
-void JointPathTrajectory::add_pieces(const std::vector<JointVector>& p, double max_deviation) {
+void JointPathTrajectory::add_pieces(const std::vector<JointVector>& p, double max_deviation,
+                                     bool exact_last) {
   const std::size_t n = p.size();
   passed_s_.assign(n, 0.0);
   if (n == 1) return;
   std::vector<JointVector> u(n - 1);
   std::vector<double> len(n - 1), cut(n, 0.0), turn(n, 0.0);
+  std::vector<bool> corner(n, false);  // a change of direction without an arc: a stop
   for (std::size_t i = 0; i + 1 < n; ++i) {
     len[i] = (p[i + 1] - p[i]).norm();
     u[i] = (p[i + 1] - p[i]) / len[i];
   }
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double a = std::acos(std::clamp(u[i - 1].dot(u[i]), -1.0, 1.0));
-    if (a < 1e-6 || a > M_PI - 1e-6) continue;  // straight on, or straight back: no arc
+    if (a < 1e-6) continue;  // straight on
+    // Straight back, or into an exact last segment: the arm stops at the via-point.
+    corner[i] = a > M_PI - 1e-6 || (exact_last && i + 2 == n);
+    if (corner[i]) continue;
     turn[i] = a;
     cut[i] = std::min(
         {len[i - 1] / 2, len[i] / 2, max_deviation * std::sin(a / 2) / (1 - std::cos(a / 2))});
@@ -67,6 +72,7 @@ void JointPathTrajectory::add_pieces(const std::vector<JointVector>& p, double m
     s += line.length;
     if (cut[i + 1] <= 0.0) {
       passed_s_[i + 1] = s;
+      if (corner[i + 1]) rest_s_.push_back(s);
       continue;
     }
     Piece arc;
@@ -169,6 +175,8 @@ void JointPathTrajectory::time_path(const JointVector& vmax, const JointVector& 
     limit[i + 1] = i + 1 < n ? b.speed : 0.0;
     if (i > 0) limit[i] = std::min(limit[i], b.speed);
   }
+  for (const double r : rest_s_)
+    limit[std::min(n, static_cast<std::size_t>(std::lround(r / h)))] = 0.0;
   for (std::size_t i = 1; i < n; ++i)
     v_[i] = std::min(limit[i], std::sqrt(v_[i - 1] * v_[i - 1] + 2 * accel[i - 1] * h));
   for (std::size_t i = n - 1; i > 0; --i)

@@ -195,26 +195,32 @@ TEST(RunCli, AWallTimeBudgetEndsTheRunNamed) {
 
 // A cube lying on the table (issue 16): found by the global camera, refined by an eye camera,
 // picked up from above under a settled visual servo, put on the post, then the given turns.
+// Seed 1's cube is taken by arm1, seed 2's by arm2 (whose carry onto the post, blended into its
+// descent, once left the cube on the post's edge: it fell off when released).
 TEST(RunCli, GivenTurnsOnACubeFromTheTableEndSolvedBackOnThePost) {
-  const auto dir = fresh_dir("table");
-  const auto r = run_cli("run --cube-pose random --seed 1 --moves \"R U\" --out " + dir.string());
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  const nlohmann::json s = read_json(dir / "summary.json");
-  EXPECT_TRUE(s["final_checks"]["on_post"].get<bool>()) << s["final_checks"].dump();
-  std::vector<std::string> first;
-  for (const auto& st : s["stages"]) {
-    if (first.size() == 4) break;
-    first.push_back(st["name"].get<std::string>());
-    EXPECT_TRUE(st["physical"].get<bool>()) << st.dump();
+  for (const int seed : {1, 2}) {
+    const auto dir = fresh_dir("table" + std::to_string(seed));
+    const auto r = run_cli("run --cube-pose random --seed " + std::to_string(seed) +
+                           " --moves \"R U\" --out " + dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    const nlohmann::json s = read_json(dir / "summary.json");
+    EXPECT_TRUE(s["final_checks"]["on_post"].get<bool>()) << s["final_checks"].dump();
+    std::vector<std::string> first;
+    for (const auto& st : s["stages"]) {
+      if (first.size() == 4) break;
+      first.push_back(st["name"].get<std::string>());
+      EXPECT_TRUE(st["physical"].get<bool>()) << st.dump();
+    }
+    EXPECT_THAT(first, ::testing::ElementsAre("find", "refine", "pick up", "localize"));
+    // Against the world's ground truth (diagnosis only): the issue's centimetre, and 2 mm / 1 deg.
+    const nlohmann::json& p = s["pick_up"];
+    EXPECT_EQ(p["arm"].get<std::string>(), seed == 1 ? "arm1" : "arm2");
+    EXPECT_LT(p["found_error_m"].get<double>(), 0.01) << p.dump();
+    EXPECT_LT(p["refined_error_m"].get<double>(), 0.002) << p.dump();
+    EXPECT_LT(p["refined_error_deg"].get<double>(), 1.0) << p.dump();
+    EXPECT_TRUE(p["servo_settled"].get<bool>()) << p.dump();
+    EXPECT_GT(p["servo_s"].get<double>(), 0.0);
   }
-  EXPECT_THAT(first, ::testing::ElementsAre("find", "refine", "pick up", "localize"));
-  // Against the world's ground truth (diagnosis only): the issue's centimetre, and 2 mm / 1 deg.
-  const nlohmann::json& p = s["pick_up"];
-  EXPECT_LT(p["found_error_m"].get<double>(), 0.01) << p.dump();
-  EXPECT_LT(p["refined_error_m"].get<double>(), 0.002) << p.dump();
-  EXPECT_LT(p["refined_error_deg"].get<double>(), 1.0) << p.dump();
-  EXPECT_TRUE(p["servo_settled"].get<bool>()) << p.dump();
-  EXPECT_GT(p["servo_s"].get<double>(), 0.0);
 }
 
 TEST(RunCli, ACubePoseNotOnTheTableIsNamed) {

@@ -60,6 +60,31 @@ TEST(JointPathTrajectory, PassesNearEveryViaPointWithoutStopping) {
     ASSERT_GT(path.sample(t).velocity.norm(), 1e-3) << "stopped at " << t;
 }
 
+// A carry's descent: with the last segment exact, the path comes to rest at the via-point before
+// the goal (it passes through it) and then runs on the straight line to the goal; blended, it
+// cuts into that segment.
+TEST(JointPathTrajectory, AnExactLastSegmentIsFollowedOnItsLineFromRest) {
+  const JointVector a = q(0, 0), b = q(0.6, 0.0), c = q(0.6, -0.1);
+  JointPathOptions exact;
+  exact.exact_last_segment = true;
+  const JointPathTrajectory tr({a, b, c}, limits(1.0), limits(2.0), exact);
+  EXPECT_LT(closest(tr, b), 1e-3);
+  double slowest_near_b = 1e9;
+  for (double t = 0; t <= tr.duration(); t += 1e-3) {
+    const JointSample x = tr.sample(t);
+    if ((x.position - b).norm() < 2e-3)
+      slowest_near_b = std::min(slowest_near_b, x.velocity.norm());
+    if (x.position[1] < -1e-4) {  // on the last segment: on the line from b to c
+      const double f = (x.position - b).dot(c - b) / (c - b).squaredNorm();
+      ASSERT_LT((b + f * (c - b) - x.position).norm(), 1e-6) << t;
+    }
+  }
+  EXPECT_LT(slowest_near_b, 0.1);
+  const JointPathTrajectory blended({a, b, c}, limits(1.0), limits(2.0));
+  EXPECT_GT(closest(blended, b), 1e-3);
+  EXPECT_LT(blended.duration(), tr.duration());
+}
+
 TEST(JointPathTrajectory, KeepsEveryJointWithinItsVelocityAndAccelerationLimits) {
   const std::vector<JointVector> pts{q(0, 0), q(0.3, 0.0, 0.2), q(0.3, 0.4), q(-0.2, 0.5, 0.1),
                                      q(-0.2, 0.5, 0.9)};

@@ -22,9 +22,12 @@ JointVector q(double a, double b) {
   return v;
 }
 
-double path_s(effector::Arm arm, const std::vector<JointVector>& points) {
+// `carry`: a carry's path, which comes straight down its last segment onto the placement.
+double path_s(effector::Arm arm, const std::vector<JointVector>& points, bool carry = false) {
   const control::JointLimits l = control::scaled_joint_limits(model().arms[index(arm)], 1.0);
-  return control::JointPathTrajectory(points, l.velocity, l.acceleration).duration();
+  control::JointPathOptions options;
+  options.exact_last_segment = carry;
+  return control::JointPathTrajectory(points, l.velocity, l.acceleration, options).duration();
 }
 
 SkillStep step(SkillKind kind, effector::Arm arm, const JointVector& target,
@@ -52,7 +55,7 @@ TEST(ExecutionTime, MotionsStartWhereEachArmsLastStepLeftIt) {
   const ExecutionEstimate e = estimate_execution(model().arms, steps, start, t);
   const double reach = path_s(Arm::A1, {start[Arm::A1], q(0.2, 0.1), q(0.45, 0.2)}) + t.reach_s;
   const double release = t.release_s + path_s(Arm::A1, {g1, far});  // from where it opens
-  const double carry = path_s(Arm::A2, {start[Arm::A2], q(0.2, 0.0), g2}) + t.transfer_s;
+  const double carry = path_s(Arm::A2, {start[Arm::A2], q(0.2, 0.0), g2}, true) + t.transfer_s;
   EXPECT_NEAR(e.by_skill_s.at(SkillKind::Reach), reach, 1e-9);
   EXPECT_NEAR(e.by_skill_s.at(SkillKind::Grasp), t.grasp_s, 1e-9);
   EXPECT_NEAR(e.by_skill_s.at(SkillKind::Turn), t.turn_s, 1e-9);
@@ -81,7 +84,7 @@ TEST(ExecutionTime, AReachRouteRightAfterACarryRunsDuringIt) {
     };
   };
   const ExecutionTimes t;
-  const double carry = path_s(Arm::A2, {start[Arm::A2], q(-0.6, -0.4), g2}) + t.transfer_s;
+  const double carry = path_s(Arm::A2, {start[Arm::A2], q(-0.6, -0.4), g2}, true) + t.transfer_s;
   // A route longer than the carry: its excess counts.
   const JointVector far = q(-1.5, 0.9);
   const double route = path_s(Arm::A1, {start[Arm::A1], far, g1});

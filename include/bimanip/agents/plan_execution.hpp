@@ -69,6 +69,10 @@ struct PlanExecutionOptions {
   // 1.8: `campaign --fault-classes jams`, seeds 2 and 6).
   double turn_torque_nm = 1.8;
   double jam_torque_nm = 1.6;  // a stalled turn at this torque is a jam
+  // The Turn's admittance damping about the axis: a free layer turns at (set-point - friction) /
+  // damping. 1.5 (the skill's default) took 1.42 s a quarter turn, 1.0 takes 1.00 s, at the same
+  // torque peaks (0.76 N m on seed 1) and internal forces (6.0 N).
+  double turn_damping_nms = 1.0;
   // What every turn must keep, peaks included, as the wrist sensors see it: the limits the runs'
   // turns are measured against (summary.png, the campaign), not set-points.
   double turn_torque_limit_nm = 2.5;

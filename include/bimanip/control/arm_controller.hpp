@@ -35,7 +35,7 @@ class ArmController {
   void hold();  // stop the motion where the command is, all axes position-controlled
   void move_joints(const JointVector& goal);
   // Through every via-point without stopping (JointPathTrajectory), from where the command is.
-  void move_joint_path(const std::vector<JointVector>& via);
+  void move_joint_path(const std::vector<JointVector>& via, JointPathOptions options = {});
   // Of the last move_joint_path: the via-point (index into `via`) the arm is heading for.
   [[nodiscard]] int path_heading_for() const;
   void move_tool(const Eigen::Isometry3d& T_base_goal, const CartesianLimits& limits,

@@ -4,7 +4,8 @@
 // (the path of Kunz and Stilman's time-optimal trajectory generation, as in MoveIt), timed by a
 // forward-backward pass over the path's length under every joint's velocity and acceleration
 // limits (on a blend, half of each joint's acceleration goes to the turn, half to speeding up or
-// slowing down). Starts and ends at rest. A single segment is the synchronized straight line of
+// slowing down). Starts and ends at rest, and rests at a corner it does not blend (straight back,
+// or into an exact last segment). A single segment is the synchronized straight line of
 // JointTrajectory.
 
 #include <vector>
@@ -19,6 +20,9 @@ struct JointPathOptions {
   // A blend takes at most half of each segment beside it, so a carry's short descent onto its
   // placement stays nearly straight.
   double max_deviation_rad = 0.05;
+  // No blend into the last segment: it is followed on its line (a carry's descent onto its
+  // placement; cutting into it brought the cube down on the post's edge, off its pin).
+  bool exact_last_segment = false;
   double step_rad = 0.001;  // the timing grid along the path
 };
 
@@ -50,7 +54,7 @@ class JointPathTrajectory {
     double s, v, a;
   };
   [[nodiscard]] Progress progress(double t) const;
-  void add_pieces(const std::vector<JointVector>& p, double max_deviation);
+  void add_pieces(const std::vector<JointVector>& p, double max_deviation, bool exact_last);
   void time_path(const JointVector& vmax, const JointVector& amax, double step);
   [[nodiscard]] const Piece& piece_at(double s) const;
   struct Bounds {
@@ -64,6 +68,7 @@ class JointPathTrajectory {
   std::vector<Piece> pieces_;
   std::vector<double> s_, v_, t_;  // the timing grid: path length, speed, time
   std::vector<double> passed_s_;   // where each via-point counts as passed, by index
+  std::vector<double> rest_s_;     // where the path comes to rest: its corners without an arc
   std::vector<int> point_index_;   // of each kept point, its index in the points given
   JointVector goal_ = JointVector::Zero();
 };

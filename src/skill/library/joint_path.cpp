@@ -4,8 +4,9 @@
 
 namespace bimanip::skill::library {
 
-JointPath::JointPath(CellIo& io, Arm arm, skill::ConfigPath path, skill::Signal<double> point)
-    : io_(&io), arm_(arm), path_(std::move(path)), point_(point) {
+JointPath::JointPath(CellIo& io, Arm arm, skill::ConfigPath path, skill::Signal<double> point,
+                     bool exact_last)
+    : io_(&io), arm_(arm), path_(std::move(path)), point_(point), exact_last_(exact_last) {
   if (!path_.empty()) {
     const effector::JointVector q = path_.back();
     T_world_goal_ = io.T_world_base(arm) * io.controller(arm).kinematics().T_base_tool(q);
@@ -17,13 +18,16 @@ skill::Flow JointPath::flow() const {
   const Arm arm = arm_;
   const skill::ConfigPath path = path_;
   const skill::Signal<double> point = point_;
-  return {fmt::format("one joint trajectory through {} via-points, blended past them", path.size()),
+  control::JointPathOptions options;
+  options.exact_last_segment = exact_last_;
+  return {fmt::format("one joint trajectory through {} via-points, blended past them{}",
+                      path.size(), exact_last_ ? " but into the last segment" : ""),
           {point},
           [=](skill::FlowContext& c) {
             auto& ctl = io->controller(arm);
             if (c.entered) {
               c.x.set(point, 0.0);
-              ctl.move_joint_path({path.begin(), path.end()});
+              ctl.move_joint_path({path.begin(), path.end()}, options);
               return;
             }
             c.x.set(point, static_cast<double>(ctl.path_heading_for()));

@@ -20,7 +20,9 @@ class JointPath {
  public:
   // `point` is the internal signal of the via-point the arm is heading for (declared by the
   // skill, one per arm and skill, e.g. "arm1/move/point").
-  JointPath(CellIo& io, Arm arm, skill::ConfigPath path, skill::Signal<double> point);
+  // `exact_last`: the last segment followed on its line (control::JointPathOptions).
+  JointPath(CellIo& io, Arm arm, skill::ConfigPath path, skill::Signal<double> point,
+            bool exact_last = false);
 
   // The flow: command the whole path on entry, then follow which point it is heading for.
   [[nodiscard]] skill::Flow flow() const;
@@ -35,6 +37,7 @@ class JointPath {
   Arm arm_;
   skill::ConfigPath path_;
   skill::Signal<double> point_;
+  bool exact_last_;
   Eigen::Isometry3d T_world_goal_;  // the tool at the last point, by the model's kinematics
 };
 

@@ -79,10 +79,12 @@ SkillDefinition move_skill() {
         p.boolean("frame_corrected") && offset && offset->norm() >= p.real("min_frame_shift_m");
     const skill::ConfigPath points =
         correct ? shifted(io, arm, p.path("path"), *offset) : p.path("path");
+    // A placing carry comes straight down its last segment onto the support.
     const JointPath path(
         io, arm, points,
         io.space()->declare<double>(prefix + "/move/point", "", SignalOrigin::Internal,
-                                    "the via-point of Move the arm is heading for"));
+                                    "the via-point of Move the arm is heading for"),
+        p.boolean("place"));
     auto a = std::make_shared<Automaton>(fmt::format("{}.move", prefix), io.space(),
                                          "joint-space motion through via-points");
     if (width >= 0) a->mode("jaws", "set the jaw width");
