@@ -158,30 +158,40 @@ void JointPathTrajectory::time_path(const JointVector& vmax, const JointVector& 
     t_ = {0.0};
     return;
   }
-  // At least two steps: the speed between them is what the first and last steps, from and to
-  // rest, are timed by.
-  const auto n = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(total / step)));
-  const double h = total / static_cast<double>(n);
-  s_.resize(n + 1);
+  // The grid: each stretch between rests (the ends, the corners without an arc) on its own, with
+  // a point exactly at each rest. At least two steps a stretch: the speed between them is what
+  // its first and last steps, from and to rest, are timed by.
+  std::vector<double> rests{0.0};
+  for (const double r : rest_s_)
+    if (r > rests.back() && r < total) rests.push_back(r);
+  rests.push_back(total);
+  s_ = {0.0};
+  std::vector<bool> at_rest{true};
+  for (std::size_t k = 0; k + 1 < rests.size(); ++k) {
+    const double len = rests[k + 1] - rests[k];
+    const auto m = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(len / step)));
+    for (std::size_t i = 1; i <= m; ++i) {
+      s_.push_back(i == m ? rests[k + 1] : rests[k] + len * static_cast<double>(i) / m);
+      at_rest.push_back(i == m);
+    }
+  }
+  const std::size_t n = s_.size() - 1;
   v_.assign(n + 1, 0.0);
   t_.assign(n + 1, 0.0);
-  for (std::size_t i = 0; i <= n; ++i) s_[i] = h * static_cast<double>(i);
-  s_[n] = total;
-  std::vector<double> accel(n);  // over step i: from s_[i] to s_[i + 1]
+  std::vector<double> accel(n), h(n);  // over step i: from s_[i] to s_[i + 1]
   std::vector<double> limit(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
+    h[i] = s_[i + 1] - s_[i];
     const Bounds b = bounds(s_[i], s_[i + 1], vmax, amax);
     accel[i] = b.accel;
-    limit[i + 1] = i + 1 < n ? b.speed : 0.0;
-    if (i > 0) limit[i] = std::min(limit[i], b.speed);
+    limit[i + 1] = at_rest[i + 1] ? 0.0 : b.speed;
+    if (i > 0 && !at_rest[i]) limit[i] = std::min(limit[i], b.speed);
   }
-  for (const double r : rest_s_)
-    limit[std::min(n, static_cast<std::size_t>(std::lround(r / h)))] = 0.0;
   for (std::size_t i = 1; i < n; ++i)
-    v_[i] = std::min(limit[i], std::sqrt(v_[i - 1] * v_[i - 1] + 2 * accel[i - 1] * h));
+    v_[i] = std::min(limit[i], std::sqrt(v_[i - 1] * v_[i - 1] + 2 * accel[i - 1] * h[i - 1]));
   for (std::size_t i = n - 1; i > 0; --i)
-    v_[i] = std::min(v_[i], std::sqrt(v_[i + 1] * v_[i + 1] + 2 * accel[i] * h));
-  for (std::size_t i = 1; i <= n; ++i) t_[i] = t_[i - 1] + 2 * h / (v_[i - 1] + v_[i]);
+    v_[i] = std::min(v_[i], std::sqrt(v_[i + 1] * v_[i + 1] + 2 * accel[i] * h[i]));
+  for (std::size_t i = 1; i <= n; ++i) t_[i] = t_[i - 1] + 2 * h[i - 1] / (v_[i - 1] + v_[i]);
 }
 
 // Where along the path, how fast, at time t (constant path acceleration over each grid step).

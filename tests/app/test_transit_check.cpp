@@ -260,6 +260,7 @@ TEST(TransitCheck, ARunGoesAroundAnObstacleBoxOnItsRoute) {
 // A box where the route must go (its first point, the pre-approach pose): no way around it, so the
 // transit is never sent and the run ends there, naming it; the arm never came near the box.
 TEST(TransitCheck, ARouteIntoABoxIsNeverSent) {
+  planning::seed_planner_rng(1);  // any reroute on the way reproduced
   const task::PlanResult plan = plan_of("R");
   ASSERT_TRUE(plan.plan.feasible) << plan.plan.reason;
   const BoxRun blocked = run_with_box(plan, box_on_a_route(plan.steps, 1.0), true);

@@ -70,8 +70,13 @@ TEST(JointPathTrajectory, AnExactLastSegmentIsFollowedOnItsLineFromRest) {
   const JointPathTrajectory tr({a, b, c}, limits(1.0), limits(2.0), exact);
   EXPECT_LT(closest(tr, b), 1e-3);
   double slowest_near_b = 1e9;
+  JointVector v_before = JointVector::Zero();
   for (double t = 0; t <= tr.duration(); t += 1e-3) {
     const JointSample x = tr.sample(t);
+    // Through the corner within the joints' acceleration (2 rad/s^2): at rest there, not turned
+    // at speed (a rest a grid step off the corner turned it at 0.045 rad/s in one step).
+    ASSERT_LT((x.velocity - v_before).cwiseAbs().maxCoeff(), 2.0 * 1e-3 * 1.05) << t;
+    v_before = x.velocity;
     if ((x.position - b).norm() < 2e-3)
       slowest_near_b = std::min(slowest_near_b, x.velocity.norm());
     if (x.position[1] < -1e-4) {  // on the last segment: on the line from b to c
