@@ -19,11 +19,7 @@ using effector::PerArm;
 class ViaPlanner {
  public:
   ViaPlanner(const robot::CellModel& cell, const ViaPointOptions& o)
-      : cell_(&cell),
-        o_(o),
-        kin_{{robot::ArmKinematics(cell.arms[0]), robot::ArmKinematics(cell.arms[1])}},
-        cell_kinematics_(cell),
-        oracle_(cell_kinematics_, kLookClearanceM) {}
+      : cell_(&cell), o_(o), cell_kinematics_(cell), oracle_(cell_kinematics_, kLookClearanceM) {}
 
   void fill(std::vector<SkillStep>& steps) {
     for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -51,8 +47,6 @@ class ViaPlanner {
           break;
       }
       last_[s.arm] = s;
-      standing_[s.arm] =
-          s.skill == SkillKind::Release && !s.via.empty() ? s.via.back() : s.q_target;
     }
   }
 
@@ -64,8 +58,8 @@ class ViaPlanner {
   [[nodiscard]] std::optional<JointVector> ik(Arm arm, const Eigen::Isometry3d& T_world_tool,
                                               const JointVector& seed,
                                               robot::IkFailure* failure = nullptr) const {
-    return kin_[arm].inverse_nearest(cell_->T_world_base[index(arm)].inverse() * T_world_tool, seed,
-                                     failure);
+    return kin(arm).inverse_nearest(cell_->T_world_base[index(arm)].inverse() * T_world_tool, seed,
+                                    failure);
   }
 
   [[nodiscard]] JointVector require(Arm arm, const Eigen::Isometry3d& T, const JointVector& seed,
@@ -79,6 +73,18 @@ class ViaPlanner {
     return *q;
   }
 
+  [[nodiscard]] const robot::ArmKinematics& kin(Arm arm) const {
+    return cell_kinematics_.arm(index(arm));
+  }
+
+  // Where the arm's last step left it: a Release at the end of its way out.
+  [[nodiscard]] std::optional<JointVector> standing(Arm arm) const {
+    const std::optional<SkillStep>& last = last_[arm];
+    if (!last) return std::nullopt;
+    return last->skill == SkillKind::Release && !last->via.empty() ? last->via.back()
+                                                                   : last->q_target;
+  }
+
   // The pre-grasp pose, which the step cannot do without, or the look pose beside it.
   [[nodiscard]] JointVector route_end(const SkillStep& s) const {
     const Eigen::Isometry3d T_pre = back_off(s, o_.pre_grasp_offset_m);
@@ -88,10 +94,10 @@ class ViaPlanner {
     // clear of the other arm where its last step left it (arm1's look pose met arm2's gripper on
     // seed 1 where the look from the pre-grasp pose was out of reach).
     const Eigen::Translation3d side(robot::eye_on_approach_axis(cell_->arms[index(s.arm)]));
-    const auto look = robot::straight_line_in_reach(kin_[s.arm], cell_->T_world_base[index(s.arm)],
+    const auto look = robot::straight_line_in_reach(kin(s.arm), cell_->T_world_base[index(s.arm)],
                                                     pre, T_pre * side);
     if (!look) return pre;
-    const std::optional<JointVector>& other = standing_[effector::other(s.arm)];
+    const std::optional<JointVector> other = standing(effector::other(s.arm));
     if (!other) return *look;
     const bool clear = s.arm == Arm::A1 ? oracle_.arms_clear(*look, *other, nullptr)
                                         : oracle_.arms_clear(*other, *look, nullptr);
@@ -155,7 +161,7 @@ class ViaPlanner {
       s.via.push_back(q0);
       const Eigen::Isometry3d T1 = up * s.T_world_tool;
       const auto path =
-          carry_line(kin_[s.arm], cell_->T_world_base[index(s.arm)], T0, T1, q0, false);
+          carry_line(kin(s.arm), cell_->T_world_base[index(s.arm)], T0, T1, q0, false);
       if (path) s.via.insert(s.via.end(), path->begin(), path->end());
     }
     s.via.push_back(require(s.arm, up * s.T_world_tool, s.q_target, "carry_reachable"));
@@ -168,11 +174,9 @@ class ViaPlanner {
 
   const robot::CellModel* cell_;
   ViaPointOptions o_;
-  PerArm<robot::ArmKinematics> kin_;
   robot::CellKinematics cell_kinematics_;
   CellGraspOracle oracle_;
   PerArm<std::optional<SkillStep>> last_;
-  PerArm<std::optional<JointVector>> standing_;  // where each arm's last step left it
   std::size_t step_ = 0;
 };
 
