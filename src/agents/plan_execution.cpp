@@ -120,7 +120,7 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
       c.parameters.set("path", config_path(step.via))
           .set("holding", true)
           .set("frame_corrected", options_.look_before_grasp)
-          .set("place", true)
+          .set("place", step.supported)
           .set("place_force_n", 8.0)
           .set("max_force_n", options_.max_contact_force_n);
       break;
@@ -234,6 +234,7 @@ bool PlanExecution::check_transit(const task::SkillStep& step, Phase& p) {
   if (carry) {
     q.cube = TransitQuery::Cube::Carried;
     q.T_tool_cube = step.T_world_tool.inverse() * step.T_world_cube;  // the grip held throughout
+    q.placing = step.supported;
   } else if (holding_[other(step.arm)]) {
     q.cube = TransitQuery::Cube::HeldByOther;  // where the holder's last step put its tool
     q.T_tool_cube = planned_tool_[other(step.arm)].inverse() * step.T_world_cube;
@@ -269,6 +270,7 @@ void PlanExecution::route_during_carry(const task::SkillStep& carry, Phase& p) {
   q.other_jaw_width_m = carrier.gripper.width_m;
   q.cube = TransitQuery::Cube::HeldByOther;
   q.T_tool_cube = carry.T_world_tool.inverse() * carry.T_world_cube;
+  q.placing = carry.supported;
   const TransitPath together = options_.transit_checker(q);
   if (together.blocked) {
     ++during_carry_[1];

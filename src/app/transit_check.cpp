@@ -100,26 +100,25 @@ void TransitCheck::set_scene(const agents::TransitQuery& q, bool cube_meets_post
 control::JointPathTrajectory TransitCheck::trajectory(effector::Arm arm,
                                                       const effector::JointVector& start,
                                                       const std::vector<effector::JointVector>& via,
-                                                      bool carry) const {
+                                                      bool placing) const {
   std::vector<effector::JointVector> points{start};
   points.insert(points.end(), via.begin(), via.end());
-  // The blends' shape depends on the via-points alone; the limits only time it. A carry comes
-  // straight down onto its placement (Move's `place`).
+  // The blends' shape depends on the via-points alone; the limits only time it. A placing carry
+  // comes straight down onto its support (Move's `place`).
   const control::JointLimits l =
       control::scaled_joint_limits(model_.arms[static_cast<std::size_t>(index(arm))], 1.0);
   control::JointPathOptions options;
-  options.exact_last_segment = carry;
+  options.exact_last_segment = placing;
   return {points, l.velocity, l.acceleration, options};
 }
 
 std::optional<TransitCheck::Finding> TransitCheck::meets(
     const agents::TransitQuery& q, const std::vector<effector::JointVector>& via,
     bool whole_scene) {
-  const control::JointPathTrajectory traj =
-      trajectory(q.arm, q.start, via, q.cube == Cube::Carried);
-  // A carry's descent: heading for its last point, the placement.
-  const int descent =
-      q.cube == Cube::Carried ? static_cast<int>(via.size()) : static_cast<int>(via.size()) + 1;
+  const bool placing = q.cube == Cube::Carried && q.placing;
+  const control::JointPathTrajectory traj = trajectory(q.arm, q.start, via, placing);
+  // A placing carry's descent: heading for its last point, the placement.
+  const int descent = placing ? static_cast<int>(via.size()) : static_cast<int>(via.size()) + 1;
   const std::array<Samples, 2> parts = sampled(traj, q.start, descent);
   const planning::PlannerOptions checks;
   for (std::size_t k = 0; k < 2; ++k) {
@@ -144,14 +143,15 @@ std::optional<TransitCheck::Finding> TransitCheck::meets(
   return std::nullopt;
 }
 
-// To the goal (for a carry the point above the placement, then its descent) in the whole scene;
-// the path as it will be followed checked again. A carry that starts from the post (its start
-// too near it) is planned with the post allowed.
+// To the goal (for a placing carry the point above the placement, then its descent) in the whole
+// scene; the path as it will be followed checked again. A carry that starts from the post (its
+// start too near it) is planned with the post allowed.
 std::optional<std::vector<effector::JointVector>> TransitCheck::around(
     const agents::TransitQuery& q) {
   const bool carry = q.cube == Cube::Carried;
+  const bool placing = carry && q.placing;
   const effector::JointVector goal =
-      carry && q.via.size() >= 2 ? q.via[q.via.size() - 2] : q.via.back();
+      placing && q.via.size() >= 2 ? q.via[q.via.size() - 2] : q.via.back();
   if (carry) {
     set_scene(q, true);
     if (!scene_.collision_free(q.arm, q.start)) set_scene(q, false);
@@ -161,7 +161,7 @@ std::optional<std::vector<effector::JointVector>> TransitCheck::around(
     planning_ms_ += r.planning_ms;
     if (!r.success) return std::nullopt;
     std::vector<effector::JointVector> via(r.path.begin() + 1, r.path.end());
-    if (carry) via.push_back(q.via.back());
+    if (placing) via.push_back(q.via.back());
     if (!meets(q, via, true)) return via;
   }
   return std::nullopt;
@@ -176,7 +176,7 @@ std::optional<std::vector<effector::JointVector>> TransitCheck::around(
 std::optional<std::string> TransitCheck::together(const agents::TransitQuery& q) {
   const effector::Arm other = effector::other(q.arm);
   const control::JointPathTrajectory mine = trajectory(q.arm, q.start, q.via, false);
-  const control::JointPathTrajectory theirs = trajectory(other, q.other, q.other_via, true);
+  const control::JointPathTrajectory theirs = trajectory(other, q.other, q.other_via, q.placing);
   const Samples a = sampled(mine, q.start, static_cast<int>(q.via.size()) + 1)[0];
   const Samples b = sampled(theirs, q.other, static_cast<int>(q.other_via.size()) + 1)[0];
   scene_.set_arms_only(true);

@@ -41,10 +41,10 @@ class TransitCheck {
   std::optional<std::vector<effector::JointVector>> around(const agents::TransitQuery& q);
   // Two arms moving at once (TransitQuery::other_via): what they would come too near, if anything.
   std::optional<std::string> together(const agents::TransitQuery& q);
-  // `carry`: its last segment exact, as a placing carry runs it.
+  // `placing`: its last segment exact, as a carry onto a support runs it.
   [[nodiscard]] control::JointPathTrajectory trajectory(
       effector::Arm arm, const effector::JointVector& start,
-      const std::vector<effector::JointVector>& via, bool carry) const;
+      const std::vector<effector::JointVector>& via, bool placing) const;
 
   robot::CellModel model_;
   sim::PlanningScene scene_;

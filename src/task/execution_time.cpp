@@ -36,15 +36,15 @@ ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
       control::scaled_joint_limits(arms[1], times.joint_speed_scale)};
   effector::PerArm<JointVector> q = start;
   // The joint motion from where the arm is through the via-points, the arm left at the last.
-  // A carry comes straight down onto its placement (the Move skill's `place`).
+  // A carry comes straight down onto a support (the Move skill's `place`).
   const auto motion = [&](effector::Arm a, const std::vector<JointVector>& via,
-                          bool carry = false) {
+                          bool places = false) {
     if (via.empty()) return 0.0;
     std::vector<JointVector> points{q[a]};
     points.insert(points.end(), via.begin(), via.end());
     q[a] = via.back();
     control::JointPathOptions options;
-    options.exact_last_segment = carry;
+    options.exact_last_segment = places;
     return control::JointPathTrajectory(points, limits[a].velocity, limits[a].acceleration, options)
         .duration();
   };
@@ -70,7 +70,7 @@ ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
         t = times.release_s + motion(s.arm, s.via);
         break;
       case SkillKind::Transfer:
-        t = motion(s.arm, s.via, true) + times.transfer_s;
+        t = motion(s.arm, s.via, s.supported) + times.transfer_s;
         q[s.arm] = s.q_target;
         break;
       case SkillKind::Turn:  // a half turn runs as two quarter-turn skills

@@ -41,6 +41,7 @@ SkillStep step(SkillKind kind, StepPurpose purpose, Arm arm, const GraspId& g, c
   s.T_world_tool = T_world_tool;
   s.approach_world = T_world_tool.linear().col(2);
   s.T_world_cube = T_world_cube;
+  s.supported = true;  // on the table, then on the post
   return s;
 }
 

@@ -147,6 +147,7 @@ class SkillWriter {
     s.T_world_tool = cell_.oracle().forward(arm, s.q_target);
     s.grasp = cell_.state(state).grasp;  // what Reach and Release approach and leave
     s.T_world_cube = cell_.T_world_cube(cell_.state(state).placement);
+    s.supported = cell_.supported(cell_.state(state).placement);
     return s;
   }
 

@@ -33,7 +33,9 @@ class ViaPlanner {
           // From the arm's start pose, twice as far back first: the motion straight to the far
           // point swept the gripper through the other arm holding the cube at the turning site.
           if (!last) add_if_reachable(s, 2 * o_.reach_far_m);
-          add_far_point(s);
+          // A route comes round at the far distance already: from its last waypoint straight on
+          // to the route's end (a stop at the far point and back out cost 0.4 s a Reach).
+          if (s.via.empty()) add_far_point(s);
           s.via.push_back(route_end(s));
           break;
         case SkillKind::Release:
@@ -128,9 +130,9 @@ class ViaPlanner {
     const Eigen::AngleAxisd swing(Eigen::Quaterniond::FromTwoVectors(z0, z1));
     const int n = static_cast<int>(std::ceil(swing.angle() / (M_PI / 6)));
     std::vector<JointVector> route;
-    JointVector q = from->q_target;
     for (int k = 1; k < n; ++k) {
       const double t = static_cast<double>(k) / n;
+      const JointVector straight = (1 - t) * from->q_target + t * s.q_target;
       const Eigen::Matrix3d R = Eigen::AngleAxisd(t * swing.angle(), swing.axis()) * R0;
       const Eigen::Vector3d centre =
           (1 - t) * from->T_world_tool.translation() + t * s.T_world_tool.translation();
@@ -139,32 +141,37 @@ class ViaPlanner {
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
         T.linear() = R * Eigen::AngleAxisd(roll * M_PI / 6, Eigen::Vector3d::UnitZ());
         T.translation() = centre - o_.reach_far_m * R.col(2);
-        const auto next = ik(s.arm, T, q);
-        if (next &&
-            (!best || (*next - q).cwiseAbs().maxCoeff() < (*best - q).cwiseAbs().maxCoeff()))
+        const auto next = ik(s.arm, T, straight);
+        if (next && (!best || (*next - straight).cwiseAbs().maxCoeff() <
+                                  (*best - straight).cwiseAbs().maxCoeff()))
           best = next;
       }
       if (!best) return;
-      q = *best;
-      route.push_back(q);
+      route.push_back(*best);
     }
     s.via.insert(s.via.end(), route.begin(), route.end());
   }
 
-  // Lift, across on the straight line (and the shortest rotation) between the two lifted tool
-  // poses, carry above the placement, place. Straight where a waypoint is out of reach.
+  // Lift off a support, across on the straight line (and the shortest rotation) between the two
+  // tool poses, and down onto a support: the lift and the descent only where the cube stands on
+  // one (from->supported, s.supported), the way between mid-air placements straight. Straight in
+  // the joints where a waypoint is out of reach.
   void add_carry(SkillStep& s, const std::optional<SkillStep>& from) {
     const Eigen::Translation3d up(0, 0, o_.carry_lift_m);
+    const Eigen::Isometry3d T1 = s.supported ? up * s.T_world_tool : s.T_world_tool;
     if (from) {
-      const Eigen::Isometry3d T0 = up * from->T_world_tool;
-      const JointVector q0 = require(s.arm, T0, from->q_target, "lift_reachable");
-      s.via.push_back(q0);
-      const Eigen::Isometry3d T1 = up * s.T_world_tool;
+      Eigen::Isometry3d T0 = from->T_world_tool;
+      JointVector q0 = from->q_target;
+      if (from->supported) {
+        T0 = up * T0;
+        q0 = require(s.arm, T0, q0, "lift_reachable");
+        s.via.push_back(q0);
+      }
       const auto path =
           carry_line(kin(s.arm), cell_->T_world_base[index(s.arm)], T0, T1, q0, false);
       if (path) s.via.insert(s.via.end(), path->begin(), path->end());
     }
-    s.via.push_back(require(s.arm, up * s.T_world_tool, s.q_target, "carry_reachable"));
+    if (s.supported) s.via.push_back(require(s.arm, T1, s.q_target, "carry_reachable"));
     s.via.push_back(s.q_target);
   }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "app/transit_check.hpp"
 #include "bimanip/agents/lock_step.hpp"
 #include "bimanip/control/joint_path_trajectory.hpp"
@@ -55,7 +57,7 @@ agents::TransitQuery seed48_carry() {
 
 // An independent check of what the arm will do: the blended trajectory at 1 ms, the scene as the
 // query has it; the other arm's pairs only, or with `world` the table and the post too until a
-// carry heads down to the placement (which brings the cube onto the post).
+// placing carry heads down to the placement (which brings the cube onto the post).
 bool followed_path_clear(const agents::TransitQuery& q, const std::vector<JointVector>& via,
                          bool world = false) {
   sim::PlanningScene scene(model());
@@ -71,8 +73,11 @@ bool followed_path_clear(const agents::TransitQuery& q, const std::vector<JointV
   points.insert(points.end(), via.begin(), via.end());
   const control::JointLimits l =
       control::scaled_joint_limits(model().arms[static_cast<std::size_t>(index(q.arm))], 1.0);
-  const control::JointPathTrajectory traj(points, l.velocity, l.acceleration);
-  const int descent = static_cast<int>(points.size()) - (carry ? 1 : 0);
+  const bool placing = carry && q.placing;
+  control::JointPathOptions options;
+  options.exact_last_segment = placing;
+  const control::JointPathTrajectory traj(points, l.velocity, l.acceleration, options);
+  const int descent = static_cast<int>(points.size()) - (placing ? 1 : 0);
   for (double t = 0; t <= traj.duration(); t += 0.001) {
     scene.set_arms_only(!world || traj.heading_for(t) >= descent);
     if (!scene.collision_free(q.arm, traj.sample(t).position)) return false;
@@ -94,6 +99,25 @@ TEST(TransitCheck, ACarryThatWouldMeetTheOtherArmIsSentAroundIt) {
   EXPECT_TRUE(followed_path_clear(q, p.via));
   EXPECT_TRUE(followed_path_clear(q, p.via, true));  // nor the table or the post on the way
   EXPECT_GT(check.planning_ms(), 0.0);
+}
+
+// Between mid-air placements a carry has no descent: checked against the whole scene to its end,
+// and rerouted to its end.
+TEST(TransitCheck, ACarryBetweenMidAirPlacementsIsCheckedAndReroutedToItsEnd) {
+  planning::seed_planner_rng(48);
+  agents::TransitQuery q = seed48_carry();
+  q.placing = false;
+  ASSERT_FALSE(followed_path_clear(q, q.via));
+  app::TransitCheck check(model());
+  const agents::TransitPath p = check(q);
+  EXPECT_TRUE(p.rerouted) << p.detail;
+  ASSERT_GE(p.via.size(), 1u);
+  EXPECT_TRUE(p.via.back().isApprox(q.via.back()));
+  // Its last point is the RRT's goal: no plan's point before it is kept for a descent.
+  EXPECT_TRUE(std::none_of(p.via.begin(), p.via.end() - 1, [&](const JointVector& x) {
+    return x.isApprox(q.via[q.via.size() - 2]);
+  }));
+  EXPECT_TRUE(followed_path_clear(q, p.via, true));
 }
 
 TEST(TransitCheck, AClearCarryIsSentAsPlanned) {

@@ -22,11 +22,11 @@ JointVector q(double a, double b) {
   return v;
 }
 
-// `carry`: a carry's path, which comes straight down its last segment onto the placement.
-double path_s(effector::Arm arm, const std::vector<JointVector>& points, bool carry = false) {
+// `placing`: a carry's path onto a support, which comes straight down its last segment.
+double path_s(effector::Arm arm, const std::vector<JointVector>& points, bool placing = false) {
   const control::JointLimits l = control::scaled_joint_limits(model().arms[index(arm)], 1.0);
   control::JointPathOptions options;
-  options.exact_last_segment = carry;
+  options.exact_last_segment = placing;
   return control::JointPathTrajectory(points, l.velocity, l.acceleration, options).duration();
 }
 
@@ -37,6 +37,7 @@ SkillStep step(SkillKind kind, effector::Arm arm, const JointVector& target,
   s.arm = arm;
   s.q_target = target;
   s.via = std::move(via);
+  s.supported = kind == SkillKind::Transfer;  // a carry onto the post unless a test says not
   return s;
 }
 
@@ -69,6 +70,23 @@ TEST(ExecutionTime, MotionsStartWhereEachArmsLastStepLeftIt) {
       estimate_execution(model().arms, steps, start, t).by_skill_s.at(SkillKind::Reach) - t.reach_s;
   EXPECT_GE(slow, 1.41 * (reach - t.reach_s));
   EXPECT_LE(slow, 2.0 * (reach - t.reach_s) + 1e-9);
+}
+
+// A carry between mid-air placements has no descent: it blends into its last segment, where one
+// onto a support stops at the corner first.
+TEST(ExecutionTime, ACarryOntoASupportStopsBeforeItsDescentAndOneInMidAirDoesNot) {
+  using effector::Arm;
+  const effector::PerArm<JointVector> start{q(0, 0), q(0.1, 0.1)};
+  const JointVector g2 = q(0.4, -0.2);
+  SkillStep carry = step(SkillKind::Transfer, Arm::A2, g2, {q(0.3, 0.0), g2});
+  const ExecutionTimes t;
+  const std::vector<JointVector> points{start[Arm::A2], q(0.3, 0.0), g2};
+  const double placing = estimate_execution(model().arms, {carry}, start, t).total_s;
+  EXPECT_NEAR(placing, path_s(Arm::A2, points, true) + t.transfer_s, 1e-9);
+  carry.supported = false;
+  const double mid_air = estimate_execution(model().arms, {carry}, start, t).total_s;
+  EXPECT_NEAR(mid_air, path_s(Arm::A2, points, false) + t.transfer_s, 1e-9);
+  EXPECT_LT(mid_air, placing - 0.05);
 }
 
 // The other arm's Reach right after a carry runs its route during it: only the route's part that

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "bimanip/robot/arm_kinematics.hpp"
 #include "bimanip/task/manipulation_planner.hpp"
 #include "bimanip/task/planner_setup.hpp"
@@ -29,12 +31,13 @@ Eigen::Isometry3d tool_at(Arm arm, const JointVector& q) {
          robot::ArmKinematics(model.arms[index(arm)]).T_base_tool(q);
 }
 
-TEST(ViaPoints, ReachEndsAtItsPreGraspPoseAndCarriesEndAtThePlacement) {
+TEST(ViaPoints, ReachEndsAtItsPreGraspPoseAndCarriesLiftAndLandOnlyAtASupport) {
   const ViaPointOptions o;
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     std::vector<SkillStep> steps = planned_steps(seed);
     add_via_points(setup().kinematics().model(), steps, o);
-    int reaches = 0, carries = 0;
+    int reaches = 0, carries = 0, mid_air = 0;
+    effector::PerArm<const SkillStep*> last{nullptr, nullptr};
     for (const SkillStep& s : steps) {
       if (s.skill == SkillKind::Reach) {
         ++reaches;
@@ -47,19 +50,31 @@ TEST(ViaPoints, ReachEndsAtItsPreGraspPoseAndCarriesEndAtThePlacement) {
       }
       if (s.skill == SkillKind::Transfer) {
         ++carries;
-        ASSERT_GE(s.via.size(), 2U);
+        ASSERT_GE(s.via.size(), s.supported ? 2U : 1U);
         EXPECT_TRUE(s.via.back().isApprox(s.q_target));
-        // The point before the placement is carry_lift_m straight above it.
-        const Eigen::Vector3d above = tool_at(s.arm, s.via[s.via.size() - 2]).translation();
-        EXPECT_NEAR((above - s.T_world_tool.translation()).z(), o.carry_lift_m, 1e-6);
-        EXPECT_LT((above - s.T_world_tool.translation()).head<2>().norm(), 1e-6);
+        // Onto a support, the point before the placement is carry_lift_m straight above it; off
+        // one, the first point is that far above where the holder took the cube. In mid-air,
+        // neither: the line goes straight from one placement to the other.
+        const auto lifted = [&](const JointVector& q, const Eigen::Isometry3d& T) {
+          const Eigen::Vector3d d = tool_at(s.arm, q).translation() - T.translation();
+          return std::abs(d.z() - o.carry_lift_m) < 1e-6 && d.head<2>().norm() < 1e-6;
+        };
+        if (s.via.size() >= 2) {
+          EXPECT_EQ(lifted(s.via[s.via.size() - 2], s.T_world_tool), s.supported);
+        }
+        const SkillStep* before = last[s.arm];
+        ASSERT_NE(before, nullptr);
+        EXPECT_EQ(lifted(s.via.front(), before->T_world_tool), before->supported);
+        if (!s.supported && !before->supported) ++mid_air;
       }
+      last[s.arm] = &s;
       if (s.skill == SkillKind::Grasp || s.skill == SkillKind::Turn) {
         EXPECT_TRUE(s.via.empty());
       }
     }
     EXPECT_GT(reaches, 0);
-    EXPECT_GT(carries, 0);
+    EXPECT_GT(carries, mid_air);
+    EXPECT_GT(mid_air, 0);
   }
 }
 
@@ -117,6 +132,42 @@ TEST(ViaPoints, AReleaseLeavesToItsFarPointUnlessItIsASlide) {
     ++far;
   }
   EXPECT_GT(far, 0);
+}
+
+// A route from a Release round to the next grasp: each waypoint's roll is the one nearest the
+// straight joint line between the two grasps, so the wrist turns one way (it swung 0.5 rad back
+// before 1.5 rad forward on seed 1); from its last waypoint it goes on to its end without the far
+// point on the new approach (a stop there and back out), which only a Reach without a route has.
+TEST(ViaPoints, ARouteTurnsTheWristOneWayAndSkipsTheFarPoint) {
+  const ViaPointOptions o;
+  int routes = 0;
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    std::vector<SkillStep> steps = planned_steps(seed);
+    add_via_points(setup().kinematics().model(), steps, o);
+    effector::PerArm<const SkillStep*> last{nullptr, nullptr};
+    for (const SkillStep& s : steps) {
+      const SkillStep* before = last[s.arm];
+      last[s.arm] = &s;
+      if (s.skill != SkillKind::Reach || before == nullptr || before->skill != SkillKind::Release ||
+          s.via.size() < 2)
+        continue;
+      ++routes;
+      const double q6_from = before->q_target[5], q6_to = s.q_target[5];
+      for (std::size_t k = 0; k + 1 < s.via.size(); ++k) {
+        // Within a roll step of the wrist's straight way from one grasp to the other.
+        EXPECT_GE(s.via[k][5], std::min(q6_from, q6_to) - M_PI / 6) << "step " << k;
+        EXPECT_LE(s.via[k][5], std::max(q6_from, q6_to) + M_PI / 6) << "step " << k;
+        const Eigen::Vector3d back =
+            s.T_world_tool.translation() - tool_at(s.arm, s.via[k]).translation();
+        const bool far = back.normalized().dot(s.T_world_tool.linear().col(2)) > 1 - 1e-6 &&
+                         std::abs(back.norm() - o.reach_far_m) < 1e-6;
+        if (far) {
+          EXPECT_EQ(s.via.size(), 2U) << "a far point with a route";
+        }
+      }
+    }
+  }
+  EXPECT_GT(routes, 3);
 }
 
 TEST(ViaPoints, AnUnreachablePreGraspNamesTheStepAndTheCheck) {

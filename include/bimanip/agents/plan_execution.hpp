@@ -44,6 +44,9 @@ struct TransitQuery {
   // Carried or held: the cube in its holder's tool frame; standing: where it stands. A carry's
   // last via-point puts the cube down (its descent is checked against the other arm only).
   Eigen::Isometry3d T_tool_cube = Eigen::Isometry3d::Identity();
+  // The carry (the mover's, or with other_via the other arm's) ends with its descent onto a
+  // support (task::SkillStep::supported); between mid-air placements it has none.
+  bool placing = true;
   Eigen::Isometry3d T_world_cube = Eigen::Isometry3d::Identity();
 };
 // The via-points to send, whether they are not the plan's, and what the check found (empty: the

@@ -53,7 +53,9 @@ struct SkillStep {
   // (the other arm, same start_s), the face turning by the sum; made after it instead, the
   // result is the same.
   bool with_previous = false;
-  // Turn: the cube rests on a support meanwhile (the post at home, CubeSite::supported).
+  // The cube rests on a support (the post at home, CubeSite::supported) at the step's end: a
+  // Turn's meanwhile, a Transfer's where it puts the cube down (it lifts off one where the
+  // holder's step before left it on one).
   bool supported = false;
   // Where the cube is planned to be at the step's end (Transfer: where the holder puts it; Reach:
   // where its goal expects the cube; Turn: where it is turned).

@@ -2,16 +2,19 @@
 // The joint via-points of a plan's motions, from the cell model's kinematics alone (no simulator):
 // the routes that keep open jaws out of the cube and the way a held cube is carried. Each
 // SkillStep's `via` is filled in; the skills that run the steps go through them in order:
-// - Reach: from the arm's previous grasp round to the far point of the new one (waypoints at
-//   reach_far_m from a centre moving between the two grasp points, about every 30 degrees of
-//   tool rotation), then the far point, then the pre-grasp pose (pre_grasp_offset_m back along
-//   the approach) or the look pose beside it last. A single joint motion between two grasps of
+// - Reach: from the arm's previous grasp round to the new one (waypoints at reach_far_m from a
+//   centre moving between the two grasp points, about every 30 degrees of tool rotation, each at
+//   the roll about the approach nearest the straight joint line between the two grasps), then
+//   the pre-grasp pose (pre_grasp_offset_m back along the approach) or the look pose beside it
+//   last; without such a route (from a far pose, or a swing under 30 degrees), the far point
+//   reach_far_m back along the approach first. A single joint motion between two grasps of
 //   different sides swings the open jaws through the cube.
 // - Release: after the retreat to the pre-grasp pose, the far point (out of the way of a carry
 //   by the other arm); none for a slide, which comes straight back.
-// - Transfer: up from where the cube is (carry_lift_m), across by waypoints on the straight
-//   line between the lifted poses (every 3 cm or 20 degrees), and down onto the placement
-//   (q_target last): a cube slid across its support would be dragged out of the jaws.
+// - Transfer: by waypoints on the straight line between the two tool poses (every 3 cm or 20
+//   degrees) to the placement (q_target last); up first (carry_lift_m) where the cube stood on a
+//   support, and straight down last onto one: a cube slid across its support would be dragged
+//   out of the jaws. Between mid-air placements, neither.
 
 #include <optional>
 #include <stdexcept>
