@@ -21,7 +21,7 @@ planner:
   # (seed 1's time by skill less the motions, checked over seeds 1..20 by `bimanip bench run`).
   execution_times:
     reach_s: 0.86             # open, transit (from the route's end at the look pose), look with the eye camera, align, approach
-    grasp_s: 1.21             # insert, close (fast to 5 mm above the cube), squeeze
+    grasp_s: 1.01             # insert, close (fast to 5 mm above the cube), squeeze (0.1 s, to 95% of the grip force)
     release_s: 0.64           # open compliant (fast: the other hand holds the cube), retreat
     turn_s: 1.70              # a quarter turn: rotate torque-limited (damping 1.0), ease the jaws, settle, grip
     transfer_s: 0.0

@@ -85,7 +85,9 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
           .set("grip_force_n", options_.grip_force_n)
           .set("insert_speed_mps", options_.insert_speed_mps)
           .set("insert_acceleration_mps2", options_.insert_acceleration_mps2)
-          .set("compliant", holding_[other(step.arm)]);
+          .set("compliant", holding_[other(step.arm)])
+          .set("settle_s", options_.grasp_settle_s)
+          .set("settled_force_ratio", options_.grasp_settled_force_ratio);
       break;
     case task::SkillKind::Turn:
       c.skill = "turn";

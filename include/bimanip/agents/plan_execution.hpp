@@ -121,6 +121,11 @@ struct PlanExecutionOptions {
   // each side; the skill's defaults are 0.05 m/s and 0.2 m/s^2).
   double insert_speed_mps = 0.1;
   double insert_acceleration_mps2 = 0.5;
+  // Grasp's squeeze: it holds once the pads press with this fraction of the grip force, and no
+  // sooner than this after contact (the skill's default is 0.3 s by time alone). On seeds 1..20
+  // every grasp's pads were there at 0.1 s: a Grasp 1.23 -> 1.03 s.
+  double grasp_settle_s = 0.1;
+  double grasp_settled_force_ratio = 0.95;
   double skill_timeout_s = 60.0;  // the ECP halts a skill after this much sim time
   // A turn about a horizontal axis on the post is made with the cube lifted this far off it and
   // set down after, both hands lifting (the holder position-controlled, the turner compliant):

@@ -21,7 +21,7 @@ namespace bimanip::task {
 // Each skill's time besides its joint motion through the step's via-points (seconds).
 struct ExecutionTimes {
   double reach_s = 0.86;           // open the jaws, transit, look with the eye camera, approach
-  double grasp_s = 1.21;           // insert, close, squeeze to the grip force
+  double grasp_s = 1.01;           // insert, close, squeeze to the grip force
   double release_s = 0.64;         // open compliant, retreat along the approach
   double turn_s = 1.70;            // per quarter turn: rotate torque-limited, ease, settle, grip
   double transfer_s = 0.0;         // a carry is its path

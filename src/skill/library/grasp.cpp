@@ -22,6 +22,9 @@ SkillDefinition grasp_skill() {
     s.real("grip_force_n", "N", 30.0, 1.0, 200.0, "grip force set-point (gripper force limit)")
         .real("preshape_width_m", "m", 0.09, 0.0, 1.0, "jaw opening before closing")
         .real("settle_s", "s", 0.3, 0.0, 5.0, "time the grip must hold before the grasp counts")
+        .real("settled_force_ratio", "", 0.0, 0.0, 1.0,
+              "the grip holds once the pads press with this fraction of grip_force_n too (after "
+              "settle_s; 0: settle_s alone)")
         .real("object_width_m", "m", 0.0, 0.0, 1.0,
               "width the jaws will close on: they close fast down to it plus close_margin_m, "
               "then gently (0: unknown, gently all the way)")
@@ -147,7 +150,12 @@ SkillDefinition grasp_skill() {
     // Held: the arm stiffens where the grip has settled it. A compliant hand closed the chain
     // without loading it; left compliant, it would drift under the object's weight once the other
     // hand lets go.
-    a->edge("squeeze", lift > 0 ? "lift" : "held", Guard::after("settled", p.real("settle_s")),
+    Guard settled = Guard::after("settled", p.real("settle_s"));
+    if (p.real("settled_force_ratio") > 0)
+      settled = (settled && Guard::above("pressing_fully", s.normal_force,
+                                         p.real("settled_force_ratio") * force))
+                    .named("settled");
+    a->edge("squeeze", lift > 0 ? "lift" : "held", settled,
             hold_reset(io, arm, "hold: all axes position where the grip settled"));
     if (lift > 0) {
       a->edge("lift", "lost_contact", lost);
@@ -158,6 +166,9 @@ SkillDefinition grasp_skill() {
     const double timeout = p.real("timeout_s");
     for (const char* m : {"preshape", "close", "let_go"})
       a->invariant(m, within_time("in_time", timeout));
+    // Waiting on the pads' force, the squeeze could wait for ever on a gripper that never gets
+    // there.
+    if (p.real("settled_force_ratio") > 0) a->invariant("squeeze", within_time("in_time", timeout));
     if (insertion > 0) {
       a->invariant("insert", within_time("in_time", timeout));
       a->halt_path("insert", "let_go");

@@ -345,6 +345,20 @@ std::vector<std::pair<std::string, Scenario>> all_scenarios() {
     rig.place(Arm::A1, grasp(Arm::A1));
     return run(rig, rig.skill("grasp", Arm::A1), 6.0);
   });
+  // The squeeze ends by the pads' force: soon where it is there, never where it cannot be.
+  for (const double ratio : {0.0, 0.9, 1.0}) {
+    s.emplace_back(fmt::format("grasp_settled_by_force_{:g}", ratio), [ratio] {
+      Rig rig;
+      rig.place(Arm::A1, grasp(Arm::A1));
+      return run(rig,
+                 rig.skill("grasp", Arm::A1,
+                           ParameterSet()
+                               .set("settle_s", 0.05)
+                               .set("settled_force_ratio", ratio)
+                               .set("grip_force_n", 40.0)),
+                 8.0);
+    });
+  }
   s.emplace_back("grasp_nothing", [] {
     Rig rig;
     rig.plant.place_cube(Eigen::Vector3d(0, 0.3, 1.2));

@@ -183,6 +183,20 @@ TEST(Grasp, GraspsWithoutLifting) {
   EXPECT_TRUE(fired(r, "arm1.grasp:squeeze->held"));
 }
 
+// The grip holds once the pads press with the asked fraction of the grip force (after the settle
+// time), so a grip that is slow to build waits for it; one that cannot reach it fails on the
+// squeeze's timeout instead of waiting for ever.
+TEST(Grasp, ItHoldsOnceThePadsPressWithTheGripForce) {
+  const auto by_time = run_scenario("grasp_settled_by_force_0");
+  const auto by_force = run_scenario("grasp_settled_by_force_0.9");
+  ASSERT_EQ(by_time.status, Status::Succeeded) << by_time.failure << by_time.summary;
+  ASSERT_EQ(by_force.status, Status::Succeeded) << by_force.failure;
+  EXPECT_GE(by_force.end_time, by_time.end_time);
+  const auto never = run_scenario("grasp_settled_by_force_1");
+  EXPECT_EQ(never.status, Status::Failed);
+  EXPECT_EQ(never.failure_what, "in_time") << never.failure;
+}
+
 TEST(Grasp, NothingBetweenTheJaws) {
   const auto r = run_scenario("grasp_nothing");
   EXPECT_EQ(r.status, Status::Failed);
