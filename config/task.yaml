@@ -23,7 +23,8 @@ planner:
     reach_s: 0.86             # open, transit (from the route's end at the look pose), look with the eye camera, align, approach
     grasp_s: 1.01             # insert, close (fast to 5 mm above the cube), squeeze (0.1 s, to 95% of the grip force)
     release_s: 0.64           # open compliant (fast: the other hand holds the cube), retreat
-    turn_s: 1.70              # a quarter turn: rotate torque-limited (damping 1.0), ease the jaws, settle, grip
+    turn_s: 1.78              # a quarter turn: rotate torque-limited (damping 1.0), ease the jaws (0.12 rad short), settle, grip
+    post_lift_s: 1.66         # a turn on the post about a horizontal axis: the cube lifted off it (0.80 s) and set down (0.86 s)
     transfer_s: 0.0
     joint_speed_scale: 1.0    # the controller's (control::ArmControllerConfig)
   cube_positions:             # where the holder may put the cube (offsets in m from the cell's cube home)

@@ -182,6 +182,7 @@ void CubeTask::identify_and_plan(double t_s, const std::string& seen) {
   // The MP runs routes during carries only with a transit checker (it checks them together).
   times.routes_during_carry =
       config_.execution.reach_during_carry && config_.execution.transit_checker != nullptr;
+  if (config_.execution.post_lift_m <= 0) times.post_lift_s = 0.0;  // turned where it stands
   task::PlanRequest request;
   request.strategy = config_.strategy;
   // The candidates compared by the time the cell takes (their steps through their via-points),

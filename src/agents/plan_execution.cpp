@@ -102,7 +102,8 @@ SkillCommand PlanExecution::command_for(const task::SkillStep& step) const {
           .set("reseats", static_cast<long>(options_.jam_reseats))
           .set("grip_force_n", options_.grip_force_n)
           .set("control", options_.turn_control)
-          .set("align_axis", options_.turn_align_axis);
+          .set("align_axis", options_.turn_align_axis)
+          .set("tolerance_rad", options_.turn_ease_before_rad);
       break;
     case task::SkillKind::Release:
       c.skill = "release";
@@ -179,8 +180,7 @@ Phase PlanExecution::phase_for(const task::SkillStep& step) {
 }
 
 bool PlanExecution::lifts_off_post(const task::SkillStep& step) const {
-  return step.skill == task::SkillKind::Turn && step.supported && options_.post_lift_m > 0 &&
-         holding_[other(step.arm)] && std::abs(step.axis_world.normalized().z()) < 0.5;
+  return task::lifts_off_support(step) && options_.post_lift_m > 0 && holding_[other(step.arm)];
 }
 
 // Both hands move the cube straight up (down): the holder position-controlled, the turner

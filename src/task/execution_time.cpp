@@ -18,6 +18,7 @@ ExecutionTimes load_execution_times(const YAML::Node& section) {
        {"grasp_s", &t.grasp_s},
        {"release_s", &t.release_s},
        {"turn_s", &t.turn_s},
+       {"post_lift_s", &t.post_lift_s},
        {"transfer_s", &t.transfer_s},
        {"joint_speed_scale", &t.joint_speed_scale}},
       [](const std::string& key, double v) {
@@ -74,7 +75,8 @@ ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
         q[s.arm] = s.q_target;
         break;
       case SkillKind::Turn:  // a half turn runs as two quarter-turn skills
-        t = times.turn_s * std::max(1.0, std::round(std::abs(s.angle_rad) / (M_PI / 2)));
+        t = times.turn_s * std::max(1.0, std::round(std::abs(s.angle_rad) / (M_PI / 2))) +
+            (lifts_off_support(s) ? times.post_lift_s : 0.0);
         q[s.arm] = s.q_target;
         break;
     }

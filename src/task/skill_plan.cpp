@@ -1,6 +1,7 @@
 #include "bimanip/task/skill_plan.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace bimanip::task {
 namespace {
@@ -193,6 +194,11 @@ std::string_view purpose_name(StepPurpose purpose) {
       return "release";
   }
   return "?";
+}
+
+bool lifts_off_support(const SkillStep& step) {
+  return step.skill == SkillKind::Turn && step.supported &&
+         std::abs(step.axis_world.normalized().z()) < 0.5;
 }
 
 std::vector<SkillStep> to_skills(const PlanningCell& cell, const ManipulationPlan& plan) {

@@ -2,6 +2,7 @@
 // the skills' other parts at their measured times.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "bimanip/control/joint_path_trajectory.hpp"
@@ -120,6 +121,28 @@ TEST(ExecutionTime, AReachRouteRightAfterACarryRunsDuringIt) {
   serial.routes_during_carry = false;
   EXPECT_NEAR(estimate_execution(model().arms, plan(far), start, serial).total_s,
               carry + route + t.reach_s, 1e-9);
+}
+
+// A turn on the post about a horizontal axis is made with the cube lifted off it and set down
+// after: that adds post_lift_s; about the vertical, or in mid-air, it does not.
+TEST(ExecutionTime, ATurnOnThePostAboutAHorizontalAxisAddsTheLift) {
+  using effector::Arm;
+  const effector::PerArm<JointVector> start{q(0, 0), q(0.1, 0.1)};
+  SkillStep turn = step(SkillKind::Turn, Arm::A1, start[Arm::A1]);
+  turn.angle_rad = M_PI / 2;
+  turn.axis_world = Eigen::Vector3d::UnitX();
+  ExecutionTimes t;
+  const auto time = [&] { return estimate_execution(model().arms, {turn}, start, t).total_s; };
+  EXPECT_NEAR(time(), t.turn_s, 1e-9);  // in mid-air
+  turn.supported = true;
+  EXPECT_TRUE(lifts_off_support(turn));
+  EXPECT_NEAR(time(), t.turn_s + t.post_lift_s, 1e-9);
+  turn.axis_world = Eigen::Vector3d(0.1, 0, -1);  // about the vertical: the layer sweeps no support
+  EXPECT_FALSE(lifts_off_support(turn));
+  EXPECT_NEAR(time(), t.turn_s, 1e-9);
+  turn.axis_world = Eigen::Vector3d::UnitY();
+  t.post_lift_s = 0.0;  // a run that turns where the cube stands
+  EXPECT_NEAR(time(), t.turn_s, 1e-9);
 }
 
 TEST(ExecutionTime, BadTimesAreNamedByKey) {

@@ -76,6 +76,11 @@ struct PlanExecutionOptions {
   // damping. 1.5 (the skill's default) took 1.42 s a quarter turn, 1.0 takes 1.00 s, at the same
   // torque peaks (0.76 N m on seed 1) and internal forces (6.0 N).
   double turn_damping_nms = 1.0;
+  // How far short of the goal the turner eases its jaws (the Turn's tolerance_rad; its default
+  // 0.08). The layer's lock catches 2 degrees short of the quarter: at the 1.6 rad/s the damping
+  // above turns a free layer, 0.08 left the jaws still closing on it when it snapped on the
+  // cube-mechanics seed 1415 (7.2 N m on both wrists, twice in one run); 0.12 kept it at 0.85.
+  double turn_ease_before_rad = 0.12;
   // What every turn must keep, peaks included, as the wrist sensors see it: the limits the runs'
   // turns are measured against (summary.png, the campaign), not set-points.
   double turn_torque_limit_nm = 2.5;

@@ -16,10 +16,10 @@ namespace bimanip::control {
 
 struct JointPathOptions {
   // How far a blend may pass from its via-point. 0.01 made each via-point of a route nearly a stop
-  // (a 30-degree corner taken at about 0.3 rad/s); 0.05 saved 9.5 s of seed 1's 304 s (issue 17).
-  // A blend takes at most half of each segment beside it, so a carry's short descent onto its
-  // placement stays nearly straight.
-  double max_deviation_rad = 0.05;
+  // (a 30-degree corner taken at about 0.3 rad/s); 0.05 saved 9.5 s of seed 1's 304 s, 0.1 another
+  // 3.7 s a run over seeds 1..20 (issue 17; the transit check samples the blended path as it is
+  // followed). A blend takes at most half of each segment beside it.
+  double max_deviation_rad = 0.1;
   // No blend into the last segment: it is followed on its line (a carry's descent onto its
   // placement; cutting into it brought the cube down on the post's edge, off its pin).
   bool exact_last_segment = false;

@@ -20,10 +20,13 @@ namespace bimanip::task {
 
 // Each skill's time besides its joint motion through the step's via-points (seconds).
 struct ExecutionTimes {
-  double reach_s = 0.86;           // open the jaws, transit, look with the eye camera, approach
-  double grasp_s = 1.01;           // insert, close, squeeze to the grip force
-  double release_s = 0.64;         // open compliant, retreat along the approach
-  double turn_s = 1.70;            // per quarter turn: rotate torque-limited, ease, settle, grip
+  double reach_s = 0.86;    // open the jaws, transit, look with the eye camera, approach
+  double grasp_s = 1.01;    // insert, close, squeeze to the grip force
+  double release_s = 0.64;  // open compliant, retreat along the approach
+  double turn_s = 1.78;     // per quarter turn: rotate torque-limited, ease, settle, grip
+  // A turn the cube is lifted off its support for (lifts_off_support): the lift and the set-down
+  // (0.80 + 0.86 s over seeds 1..20); 0 where the run turns on the post (post_lift_m 0).
+  double post_lift_s = 1.66;
   double transfer_s = 0.0;         // a carry is its path
   double joint_speed_scale = 1.0;  // of the joints' limits (control::ArmControllerConfig's)
   // A Reach by the other arm right after a carry runs its route during the carry

@@ -66,4 +66,9 @@ struct SkillStep {
 
 std::vector<SkillStep> to_skills(const PlanningCell& cell, const ManipulationPlan& plan);
 
+// A Turn on a support about an axis within 60 degrees of horizontal: the turned end layer's edges
+// would sweep the support, so the cube is lifted off it for the turn and set down after
+// (agents::PlanExecutionOptions::post_lift_m).
+bool lifts_off_support(const SkillStep& step);
+
 }  // namespace bimanip::task
