@@ -101,15 +101,12 @@ control::JointPathTrajectory TransitCheck::trajectory(effector::Arm arm,
                                                       const effector::JointVector& start,
                                                       const std::vector<effector::JointVector>& via,
                                                       bool placing) const {
-  std::vector<effector::JointVector> points{start};
-  points.insert(points.end(), via.begin(), via.end());
   // The blends' shape depends on the via-points alone; the limits only time it. A placing carry
   // comes straight down onto its support (Move's `place`).
-  const control::JointLimits l =
-      control::scaled_joint_limits(model_.arms[static_cast<std::size_t>(index(arm))], 1.0);
-  control::JointPathOptions options;
-  options.exact_last_segment = placing;
-  return {points, l.velocity, l.acceleration, options};
+  return control::joint_path_from(
+      start, via,
+      control::scaled_joint_limits(model_.arms[static_cast<std::size_t>(index(arm))], 1.0),
+      {.exact_last_segment = placing});
 }
 
 std::optional<TransitCheck::Finding> TransitCheck::meets(

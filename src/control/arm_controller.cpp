@@ -65,10 +65,8 @@ void ArmController::move_joints(const JointVector& goal) {
 
 void ArmController::move_joint_path(const std::vector<JointVector>& via, JointPathOptions options) {
   if (via.empty()) throw std::invalid_argument("move_joint_path: no via-points");
-  const JointLimits l = scaled_joint_limits(kin_->model(), config_.joint_speed_scale);
-  std::vector<JointVector> points{pf_.q_command()};
-  points.insert(points.end(), via.begin(), via.end());
-  path_traj_ = JointPathTrajectory(points, l.velocity, l.acceleration, options);
+  path_traj_ = joint_path_from(
+      pf_.q_command(), via, scaled_joint_limits(kin_->model(), config_.joint_speed_scale), options);
   t_motion_ = 0.0;
   motion_ = Motion::JointPath;
 }

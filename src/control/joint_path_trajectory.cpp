@@ -225,4 +225,11 @@ int JointPathTrajectory::heading_for(double t) const {
   return point_index_[k];
 }
 
+JointPathTrajectory joint_path_from(const JointVector& start, const std::vector<JointVector>& via,
+                                    const JointLimits& limits, JointPathOptions options) {
+  std::vector<JointVector> points{start};
+  points.insert(points.end(), via.begin(), via.end());
+  return {points, limits.velocity, limits.acceleration, options};
+}
+
 }  // namespace bimanip::control

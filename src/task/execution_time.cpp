@@ -41,13 +41,10 @@ ExecutionEstimate estimate_execution(const std::array<robot::ArmModel, 2>& arms,
   const auto motion = [&](effector::Arm a, const std::vector<JointVector>& via,
                           bool places = false) {
     if (via.empty()) return 0.0;
-    std::vector<JointVector> points{q[a]};
-    points.insert(points.end(), via.begin(), via.end());
+    const double t =
+        control::joint_path_from(q[a], via, limits[a], {.exact_last_segment = places}).duration();
     q[a] = via.back();
-    control::JointPathOptions options;
-    options.exact_last_segment = places;
-    return control::JointPathTrajectory(points, limits[a].velocity, limits[a].acceleration, options)
-        .duration();
+    return t;
   };
   ExecutionEstimate e;
   const SkillStep* carry = nullptr;  // the step before, if a carry

@@ -73,4 +73,11 @@ class JointPathTrajectory {
   JointVector goal_ = JointVector::Zero();
 };
 
+// The path an arm follows from `start` through `via` under `limits`: the one the controller runs
+// (ArmController::move_joint_path), the transit check samples and the time estimate times.
+[[nodiscard]] JointPathTrajectory joint_path_from(const JointVector& start,
+                                                  const std::vector<JointVector>& via,
+                                                  const JointLimits& limits,
+                                                  JointPathOptions options = {});
+
 }  // namespace bimanip::control

@@ -150,10 +150,10 @@ SkillDefinition grasp_skill() {
     // Held: the arm stiffens where the grip has settled it. A compliant hand closed the chain
     // without loading it; left compliant, it would drift under the object's weight once the other
     // hand lets go.
+    const double settled_ratio = p.real("settled_force_ratio");
     Guard settled = Guard::after("settled", p.real("settle_s"));
-    if (p.real("settled_force_ratio") > 0)
-      settled = (settled && Guard::above("pressing_fully", s.normal_force,
-                                         p.real("settled_force_ratio") * force))
+    if (settled_ratio > 0)
+      settled = (settled && Guard::above("pressing_fully", s.normal_force, settled_ratio * force))
                     .named("settled");
     a->edge("squeeze", lift > 0 ? "lift" : "held", settled,
             hold_reset(io, arm, "hold: all axes position where the grip settled"));
@@ -168,7 +168,7 @@ SkillDefinition grasp_skill() {
       a->invariant(m, within_time("in_time", timeout));
     // Waiting on the pads' force, the squeeze could wait for ever on a gripper that never gets
     // there.
-    if (p.real("settled_force_ratio") > 0) a->invariant("squeeze", within_time("in_time", timeout));
+    if (settled_ratio > 0) a->invariant("squeeze", within_time("in_time", timeout));
     if (insertion > 0) {
       a->invariant("insert", within_time("in_time", timeout));
       a->halt_path("insert", "let_go");
