@@ -154,6 +154,12 @@ TEST(ExecutionTime, BadTimesAreNamedByKey) {
     EXPECT_STREQ(e.what(), "planner.execution_times.reach: unknown key");
   }
   EXPECT_THROW((void)load_execution_times(YAML::Load("{grasp_s: -1}")), std::invalid_argument);
+  try {
+    (void)load_execution_times(YAML::Load("{post_lift_s: -1.66}"));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("post_lift_s"), std::string::npos) << e.what();
+  }
   EXPECT_THROW((void)load_execution_times(YAML::Load("{joint_speed_scale: 2}")),
                std::invalid_argument);
   EXPECT_THROW((void)load_execution_times(YAML::Load("{turn_s: fast}")), std::invalid_argument);

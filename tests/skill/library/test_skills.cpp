@@ -390,6 +390,13 @@ TEST(SkillLibrary, ParametersAreValidatedWhenASkillIsBuilt) {
   EXPECT_THROW(
       find_skill("grasp").build(io, effector::Arm::A1, ParameterSet().set("grip_force_n", 100.0)),
       skill::ParameterError);
+  try {  // a fraction of the grip force: over 1 it could never be reached
+    (void)find_skill("grasp").build(io, effector::Arm::A1,
+                                    ParameterSet().set("settled_force_ratio", 1.5));
+    FAIL();
+  } catch (const skill::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("settled_force_ratio"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(find_skill("fly"), std::invalid_argument);
   for (const auto& d : skill_library()) {
     EXPECT_NO_THROW(d.build(io, effector::Arm::A1, d.example(cell, effector::Arm::A1))->validate())
